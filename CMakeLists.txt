@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.20)
+project(rotconv VERSION 0.1.0 DESCRIPTION "Convert and interpolate 3D rotations" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+# The maths: no I/O, no CLI.
+add_library(rotconv_core STATIC
+  src/core/angles.cpp
+  src/core/quaternion.cpp
+  src/core/matrix.cpp
+  src/core/axis_angle.cpp
+  src/core/euler.cpp
+  src/core/form.cpp
+)
+target_include_directories(rotconv_core PUBLIC src)
+target_compile_features(rotconv_core PUBLIC cxx_std_20)
+
+# Records in and out.
+add_library(rotconv_io STATIC
+  src/io/number.cpp
+  src/io/tokenizer.cpp
+  src/io/reader.cpp
+  src/io/output.cpp
+  src/io/writer.cpp
+)
+target_link_libraries(rotconv_io PUBLIC rotconv_core)
+
+# Everything but main(), so that tests can link the pipeline too.
+add_library(rotconv_cli STATIC
+  src/cli/options.cpp
+  src/cli/pipeline.cpp
+)
+target_link_libraries(rotconv_cli PUBLIC rotconv_io CLI11::CLI11 fmt::fmt)
+target_compile_definitions(rotconv_cli PUBLIC ROTCONV_VERSION="${PROJECT_VERSION}")
+
+add_executable(rotconv src/cli/main.cpp)
+target_link_libraries(rotconv PRIVATE rotconv_cli)
+
+foreach(t rotconv_core rotconv_io rotconv_cli rotconv)
+  target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
+endforeach()
+
+if(CMAKE_PROJECT_NAME STREQUAL PROJECT_NAME)
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(tests)
+  endif()
+endif()

@@ -1,0 +1,35 @@
+// The validated configuration of one run: what the command line asked for.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/form.hpp"
+#include "io/writer.hpp"
+
+namespace rotconv::cli {
+
+enum class Command { Convert, Interp, Resample };
+
+struct Config {
+  Command command = Command::Convert;
+  core::Form from;
+  std::vector<core::Form> to;  // empty: every form (convert) or the input's form (interp, resample)
+  core::InputPolicy policy;
+  core::AngleUnit out_unit = core::AngleUnit::Degrees;
+  io::Format format = io::Format::Text;
+  io::NumberFormat number;
+  bool csv_header = true;
+  bool unwrap = false;
+  bool quiet = false;
+  bool keep_going = false;
+
+  // Where the records come from: positional arguments (each a string of one or more numbers),
+  // or else the file `input` ("-" or empty: standard input).
+  std::vector<std::string> positional;
+  std::string input;
+  std::string cols;      // --cols, as written
+  std::string time_col;  // --time-col, as written (resample)
+};
+
+}  // namespace rotconv::cli

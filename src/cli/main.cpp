@@ -1,0 +1,33 @@
+// rotconv: convert 3D rotations between forms, and interpolate between them.
+#include <unistd.h>
+
+#include <csignal>
+#include <string>
+
+#include "cli/options.hpp"
+#include "cli/pipeline.hpp"
+
+namespace {
+
+void put(int fd, const std::string& s) {
+  std::size_t done = 0;
+  while (done < s.size()) {
+    const ssize_t n = ::write(fd, s.data() + done, s.size() - done);
+    if (n <= 0) return;
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A closed pipe shows up as EPIPE from write(2), and the run ends quietly.
+  std::signal(SIGPIPE, SIG_IGN);
+  const auto outcome = rotconv::cli::parse_command_line(argc, argv);
+  if (!outcome.run) {
+    if (!outcome.out.empty()) put(1, outcome.out);
+    if (!outcome.err.empty()) put(2, "rotconv: error: " + outcome.err + "\n");
+    return outcome.status;
+  }
+  return rotconv::cli::run(outcome.config, 0, 1, 2);
+}

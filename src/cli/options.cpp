@@ -1,0 +1,253 @@
+#include "cli/options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstring>
+#include <optional>
+
+#include "core/tolerances.hpp"
+#include "io/number.hpp"
+
+namespace rotconv::cli {
+
+namespace {
+
+const char* const kTopHelp =
+    "rotconv: convert 3D rotations between forms, and interpolate between them\n"
+    "\n"
+    "Usage:\n"
+    "  rotconv [convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]\n"
+    "  rotconv interp    -f FORM [-t FORMS] (--steps N | --at U,...) [--method M] [NUMBER...]\n"
+    "  rotconv resample  -f FORM [-t FORMS] (--fps F | --dt S | --count N | --times T,...) [NUMBER...]\n"
+    "  rotconv --help | --version\n"
+    "\n"
+    "Commands:\n"
+    "  convert   convert each record (the default command)\n"
+    "  interp    interpolate between keys spaced evenly over u = 0..1\n"
+    "  resample  resample timed keys (time, then rotation) at new times\n"
+    "\n"
+    "Forms: quat (w x y z), quat:xyzw, euler:SEQ (SEQ of x y z; upper case intrinsic, lower case\n"
+    "extrinsic; e.g. euler:ZYX), rpy, ypr, axisangle, rotvec, matrix, matrix:col, matrix4,\n"
+    "matrix4:col. Angles are in degrees unless --units rad.\n"
+    "\n"
+    "Records come from the NUMBERs, or else one per line from -i FILE or standard input.\n"
+    "\n"
+    "Examples:\n"
+    "  rotconv -f euler:ZYX -t quat 90 0 0\n"
+    "  rotconv -f quat:xyzw -t rpy --format csv < poses.txt\n"
+    "  rotconv resample -f euler:ZYX --fps 30 --method squad < keys.csv\n"
+    "\n"
+    "Run 'rotconv COMMAND --help' for its options; 'man rotconv' has everything else.\n";
+
+const char* const kFooter = "\nForms, formats, conventions and examples: man rotconv";
+
+bool is_subcommand(std::string_view s) { return s == "convert" || s == "interp" || s == "resample"; }
+
+// Whether an argument is meant as numbers rather than a word: it starts like a number or an
+// array ("-90", ".5", "+1", "[1,0]").
+bool looks_numeric(std::string_view s) {
+  if (s.empty()) return false;
+  std::size_t i = 0;
+  while (i < s.size() && (s[i] == '[' || s[i] == '(' || s[i] == '{' || s[i] == ' ')) ++i;
+  if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
+  return i < s.size() && ((s[i] >= '0' && s[i] <= '9') || s[i] == '.') ;
+}
+
+std::optional<core::AngleUnit> parse_unit(const std::string& s) {
+  if (s == "deg" || s == "degrees") return core::AngleUnit::Degrees;
+  if (s == "rad" || s == "radians") return core::AngleUnit::Radians;
+  return std::nullopt;
+}
+
+struct Raw {
+  std::string from, to, input, cols, time_col, format, units, in_units, out_units;
+  int precision = 15;
+  bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
+  bool keep_going = false, strict = false, orthonormalize = false;
+  double tolerance = core::kDefaultTolerance;
+};
+
+void add_common(CLI::App* app, Raw& raw, bool sequence) {
+  app->add_option("-f,--from", raw.from, "Form of the input (required): quat, quat:xyzw, euler:SEQ, rpy, ypr, "
+                                         "axisangle, rotvec, matrix, matrix:col, matrix4, matrix4:col")
+      ->type_name("FORM");
+  app->add_option("-t,--to", raw.to,
+                  sequence ? "Forms to write, comma-separated (default: the input's form)"
+                           : "Forms to write, comma-separated, in that order (default: every form, pretty)")
+      ->type_name("FORM[,FORM...]");
+  app->add_option("-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given")
+      ->type_name("FILE");
+  app->add_option("--cols", raw.cols,
+                  "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; "
+                  "other fields pass through")
+      ->type_name("LIST");
+  app->add_option("--format", raw.format, "Output format: text, pretty, csv, json, jsonl")
+      ->type_name("FMT")
+      ->check(CLI::IsMember({"text", "pretty", "csv", "json", "jsonl"}));
+  app->add_flag("--no-header", raw.no_header, "Omit the CSV header row");
+  app->add_option("--units", raw.units, "Angle unit of input and output: deg (default) or rad")->type_name("UNIT");
+  app->add_option("--in-units", raw.in_units, "Angle unit of the input alone")->type_name("UNIT");
+  app->add_option("--out-units", raw.out_units, "Angle unit of the output alone")->type_name("UNIT");
+  app->add_option("--precision", raw.precision, "Significant digits of output numbers, 1 to 17 (default 15)")
+      ->type_name("N")
+      ->check(CLI::Range(1, 17));
+  app->add_flag("--lossless", raw.lossless, "Write the shortest text that reads back to the same double");
+  if (sequence) {
+    app->add_flag("--no-unwrap", raw.no_unwrap,
+                  "Canonical Euler angles and quaternion signs instead of continuous ones");
+    app->add_flag("--unwrap", raw.unwrap, "Continuous Euler angles and quaternion signs (the default here)");
+  } else {
+    app->add_flag("--unwrap", raw.unwrap,
+                  "Make each record's Euler angles (and quaternion sign) the equivalent nearest the previous record's");
+    app->add_flag("--no-unwrap", raw.no_unwrap, "Canonical angles and signs (the default)");
+  }
+  app->add_flag("-q,--quiet", raw.quiet, "Do not warn (gimbal lock)");
+  app->add_flag("--keep-going", raw.keep_going, "Report each bad record, skip it and go on (exit status 1 at the end)");
+  app->add_flag("--strict", raw.strict, "A quaternion (or axis) whose norm is not 1 within the tolerance is an error");
+  app->add_option("--tolerance", raw.tolerance,
+                  "Largest |R^T R - I| of an input matrix, and |norm - 1| under --strict (default 1e-6)")
+      ->type_name("X")
+      ->check(CLI::PositiveNumber);
+  app->add_flag("--orthonormalize", raw.orthonormalize,
+                "Replace each input matrix by the nearest rotation instead of rejecting it");
+  app->footer(kFooter);
+}
+
+std::optional<std::string> build(const Raw& raw, Config& c, bool sequence) {
+  if (raw.from.empty()) return "-f/--from is missing: name the input's form, e.g. -f quat or -f euler:ZYX";
+  auto from = core::parse_form(raw.from);
+  if (!from) return "-f " + raw.from + ": " + from.error().message;
+  c.from = *from;
+  if (!raw.to.empty()) {
+    std::string_view rest = raw.to;
+    for (;;) {
+      const std::size_t comma = rest.find(',');
+      const std::string_view name = rest.substr(0, comma);
+      if (name.empty()) return "-t " + raw.to + ": an empty form name";
+      auto f = core::parse_form(name);
+      if (!f) return "-t " + std::string(name) + ": " + f.error().message;
+      c.to.push_back(*f);
+      if (comma == std::string_view::npos) break;
+      rest.remove_prefix(comma + 1);
+    }
+  }
+  if (!raw.format.empty()) {
+    const std::string& f = raw.format;
+    c.format = f == "text" ? io::Format::Text : f == "pretty" ? io::Format::Pretty : f == "csv" ? io::Format::Csv
+             : f == "json" ? io::Format::Json : io::Format::Jsonl;
+  } else {
+    c.format = (c.to.empty() && !sequence) ? io::Format::Pretty : io::Format::Text;
+  }
+  core::AngleUnit in = core::AngleUnit::Degrees, out = core::AngleUnit::Degrees;
+  struct UnitOption {
+    const char* name;
+    const std::string* value;
+    core::AngleUnit* targets[2];
+  } units[] = {{"--units", &raw.units, {&in, &out}}, {"--in-units", &raw.in_units, {&in, nullptr}},
+               {"--out-units", &raw.out_units, {&out, nullptr}}};
+  for (const auto& u : units) {
+    if (u.value->empty()) continue;
+    const auto unit = parse_unit(*u.value);
+    if (!unit) return std::string(u.name) + " " + *u.value + ": expected deg or rad";
+    for (auto* t : u.targets)
+      if (t) *t = *unit;
+  }
+  c.policy.unit = in;
+  c.out_unit = out;
+  c.policy.strict = raw.strict;
+  c.policy.tolerance = raw.tolerance;
+  c.policy.orthonormalize = raw.orthonormalize;
+  c.number.precision = raw.precision;
+  c.number.lossless = raw.lossless;
+  c.csv_header = !raw.no_header;
+  if (raw.unwrap && raw.no_unwrap) return "--unwrap and --no-unwrap contradict each other";
+  c.unwrap = sequence ? !raw.no_unwrap : raw.unwrap;
+  c.quiet = raw.quiet;
+  c.keep_going = raw.keep_going;
+  c.input = raw.input;
+  c.cols = raw.cols;
+  c.time_col = raw.time_col;
+  return std::nullopt;
+}
+
+}  // namespace
+
+ParseOutcome parse_command_line(int argc, const char* const* argv) {
+  ParseOutcome outcome;
+  // `convert` is the default command: insert it unless a command or a top-level flag comes first.
+  std::vector<const char*> args(argv, argv + argc);
+  if (args.size() < 2) {
+    outcome.status = 2;
+    outcome.err = "no arguments: try 'rotconv -f euler:ZYX -t quat 90 0 0', or see 'rotconv --help'";
+    return outcome;
+  }
+  const std::string_view first = args[1];
+  if (first == "-h" || first == "--help" || first == "help") {
+    outcome.out = kTopHelp;
+    return outcome;
+  }
+  if (first == "--version" || first == "-V") {
+    outcome.out = fmt::format("rotconv {}\n", ROTCONV_VERSION);
+    return outcome;
+  }
+  if (!is_subcommand(first)) {
+    if (!first.starts_with('-') && !looks_numeric(first)) {
+      outcome.status = 2;
+      outcome.err = fmt::format("unknown command '{}' (commands: convert, interp, resample)", first);
+      return outcome;
+    }
+    args.insert(args.begin() + 1, "convert");
+  }
+
+  CLI::App app{"rotconv", "rotconv"};
+  app.set_help_flag();  // the top-level help is ours (kTopHelp)
+  app.require_subcommand(1);
+  Raw raw;
+  CLI::App* convert = app.add_subcommand("convert", "Convert each record from one form to others");
+  add_common(convert, raw, false);
+  convert->allow_extras();
+
+  try {
+    app.parse(static_cast<int>(args.size()), args.data());
+  } catch (const CLI::CallForHelp&) {
+    outcome.out = convert->help();
+    return outcome;
+  } catch (const CLI::ParseError& e) {
+    outcome.status = 2;
+    outcome.err = e.what();
+    return outcome;
+  }
+
+  CLI::App* sub = convert;
+  // Extras are the positional numbers (CLI11 keeps their order) and unknown options.
+  for (const std::string& a : sub->remaining()) {
+    if (a.starts_with('-') && !looks_numeric(a) && a != "-") {
+      outcome.status = 2;
+      outcome.err = fmt::format("unknown option '{}' (see 'rotconv {} --help')", a, sub->get_name());
+      return outcome;
+    }
+    outcome.config.positional.push_back(a);
+  }
+  Config& c = outcome.config;
+  c.command = Command::Convert;
+  if (auto err = build(raw, c, false)) {
+    outcome.status = 2;
+    outcome.err = *err;
+    return outcome;
+  }
+  if (!c.positional.empty() && !c.input.empty()) {
+    outcome.status = 2;
+    outcome.err = "both NUMBERs and -i " + c.input + " given: records come from one or the other";
+    return outcome;
+  }
+  if (!c.positional.empty() && !c.cols.empty()) {
+    outcome.status = 2;
+    outcome.err = "--cols picks fields of input lines; with NUMBERs on the command line there are none to pick";
+    return outcome;
+  }
+  outcome.run = true;
+  return outcome;
+}
+
+}  // namespace rotconv::cli

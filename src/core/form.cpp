@@ -1,0 +1,263 @@
+#include "core/form.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace rotconv::core {
+
+int Form::size() const {
+  switch (kind) {
+    case FormKind::Quaternion: return 4;
+    case FormKind::Euler: return 3;
+    case FormKind::AxisAngle: return 4;
+    case FormKind::RotationVector: return 3;
+    case FormKind::Matrix: return 9;
+    case FormKind::Matrix4: return 16;
+  }
+  return 0;
+}
+
+bool Form::has_angles() const {
+  return kind == FormKind::Euler || kind == FormKind::AxisAngle || kind == FormKind::RotationVector;
+}
+
+std::string Form::name() const {
+  switch (kind) {
+    case FormKind::Quaternion: return scalar_last ? "quat:xyzw" : "quat";
+    case FormKind::Euler:
+      if (alias == EulerAlias::Rpy) return "rpy";
+      if (alias == EulerAlias::Ypr) return "ypr";
+      return "euler:" + sequence.name();
+    case FormKind::AxisAngle: return "axisangle";
+    case FormKind::RotationVector: return "rotvec";
+    case FormKind::Matrix: return column_major ? "matrix:col" : "matrix";
+    case FormKind::Matrix4: return column_major ? "matrix4:col" : "matrix4";
+  }
+  return {};
+}
+
+namespace {
+
+const char* const kFormList =
+    "quat, quat:xyzw, euler:SEQ, rpy, ypr, axisangle, rotvec, matrix, matrix:col, matrix4, matrix4:col";
+
+std::string fmt_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+Result<Form> parse_form(std::string_view text) {
+  Form f;
+  if (text == "quat" || text == "quat:wxyz") return f;
+  if (text == "quat:xyzw") {
+    f.scalar_last = true;
+    return f;
+  }
+  if (text == "axisangle") {
+    f.kind = FormKind::AxisAngle;
+    return f;
+  }
+  if (text == "rotvec") {
+    f.kind = FormKind::RotationVector;
+    return f;
+  }
+  if (text == "matrix" || text == "matrix:row" || text == "matrix:col") {
+    f.kind = FormKind::Matrix;
+    f.column_major = text == "matrix:col";
+    return f;
+  }
+  if (text == "matrix4" || text == "matrix4:row" || text == "matrix4:col") {
+    f.kind = FormKind::Matrix4;
+    f.column_major = text == "matrix4:col";
+    return f;
+  }
+  if (text == "rpy" || text == "ypr") {
+    f.kind = FormKind::Euler;
+    f.alias = text == "rpy" ? EulerAlias::Rpy : EulerAlias::Ypr;
+    f.sequence = text == "rpy" ? EulerSequence{{0, 1, 2}, false} : EulerSequence{{2, 1, 0}, true};
+    return f;
+  }
+  if (text == "euler") return Error{"'euler' needs an axis sequence, like euler:ZYX (intrinsic) or euler:xyz (extrinsic)"};
+  if (text.starts_with("euler:")) {
+    auto seq = parse_euler_sequence(text.substr(6));
+    if (!seq) return Error{seq.error().message};
+    f.kind = FormKind::Euler;
+    f.sequence = *seq;
+    return f;
+  }
+  return Error{"unknown form '" + std::string(text) + "' (forms: " + kFormList + ")"};
+}
+
+std::vector<std::string> form_spellings() {
+  std::vector<std::string> v = {"quat", "quat:wxyz", "quat:xyzw", "rpy", "ypr", "axisangle", "rotvec",
+                                "matrix", "matrix:row", "matrix:col", "matrix4", "matrix4:row", "matrix4:col"};
+  const char* const sequences[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
+                                   "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
+  for (const char* s : sequences) {
+    std::string upper(s);
+    for (char& ch : upper) ch = static_cast<char>(ch - 'a' + 'A');
+    v.push_back("euler:" + upper);
+    v.push_back(std::string("euler:") + s);
+  }
+  for (const char* s : sequences) {
+    v.push_back(std::string("euler:r") + s);
+    v.push_back(std::string("euler:s") + s);
+  }
+  return v;
+}
+
+namespace {
+
+Result<Rotation> from_quaternion(const double* v, bool scalar_last, const InputPolicy& policy) {
+  const Quaternion raw = scalar_last ? Quaternion{v[3], v[0], v[1], v[2]} : Quaternion{v[0], v[1], v[2], v[3]};
+  const auto q = normalized(raw);
+  if (!q) return Error{"a zero quaternion is not a rotation"};
+  if (policy.strict) {
+    const double n = norm(raw);
+    if (std::fabs(n - 1) > policy.tolerance)
+      return Error{"quaternion norm is " + fmt_number(n) + ", not 1 (--strict, tolerance " +
+                   fmt_number(policy.tolerance) + ")"};
+  }
+  return Rotation{*q, to_matrix(*q), {0, 0, 0}};
+}
+
+Result<Rotation> from_matrix(const Matrix3& m, const InputPolicy& policy) {
+  const double det = determinant(m);
+  if (det < 0)
+    return Error{"not a rotation: the determinant is " + fmt_number(det) + " (a reflection)"};
+  Matrix3 r = m;
+  if (policy.orthonormalize) {
+    const auto nearest = nearest_rotation(m);
+    if (!nearest) return Error{"the matrix is singular: there is no nearest rotation"};
+    r = *nearest;
+  } else {
+    const double err = orthonormality_error(m);
+    if (err > policy.tolerance)
+      return Error{"not a rotation matrix: max |R^T R - I| is " + fmt_number(err) + ", above the tolerance " +
+                   fmt_number(policy.tolerance) + " (--orthonormalize uses the nearest rotation)"};
+  }
+  return Rotation{to_quaternion(r), r, {0, 0, 0}};
+}
+
+}  // namespace
+
+Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const InputPolicy& policy) {
+  for (int n = 0; n < form.size(); ++n)
+    if (!std::isfinite(v[n])) return Error{"expected a finite number", n};
+  const AngleUnit unit = policy.unit;
+  Result<Rotation> r = Rotation{};
+  switch (form.kind) {
+    case FormKind::Quaternion:
+      r = from_quaternion(v, form.scalar_last, policy);
+      break;
+    case FormKind::Euler: {
+      const Angles3 a = {v[0], v[1], v[2]};
+      r = Rotation{quaternion_from_euler(form.sequence, a, unit), matrix_from_euler(form.sequence, a, unit), {0, 0, 0}};
+      break;
+    }
+    case FormKind::AxisAngle: {
+      const Vec3 axis = {v[0], v[1], v[2]};
+      const auto q = quaternion_from_axis_angle(axis, v[3], unit);
+      if (!q) return Error{"the axis is zero but the angle is not"};
+      if (policy.strict && std::fabs(norm(axis) - 1) > policy.tolerance)
+        return Error{"axis length is " + fmt_number(norm(axis)) + ", not 1 (--strict, tolerance " +
+                     fmt_number(policy.tolerance) + ")"};
+      r = Rotation{*q, *matrix_from_axis_angle(axis, v[3], unit), {0, 0, 0}};
+      break;
+    }
+    case FormKind::RotationVector: {
+      const Vec3 rv = {v[0], v[1], v[2]};
+      r = Rotation{quaternion_from_rotation_vector(rv, unit), matrix_from_rotation_vector(rv, unit), {0, 0, 0}};
+      break;
+    }
+    case FormKind::Matrix:
+    case FormKind::Matrix4: {
+      const int n = form.kind == FormKind::Matrix ? 3 : 4;
+      auto at = [&](int row, int col) { return form.column_major ? v[col * n + row] : v[row * n + col]; };
+      if (n == 4) {
+        const double last[4] = {at(3, 0), at(3, 1), at(3, 2), at(3, 3)};
+        if (std::fabs(last[0]) > policy.tolerance || std::fabs(last[1]) > policy.tolerance ||
+            std::fabs(last[2]) > policy.tolerance || std::fabs(last[3] - 1) > policy.tolerance)
+          return Error{"the last row of a matrix4 must be 0 0 0 1, found " + fmt_number(last[0]) + " " +
+                       fmt_number(last[1]) + " " + fmt_number(last[2]) + " " + fmt_number(last[3])};
+      }
+      const Matrix3 m = {{{at(0, 0), at(0, 1), at(0, 2)}, {at(1, 0), at(1, 1), at(1, 2)}, {at(2, 0), at(2, 1), at(2, 2)}}};
+      r = from_matrix(m, policy);
+      if (r && n == 4) r->translation = {at(0, 3), at(1, 3), at(2, 3)};
+      break;
+    }
+  }
+  if (!r) return r;
+  // Finite numbers can still overflow on the way (a rotation vector of length 1e308 * sqrt 3).
+  const Quaternion& q = r->q;
+  bool finite = std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+  for (const auto& row : r->m)
+    for (double x : row) finite = finite && std::isfinite(x);
+  if (!finite) return Error{"the numbers are too large to make a rotation"};
+  return r;
+}
+
+FormMaker::FormMaker(std::vector<Form> forms, AngleUnit unit, bool continuity)
+    : forms_(std::move(forms)), unit_(unit), continuity_(continuity), previous_euler_(forms_.size()) {}
+
+void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
+  Quaternion q = canonical(rotation.q);
+  if (continuity_ && has_previous_ && dot(q, previous_q_) < 0) q = -q;
+  const double angle_scale = unit_ == AngleUnit::Degrees ? kDegreesPerRadian : 1.0;
+  for (std::size_t f = 0; f < forms_.size(); ++f) {
+    const Form& form = forms_[f];
+    FormNumbers& o = out[f];
+    o.n = form.size();
+    o.gimbal_lock = false;
+    double* v = o.v.data();
+    switch (form.kind) {
+      case FormKind::Quaternion:
+        if (form.scalar_last) {
+          v[0] = q.x; v[1] = q.y; v[2] = q.z; v[3] = q.w;
+        } else {
+          v[0] = q.w; v[1] = q.x; v[2] = q.y; v[3] = q.z;
+        }
+        break;
+      case FormKind::Euler: {
+        const EulerAngles e = euler_from_matrix(form.sequence, rotation.m);
+        Angles3 a = {from_radians(e.angles[0], unit_), from_radians(e.angles[1], unit_),
+                     from_radians(e.angles[2], unit_)};
+        if (continuity_ && has_previous_) a = unwrap_euler(form.sequence, a, e, previous_euler_[f], unit_);
+        previous_euler_[f] = a;
+        v[0] = a[0]; v[1] = a[1]; v[2] = a[2];
+        o.gimbal_lock = e.gimbal_lock;
+        break;
+      }
+      case FormKind::AxisAngle: {
+        const AxisAngle aa = to_axis_angle(q);
+        v[0] = aa.axis[0]; v[1] = aa.axis[1]; v[2] = aa.axis[2];
+        v[3] = aa.angle * angle_scale;
+        break;
+      }
+      case FormKind::RotationVector: {
+        const Vec3 r = to_rotation_vector(q);
+        v[0] = r[0] * angle_scale; v[1] = r[1] * angle_scale; v[2] = r[2] * angle_scale;
+        break;
+      }
+      case FormKind::Matrix:
+      case FormKind::Matrix4: {
+        const int n = form.kind == FormKind::Matrix ? 3 : 4;
+        auto put = [&](int row, int col, double x) { v[form.column_major ? col * n + row : row * n + col] = x; };
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) put(i, j, rotation.m[i][j]);
+        if (n == 4) {
+          for (int i = 0; i < 3; ++i) put(i, 3, rotation.translation[i]);
+          put(3, 0, 0); put(3, 1, 0); put(3, 2, 0); put(3, 3, 1);
+        }
+        break;
+      }
+    }
+  }
+  previous_q_ = q;
+  has_previous_ = true;
+}
+
+}  // namespace rotconv::core

@@ -1,0 +1,109 @@
+// Forms: the ways a rotation is written as numbers, and the conversions between numbers and
+// rotations (the whole of what `convert` computes, without any I/O).
+//
+//   quat, quat:wxyz   4   w x y z, scalar first: q = (cos t/2, n sin t/2)
+//   quat:xyzw         4   x y z w, scalar last (ROS, scipy, Unity, Eigen's coeffs)
+//   euler:SEQ         3   three angles in the order of SEQ (core/euler.hpp)
+//   rpy               3   roll pitch yaw about fixed X, Y, Z (ROS REP 103) = euler:xyz
+//   ypr               3   yaw pitch roll, intrinsic Z-Y'-X'' (aerospace) = euler:ZYX
+//   axisangle         4   axis x y z, then the angle
+//   rotvec            3   rotation vector: unit axis times angle
+//   matrix, :row      9   3x3 rotation matrix, row-major
+//   matrix:col        9   3x3, column-major (OpenGL, GLM, Eigen storage)
+//   matrix4, :row    16   4x4 homogeneous matrix [R t; 0 0 0 1], row-major
+//   matrix4:col      16   4x4, column-major
+//
+// Angles (Euler angles, the axis-angle angle, the rotation vector's length) are in degrees or
+// radians as the AngleUnit says.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/axis_angle.hpp"
+#include "core/euler.hpp"
+#include "core/matrix.hpp"
+#include "core/quaternion.hpp"
+#include "core/result.hpp"
+#include "core/tolerances.hpp"
+
+namespace rotconv::core {
+
+enum class FormKind { Quaternion, Euler, AxisAngle, RotationVector, Matrix, Matrix4 };
+enum class EulerAlias { None, Rpy, Ypr };
+
+struct Form {
+  FormKind kind = FormKind::Quaternion;
+  bool scalar_last = false;   // quat:xyzw
+  bool column_major = false;  // matrix:col, matrix4:col
+  EulerSequence sequence;     // euler, rpy, ypr
+  EulerAlias alias = EulerAlias::None;
+
+  // How many numbers the form takes.
+  int size() const;
+  // Whether any of its numbers is an angle (so that units matter).
+  bool has_angles() const;
+  // The canonical spelling: quat, quat:xyzw, euler:ZYX, rpy, matrix:col, ...
+  std::string name() const;
+  friend bool operator==(const Form&, const Form&) = default;
+};
+
+Result<Form> parse_form(std::string_view text);
+
+// Every spelling parse_form accepts (for --help, completions and their tests).
+std::vector<std::string> form_spellings();
+
+// A rotation as both a unit quaternion and a matrix, each computed from the input by its most
+// accurate route (so that exact input gives exact matrix entries, and a quaternion need not be
+// squared out of a matrix or the other way), plus the translation of a matrix4.
+struct Rotation {
+  Quaternion q;
+  Matrix3 m = kIdentity3;
+  Vec3 translation{0, 0, 0};
+};
+
+struct InputPolicy {
+  AngleUnit unit = AngleUnit::Degrees;
+  bool strict = false;          // a quaternion (or axis) norm away from 1 is an error
+  double tolerance = kDefaultTolerance;
+  bool orthonormalize = false;  // replace a matrix by the nearest rotation
+};
+
+// The rotation written by `numbers` (form.size() of them). Errors name the offending number
+// (Error::number) or the record as a whole.
+Result<Rotation> rotation_from_numbers(const Form& form, const double* numbers, const InputPolicy& policy);
+
+struct FormNumbers {
+  std::array<double, 16> v{};
+  int n = 0;
+  bool gimbal_lock = false;  // Euler angles at gimbal lock (third angle set to 0)
+};
+
+// Writes rotations in a list of forms, optionally with continuity from one record to the next:
+// quaternions keep the sign nearest the previous one (and axis-angle and rotation vectors follow
+// that quaternion, so their angle runs past pi rather than flipping the axis), Euler angles take
+// the equivalent set nearest the previous one. Without continuity the outputs are canonical:
+// quaternion w >= 0 (w = 0: first non-zero of x, y, z positive), Euler angles in scipy's
+// ranges, axis-angle angle in [0, pi].
+class FormMaker {
+ public:
+  FormMaker(std::vector<Form> forms, AngleUnit unit, bool continuity);
+
+  const std::vector<Form>& forms() const { return forms_; }
+  // out must have forms().size() elements.
+  void make(const Rotation& rotation, FormNumbers* out);
+  // Forget the previous record (the next one is canonical again).
+  void reset() { has_previous_ = false; }
+
+ private:
+  std::vector<Form> forms_;
+  AngleUnit unit_;
+  bool continuity_;
+  bool has_previous_ = false;
+  Quaternion previous_q_;
+  std::vector<Angles3> previous_euler_;
+};
+
+}  // namespace rotconv::core

@@ -1,0 +1,61 @@
+#include "core/quaternion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotconv::core {
+
+Quaternion operator*(const Quaternion& a, const Quaternion& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+double norm(const Quaternion& q) {
+  const double m = std::max({std::fabs(q.w), std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
+  if (m == 0 || !std::isfinite(m)) return m;
+  const double w = q.w / m, x = q.x / m, y = q.y / m, z = q.z / m;
+  return m * std::sqrt(w * w + x * x + y * y + z * z);
+}
+
+std::optional<Quaternion> normalized(const Quaternion& q) {
+  // Scale by the largest component first: then the sum of squares is in [1, 4] and nothing
+  // underflows, even for 1e-300 or subnormal input.
+  const double m = std::max({std::fabs(q.w), std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
+  if (m == 0 || !std::isfinite(m)) return std::nullopt;
+  const double w = q.w / m, x = q.x / m, y = q.y / m, z = q.z / m;
+  const double n = std::sqrt(w * w + x * x + y * y + z * z);
+  return Quaternion{w / n, x / n, y / n, z / n};
+}
+
+Quaternion inverse(const Quaternion& q) {
+  const double n2 = dot(q, q);
+  return {q.w / n2, -q.x / n2, -q.y / n2, -q.z / n2};
+}
+
+Quaternion canonical(const Quaternion& q) {
+  bool flip = false;
+  if (q.w != 0) {
+    flip = q.w < 0;
+  } else if (q.x != 0) {
+    flip = q.x < 0;
+  } else if (q.y != 0) {
+    flip = q.y < 0;
+  } else {
+    flip = q.z < 0;
+  }
+  const Quaternion r = flip ? -q : q;
+  return {r.w + 0.0, r.x + 0.0, r.y + 0.0, r.z + 0.0};
+}
+
+Vec3 rotate(const Quaternion& q, const Vec3& v) {
+  // v' = v + 2 u x (u x v + w v), with u the vector part: q v q* expanded for unit q.
+  const Vec3 u = q.vec();
+  const Vec3 t = cross(u, v);
+  const Vec3 t2 = {t[0] + q.w * v[0], t[1] + q.w * v[1], t[2] + q.w * v[2]};
+  const Vec3 c = cross(u, t2);
+  return {v[0] + 2 * c[0], v[1] + 2 * c[1], v[2] + 2 * c[2]};
+}
+
+}  // namespace rotconv::core

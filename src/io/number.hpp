@@ -1,0 +1,34 @@
+// Numbers in and out, independent of the locale.
+//
+// Accepted spellings (the same on the command line and in files): an optional sign (+ or -),
+// decimal digits with an optional point (5, 5., .5, -0.25), an optional exponent (1e-3, 2E+5).
+// Rejected: hexadecimal (0x10), inf, nan, digit grouping, non-ASCII digits, and values beyond
+// the range of a double (1e400). Values below the smallest subnormal round to 0 (1e-400), as
+// any decimal is rounded to the nearest double.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace rotconv::io {
+
+enum class NumberError { None, Empty, NotANumber, NotFinite, OutOfRange };
+
+NumberError parse_number(std::string_view text, double& value);
+
+// "'abc' is not a number", "empty field, expected a number", ... (the token quoted by quote()).
+std::string describe(NumberError error, std::string_view text);
+
+// A token fit to show inside a one-line message: printable ASCII kept, other bytes as \xNN,
+// and long tokens cut (with the full length said).
+std::string quote(std::string_view text);
+
+struct NumberFormat {
+  int precision = 15;     // significant digits, 1..17
+  bool lossless = false;  // shortest text that reads back to the same double
+};
+
+// Writes v at p (at most 32 characters) and returns the end. Never writes -0.
+char* format_number(char* p, double v, const NumberFormat& format);
+
+}  // namespace rotconv::io

@@ -1,0 +1,51 @@
+// Reading lines from a file descriptor in large blocks.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string_view>
+
+namespace rotconv::io {
+
+class LineReader {
+ public:
+  // Called before each read(2) that may block, so the caller can flush its output first
+  // (then a terminal or a slow pipe sees each result as soon as its line is complete).
+  using RefillHook = void (*)(void* context);
+
+  explicit LineReader(int fd, std::size_t block = 1 << 18);
+
+  void set_refill_hook(RefillHook hook, void* context) {
+    hook_ = hook;
+    hook_context_ = context;
+  }
+
+  // The next line without its line end ("\n" or "\r\n"), and without a UTF-8 byte order mark
+  // at the start of the input. False at the end of the input or on a read error (then
+  // error() is the errno). A last line without a final newline is still a line.
+  bool next(std::string_view& line);
+
+  long line_number() const { return line_number_; }
+  int error() const { return error_; }
+  // A line longer than kMaxLine ended the input (error() is then 0).
+  bool line_too_long() const { return too_long_; }
+
+  static constexpr std::size_t kMaxLine = std::size_t{1} << 30;
+
+ private:
+  bool fill();
+
+  int fd_;
+  std::size_t capacity_;
+  std::unique_ptr<char[]> buffer_;  // not zero-filled: its pages are touched only when used
+  std::size_t begin_ = 0, end_ = 0;  // the unread bytes
+  std::size_t scanned_ = 0;          // bytes after begin_ known to hold no newline
+  long line_number_ = 0;
+  bool eof_ = false;
+  bool too_long_ = false;
+  int error_ = 0;
+  RefillHook hook_ = nullptr;
+  void* hook_context_ = nullptr;
+};
+
+}  // namespace rotconv::io

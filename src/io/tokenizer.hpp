@@ -1,0 +1,34 @@
+// Splitting a line of text into fields.
+//
+// Fields are separated by runs of white space, or by a comma or semicolon (with any white space
+// around it). Between two commas (or at the start or end of a line with commas) is an empty
+// field, as in CSV, so columns never shift. Brackets, braces and parentheses count as white
+// space, and a comma right after a closing one separates nothing more ("[1,2],[3,4]" is four
+// fields), so Python and JSON arrays paste as they are. A field that starts with a double quote
+// runs to the closing quote ("" inside is one quote), separators included. A '#' at the start
+// of a line or after white space starts a comment that runs to the end of the line.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rotconv::io {
+
+struct Field {
+  std::string_view text;
+  bool quoted = false;
+};
+
+struct TokenizeResult {
+  bool ok = true;
+  int field = 0;  // 1-based field of an unterminated quote
+};
+
+// Appends the fields of `line` (no line end) to `fields`, after clearing it. Unquoted text of
+// quoted fields with "" inside goes to `scratch`, which must outlive the fields' use.
+// `csv_empty_fields` false (for command-line arguments) makes commas mere separators.
+TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::string& scratch,
+                        bool csv_empty_fields = true);
+
+}  // namespace rotconv::io

@@ -1,0 +1,496 @@
+#include "io/writer.hpp"
+
+#include <algorithm>
+#include <unordered_set>
+
+namespace rotconv::io {
+
+using core::Form;
+using core::FormKind;
+using core::FormNumbers;
+
+namespace {
+
+// Room for one number (format_number writes at most 32) and a separator.
+constexpr std::size_t kNumberRoom = 40;
+
+const char* unit_name(core::AngleUnit unit) { return unit == core::AngleUnit::Degrees ? "deg" : "rad"; }
+
+std::string euler_key(const Form& f) {
+  if (f.alias == core::EulerAlias::Rpy) return "rpy";
+  if (f.alias == core::EulerAlias::Ypr) return "ypr";
+  return f.sequence.name();
+}
+
+std::string format_one(double v, const NumberFormat& nf) {
+  char buf[40];
+  return std::string(buf, format_number(buf, v, nf));
+}
+
+// The index (u or t) and every form's numbers, separated by sep, then the line end.
+void write_numbers(const OutRecord& r, const OutputSpec& spec, Output& out, char sep) {
+  char* p = out.reserve(kNumberRoom * 17);
+  bool any = false;
+  if (spec.index != IndexKind::None) {
+    p = format_number(p, r.index, spec.number);
+    any = true;
+  }
+  for (std::size_t f = 0; f < spec.forms.size(); ++f) {
+    const FormNumbers& n = r.numbers[f];
+    if (f > 0) {  // room for the next form (up to 16 numbers)
+      out.commit(p);
+      p = out.reserve(kNumberRoom * 17);
+    }
+    for (int i = 0; i < n.n; ++i) {
+      if (any) *p++ = sep;
+      p = format_number(p, n.v[static_cast<std::size_t>(i)], spec.number);
+      any = true;
+    }
+  }
+  *p++ = '\n';
+  out.commit(p);
+}
+
+// ---------------------------------------------------------------------------------------- text
+
+class TextWriter final : public Writer {
+ public:
+  TextWriter(const OutputSpec& spec, Output& out) : spec_(spec), out_(out) {}
+
+  void write(const OutRecord& r) override {
+    for (std::string_view f : r.fields) {
+      out_.put(f);
+      out_.put(' ');
+    }
+    write_numbers(r, spec_, out_, ' ');
+  }
+
+ private:
+  const OutputSpec& spec_;
+  Output& out_;
+};
+
+// ----------------------------------------------------------------------------------------- csv
+
+void put_csv_field(Output& out, std::string_view f) {
+  const bool quote = f.find_first_of(",\"\r\n") != std::string_view::npos ||
+                     (!f.empty() && (f.front() == ' ' || f.back() == ' ' || f.front() == '\t' || f.back() == '\t'));
+  if (!quote) {
+    out.put(f);
+    return;
+  }
+  out.put('"');
+  for (char c : f) {
+    if (c == '"') out.put('"');
+    out.put(c);
+  }
+  out.put('"');
+}
+
+class CsvWriter final : public Writer {
+ public:
+  CsvWriter(const OutputSpec& spec, Output& out) : spec_(spec), out_(out) {}
+
+  void set_field_names(std::vector<std::string> names) override { field_names_ = std::move(names); }
+
+  void write(const OutRecord& r) override {
+    if (!header_done_) header();
+    bool first = true;
+    for (std::string_view f : r.fields) {
+      if (!first) out_.put(',');
+      put_csv_field(out_, f);
+      first = false;
+    }
+    if (!first) out_.put(',');
+    write_numbers(r, spec_, out_, ',');
+  }
+
+  void finish() override {
+    if (!header_done_) header();
+  }
+
+ private:
+  void header() {
+    header_done_ = true;
+    if (!spec_.csv_header) return;
+    std::vector<std::string> names = field_names_;
+    if (spec_.index == IndexKind::U) names.emplace_back("u");
+    if (spec_.index == IndexKind::T) names.emplace_back("t");
+    for (const Form& f : spec_.forms)
+      for (std::string& n : column_names(f)) names.push_back(std::move(n));
+    // Unique names: a repeated one gets _2, _3, ...
+    std::unordered_set<std::string> used;
+    bool first = true;
+    for (std::string& n : names) {
+      std::string name = n;
+      for (int k = 2; used.count(name); ++k) name = n + "_" + std::to_string(k);
+      used.insert(name);
+      if (!first) out_.put(',');
+      put_csv_field(out_, name);
+      first = false;
+    }
+    out_.put('\n');
+  }
+
+  const OutputSpec& spec_;
+  Output& out_;
+  std::vector<std::string> field_names_;
+  bool header_done_ = false;
+};
+
+// ---------------------------------------------------------------------------------------- json
+
+void put_json_string(Output& out, std::string_view s) {
+  out.put('"');
+  for (char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      out.put('\\');
+      out.put(ch);
+    } else if (c < 0x20) {
+      static const char hex[] = "0123456789abcdef";
+      switch (c) {
+        case '\n': out.put("\\n"); break;
+        case '\t': out.put("\\t"); break;
+        case '\r': out.put("\\r"); break;
+        default: {
+          const char esc[] = {'\\', 'u', '0', '0', hex[c >> 4], hex[c & 15]};
+          out.put(std::string_view(esc, 6));
+        }
+      }
+    } else {
+      out.put(ch);
+    }
+  }
+  out.put('"');
+}
+
+// One key of a record object: the form it comes from, or for "euler" the list of sequences.
+struct JsonEntry {
+  FormKind kind;
+  std::size_t form;                                   // index into spec.forms
+  std::vector<std::pair<std::string, std::size_t>> euler;  // key, form index
+};
+
+class JsonWriter final : public Writer {
+ public:
+  JsonWriter(const OutputSpec& spec, Output& out, bool lines) : spec_(spec), out_(out), lines_(lines) {
+    // Forms that show the same key (quat and quat:xyzw; matrix and matrix:col) appear once.
+    for (std::size_t f = 0; f < spec_.forms.size(); ++f) {
+      const Form& form = spec_.forms[f];
+      if (form.has_angles()) angles_ = true;
+      auto same = std::find_if(entries_.begin(), entries_.end(), [&](const JsonEntry& e) { return e.kind == form.kind; });
+      if (form.kind == FormKind::Euler) {
+        if (same == entries_.end()) {
+          entries_.push_back({FormKind::Euler, f, {}});
+          same = entries_.end() - 1;
+        }
+        const std::string key = euler_key(form);
+        if (std::none_of(same->euler.begin(), same->euler.end(), [&](const auto& k) { return k.first == key; }))
+          same->euler.emplace_back(key, f);
+      } else if (same == entries_.end()) {
+        entries_.push_back({form.kind, f, {}});
+      }
+    }
+  }
+
+  void write(const OutRecord& r) override {
+    // The array opens with the first record, so a run that stops on a usage error before any
+    // record leaves standard output empty.
+    if (!lines_) out_.put(count_ > 0 ? ",\n" : "[\n");
+    ++count_;
+    out_.put('{');
+    bool first = true;
+    auto key = [&](std::string_view k) {
+      if (!first) out_.put(',');
+      first = false;
+      put_json_string(out_, k);
+      out_.put(':');
+    };
+    if (!r.fields.empty()) {
+      key("fields");
+      out_.put('[');
+      for (std::size_t i = 0; i < r.fields.size(); ++i) {
+        if (i) out_.put(',');
+        put_json_string(out_, r.fields[i]);
+      }
+      out_.put(']');
+    }
+    if (spec_.index != IndexKind::None) {
+      key(spec_.index == IndexKind::U ? "u" : "t");
+      number(r.index);
+    }
+    for (const JsonEntry& e : entries_) {
+      const Form& form = spec_.forms[e.form];
+      const double* v = r.numbers[e.form].v.data();
+      switch (e.kind) {
+        case FormKind::Quaternion: {
+          key("quat");
+          const double w = form.scalar_last ? v[3] : v[0];
+          const double* xyz = form.scalar_last ? v : v + 1;
+          out_.put("{\"w\":");
+          number(w);
+          out_.put(",\"x\":");
+          number(xyz[0]);
+          out_.put(",\"y\":");
+          number(xyz[1]);
+          out_.put(",\"z\":");
+          number(xyz[2]);
+          out_.put('}');
+          break;
+        }
+        case FormKind::AxisAngle:
+          key("axisangle");
+          out_.put("{\"axis\":");
+          array(v, 3);
+          out_.put(",\"angle\":");
+          number(v[3]);
+          out_.put('}');
+          break;
+        case FormKind::RotationVector:
+          key("rotvec");
+          array(v, 3);
+          break;
+        case FormKind::Matrix:
+        case FormKind::Matrix4: {
+          const int n = e.kind == FormKind::Matrix ? 3 : 4;
+          key(e.kind == FormKind::Matrix ? "matrix" : "matrix4");
+          out_.put('[');
+          for (int i = 0; i < n; ++i) {
+            if (i) out_.put(',');
+            double row[4];
+            for (int j = 0; j < n; ++j) row[j] = form.column_major ? v[j * n + i] : v[i * n + j];
+            array(row, n);
+          }
+          out_.put(']');
+          break;
+        }
+        case FormKind::Euler:
+          key("euler");
+          out_.put('{');
+          for (std::size_t k = 0; k < e.euler.size(); ++k) {
+            if (k) out_.put(',');
+            put_json_string(out_, e.euler[k].first);
+            out_.put(':');
+            array(r.numbers[e.euler[k].second].v.data(), 3);
+          }
+          out_.put('}');
+          break;
+      }
+    }
+    if (angles_) {
+      key("units");
+      put_json_string(out_, unit_name(spec_.unit));
+    }
+    out_.put('}');
+    if (lines_) out_.put('\n');
+  }
+
+  void finish() override {
+    if (!lines_) out_.put(count_ > 0 ? "\n]\n" : "[]\n");
+  }
+
+ private:
+  void number(double v) {
+    char* p = out_.reserve(kNumberRoom);
+    out_.commit(format_number(p, v, spec_.number));
+  }
+  void array(const double* v, int n) {
+    out_.put('[');
+    for (int i = 0; i < n; ++i) {
+      if (i) out_.put(',');
+      number(v[i]);
+    }
+    out_.put(']');
+  }
+
+  const OutputSpec& spec_;
+  Output& out_;
+  bool lines_;
+  bool angles_ = false;
+  long count_ = 0;
+  std::vector<JsonEntry> entries_;
+};
+
+// -------------------------------------------------------------------------------------- pretty
+
+class PrettyWriter final : public Writer {
+ public:
+  PrettyWriter(const OutputSpec& spec, Output& out) : spec_(spec), out_(out) {}
+
+  void write(const OutRecord& r) override {
+    if (count_++ > 0) out_.put('\n');
+    std::vector<std::pair<std::string, std::string>> rows;  // label, value
+    if (!r.label.empty()) rows.emplace_back(std::string(r.label), "");
+    if (!r.fields.empty()) {
+      std::string v;
+      for (std::string_view f : r.fields) {
+        if (!v.empty()) v += "  ";
+        v += f;
+      }
+      rows.emplace_back("fields", v);
+    }
+    if (spec_.index != IndexKind::None)
+      rows.emplace_back(spec_.index == IndexKind::U ? "u" : "t", num(r.index));
+    const std::string deg = std::string(" (") + unit_name(spec_.unit) + ")";
+    const auto& forms = spec_.forms;
+    for (std::size_t f = 0; f < forms.size(); ++f) {
+      const Form& form = forms[f];
+      const double* v = r.numbers[f].v.data();
+      switch (form.kind) {
+        case FormKind::Quaternion:
+          rows.emplace_back(form.scalar_last ? "quat:xyzw (x y z w)" : "quat (w x y z)", join(v, 4));
+          break;
+        case FormKind::AxisAngle:
+          rows.emplace_back("axisangle", "axis " + join(v, 3) + "  angle " + num(v[3]) + " " + unit_name(spec_.unit));
+          break;
+        case FormKind::RotationVector:
+          rows.emplace_back("rotvec" + deg, join(v, 3));
+          break;
+        case FormKind::Matrix:
+        case FormKind::Matrix4: {
+          const int n = form.kind == FormKind::Matrix ? 3 : 4;
+          std::vector<std::string> cells(static_cast<std::size_t>(n * n));
+          std::size_t width = 0;
+          for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+              auto& c = cells[static_cast<std::size_t>(i * n + j)];
+              c = num(form.column_major ? v[j * n + i] : v[i * n + j]);
+              width = std::max(width, c.size());
+            }
+          for (int i = 0; i < n; ++i) {
+            std::string line;
+            for (int j = 0; j < n; ++j) {
+              const auto& c = cells[static_cast<std::size_t>(i * n + j)];
+              if (j) line += "  ";
+              line += std::string(width - c.size(), ' ') + c;
+            }
+            rows.emplace_back(i == 0 ? (n == 3 ? "matrix" : "matrix4") : "", line);
+          }
+          break;
+        }
+        case FormKind::Euler: {
+          // An intrinsic sequence followed by the extrinsic one of the same letters shares a
+          // row (the all-forms block lists them so).
+          const bool pair = f + 1 < forms.size() && forms[f + 1].kind == FormKind::Euler &&
+                            forms[f + 1].alias == core::EulerAlias::None && form.alias == core::EulerAlias::None &&
+                            form.sequence.intrinsic && !forms[f + 1].sequence.intrinsic &&
+                            forms[f + 1].sequence.axes == form.sequence.axes;
+          std::string label = form.alias == core::EulerAlias::None ? "euler:" + form.sequence.name() : euler_key(form);
+          if (pair) {
+            if (f == 0 || forms[f - 1].kind != FormKind::Euler)
+              rows.emplace_back("euler" + deg, "intrinsic (rotating axes) | extrinsic (fixed axes)");
+            euler_pairs_.push_back(rows.size());
+            rows.emplace_back("  " + form.sequence.name() + " | " + forms[f + 1].sequence.name(),
+                              join(v, 3) + "\t" + join(r.numbers[f + 1].v.data(), 3));
+            ++f;
+          } else {
+            rows.emplace_back(label + deg, join(v, 3));
+          }
+          break;
+        }
+      }
+    }
+    // Align the two halves of the paired Euler rows.
+    std::size_t left = 0;
+    for (std::size_t i : euler_pairs_) left = std::max(left, rows[i].second.find('\t'));
+    for (std::size_t i : euler_pairs_) {
+      auto& s = rows[i].second;
+      const std::size_t tab = s.find('\t');
+      s = s.substr(0, tab) + std::string(left - tab, ' ') + " | " + s.substr(tab + 1);
+    }
+    euler_pairs_.clear();
+    std::size_t width = 0;
+    for (const auto& row : rows)
+      if (!row.second.empty()) width = std::max(width, row.first.size());
+    for (const auto& row : rows) {
+      out_.put(row.first);
+      if (!row.second.empty()) {
+        out_.put(std::string(width + 2 - row.first.size(), ' '));
+        out_.put(row.second);
+      }
+      out_.put('\n');
+    }
+  }
+
+ private:
+  std::string num(double v) const { return format_one(v, spec_.number); }
+  std::string join(const double* v, int n) const {
+    std::string s;
+    for (int i = 0; i < n; ++i) {
+      if (i) s += "  ";
+      s += num(v[i]);
+    }
+    return s;
+  }
+
+  const OutputSpec& spec_;
+  Output& out_;
+  long count_ = 0;
+  std::vector<std::size_t> euler_pairs_;
+};
+
+}  // namespace
+
+std::unique_ptr<Writer> make_writer(Format format, const OutputSpec& spec, Output& out) {
+  switch (format) {
+    case Format::Text: return std::make_unique<TextWriter>(spec, out);
+    case Format::Pretty: return std::make_unique<PrettyWriter>(spec, out);
+    case Format::Csv: return std::make_unique<CsvWriter>(spec, out);
+    case Format::Json: return std::make_unique<JsonWriter>(spec, out, false);
+    case Format::Jsonl: return std::make_unique<JsonWriter>(spec, out, true);
+  }
+  return nullptr;
+}
+
+std::vector<std::string> column_names(const Form& f) {
+  switch (f.kind) {
+    case FormKind::Quaternion:
+      if (f.scalar_last) return {"qx", "qy", "qz", "qw"};
+      return {"qw", "qx", "qy", "qz"};
+    case FormKind::Euler:
+      if (f.alias == core::EulerAlias::Rpy) return {"roll", "pitch", "yaw"};
+      if (f.alias == core::EulerAlias::Ypr) return {"yaw", "pitch", "roll"};
+      return {f.sequence.name() + "_1", f.sequence.name() + "_2", f.sequence.name() + "_3"};
+    case FormKind::AxisAngle: return {"ax", "ay", "az", "angle"};
+    case FormKind::RotationVector: return {"rx", "ry", "rz"};
+    case FormKind::Matrix:
+    case FormKind::Matrix4: {
+      const int n = f.kind == FormKind::Matrix ? 3 : 4;
+      std::vector<std::string> names;
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+          const int row = f.column_major ? b : a, col = f.column_major ? a : b;
+          names.push_back("m" + std::to_string(row) + std::to_string(col));
+        }
+      return names;
+    }
+  }
+  return {};
+}
+
+bool is_valid_utf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    std::size_t len;
+    unsigned min;
+    unsigned cp;
+    if (c < 0x80) { ++i; continue; }
+    if ((c & 0xE0) == 0xC0) { len = 2; min = 0x80; cp = c & 0x1F; }
+    else if ((c & 0xF0) == 0xE0) { len = 3; min = 0x800; cp = c & 0x0F; }
+    else if ((c & 0xF8) == 0xF0) { len = 4; min = 0x10000; cp = c & 0x07; }
+    else return false;
+    if (i + len > s.size()) return false;
+    for (std::size_t k = 1; k < len; ++k) {
+      const unsigned char d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += len;
+  }
+  return true;
+}
+
+}  // namespace rotconv::io

@@ -1,0 +1,31 @@
+find_package(doctest REQUIRED)
+
+# Unit and property tests of the maths and of the record layer: one doctest main for all.
+add_executable(rotconv_tests
+  main.cpp
+  core/test_angles.cpp
+  core/test_quaternion_matrix.cpp
+  core/test_euler.cpp
+  core/test_roundtrip.cpp
+  core/test_reference.cpp
+  io/test_number.cpp
+  io/test_tokenizer.cpp
+)
+target_link_libraries(rotconv_tests PRIVATE rotconv_cli doctest::doctest)
+target_include_directories(rotconv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
+
+# One ctest entry per doctest test suite, so the summary names what failed.
+foreach(suite angles quaternion_matrix euler roundtrip reference number tokenizer)
+  add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
+endforeach()
+
+# CLI golden cases: one folder per case (cmd, optional stdin, stdout, stderr, status).
+file(GLOB case_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases/*)
+foreach(dir ${case_dirs})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(name ${dir} NAME)
+    add_test(NAME cli/${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE_DIR:rotconv> ${dir})
+  endif()
+endforeach()
