@@ -16,6 +16,7 @@ add_library(rotconv_core STATIC
   src/core/axis_angle.cpp
   src/core/euler.cpp
   src/core/form.cpp
+  src/core/interpolation.cpp
 )
 target_include_directories(rotconv_core PUBLIC src)
 target_compile_features(rotconv_core PUBLIC cxx_std_20)

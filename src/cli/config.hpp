@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/form.hpp"
+#include "core/interpolation.hpp"
 #include "io/writer.hpp"
 
 namespace rotconv::cli {
@@ -30,6 +31,15 @@ struct Config {
   std::string input;
   std::string cols;      // --cols, as written
   std::string time_col;  // --time-col, as written (resample)
+
+  // interp and resample
+  core::Method method = core::Method::Slerp;
+  bool long_way = false;
+  enum class Sampling { None, Steps, At, Fps, Dt, Count, Times } sampling = Sampling::None;
+  long steps = 0;              // --steps, --count
+  double step = 0;             // --fps (as a rate) or --dt
+  std::vector<double> at;      // --at, --times
+  bool clamp = false;
 };
 
 }  // namespace rotconv::cli

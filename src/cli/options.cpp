@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstring>
 #include <optional>
 
@@ -66,7 +67,36 @@ struct Raw {
   bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
   bool keep_going = false, strict = false, orthonormalize = false;
   double tolerance = core::kDefaultTolerance;
+  // interp and resample
+  std::string method, at, times;
+  long steps = 0, count = 0;
+  double fps = 0, dt = 0;
+  bool long_way = false, clamp = false;
 };
+
+void add_sequence(CLI::App* app, Raw& raw, bool timed) {
+  const char* methods = timed ? "Interpolation: slerp (default), nlerp, squad, bezier, cubic"
+                              : "Interpolation: slerp (default), nlerp, squad, bezier, cubic";
+  app->add_option("--method", raw.method, methods)
+      ->type_name("M")
+      ->check(CLI::IsMember({"slerp", "nlerp", "squad", "bezier", "cubic"}));
+  app->add_flag("--long-way", raw.long_way, "Go the long way round between keys (q or -q, whichever is farther)");
+  if (!timed) {
+    app->add_option("--steps", raw.steps, "Write N samples evenly over u = 0..1, both ends included (N >= 2)")
+        ->type_name("N");
+    app->add_option("--at", raw.at, "Write samples at these u values in [0, 1], comma-separated")->type_name("U[,U...]");
+  } else {
+    app->add_option("--fps", raw.fps, "Samples at t0, t0 + 1/F, ... up to the last key")->type_name("F");
+    app->add_option("--dt", raw.dt, "Samples at t0, t0 + S, ... up to the last key")->type_name("S");
+    app->add_option("--count", raw.count, "N samples evenly from the first key to the last, both included (N >= 2)")
+        ->type_name("N");
+    app->add_option("--times", raw.times, "Samples at these times, comma-separated")->type_name("T[,T...]");
+    app->add_flag("--clamp", raw.clamp, "Times outside the keys' span take the end keys instead of being an error");
+    app->add_option("--time-col", raw.time_col, "The field that holds the time: a 1-based number or a header name "
+                                                "(default: the first)")
+        ->type_name("N|NAME");
+  }
+}
 
 void add_common(CLI::App* app, Raw& raw, bool sequence) {
   app->add_option("-f,--from", raw.from, "Form of the input (required): quat, quat:xyzw, euler:SEQ, rpy, ypr, "
@@ -168,6 +198,64 @@ std::optional<std::string> build(const Raw& raw, Config& c, bool sequence) {
   c.input = raw.input;
   c.cols = raw.cols;
   c.time_col = raw.time_col;
+  if (!sequence) return std::nullopt;
+
+  const std::string& m = raw.method;
+  c.method = m == "nlerp" ? core::Method::Nlerp : m == "squad" ? core::Method::Squad : m == "bezier" ? core::Method::Bezier
+           : m == "cubic" ? core::Method::Cubic : core::Method::Slerp;
+  c.long_way = raw.long_way;
+  c.clamp = raw.clamp;
+  // Exactly one way of choosing the samples.
+  std::vector<std::string> given;
+  if (raw.steps != 0) given.push_back("--steps");
+  if (!raw.at.empty()) given.push_back("--at");
+  if (raw.fps != 0) given.push_back("--fps");
+  if (raw.dt != 0) given.push_back("--dt");
+  if (raw.count != 0) given.push_back("--count");
+  if (!raw.times.empty()) given.push_back("--times");
+  const bool timed = c.command == Command::Resample;
+  if (given.empty())
+    return timed ? "say where to sample: --fps F, --dt S, --count N or --times T,..."
+                 : "say where to sample: --steps N or --at U,...";
+  if (given.size() > 1) return given[0] + " and " + given[1] + " both choose the samples: give one";
+  auto list = [&](const std::string& option, const std::string& text) -> std::optional<std::string> {
+    std::string_view rest = text;
+    for (;;) {
+      const std::size_t comma = rest.find(',');
+      const std::string_view item = rest.substr(0, comma);
+      double v;
+      const io::NumberError e = io::parse_number(item, v);
+      if (e != io::NumberError::None) return option + " " + text + ": " + io::describe(e, item);
+      c.at.push_back(v);
+      if (comma == std::string_view::npos) return std::nullopt;
+      rest.remove_prefix(comma + 1);
+    }
+  };
+  if (raw.steps != 0) {
+    if (raw.steps < 2) return "--steps " + std::to_string(raw.steps) + ": at least 2 (both ends are samples)";
+    c.sampling = Config::Sampling::Steps;
+    c.steps = raw.steps;
+  } else if (raw.count != 0) {
+    if (raw.count < 2) return "--count " + std::to_string(raw.count) + ": at least 2 (both ends are samples)";
+    c.sampling = Config::Sampling::Count;
+    c.steps = raw.count;
+  } else if (raw.fps != 0) {
+    if (!(raw.fps > 0) || !std::isfinite(raw.fps)) return "--fps " + io::quote(fmt::format("{}", raw.fps)) + ": must be positive";
+    c.sampling = Config::Sampling::Fps;
+    c.step = raw.fps;
+  } else if (raw.dt != 0) {
+    if (!(raw.dt > 0) || !std::isfinite(raw.dt)) return "--dt " + io::quote(fmt::format("{}", raw.dt)) + ": must be positive";
+    c.sampling = Config::Sampling::Dt;
+    c.step = raw.dt;
+  } else if (!raw.at.empty()) {
+    if (auto err = list("--at", raw.at)) return err;
+    for (double u : c.at)
+      if (u < 0 || u > 1) return "--at " + raw.at + ": u must be in [0, 1], found " + fmt::format("{}", u);
+    c.sampling = Config::Sampling::At;
+  } else {
+    if (auto err = list("--times", raw.times)) return err;
+    c.sampling = Config::Sampling::Times;
+  }
   return std::nullopt;
 }
 
@@ -206,12 +294,19 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   Raw raw;
   CLI::App* convert = app.add_subcommand("convert", "Convert each record from one form to others");
   add_common(convert, raw, false);
-  convert->allow_extras();
+  CLI::App* interp = app.add_subcommand("interp", "Interpolate between keys spaced evenly over u = 0..1");
+  add_common(interp, raw, true);
+  add_sequence(interp, raw, false);
+  CLI::App* resample = app.add_subcommand("resample", "Resample keys given as a time, then a rotation");
+  add_common(resample, raw, true);
+  add_sequence(resample, raw, true);
+  for (CLI::App* sub : {convert, interp, resample}) sub->allow_extras();
 
   try {
     app.parse(static_cast<int>(args.size()), args.data());
   } catch (const CLI::CallForHelp&) {
-    outcome.out = convert->help();
+    for (CLI::App* sub : {convert, interp, resample})
+      if (sub->parsed()) outcome.out = sub->help();
     return outcome;
   } catch (const CLI::ParseError& e) {
     outcome.status = 2;
@@ -219,7 +314,8 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     return outcome;
   }
 
-  CLI::App* sub = convert;
+  CLI::App* sub = interp->parsed() ? interp : resample->parsed() ? resample : convert;
+  const bool sequence = sub != convert;
   // Extras are the positional numbers (CLI11 keeps their order) and unknown options.
   for (const std::string& a : sub->remaining()) {
     if (a.starts_with('-') && !looks_numeric(a) && a != "-") {
@@ -230,8 +326,8 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     outcome.config.positional.push_back(a);
   }
   Config& c = outcome.config;
-  c.command = Command::Convert;
-  if (auto err = build(raw, c, false)) {
+  c.command = sub == interp ? Command::Interp : sub == resample ? Command::Resample : Command::Convert;
+  if (auto err = build(raw, c, sequence)) {
     outcome.status = 2;
     outcome.err = *err;
     return outcome;
@@ -241,7 +337,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     outcome.err = "both NUMBERs and -i " + c.input + " given: records come from one or the other";
     return outcome;
   }
-  if (!c.positional.empty() && !c.cols.empty()) {
+  if (!c.positional.empty() && (!c.cols.empty() || !c.time_col.empty())) {
     outcome.status = 2;
     outcome.err = "--cols picks fields of input lines; with NUMBERs on the command line there are none to pick";
     return outcome;

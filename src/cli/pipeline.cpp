@@ -5,12 +5,15 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fmt/format.h>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/interpolation.hpp"
 #include "io/number.hpp"
 #include "io/output.hpp"
 #include "io/reader.hpp"
@@ -61,23 +64,9 @@ class Diagnostics {
   long errors_ = 0;
 };
 
-// Where a record or one of its fields is, for messages: "line 3", "line 3, field 2",
-// "argument 4".
-struct Location {
-  bool positional = false;
-  long line = 0;                         // input line
-  const std::vector<int>* args = nullptr;  // positional: the argument of each field
-  std::size_t first_field = 0;           // positional: index of the record's first field
-
-  std::string record() const {
-    if (positional) return fmt::format("argument {}", (*args)[first_field] + 1);
-    return fmt::format("line {}", line);
-  }
-  // field is 0-based within the record's fields.
-  std::string field(std::size_t f) const {
-    if (positional) return fmt::format("argument {}", (*args)[first_field + f] + 1);
-    return fmt::format("line {}, field {}", line, f + 1);
-  }
+// A usage error found only once the input is seen (exit status 2).
+struct UsageError {
+  std::string message;
 };
 
 std::vector<Form> every_form() {
@@ -98,11 +87,17 @@ bool is_number(std::string_view s) {
   return io::parse_number(s, v) == io::NumberError::None;
 }
 
-// --cols: "2,3,4,5", "2-5", header names, or a mix. Returns 0-based field indices, or an error.
-std::optional<std::string> resolve_columns(const std::string& spec, const std::vector<std::string>* header,
+std::string number_text(double v, const io::NumberFormat& nf) {
+  char buf[40];
+  return std::string(buf, io::format_number(buf, v, nf));
+}
+
+// --cols / --time-col items: 1-based numbers, header names, and (for --cols) ranges a-b of
+// either. Returns 0-based field indices.
+std::optional<std::string> resolve_columns(const char* option, const std::string& spec,
+                                           const std::vector<std::string>* header, bool ranges,
                                            std::vector<int>& cols) {
   cols.clear();
-  std::string_view rest = spec;
   auto number = [](std::string_view s, int& n) {
     if (s.empty() || s.size() > 9) return false;
     n = 0;
@@ -112,226 +107,201 @@ std::optional<std::string> resolve_columns(const std::string& spec, const std::v
     }
     return n >= 1;
   };
+  auto field = [&](std::string_view s, int& n) {
+    if (header)
+      for (std::size_t i = 0; i < header->size(); ++i)
+        if ((*header)[i] == s) {
+          n = static_cast<int>(i) + 1;
+          return true;
+        }
+    return number(s, n);
+  };
+  std::string_view rest = spec;
   while (true) {
-    const std::size_t comma = rest.find(',');
+    const std::size_t comma = ranges ? rest.find(',') : std::string_view::npos;
     const std::string_view item = rest.substr(0, comma);
-    // A field is a header name or a 1-based number; an item is a field or a range of them.
-    auto field = [&](std::string_view s, int& n) {
-      if (header)
-        for (std::size_t i = 0; i < header->size(); ++i)
-          if ((*header)[i] == s) {
-            n = static_cast<int>(i) + 1;
-            return true;
-          }
-      return number(s, n);
-    };
     int a = 0, b = 0;
     const std::size_t dash = item.find('-');
     if (field(item, a)) {
       cols.push_back(a - 1);
-    } else if (dash != std::string_view::npos && field(item.substr(0, dash), a) && field(item.substr(dash + 1), b)) {
-      if (b < a) return fmt::format("--cols {}: the range {} runs backwards", spec, item);
+    } else if (ranges && dash != std::string_view::npos && field(item.substr(0, dash), a) &&
+               field(item.substr(dash + 1), b)) {
+      if (b < a) return fmt::format("{} {}: the range {} runs backwards", option, spec, item);
       for (int n = a; n <= b; ++n) cols.push_back(n - 1);
     } else if (item.empty()) {
-      return fmt::format("--cols {}: an empty item", spec);
+      return fmt::format("{} {}: an empty item", option, spec);
     } else if (!header) {
-      return fmt::format("--cols {}: '{}' is not a field number, and the input has no header line to name it", spec,
-                         item);
+      return fmt::format("{} {}: '{}' is not a field number, and the input has no header line to name it", option,
+                         spec, item);
     } else {
       std::string names;
       for (const auto& h : *header) names += (names.empty() ? "" : ", ") + h;
-      return fmt::format("--cols {}: no column named '{}' in the header ({})", spec, item, names);
+      return fmt::format("{} {}: no column named '{}' in the header ({})", option, spec, item, names);
     }
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);
   }
   for (std::size_t i = 0; i < cols.size(); ++i)
     for (std::size_t j = i + 1; j < cols.size(); ++j)
-      if (cols[i] == cols[j]) return fmt::format("--cols {}: field {} is named twice", spec, cols[i] + 1);
+      if (cols[i] == cols[j]) return fmt::format("{} {}: field {} is named twice", option, spec, cols[i] + 1);
   return std::nullopt;
 }
 
-class Converter {
- public:
-  Converter(const Config& c, io::Output& out, Diagnostics& diag)
-      : c_(c), out_(out), diag_(diag), all_forms_(c.to.empty()),
-        maker_(all_forms_ ? every_form() : c.to, c.out_unit, c.unwrap) {
-    spec_.forms = maker_.forms();
-    spec_.unit = c.out_unit;
-    spec_.number = c.number;
-    spec_.csv_header = c.csv_header;
-    writer_ = io::make_writer(c.format, spec_, out_);
-    numbers_.resize(spec_.forms.size());
-  }
+// A parsed input record: the form's numbers, the time (resample), the passed-through fields,
+// and where it came from.
+struct Record {
+  double numbers[16];
+  double time = 0;
+  std::vector<std::string_view> passthrough;
+  std::vector<std::size_t> passthrough_index;  // the field number of each
+};
 
-  // Resolves --cols against the first line's fields (a header or not). False on a usage error.
-  bool set_columns(const std::vector<std::string>* header) {
-    header_ = header ? *header : std::vector<std::string>{};
+// Where a record or one of its fields is, for messages: "line 3", "line 3, field 2",
+// "argument 4".
+struct Location {
+  bool positional = false;
+  long line = 0;
+  const std::vector<int>* args = nullptr;  // positional: the argument of each field
+  std::size_t first_field = 0;             // positional: the record's first field
+
+  std::string record() const {
+    if (positional) return fmt::format("argument {}", (*args)[first_field] + 1);
+    return fmt::format("line {}", line);
+  }
+  std::string field(std::size_t f) const {
+    if (positional) return fmt::format("argument {}", (*args)[first_field + f] + 1);
+    return fmt::format("line {}, field {}", line, f + 1);
+  }
+};
+
+// Records in: positional numbers or lines of a file, the header, --cols and --time-col, and
+// the parsing of numbers. Calls sink(record, location) for each good record; reports bad ones.
+class RecordReader {
+ public:
+  RecordReader(const Config& c, Diagnostics& diag, bool timed) : c_(c), diag_(diag), timed_(timed) {}
+
+  // Resolves the columns against the header (or its absence). Throws UsageError.
+  void set_columns(const std::vector<std::string>* header) {
     has_header_ = header != nullptr;
-    if (c_.cols.empty()) return true;
-    if (auto err = resolve_columns(c_.cols, header, cols_)) {
-      usage_error_ = *err;
-      return false;
+    if (header) header_ = *header;
+    const int need = c_.from.size();
+    if (!c_.cols.empty()) {
+      if (auto err = resolve_columns("--cols", c_.cols, header, true, cols_)) throw UsageError{*err};
+      if (static_cast<int>(cols_.size()) != need)
+        throw UsageError{fmt::format("--cols {}: {} needs {} fields, the list names {}", c_.cols, c_.from.name(), need,
+                                     cols_.size())};
     }
-    if (static_cast<int>(cols_.size()) != c_.from.size()) {
-      usage_error_ = fmt::format("--cols {}: {} needs {} fields, the list names {}", c_.cols, c_.from.name(),
-                                 c_.from.size(), cols_.size());
-      return false;
+    if (timed_) {
+      time_col_ = 0;
+      if (!c_.time_col.empty()) {
+        std::vector<int> t;
+        if (auto err = resolve_columns("--time-col", c_.time_col, header, false, t)) throw UsageError{*err};
+        time_col_ = t[0];
+      }
+      if (std::find(cols_.begin(), cols_.end(), time_col_) != cols_.end())
+        throw UsageError{fmt::format("--time-col {}: field {} is also one of --cols", c_.time_col.empty() ? "1" : c_.time_col,
+                                     time_col_ + 1)};
     }
     selected_.clear();
-    for (int col : cols_) {
+    auto select = [&](int col) {
       if (selected_.size() <= static_cast<std::size_t>(col)) selected_.resize(static_cast<std::size_t>(col) + 1, false);
       selected_[static_cast<std::size_t>(col)] = true;
-    }
-    return true;
+    };
+    for (int col : cols_) select(col);
+    if (timed_) select(time_col_);
   }
-  const std::string& usage_error() const { return usage_error_; }
 
-  // Converts and writes one record. False if the record was bad (already reported).
-  bool record(const std::vector<io::Field>& all, std::size_t first, std::size_t count, const Location& where,
-              std::string_view label) {
-    const io::Field* fields = all.data() + first;
-    double values[16];
+  // Names of the passed-through fields, for a CSV header.
+  std::vector<std::string> field_names(const Record& r) const {
+    std::vector<std::string> names;
+    for (std::size_t f : r.passthrough_index)
+      names.push_back(has_header_ && f < header_.size() ? header_[f] : fmt::format("field{}", f + 1));
+    return names;
+  }
+  std::vector<std::string> header_passthrough_names() const {
+    std::vector<std::string> names;
+    if (cols_.empty()) return names;
+    for (std::size_t f = 0; f < header_.size(); ++f)
+      if (!(f < selected_.size() && selected_[f])) names.push_back(header_[f]);
+    return names;
+  }
+
+  // Fills `r` from the fields of one record. False if it is bad (already reported).
+  bool parse(const io::Field* fields, std::size_t count, const Location& where, Record& r) {
     const int need = c_.from.size();
-    passthrough_.clear();
-    passthrough_index_.clear();
+    r.passthrough.clear();
+    r.passthrough_index.clear();
     if (!cols_.empty()) {
-      const int top = *std::max_element(cols_.begin(), cols_.end());
+      int top = *std::max_element(cols_.begin(), cols_.end());
+      if (timed_) top = std::max(top, time_col_);
       if (static_cast<std::size_t>(top) >= count) {
         diag_.error(where.record(), fmt::format("--cols names field {}, but the line has {} field{}", top + 1, count,
                                                 count == 1 ? "" : "s"));
         return false;
       }
-      for (int n = 0; n < need; ++n) {
-        const auto f = static_cast<std::size_t>(cols_[static_cast<std::size_t>(n)]);
-        if (!number(fields[f].text, where, f, values[n])) return false;
-      }
+      for (int n = 0; n < need; ++n)
+        if (!number(fields, static_cast<std::size_t>(cols_[static_cast<std::size_t>(n)]), where, r.numbers[n]))
+          return false;
       for (std::size_t f = 0; f < count; ++f)
         if (f >= selected_.size() || !selected_[f]) {
-          passthrough_.push_back(fields[f].text);
-          passthrough_index_.push_back(f);
+          r.passthrough.push_back(fields[f].text);
+          r.passthrough_index.push_back(f);
         }
     } else {
-      if (count != static_cast<std::size_t>(need)) {
-        diag_.error(where.record(), fmt::format("{} needs {} numbers, found {}", c_.from.name(), need, count));
+      const std::size_t expected = static_cast<std::size_t>(need) + (timed_ ? 1 : 0);
+      if (count != expected) {
+        if (timed_)
+          diag_.error(where.record(), fmt::format("a time and {}'s {} numbers make {} fields, found {}", c_.from.name(),
+                                                  need, expected, count));
+        else
+          diag_.error(where.record(), fmt::format("{} needs {} numbers, found {}", c_.from.name(), need, count));
         return false;
       }
-      for (int n = 0; n < need; ++n)
-        if (!number(fields[n].text, where, static_cast<std::size_t>(n), values[n])) return false;
+      if (timed_ && static_cast<std::size_t>(time_col_) >= count) {
+        diag_.error(where.record(), fmt::format("--time-col names field {}, but the line has {} fields", time_col_ + 1, count));
+        return false;
+      }
+      for (std::size_t f = 0, n = 0; f < count; ++f) {
+        if (timed_ && f == static_cast<std::size_t>(time_col_)) continue;
+        if (!number(fields, f, where, r.numbers[n++])) return false;
+      }
     }
-    auto rotation = core::rotation_from_numbers(c_.from, values, c_.policy);
-    if (!rotation) {
-      const core::Error& e = rotation.error();
-      std::size_t field = static_cast<std::size_t>(e.number);
-      if (!cols_.empty() && e.number >= 0) field = static_cast<std::size_t>(cols_[field]);
-      diag_.error(e.number >= 0 ? where.field(field) : where.record(), e.message);
-      return false;
-    }
-    if (c_.format == io::Format::Json || c_.format == io::Format::Jsonl) {
-      for (std::size_t p = 0; p < passthrough_.size(); ++p)
-        if (!io::is_valid_utf8(passthrough_[p])) {
-          diag_.error(where.field(passthrough_index_[p]), "not valid UTF-8, which JSON output cannot hold");
-          return false;
-        }
-    }
-    maker_.make(*rotation, numbers_.data());
-    warn_gimbal_lock(where);
-    if (!names_sent_) {
-      std::vector<std::string> names;
-      for (std::size_t f : passthrough_index_)
-        names.push_back(has_header_ && f < header_.size() ? header_[f] : fmt::format("field{}", f + 1));
-      writer_->set_field_names(std::move(names));
-      names_sent_ = true;
-    }
-    io::OutRecord out;
-    out.fields = passthrough_;
-    out.numbers = numbers_.data();
-    out.label = label;
-    writer_->write(out);
-    out_.maybe_flush();
+    if (timed_ && !number(fields, static_cast<std::size_t>(time_col_), where, r.time)) return false;
     return true;
   }
 
-  void finish() {
-    if (!names_sent_) {
-      std::vector<std::string> names;
-      for (std::size_t f = 0; f < header_.size(); ++f)
-        if (!cols_.empty() && !(f < selected_.size() && selected_[f])) names.push_back(header_[f]);
-      writer_->set_field_names(std::move(names));
-    }
-    writer_->finish();
-    out_.flush();
+  // The field an error about number n of the form refers to.
+  std::size_t field_of_number(int n) const {
+    if (!cols_.empty()) return static_cast<std::size_t>(cols_[static_cast<std::size_t>(n)]);
+    if (timed_ && n >= time_col_) return static_cast<std::size_t>(n) + 1;
+    return static_cast<std::size_t>(n);
   }
 
  private:
-  bool number(std::string_view text, const Location& where, std::size_t field, double& v) {
-    const io::NumberError e = io::parse_number(text, v);
+  bool number(const io::Field* fields, std::size_t f, const Location& where, double& v) {
+    const io::NumberError e = io::parse_number(fields[f].text, v);
     if (e == io::NumberError::None) return true;
-    diag_.error(where.field(field), io::describe(e, text));
+    diag_.error(where.field(f), io::describe(e, fields[f].text));
     return false;
   }
 
-  void warn_gimbal_lock(const Location& where) {
-    int locked = 0;
-    std::string names;
-    for (std::size_t f = 0; f < spec_.forms.size(); ++f) {
-      if (!numbers_[f].gimbal_lock) continue;
-      ++locked;
-      if (!all_forms_)
-        diag_.warning(where.record(), fmt::format("{} is at gimbal lock (middle angle {}): third angle set to 0",
-                                                  spec_.forms[f].name(), middle(f)));
-    }
-    if (all_forms_ && locked > 0)
-      diag_.warning(where.record(),
-                    fmt::format("{} of the Euler conventions are at gimbal lock: their third angle is set to 0", locked));
-  }
-
-  std::string middle(std::size_t f) const {
-    char buf[40];
-    return std::string(buf, io::format_number(buf, numbers_[f].v[1], c_.number));
-  }
-
   const Config& c_;
-  io::Output& out_;
   Diagnostics& diag_;
-  bool all_forms_;
-  core::FormMaker maker_;
-  io::OutputSpec spec_;
-  std::unique_ptr<io::Writer> writer_;
-  std::vector<core::FormNumbers> numbers_;
+  bool timed_;
   std::vector<int> cols_;
+  int time_col_ = 0;
   std::vector<bool> selected_;
   std::vector<std::string> header_;
   bool has_header_ = false;
-  std::vector<std::string_view> passthrough_;
-  std::vector<std::size_t> passthrough_index_;  // the field number of each
-  bool names_sent_ = false;
-  std::string usage_error_;
 };
 
-void flush_hook(void* out) { static_cast<io::Output*>(out)->flush(); }
-
-// The exit status once the output is finished: a write failure other than a closed pipe is an
-// error of its own.
-int conclude(io::Output& out, Diagnostics& diag) {
-  if (out.failed() && out.error() != EPIPE) {
-    diag.error("writing output", std::strerror(out.error()));
-    return 1;
-  }
-  return diag.errors() > 0 ? 1 : 0;
-}
-
-}  // namespace
-
-int run(const Config& c, int in_fd, int out_fd, int err_fd) {
-  io::Output out(out_fd);
-  Diagnostics diag(err_fd, out, c.quiet);
-  Converter conv(c, out, diag);
+// Where the records come from, and the loop over them. `each(fields, count, location, label)`
+// returns false to stop.
+template <class Each>
+int for_each_record(const Config& c, int in_fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Each each) {
   std::vector<io::Field> fields;
   std::string scratch;
-
   if (!c.positional.empty()) {
-    // Every argument's numbers, with the argument each came from.
     std::vector<int> arg_of;
     std::vector<io::Field> one;
     std::vector<std::string> scratches(c.positional.size());
@@ -342,21 +312,22 @@ int run(const Config& c, int in_fd, int out_fd, int err_fd) {
         arg_of.push_back(static_cast<int>(a));
       }
     }
-    const std::size_t size = static_cast<std::size_t>(c.from.size());
+    const bool timed = c.command == Command::Resample;
+    const std::size_t size = static_cast<std::size_t>(c.from.size()) + (timed ? 1 : 0);
     if (fields.empty() || fields.size() % size != 0) {
-      diag.error("arguments", fmt::format("{} takes {} numbers per rotation, found {}", c.from.name(), size, fields.size()));
+      const std::string per = timed ? fmt::format("a time and {} numbers", size - 1) : fmt::format("{} numbers", size);
+      diag.error("arguments", fmt::format("{} takes {} per record, found {} number{}", c.from.name(), per, fields.size(),
+                                          fields.size() == 1 ? "" : "s"));
       return 2;
     }
-    conv.set_columns(nullptr);
+    reader.set_columns(nullptr);
     const std::size_t records = fields.size() / size;
     for (std::size_t r = 0; r < records; ++r) {
-      Location where{true, 0, &arg_of, r * size};
-      const std::string label = records > 1 ? fmt::format("record {}", r + 1) : std::string();
-      if (!conv.record(fields, r * size, size, where, label) && !c.keep_going) break;
-      if (out.failed()) break;
+      const Location where{true, 0, &arg_of, r * size};
+      const std::string label = records > 1 && c.format == io::Format::Pretty ? fmt::format("record {}", r + 1) : "";
+      if (!each(fields.data() + r * size, size, where, std::string_view(label))) break;
     }
-    conv.finish();
-    return conclude(out, diag);
+    return 0;
   }
 
   int fd = in_fd;
@@ -368,15 +339,15 @@ int run(const Config& c, int in_fd, int out_fd, int err_fd) {
       return 1;
     }
   }
-  io::LineReader reader(fd);
-  reader.set_refill_hook(flush_hook, &out);
+  io::LineReader lines(fd);
+  lines.set_refill_hook([](void* o) { static_cast<io::Output*>(o)->flush(); }, &out);
   std::string_view line;
   bool first = true;
   std::string label;
-  while (reader.next(line)) {
+  while (lines.next(line)) {
     const auto tok = io::tokenize(line, fields, scratch);
     if (!tok.ok) {
-      diag.error(fmt::format("line {}, field {}", reader.line_number(), tok.field), "a quoted field has no closing quote");
+      diag.error(fmt::format("line {}, field {}", lines.line_number(), tok.field), "a quoted field has no closing quote");
       if (!c.keep_going) break;
       continue;
     }
@@ -388,32 +359,263 @@ int run(const Config& c, int in_fd, int out_fd, int err_fd) {
       if (header) {
         std::vector<std::string> names;
         for (const auto& f : fields) names.emplace_back(f.text);
-        if (!conv.set_columns(&names)) {
-          diag.error("", conv.usage_error());
-          return 2;
-        }
+        reader.set_columns(&names);
         continue;
       }
-      if (!conv.set_columns(nullptr)) {
-        diag.error("", conv.usage_error());
+      reader.set_columns(nullptr);
+    }
+    const Location where{false, lines.line_number(), nullptr, 0};
+    if (c.format == io::Format::Pretty) label = fmt::format("line {}", lines.line_number());
+    if (!each(fields.data(), fields.size(), where, std::string_view(label))) break;
+  }
+  if (lines.error() != 0) diag.error(from_file ? c.input : "standard input", std::strerror(lines.error()));
+  if (lines.line_too_long()) diag.error(fmt::format("line {}", lines.line_number() + 1), "longer than 1 GiB; not read");
+  if (first) reader.set_columns(nullptr);  // no data: still check --cols
+  if (from_file) ::close(fd);
+  return 0;
+}
+
+// Records out: the forms asked for, continuity, gimbal-lock warnings, and the writer.
+class Emitter {
+ public:
+  Emitter(const Config& c, io::Output& out, Diagnostics& diag, std::vector<Form> forms, io::IndexKind index)
+      : c_(c), out_(out), diag_(diag), all_forms_(forms.empty()),
+        maker_(all_forms_ ? every_form() : std::move(forms), c.out_unit, c.unwrap) {
+    spec_.forms = maker_.forms();
+    spec_.unit = c.out_unit;
+    spec_.number = c.number;
+    spec_.index = index;
+    spec_.csv_header = c.csv_header;
+    writer_ = io::make_writer(c.format, spec_, out_);
+    numbers_.resize(spec_.forms.size());
+  }
+
+  void set_field_names(std::vector<std::string> names) {
+    if (!names_sent_) writer_->set_field_names(std::move(names));
+    names_sent_ = true;
+  }
+  bool names_sent() const { return names_sent_; }
+
+  // Writes one record; true if it is at gimbal lock in some form (then call warn()).
+  bool emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
+            std::string_view label) {
+    continued_ = maker_.has_previous();
+    maker_.make(rotation, numbers_.data());
+    io::OutRecord r;
+    r.fields = fields;
+    r.index = index;
+    r.numbers = numbers_.data();
+    r.label = label;
+    writer_->write(r);
+    out_.maybe_flush();
+    return !c_.quiet && std::any_of(numbers_.begin(), numbers_.end(), [](const auto& n) { return n.gimbal_lock; });
+  }
+
+  // The gimbal-lock warnings of the record just written.
+  void warn(const std::string& where) {
+    int locked = 0;
+    for (std::size_t f = 0; f < spec_.forms.size(); ++f) {
+      if (!numbers_[f].gimbal_lock) continue;
+      ++locked;
+      if (all_forms_) continue;
+      const std::string middle = number_text(numbers_[f].v[1], c_.number);
+      if (continued_ && c_.unwrap)
+        diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): first and third angles split to "
+                                         "follow the previous record", spec_.forms[f].name(), middle));
+      else
+        diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): third angle set to 0",
+                                         spec_.forms[f].name(), middle));
+    }
+    if (all_forms_ && locked > 0)
+      diag_.warning(where, fmt::format("{} of the Euler conventions are at gimbal lock: their third angle is set to 0",
+                                       locked));
+  }
+
+  void finish() {
+    writer_->finish();
+    out_.flush();
+  }
+
+ private:
+  const Config& c_;
+  io::Output& out_;
+  Diagnostics& diag_;
+  bool all_forms_;
+  core::FormMaker maker_;
+  io::OutputSpec spec_;
+  std::unique_ptr<io::Writer> writer_;
+  std::vector<core::FormNumbers> numbers_;
+  bool names_sent_ = false;
+  bool continued_ = false;
+};
+
+// The exit status once the output is finished: a write failure other than a closed pipe is an
+// error of its own.
+int conclude(io::Output& out, Diagnostics& diag, int status) {
+  if (out.failed() && out.error() != EPIPE) {
+    diag.error("writing output", std::strerror(out.error()));
+    return 1;
+  }
+  if (status != 0) return status;
+  return diag.errors() > 0 ? 1 : 0;
+}
+
+// A rotation from a parsed record, or a reported error.
+std::optional<core::Rotation> rotation_of(const Config& c, const Record& r, const RecordReader& reader,
+                                          const Location& where, Diagnostics& diag) {
+  auto rotation = core::rotation_from_numbers(c.from, r.numbers, c.policy);
+  if (rotation) return *rotation;
+  const core::Error& e = rotation.error();
+  diag.error(e.number >= 0 ? where.field(reader.field_of_number(e.number)) : where.record(), e.message);
+  return std::nullopt;
+}
+
+int run_convert(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
+  RecordReader reader(c, diag, false);
+  Emitter emitter(c, out, diag, c.to, io::IndexKind::None);
+  Record record;
+  const bool json = c.format == io::Format::Json || c.format == io::Format::Jsonl;
+  int status = for_each_record(c, in_fd, out, diag, reader, [&](const io::Field* fields, std::size_t count,
+                                                                const Location& where, std::string_view label) {
+    bool ok = reader.parse(fields, count, where, record);
+    std::optional<core::Rotation> rotation;
+    if (ok) rotation = rotation_of(c, record, reader, where, diag);
+    ok = ok && rotation.has_value();
+    if (ok && json) {
+      for (std::size_t p = 0; p < record.passthrough.size(); ++p)
+        if (!io::is_valid_utf8(record.passthrough[p])) {
+          diag.error(where.field(record.passthrough_index[p]), "not valid UTF-8, which JSON output cannot hold");
+          ok = false;
+          break;
+        }
+    }
+    if (!ok) return c.keep_going;
+    if (!emitter.names_sent()) emitter.set_field_names(reader.field_names(record));
+    if (emitter.emit(*rotation, record.passthrough, 0, label)) emitter.warn(where.record());
+    return !out.failed();
+  });
+  if (status != 0) return status;
+  if (!emitter.names_sent()) emitter.set_field_names(reader.header_passthrough_names());
+  emitter.finish();
+  return conclude(out, diag, 0);
+}
+
+// interp and resample: read every key, then write the samples as they are computed.
+int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
+  const bool timed = c.command == Command::Resample;
+  RecordReader reader(c, diag, timed);
+  Record record;
+  std::vector<core::Rotation> keys;
+  std::vector<double> times;
+  std::string previous_where;
+  int status = for_each_record(c, in_fd, out, diag, reader, [&](const io::Field* fields, std::size_t count,
+                                                                const Location& where, std::string_view) {
+    if (!reader.parse(fields, count, where, record)) return c.keep_going;
+    auto rotation = rotation_of(c, record, reader, where, diag);
+    if (!rotation) return c.keep_going;
+    if (timed && !times.empty() && !(record.time > times.back())) {
+      diag.error(where.record(), fmt::format("time {} is not after the previous key's ({}, {}): times must increase",
+                                             number_text(record.time, c.number), number_text(times.back(), c.number),
+                                             previous_where));
+      return c.keep_going;
+    }
+    keys.push_back(*rotation);
+    times.push_back(record.time);
+    previous_where = where.record();
+    return true;
+  });
+  if (status != 0) return status;
+  const char* command = timed ? "resample" : "interp";
+  if (diag.errors() > 0 && !c.keep_going) return 1;
+  if (keys.size() < 2) {
+    diag.error("", fmt::format("{} needs at least 2 keys, found {}", command, keys.size()));
+    return 1;
+  }
+  if (!timed)
+    for (std::size_t i = 0; i < keys.size(); ++i) times[i] = static_cast<double>(i) / static_cast<double>(keys.size() - 1);
+
+  // The sample times, checked before anything is written.
+  const double t0 = times.front(), t1 = times.back();
+  std::vector<double> listed;
+  if (c.sampling == Config::Sampling::At || c.sampling == Config::Sampling::Times) {
+    for (double t : c.at) {
+      if ((t < t0 || t > t1) && !c.clamp) {
+        diag.error("", fmt::format("{} {}: outside the keys' times [{}, {}] (--clamp holds the end keys)",
+                                   timed ? "--times" : "--at", number_text(t, c.number), number_text(t0, c.number),
+                                   number_text(t1, c.number)));
         return 2;
       }
+      listed.push_back(std::clamp(t, t0, t1));
     }
-    Location where{false, reader.line_number(), nullptr, 0};
-    if (c.format == io::Format::Pretty) label = fmt::format("line {}", reader.line_number());
-    if (!conv.record(fields, 0, fields.size(), where, label) && !c.keep_going) break;
-    if (out.failed()) break;
   }
-  if (reader.error() != 0) diag.error(from_file ? c.input : "standard input", std::strerror(reader.error()));
-  if (reader.line_too_long())
-    diag.error(fmt::format("line {}", reader.line_number() + 1), "longer than 1 GiB; not read");
-  if (first && !c.cols.empty() && !conv.set_columns(nullptr)) {
-    diag.error("", conv.usage_error());
+
+  std::vector<core::Quaternion> qs;
+  qs.reserve(keys.size());
+  for (const auto& k : keys) qs.push_back(k.q);
+  const core::Interpolator interpolator(std::move(qs), times, c.method, c.long_way);
+  Emitter emitter(c, out, diag, c.to.empty() ? std::vector<Form>{c.from} : c.to,
+                  timed ? io::IndexKind::T : io::IndexKind::U);
+  emitter.set_field_names({});
+
+  long sample = 0;
+  auto write = [&](double t) {
+    long key = -1;
+    const core::Quaternion q = interpolator.at(t, &key);
+    // At a key's own time the key is written exactly as it was read.
+    const core::Rotation rotation = key >= 0 ? keys[static_cast<std::size_t>(key)]
+                                             : core::Rotation{q, core::to_matrix(q), {0, 0, 0}};
+    ++sample;
+    if (emitter.emit(rotation, {}, t, {}))
+      emitter.warn(fmt::format("sample {} ({} {})", sample, timed ? "t" : "u", number_text(t, c.number)));
+    return !out.failed();
+  };
+  switch (c.sampling) {
+    case Config::Sampling::At:
+    case Config::Sampling::Times:
+      for (double t : listed)
+        if (!write(t)) break;
+      break;
+    case Config::Sampling::Steps:
+    case Config::Sampling::Count:
+      for (long k = 0; k < c.steps; ++k) {
+        const double t = k == c.steps - 1 ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(c.steps - 1);
+        if (!write(t)) break;
+      }
+      break;
+    case Config::Sampling::Fps:
+    case Config::Sampling::Dt: {
+      // t0 + k/F (or t0 + k dt), computed afresh each time so that no error accumulates; a
+      // sample within rounding of the last key is the last key.
+      const double span = t1 - t0;
+      const double slack = 1e-9 * std::max(span, std::fabs(t1));
+      for (long k = 0;; ++k) {
+        const double kd = static_cast<double>(k);
+        double t = c.sampling == Config::Sampling::Fps ? t0 + kd / c.step : t0 + kd * c.step;
+        if (t > t1 + slack) break;
+        if (std::fabs(t - t1) <= slack) t = t1;
+        if (!write(t)) break;
+        if (t == t1) break;
+      }
+      break;
+    }
+    case Config::Sampling::None: break;
+  }
+  emitter.finish();
+  return conclude(out, diag, 0);
+}
+
+}  // namespace
+
+int run(const Config& c, int in_fd, int out_fd, int err_fd) {
+  io::Output out(out_fd);
+  Diagnostics diag(err_fd, out, c.quiet);
+  try {
+    if (c.command == Command::Convert) return run_convert(c, in_fd, out, diag);
+    return run_sequence(c, in_fd, out, diag);
+  } catch (const UsageError& e) {
+    diag.error("", e.message);
     return 2;
   }
-  conv.finish();
-  if (from_file) ::close(fd);
-  return conclude(out, diag);
 }
 
 }  // namespace rotconv::cli

@@ -146,10 +146,16 @@ EulerAngles euler_from_matrix(const EulerSequence& seq, const Matrix3& R) {
     // (0, +-1) give exact results.
     const double h = std::hypot(ya, xa);
     const double ca = h > 0 ? xa / h : 1, sa = h > 0 ? ya / h : 0;
+    // The third angle is read from the matrix with the first rotation undone, which stays
+    // exact however close to the lock. It is also readable directly from row i, accurately
+    // only far from the lock, but with exact zeros kept exact ((30, 80, 0) gives 0, not
+    // 1e-17): where the two agree to kEulerAgreement the direct one is taken.
     const double nji = ca * R[j][i] + e * sa * R[k][i];
     const double njj = ca * R[j][j] + e * sa * R[k][j];
     const double njk = ca * R[j][k] + e * sa * R[k][k];
     c = proper ? std::atan2(-e * njk, njj) : std::atan2(e * nji, njj);
+    const double direct = proper ? std::atan2(R[i][j], e * R[i][k]) : std::atan2(-e * R[i][j], R[i][i]);
+    if (std::fabs(std::remainder(direct - c, 2 * kPi)) <= kEulerAgreement) c = direct;
   }
   a = fold_minus_pi(a);
   c = fold_minus_pi(c);

@@ -94,8 +94,8 @@ class FormMaker {
   const std::vector<Form>& forms() const { return forms_; }
   // out must have forms().size() elements.
   void make(const Rotation& rotation, FormNumbers* out);
-  // Forget the previous record (the next one is canonical again).
-  void reset() { has_previous_ = false; }
+  // Whether a record was made before (so the next one is made continuous with it).
+  bool has_previous() const { return has_previous_; }
 
  private:
   std::vector<Form> forms_;

@@ -12,6 +12,11 @@ namespace rotconv::core {
 // the result is still exact to about 1e-15.
 inline constexpr double kGimbalLockTolerance = 1e-14;
 
+// The third Euler angle has two formulas (core/euler.cpp): one exact everywhere, one that keeps
+// exact zeros exact; the second is taken where both agree to this (radians), so it never costs
+// more than about 1e-15 of accuracy.
+inline constexpr double kEulerAgreement = 1e-15;
+
 // Default for --tolerance: how far from orthonormal (largest entry of |R^T R - I|) an input
 // matrix, or how far from 1 a quaternion's norm under --strict, may be. Six digits covers
 // matrices typed or printed with a handful of decimals, while catching a wrong layout or a
@@ -26,5 +31,12 @@ inline constexpr double kOrthonormalEnough = 4e-16;
 // than this; convergence is quadratic, so the last step is far smaller still.
 inline constexpr double kPolarConvergence = 1e-15;
 inline constexpr int kPolarMaxIterations = 100;
+
+// The cubic spline's key rates solve a linear system whose right side holds a small non-linear
+// term of the rates themselves; a fixed-point iteration converges linearly, well inside this
+// many steps for any keys less than half a turn apart, and stops when no rate changes by more
+// than this (relative), which is the rounding level of the solve.
+inline constexpr int kCubicMaxIterations = 100;
+inline constexpr double kCubicConvergence = 1e-15;
 
 }  // namespace rotconv::core

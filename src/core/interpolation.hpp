@@ -1,0 +1,80 @@
+// Interpolation of rotations between keys at increasing times.
+//
+// Keys are unit quaternions q_0..q_n at times t_0 < ... < t_n; a sample at time t in
+// [t_0, t_n] lies on segment i (t_i <= t <= t_i+1) at u = (t - t_i) / h_i, h_i = t_i+1 - t_i.
+// Before anything else each key's sign is chosen so that consecutive keys have q_i . q_i+1 >= 0
+// (the shorter way, Shoemake 1985), or <= 0 with long_way. Every method returns each key itself
+// at its own time. Logarithms are of unit quaternions: log q = (theta/2) n, a 3-vector.
+//
+//   slerp   q_i (q_i^-1 q_i+1)^u: the great arc at constant angular speed. Keys 180 degrees apart
+//           (q_i . q_i+1 = 0) have two arcs of equal length; the keys' own signs choose one.
+//   nlerp   normalise((1 - u) q_i + u q_i+1): the same arc, faster in the middle of a segment.
+//   squad   Shoemake's spherical quadrangle, squad = slerp(slerp(q_i, q_i+1, u),
+//           slerp(s_i, s_i+1, u), 2u(1 - u)), with inner points s_i = q_i exp(X_i). For even
+//           spacing X_i = -(log(q_i^-1 q_i+1) + log(q_i^-1 q_i-1)) / 4 (Shoemake 1987); for uneven
+//           spacing X_i = (h_i L_i-1 - h_i-1 L_i) / (2 (h_i-1 + h_i)), L_i = log(q_i^-1 q_i+1),
+//           the one choice that makes the angular velocity continuous in time at q_i (it is then
+//           (L_i-1 + L_i) / (h_i-1 + h_i), times 2). End keys have s = q.
+//   bezier  Shoemake's quaternion Bezier curves (SIGGRAPH 1985): a_i = Bisect(Double(q_i-1, q_i),
+//           q_i+1), b_i = Double(a_i, q_i), both a third of the way from q_i; each segment is
+//           the cubic Bezier q_i, a_i, b_i+1, q_i+1 evaluated by de Casteljau's construction with
+//           slerp. For uneven spacing the two control points' distances from q_i are scaled by
+//           2 h_i / (h_i-1 + h_i) and 2 h_i-1 / (h_i-1 + h_i), so the velocity is continuous in
+//           time. End keys aim at the neighbouring control point (a natural end); two keys give
+//           slerp.
+//   cubic   A C2 rotation spline (angular velocity and acceleration continuous), in the manner
+//           of scipy's RotationSpline: on each segment the rotation is M_i exp(m_i(t)) with m_i
+//           a cubic in time and the key angular rates solved from a block-tridiagonal system
+//           (iterated for the non-linear term of the acceleration). Unlike scipy's, each cubic
+//           is written about the segment's midpoint rotation M_i rather than its start, which
+//           makes the curve symmetric: reversing the keys reverses it. End rates are those of
+//           the end segments' arcs, as scipy's; two keys give slerp.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "core/quaternion.hpp"
+
+namespace rotconv::core {
+
+enum class Method { Slerp, Nlerp, Squad, Bezier, Cubic };
+
+// log and exp of unit quaternions (half-angle vectors); log of a quaternion with w < 0 has
+// |log| > pi/2 (the rotation the long way round).
+Vec3 log(const Quaternion& q);
+Quaternion exp(const Vec3& half_angle_vector);
+
+// The great-arc interpolation from a (u = 0) to b (u = 1), as given (no sign flip).
+Quaternion slerp(const Quaternion& a, const Quaternion& b, double u);
+
+class Interpolator {
+ public:
+  // keys: unit quaternions; times strictly increasing; at least two keys.
+  Interpolator(std::vector<Quaternion> keys, std::vector<double> times, Method method, bool long_way);
+
+  // The rotation at time t (clamped to [t_0, t_n]). If t is a key's time exactly, *key is set
+  // to that key's index (else to -1) and the key itself is returned.
+  Quaternion at(double t, long* key = nullptr) const;
+
+  std::size_t size() const { return keys_.size(); }
+  const std::vector<double>& times() const { return times_; }
+
+ private:
+  void prepare_squad();
+  void prepare_bezier();
+  void prepare_cubic();
+
+  std::vector<Quaternion> keys_;  // with the signs chosen
+  std::vector<double> times_;
+  Method method_;
+  // squad: inner points; bezier: the two control points of each segment.
+  std::vector<Quaternion> inner_;
+  std::vector<Quaternion> control_a_, control_b_;
+  // cubic: midpoint rotation and cubic coefficients (m = c0 + c1 t + c2 t^2 + c3 t^3) per segment.
+  std::vector<Quaternion> middle_;
+  std::vector<std::array<Vec3, 4>> cubic_;
+};
+
+}  // namespace rotconv::core
