@@ -427,7 +427,7 @@ class Emitter {
                                          spec_.forms[f].name(), middle));
     }
     if (all_forms_ && locked > 0)
-      diag_.warning(where, fmt::format("{} of the Euler conventions are at gimbal lock: their third angle is set to 0",
+      diag_.warning(where, fmt::format("{} of the 24 Euler conventions are at gimbal lock: their third angle is set to 0",
                                        locked));
   }
 

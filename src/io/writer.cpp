@@ -321,6 +321,12 @@ class PrettyWriter final : public Writer {
   void write(const OutRecord& r) override {
     if (count_++ > 0) out_.put('\n');
     std::vector<std::pair<std::string, std::string>> rows;  // label, value
+    struct EulerPair {
+      std::size_t row;
+      std::string cells[6];
+      bool locked[2];
+    };
+    std::vector<EulerPair> pairs;
     if (!r.label.empty()) rows.emplace_back(std::string(r.label), "");
     if (!r.fields.empty()) {
       std::string v;
@@ -380,26 +386,47 @@ class PrettyWriter final : public Writer {
           if (pair) {
             if (f == 0 || forms[f - 1].kind != FormKind::Euler)
               rows.emplace_back("euler" + deg, "intrinsic (rotating axes) | extrinsic (fixed axes)");
-            euler_pairs_.push_back(rows.size());
-            rows.emplace_back("  " + form.sequence.name() + " | " + forms[f + 1].sequence.name(),
-                              join(v, 3) + "\t" + join(r.numbers[f + 1].v.data(), 3));
+            EulerPair p;
+            p.row = rows.size();
+            for (int k = 0; k < 3; ++k) {
+              p.cells[k] = num(v[k]);
+              p.cells[3 + k] = num(r.numbers[f + 1].v[static_cast<std::size_t>(k)]);
+            }
+            p.locked[0] = r.numbers[f].gimbal_lock;
+            p.locked[1] = r.numbers[f + 1].gimbal_lock;
+            pairs.push_back(p);
+            rows.emplace_back("  " + form.sequence.name() + " | " + forms[f + 1].sequence.name(), "");
             ++f;
           } else {
-            rows.emplace_back(label + deg, join(v, 3));
+            rows.emplace_back(label + deg, join(v, 3) + (r.numbers[f].gimbal_lock ? "  (gimbal lock: third angle 0)" : ""));
           }
           break;
         }
       }
     }
-    // Align the two halves of the paired Euler rows.
-    std::size_t left = 0;
-    for (std::size_t i : euler_pairs_) left = std::max(left, rows[i].second.find('\t'));
-    for (std::size_t i : euler_pairs_) {
-      auto& s = rows[i].second;
-      const std::size_t tab = s.find('\t');
-      s = s.substr(0, tab) + std::string(left - tab, ' ') + " | " + s.substr(tab + 1);
+    // The paired Euler rows as a table: each column right-aligned, '*' after a set at gimbal
+    // lock.
+    if (!pairs.empty()) {
+      std::size_t w[6] = {0, 0, 0, 0, 0, 0};
+      bool any_lock = false;
+      for (const auto& p : pairs)
+        for (int k = 0; k < 6; ++k) w[k] = std::max(w[k], p.cells[k].size());
+      for (const auto& p : pairs) {
+        std::string line;
+        for (int half = 0; half < 2; ++half) {
+          if (half) line += " |";
+          for (int k = 0; k < 3; ++k) {
+            const std::string& c = p.cells[half * 3 + k];
+            line += std::string(w[half * 3 + k] - c.size() + (k ? 2 : 0), ' ') + c;
+          }
+          line += p.locked[half] ? " *" : "  ";
+          any_lock = any_lock || p.locked[half];
+        }
+        while (!line.empty() && line.back() == ' ') line.pop_back();
+        rows[p.row].second = line;
+      }
+      if (any_lock) rows.emplace_back("", "* gimbal lock: the third angle is set to 0");
     }
-    euler_pairs_.clear();
     std::size_t width = 0;
     for (const auto& row : rows)
       if (!row.second.empty()) width = std::max(width, row.first.size());
@@ -427,7 +454,6 @@ class PrettyWriter final : public Writer {
   const OutputSpec& spec_;
   Output& out_;
   long count_ = 0;
-  std::vector<std::size_t> euler_pairs_;
 };
 
 }  // namespace
