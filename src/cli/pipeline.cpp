@@ -82,9 +82,12 @@ std::vector<Form> every_form() {
   return forms;
 }
 
+// Whether a field is written as a number, even one that is not finite or out of range: a line
+// of such fields is data (with errors), not a header.
 bool is_number(std::string_view s) {
   double v;
-  return io::parse_number(s, v) == io::NumberError::None;
+  const io::NumberError e = io::parse_number(s, v);
+  return e == io::NumberError::None || e == io::NumberError::NotFinite || e == io::NumberError::OutOfRange;
 }
 
 std::string number_text(double v, const io::NumberFormat& nf) {
@@ -545,7 +548,7 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
                                    number_text(t1, c.number)));
         return 2;
       }
-      listed.push_back(std::clamp(t, t0, t1));
+      listed.push_back(t);
     }
   }
 
@@ -560,7 +563,7 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   long sample = 0;
   auto write = [&](double t) {
     long key = -1;
-    const core::Quaternion q = interpolator.at(t, &key);
+    const core::Quaternion q = interpolator.at(std::clamp(t, t0, t1), &key);  // --clamp: the end keys
     // At a key's own time the key is written exactly as it was read.
     const core::Rotation rotation = key >= 0 ? keys[static_cast<std::size_t>(key)]
                                              : core::Rotation{q, core::to_matrix(q), {0, 0, 0}};

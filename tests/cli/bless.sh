@@ -4,7 +4,7 @@
 # an independent reference first: a blessed wrong answer is a test that cannot fail.
 # Usage: tests/cli/bless.sh BIN_DIR CASE...
 set -u
-bin=$1
+bin=$(cd "$1" && pwd)
 shift
 here=$(cd "$(dirname "$0")" && pwd)
 export PATH="$bin:$PATH"

@@ -4,7 +4,7 @@
 # (absent: 0). The command runs in the case folder, so it can name files kept there.
 # Usage: run_case.sh BIN_DIR CASE_DIR
 set -u
-bin=$1
+bin=$(cd "$1" && pwd)
 dir=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
