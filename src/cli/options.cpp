@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstring>
 #include <optional>
 
 #include "core/tolerances.hpp"
@@ -48,11 +47,10 @@ bool is_subcommand(std::string_view s) { return s == "convert" || s == "interp" 
 // Whether an argument is meant as numbers rather than a word: it starts like a number or an
 // array ("-90", ".5", "+1", "[1,0]").
 bool looks_numeric(std::string_view s) {
-  if (s.empty()) return false;
   std::size_t i = 0;
   while (i < s.size() && (s[i] == '[' || s[i] == '(' || s[i] == '{' || s[i] == ' ')) ++i;
   if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
-  return i < s.size() && ((s[i] >= '0' && s[i] <= '9') || s[i] == '.') ;
+  return i < s.size() && ((s[i] >= '0' && s[i] <= '9') || s[i] == '.');
 }
 
 std::optional<core::AngleUnit> parse_unit(const std::string& s) {
@@ -61,72 +59,47 @@ std::optional<core::AngleUnit> parse_unit(const std::string& s) {
   return std::nullopt;
 }
 
+// Option values as written; numbers are parsed by rotconv's own number parser, so their
+// messages and spellings are those of the data.
 struct Raw {
   std::string from, to, input, cols, time_col, format, units, in_units, out_units;
-  int precision = 15;
+  std::string precision, tolerance;
   bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
   bool keep_going = false, strict = false, orthonormalize = false;
-  double tolerance = core::kDefaultTolerance;
   // interp and resample
-  std::string method, at, times;
-  long steps = 0, count = 0;
-  double fps = 0, dt = 0;
+  std::string method, at, times, steps, count, fps, dt;
   bool long_way = false, clamp = false;
 };
 
-void add_sequence(CLI::App* app, Raw& raw, bool timed) {
-  const char* methods = timed ? "Interpolation: slerp (default), nlerp, squad, bezier, cubic"
-                              : "Interpolation: slerp (default), nlerp, squad, bezier, cubic";
-  app->add_option("--method", raw.method, methods)
-      ->type_name("M")
-      ->check(CLI::IsMember({"slerp", "nlerp", "squad", "bezier", "cubic"}));
-  app->add_flag("--long-way", raw.long_way, "Go the long way round between keys (q or -q, whichever is farther)");
-  if (!timed) {
-    app->add_option("--steps", raw.steps, "Write N samples evenly over u = 0..1, both ends included (N >= 2)")
-        ->type_name("N");
-    app->add_option("--at", raw.at, "Write samples at these u values in [0, 1], comma-separated")->type_name("U[,U...]");
-  } else {
-    app->add_option("--fps", raw.fps, "Samples at t0, t0 + 1/F, ... up to the last key")->type_name("F");
-    app->add_option("--dt", raw.dt, "Samples at t0, t0 + S, ... up to the last key")->type_name("S");
-    app->add_option("--count", raw.count, "N samples evenly from the first key to the last, both included (N >= 2)")
-        ->type_name("N");
-    app->add_option("--times", raw.times, "Samples at these times, comma-separated")->type_name("T[,T...]");
-    app->add_flag("--clamp", raw.clamp, "Times outside the keys' span take the end keys instead of being an error");
-    app->add_option("--time-col", raw.time_col, "The field that holds the time: a 1-based number or a header name "
-                                                "(default: the first)")
-        ->type_name("N|NAME");
-  }
+CLI::Option* option(CLI::App* app, const char* names, std::string& value, const char* help, const char* type) {
+  return app->add_option(names, value, help)->type_name(type)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
 void add_common(CLI::App* app, Raw& raw, bool sequence) {
-  app->add_option("-f,--from", raw.from, "Form of the input (required): quat, quat:xyzw, euler:SEQ, rpy, ypr, "
-                                         "axisangle, rotvec, matrix, matrix:col, matrix4, matrix4:col")
-      ->type_name("FORM");
-  app->add_option("-t,--to", raw.to,
-                  sequence ? "Forms to write, comma-separated (default: the input's form)"
-                           : "Forms to write, comma-separated, in that order (default: every form, pretty)")
-      ->type_name("FORM[,FORM...]");
-  app->add_option("-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given")
-      ->type_name("FILE");
-  app->add_option("--cols", raw.cols,
-                  "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; "
-                  "other fields pass through")
-      ->type_name("LIST");
-  app->add_option("--format", raw.format, "Output format: text, pretty, csv, json, jsonl")
-      ->type_name("FMT")
-      ->check(CLI::IsMember({"text", "pretty", "csv", "json", "jsonl"}));
+  app->set_help_flag("-h,--help", "Print this help and exit");
+  option(app, "-f,--from", raw.from,
+         "Form of the input (required): quat, quat:xyzw, euler:SEQ, rpy, ypr, axisangle, rotvec, matrix, "
+         "matrix:col, matrix4, matrix4:col",
+         "FORM");
+  option(app, "-t,--to", raw.to,
+         sequence ? "Forms to write, comma-separated (default: the input's form)"
+                  : "Forms to write, comma-separated, in that order (default: every form, pretty)",
+         "FORM[,FORM...]");
+  option(app, "-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given",
+         "FILE");
+  option(app, "--cols", raw.cols,
+         "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; other fields pass through",
+         "LIST");
+  option(app, "--format", raw.format, "Output format: text, pretty, csv, json, jsonl", "FMT");
   app->add_flag("--no-header", raw.no_header, "Omit the CSV header row");
-  app->add_option("--units", raw.units, "Angle unit of input and output: deg (default) or rad")->type_name("UNIT");
-  app->add_option("--in-units", raw.in_units, "Angle unit of the input alone")->type_name("UNIT");
-  app->add_option("--out-units", raw.out_units, "Angle unit of the output alone")->type_name("UNIT");
-  app->add_option("--precision", raw.precision, "Significant digits of output numbers, 1 to 17 (default 15)")
-      ->type_name("N")
-      ->check(CLI::Range(1, 17));
+  option(app, "--units", raw.units, "Angle unit of input and output: deg (default) or rad", "UNIT");
+  option(app, "--in-units", raw.in_units, "Angle unit of the input alone", "UNIT");
+  option(app, "--out-units", raw.out_units, "Angle unit of the output alone", "UNIT");
+  option(app, "--precision", raw.precision, "Significant digits of output numbers, 1 to 17 (default 15)", "N");
   app->add_flag("--lossless", raw.lossless, "Write the shortest text that reads back to the same double");
   if (sequence) {
-    app->add_flag("--no-unwrap", raw.no_unwrap,
-                  "Canonical Euler angles and quaternion signs instead of continuous ones");
     app->add_flag("--unwrap", raw.unwrap, "Continuous Euler angles and quaternion signs (the default here)");
+    app->add_flag("--no-unwrap", raw.no_unwrap, "Canonical Euler angles and quaternion signs instead");
   } else {
     app->add_flag("--unwrap", raw.unwrap,
                   "Make each record's Euler angles (and quaternion sign) the equivalent nearest the previous record's");
@@ -135,16 +108,69 @@ void add_common(CLI::App* app, Raw& raw, bool sequence) {
   app->add_flag("-q,--quiet", raw.quiet, "Do not warn (gimbal lock)");
   app->add_flag("--keep-going", raw.keep_going, "Report each bad record, skip it and go on (exit status 1 at the end)");
   app->add_flag("--strict", raw.strict, "A quaternion (or axis) whose norm is not 1 within the tolerance is an error");
-  app->add_option("--tolerance", raw.tolerance,
-                  "Largest |R^T R - I| of an input matrix, and |norm - 1| under --strict (default 1e-6)")
-      ->type_name("X")
-      ->check(CLI::PositiveNumber);
+  option(app, "--tolerance", raw.tolerance,
+         "Largest |R^T R - I| of an input matrix, and |norm - 1| under --strict (default 1e-6)", "X");
   app->add_flag("--orthonormalize", raw.orthonormalize,
                 "Replace each input matrix by the nearest rotation instead of rejecting it");
   app->footer(kFooter);
 }
 
-std::optional<std::string> build(const Raw& raw, Config& c, bool sequence) {
+void add_sequence(CLI::App* app, Raw& raw, bool timed) {
+  option(app, "--method", raw.method, "Interpolation: slerp (default), nlerp, squad, bezier, cubic", "M");
+  app->add_flag("--long-way", raw.long_way, "Go the long way round between keys (q or -q, whichever is farther)");
+  if (!timed) {
+    option(app, "--steps", raw.steps, "Write N samples evenly over u = 0..1, both ends included (N >= 2)", "N");
+    option(app, "--at", raw.at, "Write samples at these u values in [0, 1], comma-separated", "U[,U...]");
+  } else {
+    option(app, "--fps", raw.fps, "Samples at t0, t0 + 1/F, ... up to the last key", "F");
+    option(app, "--dt", raw.dt, "Samples at t0, t0 + S, ... up to the last key", "S");
+    option(app, "--count", raw.count, "N samples evenly from the first key to the last, both included (N >= 2)", "N");
+    option(app, "--times", raw.times, "Samples at these times, comma-separated", "T[,T...]");
+    app->add_flag("--clamp", raw.clamp, "Times outside the keys' span take the end keys instead of being an error");
+    option(app, "--time-col", raw.time_col, "The field holding the time: a 1-based number or a header name "
+                                            "(default: the first)",
+           "N|NAME");
+  }
+}
+
+// The largest --steps or --count: far more samples than anyone waits for, well inside a long.
+constexpr long kMost = 1'000'000'000'000L;
+
+// A number option: positive (and finite), or a whole number in a range.
+std::optional<std::string> positive(const char* name, const std::string& text, double& v) {
+  const io::NumberError e = io::parse_number(text, v);
+  if (e != io::NumberError::None) return fmt::format("{} {}: {}", name, text, io::describe(e, text));
+  if (!(v > 0)) return fmt::format("{} {}: expected a positive number", name, text);
+  return std::nullopt;
+}
+
+std::optional<std::string> whole(const char* name, const std::string& text, long lo, long hi, long& n) {
+  double v;
+  const io::NumberError e = io::parse_number(text, v);
+  if (e != io::NumberError::None || v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
+    if (hi == kMost) return fmt::format("{} {}: expected a whole number, at least {}", name, text, lo);
+    return fmt::format("{} {}: expected a whole number from {} to {}", name, text, lo, hi);
+  }
+  n = static_cast<long>(v);
+  return std::nullopt;
+}
+
+std::optional<std::string> number_list(const char* name, const std::string& text, std::vector<double>& out) {
+  std::string_view rest = text;
+  for (;;) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    double v;
+    const io::NumberError e = io::parse_number(item, v);
+    if (e != io::NumberError::None) return fmt::format("{} {}: {}", name, text, io::describe(e, item));
+    out.push_back(v);
+    if (comma == std::string_view::npos) return std::nullopt;
+    rest.remove_prefix(comma + 1);
+  }
+}
+
+std::optional<std::string> build(const Raw& raw, Config& c) {
+  const bool sequence = c.command != Command::Convert;
   if (raw.from.empty()) return "-f/--from is missing: name the input's form, e.g. -f quat or -f euler:ZYX";
   auto from = core::parse_form(raw.from);
   if (!from) return "-f " + raw.from + ": " + from.error().message;
@@ -162,33 +188,41 @@ std::optional<std::string> build(const Raw& raw, Config& c, bool sequence) {
       rest.remove_prefix(comma + 1);
     }
   }
-  if (!raw.format.empty()) {
-    const std::string& f = raw.format;
+  const std::string& f = raw.format;
+  if (f.empty()) {
+    c.format = (c.to.empty() && !sequence) ? io::Format::Pretty : io::Format::Text;
+  } else if (f == "text" || f == "pretty" || f == "csv" || f == "json" || f == "jsonl") {
     c.format = f == "text" ? io::Format::Text : f == "pretty" ? io::Format::Pretty : f == "csv" ? io::Format::Csv
              : f == "json" ? io::Format::Json : io::Format::Jsonl;
   } else {
-    c.format = (c.to.empty() && !sequence) ? io::Format::Pretty : io::Format::Text;
+    return "--format " + f + ": expected text, pretty, csv, json or jsonl";
   }
   core::AngleUnit in = core::AngleUnit::Degrees, out = core::AngleUnit::Degrees;
   struct UnitOption {
     const char* name;
     const std::string* value;
-    core::AngleUnit* targets[2];
-  } units[] = {{"--units", &raw.units, {&in, &out}}, {"--in-units", &raw.in_units, {&in, nullptr}},
-               {"--out-units", &raw.out_units, {&out, nullptr}}};
+    core::AngleUnit* in;
+    core::AngleUnit* out;
+  } units[] = {{"--units", &raw.units, &in, &out}, {"--in-units", &raw.in_units, &in, nullptr},
+               {"--out-units", &raw.out_units, nullptr, &out}};
   for (const auto& u : units) {
     if (u.value->empty()) continue;
     const auto unit = parse_unit(*u.value);
     if (!unit) return std::string(u.name) + " " + *u.value + ": expected deg or rad";
-    for (auto* t : u.targets)
-      if (t) *t = *unit;
+    if (u.in) *u.in = *unit;
+    if (u.out) *u.out = *unit;
   }
   c.policy.unit = in;
   c.out_unit = out;
   c.policy.strict = raw.strict;
-  c.policy.tolerance = raw.tolerance;
   c.policy.orthonormalize = raw.orthonormalize;
-  c.number.precision = raw.precision;
+  if (!raw.tolerance.empty())
+    if (auto err = positive("--tolerance", raw.tolerance, c.policy.tolerance)) return err;
+  if (!raw.precision.empty()) {
+    long p = 15;
+    if (auto err = whole("--precision", raw.precision, 1, 17, p)) return err;
+    c.number.precision = static_cast<int>(p);
+  }
   c.number.lossless = raw.lossless;
   c.csv_header = !raw.no_header;
   if (raw.unwrap && raw.no_unwrap) return "--unwrap and --no-unwrap contradict each other";
@@ -201,69 +235,55 @@ std::optional<std::string> build(const Raw& raw, Config& c, bool sequence) {
   if (!sequence) return std::nullopt;
 
   const std::string& m = raw.method;
-  c.method = m == "nlerp" ? core::Method::Nlerp : m == "squad" ? core::Method::Squad : m == "bezier" ? core::Method::Bezier
-           : m == "cubic" ? core::Method::Cubic : core::Method::Slerp;
+  if (m.empty() || m == "slerp") c.method = core::Method::Slerp;
+  else if (m == "nlerp") c.method = core::Method::Nlerp;
+  else if (m == "squad") c.method = core::Method::Squad;
+  else if (m == "bezier") c.method = core::Method::Bezier;
+  else if (m == "cubic") c.method = core::Method::Cubic;
+  else return "--method " + m + ": expected slerp, nlerp, squad, bezier or cubic";
   c.long_way = raw.long_way;
   c.clamp = raw.clamp;
   // Exactly one way of choosing the samples.
   std::vector<std::string> given;
-  if (raw.steps != 0) given.push_back("--steps");
-  if (!raw.at.empty()) given.push_back("--at");
-  if (raw.fps != 0) given.push_back("--fps");
-  if (raw.dt != 0) given.push_back("--dt");
-  if (raw.count != 0) given.push_back("--count");
-  if (!raw.times.empty()) given.push_back("--times");
-  const bool timed = c.command == Command::Resample;
+  for (const auto& [name, value] : {std::pair{"--steps", &raw.steps}, std::pair{"--at", &raw.at},
+                                    std::pair{"--fps", &raw.fps}, std::pair{"--dt", &raw.dt},
+                                    std::pair{"--count", &raw.count}, std::pair{"--times", &raw.times}})
+    if (!value->empty()) given.emplace_back(name);
   if (given.empty())
-    return timed ? "say where to sample: --fps F, --dt S, --count N or --times T,..."
-                 : "say where to sample: --steps N or --at U,...";
+    return c.command == Command::Resample ? "say where to sample: --fps F, --dt S, --count N or --times T,..."
+                                          : "say where to sample: --steps N or --at U,...";
   if (given.size() > 1) return given[0] + " and " + given[1] + " both choose the samples: give one";
-  auto list = [&](const std::string& option, const std::string& text) -> std::optional<std::string> {
-    std::string_view rest = text;
-    for (;;) {
-      const std::size_t comma = rest.find(',');
-      const std::string_view item = rest.substr(0, comma);
-      double v;
-      const io::NumberError e = io::parse_number(item, v);
-      if (e != io::NumberError::None) return option + " " + text + ": " + io::describe(e, item);
-      c.at.push_back(v);
-      if (comma == std::string_view::npos) return std::nullopt;
-      rest.remove_prefix(comma + 1);
-    }
-  };
-  if (raw.steps != 0) {
-    if (raw.steps < 2) return "--steps " + std::to_string(raw.steps) + ": at least 2 (both ends are samples)";
+  if (!raw.steps.empty()) {
     c.sampling = Config::Sampling::Steps;
-    c.steps = raw.steps;
-  } else if (raw.count != 0) {
-    if (raw.count < 2) return "--count " + std::to_string(raw.count) + ": at least 2 (both ends are samples)";
-    c.sampling = Config::Sampling::Count;
-    c.steps = raw.count;
-  } else if (raw.fps != 0) {
-    if (!(raw.fps > 0) || !std::isfinite(raw.fps)) return "--fps " + io::quote(fmt::format("{}", raw.fps)) + ": must be positive";
-    c.sampling = Config::Sampling::Fps;
-    c.step = raw.fps;
-  } else if (raw.dt != 0) {
-    if (!(raw.dt > 0) || !std::isfinite(raw.dt)) return "--dt " + io::quote(fmt::format("{}", raw.dt)) + ": must be positive";
-    c.sampling = Config::Sampling::Dt;
-    c.step = raw.dt;
-  } else if (!raw.at.empty()) {
-    if (auto err = list("--at", raw.at)) return err;
-    for (double u : c.at)
-      if (u < 0 || u > 1) return "--at " + raw.at + ": u must be in [0, 1], found " + fmt::format("{}", u);
-    c.sampling = Config::Sampling::At;
-  } else {
-    if (auto err = list("--times", raw.times)) return err;
-    c.sampling = Config::Sampling::Times;
+    return whole("--steps", raw.steps, 2, kMost, c.steps);
   }
-  return std::nullopt;
+  if (!raw.count.empty()) {
+    c.sampling = Config::Sampling::Count;
+    return whole("--count", raw.count, 2, kMost, c.steps);
+  }
+  if (!raw.fps.empty()) {
+    c.sampling = Config::Sampling::Fps;
+    return positive("--fps", raw.fps, c.step);
+  }
+  if (!raw.dt.empty()) {
+    c.sampling = Config::Sampling::Dt;
+    return positive("--dt", raw.dt, c.step);
+  }
+  if (!raw.at.empty()) {
+    c.sampling = Config::Sampling::At;
+    if (auto err = number_list("--at", raw.at, c.at)) return err;
+    for (double u : c.at)
+      if (u < 0 || u > 1) return fmt::format("--at {}: u must be in [0, 1], found {}", raw.at, u);
+    return std::nullopt;
+  }
+  c.sampling = Config::Sampling::Times;
+  return number_list("--times", raw.times, c.at);
 }
 
 }  // namespace
 
 ParseOutcome parse_command_line(int argc, const char* const* argv) {
   ParseOutcome outcome;
-  // `convert` is the default command: insert it unless a command or a top-level flag comes first.
   std::vector<const char*> args(argv, argv + argc);
   if (args.size() < 2) {
     outcome.status = 2;
@@ -279,6 +299,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     outcome.out = fmt::format("rotconv {}\n", ROTCONV_VERSION);
     return outcome;
   }
+  // `convert` is the default command: insert it unless a command comes first.
   if (!is_subcommand(first)) {
     if (!first.starts_with('-') && !looks_numeric(first)) {
       outcome.status = 2;
@@ -287,6 +308,14 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     }
     args.insert(args.begin() + 1, "convert");
   }
+  // Everything after "--" is a NUMBER, whatever it looks like; CLI11 does not see it.
+  std::vector<std::string> after_dashes;
+  for (std::size_t i = 2; i < args.size(); ++i)
+    if (std::string_view(args[i]) == "--") {
+      after_dashes.assign(args.begin() + static_cast<long>(i) + 1, args.end());
+      args.resize(i);
+      break;
+    }
 
   CLI::App app{"rotconv", "rotconv"};
   app.set_help_flag();  // the top-level help is ours (kTopHelp)
@@ -315,7 +344,8 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   }
 
   CLI::App* sub = interp->parsed() ? interp : resample->parsed() ? resample : convert;
-  const bool sequence = sub != convert;
+  Config& c = outcome.config;
+  c.command = sub == interp ? Command::Interp : sub == resample ? Command::Resample : Command::Convert;
   // Extras are the positional numbers (CLI11 keeps their order) and unknown options.
   for (const std::string& a : sub->remaining()) {
     if (a.starts_with('-') && !looks_numeric(a) && a != "-") {
@@ -323,11 +353,10 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
       outcome.err = fmt::format("unknown option '{}' (see 'rotconv {} --help')", a, sub->get_name());
       return outcome;
     }
-    outcome.config.positional.push_back(a);
+    c.positional.push_back(a);
   }
-  Config& c = outcome.config;
-  c.command = sub == interp ? Command::Interp : sub == resample ? Command::Resample : Command::Convert;
-  if (auto err = build(raw, c, sequence)) {
+  c.positional.insert(c.positional.end(), after_dashes.begin(), after_dashes.end());
+  if (auto err = build(raw, c)) {
     outcome.status = 2;
     outcome.err = *err;
     return outcome;
@@ -339,7 +368,8 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   }
   if (!c.positional.empty() && (!c.cols.empty() || !c.time_col.empty())) {
     outcome.status = 2;
-    outcome.err = "--cols picks fields of input lines; with NUMBERs on the command line there are none to pick";
+    outcome.err = std::string(c.cols.empty() ? "--time-col" : "--cols") +
+                  " picks fields of input lines; with NUMBERs on the command line there are none to pick";
     return outcome;
   }
   outcome.run = true;

@@ -315,12 +315,18 @@ int for_each_record(const Config& c, int in_fd, io::Output& out, Diagnostics& di
         arg_of.push_back(static_cast<int>(a));
       }
     }
+    for (std::size_t f = 0; f < fields.size(); ++f)
+      if (fields[f].text.empty() && !fields[f].quoted) {
+        diag.error(fmt::format("argument {}", arg_of[f] + 1), "two commas in a row: empty field, expected a number");
+        return 1;
+      }
     const bool timed = c.command == Command::Resample;
     const std::size_t size = static_cast<std::size_t>(c.from.size()) + (timed ? 1 : 0);
     if (fields.empty() || fields.size() % size != 0) {
       const std::string per = timed ? fmt::format("a time and {} numbers", size - 1) : fmt::format("{} numbers", size);
-      diag.error("arguments", fmt::format("{} takes {} per record, found {} number{}", c.from.name(), per, fields.size(),
-                                          fields.size() == 1 ? "" : "s"));
+      diag.error(fmt::format("argument {}", c.positional.size()),
+                 fmt::format("{} takes {} per record, found {} number{} in all (the last record is incomplete)",
+                             c.from.name(), per, fields.size(), fields.size() == 1 ? "" : "s"));
       return 2;
     }
     reader.set_columns(nullptr);

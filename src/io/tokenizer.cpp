@@ -64,8 +64,10 @@ TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::
           absorb = false;
           break;
         }
+        // On the command line only a delimiter right after another one ("1,,2") makes an
+        // empty field; one at the start or end of an argument ("1," "0," ...) is a separator.
+        if (need_field && (csv_empty_fields || seen_delimiter)) fields.push_back({std::string_view(p - 1, 0), false});
         seen_delimiter = true;
-        if (need_field && csv_empty_fields) fields.push_back({std::string_view(p - 1, 0), false});
         need_field = true;
         break;
       case Kind::Hash:
@@ -81,6 +83,7 @@ TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::
         need_field = false;
         absorb = false;
         after_space = false;
+        if (!csv_empty_fields) seen_delimiter = false;
         break;
       }
       case Kind::Quote: {
@@ -115,6 +118,7 @@ TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::
         need_field = false;
         absorb = false;
         after_space = false;
+        if (!csv_empty_fields) seen_delimiter = false;
         break;
       }
     }

@@ -27,7 +27,8 @@ struct TokenizeResult {
 
 // Appends the fields of `line` (no line end) to `fields`, after clearing it. Unquoted text of
 // quoted fields with "" inside goes to `scratch`, which must outlive the fields' use.
-// `csv_empty_fields` false (for command-line arguments) makes commas mere separators.
+// `csv_empty_fields` false (for command-line arguments) makes a comma at the start or end a mere
+// separator; only two in a row ("1,,2") enclose an empty field.
 TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::string& scratch,
                         bool csv_empty_fields = true);
 

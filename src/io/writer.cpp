@@ -384,7 +384,7 @@ class PrettyWriter final : public Writer {
                             forms[f + 1].sequence.axes == form.sequence.axes;
           std::string label = form.alias == core::EulerAlias::None ? "euler:" + form.sequence.name() : euler_key(form);
           if (pair) {
-            if (f == 0 || forms[f - 1].kind != FormKind::Euler)
+            if (pairs.empty() || pairs.back().row + 1 != rows.size())
               rows.emplace_back("euler" + deg, "intrinsic (rotating axes) | extrinsic (fixed axes)");
             EulerPair p;
             p.row = rows.size();
@@ -414,7 +414,7 @@ class PrettyWriter final : public Writer {
       for (const auto& p : pairs) {
         std::string line;
         for (int half = 0; half < 2; ++half) {
-          if (half) line += " |";
+          if (half) line += " | ";
           for (int k = 0; k < 3; ++k) {
             const std::string& c = p.cells[half * 3 + k];
             line += std::string(w[half * 3 + k] - c.size() + (k ? 2 : 0), ' ') + c;

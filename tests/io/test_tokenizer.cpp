@@ -41,8 +41,12 @@ TEST_SUITE("tokenizer") {
     CHECK(split(",a") == V{"", "a"});
     CHECK(split("a,") == V{"a", ""});
     CHECK(split("a, ,b") == V{"a", "", "b"});
-    // On the command line commas are only separators.
-    CHECK(split("1,,2,", false) == V{"1", "2"});
+    // On the command line a comma at either end is only a separator; two in a row still
+    // enclose an empty field.
+    CHECK(split("1,", false) == V{"1"});
+    CHECK(split(",1", false) == V{"1"});
+    CHECK(split("[1,0,0],[0,1,0]", false) == V{"1", "0", "0", "0", "1", "0"});
+    CHECK(split("1,,2,", false) == V{"1", "", "2"});
   }
 
   TEST_CASE("brackets are separators; pasted arrays work") {
