@@ -46,6 +46,28 @@ foreach(t rotconv_core rotconv_io rotconv_cli rotconv)
   target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
 endforeach()
 
+# Install in the standard places: the binary, the manual, and the three shells' completions.
+include(GNUInstallDirs)
+install(TARGETS rotconv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES man/rotconv.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES completions/rotconv.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME rotconv)
+install(FILES completions/_rotconv DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
+install(FILES completions/rotconv.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+
+# A Debian package: cpack -G DEB (dependencies from dpkg-shlibdeps).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME rotconv)
+set(CPACK_PACKAGE_CONTACT "rotconv developers <dev@rotconv.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "convert and interpolate 3D rotations")
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
+    "Converts 3D rotations between quaternions, the 24 Euler conventions, axis-angle, rotation\n vectors and 3x3 or 4x4 matrices, and interpolates between them (slerp, squad, Bezier,\n a C2 spline), as text, CSV or JSON.")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_STRIP_FILES ON)
+include(CPack)
+
 if(CMAKE_PROJECT_NAME STREQUAL PROJECT_NAME)
   include(CTest)
   if(BUILD_TESTING)
