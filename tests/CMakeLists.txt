@@ -28,5 +28,15 @@ foreach(dir ${case_dirs})
   if(IS_DIRECTORY ${dir})
     get_filename_component(name ${dir} NAME)
     add_test(NAME cli/${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE_DIR:rotconv> ${dir})
+    # The same case with the fast parsing and formatting routes turned off: the expected
+    # output must not change by a byte.
+    add_test(NAME cli-reference/${name}
+             COMMAND env ROTCONV_REFERENCE=1 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE_DIR:rotconv> ${dir})
   endif()
 endforeach()
+
+# Benchmark tools (tests/bench/run.sh): the floor program and the input generator.
+add_executable(rotconv_bench_floor bench/floor.cpp)
+target_compile_features(rotconv_bench_floor PRIVATE cxx_std_20)
+add_executable(rotconv_bench_generate bench/generate.cpp)
+target_link_libraries(rotconv_bench_generate PRIVATE rotconv_core)

@@ -91,7 +91,7 @@ bool is_number(std::string_view s) {
 }
 
 std::string number_text(double v, const io::NumberFormat& nf) {
-  char buf[40];
+  char buf[io::kNumberBuffer];
   return std::string(buf, io::format_number(buf, v, nf));
 }
 
@@ -299,9 +299,11 @@ class RecordReader {
 };
 
 // Where the records come from, and the loop over them. `each(fields, count, location, label)`
-// returns false to stop.
-template <class Each>
-int for_each_record(const Config& c, int in_fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Each each) {
+// returns false to stop. `fast(line, line_number)` is offered each line of a file first and
+// returns whether it dealt with it (it may only take lines it fully understands).
+template <class Each, class Fast>
+int for_each_record(const Config& c, int in_fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Each each,
+                    Fast fast) {
   std::vector<io::Field> fields;
   std::string scratch;
   if (!c.positional.empty()) {
@@ -354,6 +356,10 @@ int for_each_record(const Config& c, int in_fd, io::Output& out, Diagnostics& di
   bool first = true;
   std::string label;
   while (lines.next(line)) {
+    if (!first && fast(line, lines.line_number())) {
+      if (out.failed()) break;
+      continue;
+    }
     const auto tok = io::tokenize(line, fields, scratch);
     if (!tok.ok) {
       diag.error(fmt::format("line {}, field {}", lines.line_number(), tok.field), "a quoted field has no closing quote");
@@ -398,6 +404,8 @@ class Emitter {
     writer_ = io::make_writer(c.format, spec_, out_);
     numbers_.resize(spec_.forms.size());
   }
+
+  const std::vector<Form>& forms() const { return spec_.forms; }
 
   void set_field_names(std::vector<std::string> names) {
     if (!names_sent_) writer_->set_field_names(std::move(names));
@@ -470,9 +478,9 @@ int conclude(io::Output& out, Diagnostics& diag, int status) {
 }
 
 // A rotation from a parsed record, or a reported error.
-std::optional<core::Rotation> rotation_of(const Config& c, const Record& r, const RecordReader& reader,
-                                          const Location& where, Diagnostics& diag) {
-  auto rotation = core::rotation_from_numbers(c.from, r.numbers, c.policy);
+std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPolicy& policy, const Record& r,
+                                          const RecordReader& reader, const Location& where, Diagnostics& diag) {
+  auto rotation = core::rotation_from_numbers(c.from, r.numbers, policy);
   if (rotation) return *rotation;
   const core::Error& e = rotation.error();
   diag.error(e.number >= 0 ? where.field(reader.field_of_number(e.number)) : where.record(), e.message);
@@ -482,13 +490,18 @@ std::optional<core::Rotation> rotation_of(const Config& c, const Record& r, cons
 int run_convert(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   RecordReader reader(c, diag, false);
   Emitter emitter(c, out, diag, c.to, io::IndexKind::None);
+  core::InputPolicy policy = c.policy;
+  const core::Needs needs = core::needs(emitter.forms());
+  policy.need_quaternion = needs.quaternion;
+  policy.need_matrix = needs.matrix;
   Record record;
   const bool json = c.format == io::Format::Json || c.format == io::Format::Jsonl;
+  const bool fast_ok = c.cols.empty() && c.format != io::Format::Pretty && !io::reference_paths();
   int status = for_each_record(c, in_fd, out, diag, reader, [&](const io::Field* fields, std::size_t count,
                                                                 const Location& where, std::string_view label) {
     bool ok = reader.parse(fields, count, where, record);
     std::optional<core::Rotation> rotation;
-    if (ok) rotation = rotation_of(c, record, reader, where, diag);
+    if (ok) rotation = rotation_of(c, policy, record, reader, where, diag);
     ok = ok && rotation.has_value();
     if (ok && json) {
       for (std::size_t p = 0; p < record.passthrough.size(); ++p)
@@ -502,6 +515,15 @@ int run_convert(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
     if (!emitter.names_sent()) emitter.set_field_names(reader.field_names(record));
     if (emitter.emit(*rotation, record.passthrough, 0, label)) emitter.warn(where.record());
     return !out.failed();
+  }, [&](std::string_view line, long number) {
+    // The common case without the field bookkeeping: a line of exactly the form's numbers.
+    // Anything unusual, or any error, goes the general way, which says what is wrong.
+    if (!fast_ok || !io::simple_numbers(line, c.from.size(), record.numbers)) return false;
+    auto rotation = core::rotation_from_numbers(c.from, record.numbers, policy);
+    if (!rotation) return false;
+    if (!emitter.names_sent()) emitter.set_field_names({});
+    if (emitter.emit(*rotation, {}, 0, {})) emitter.warn(fmt::format("line {}", number));
+    return true;
   });
   if (status != 0) return status;
   if (!emitter.names_sent()) emitter.set_field_names(reader.header_passthrough_names());
@@ -520,7 +542,7 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   int status = for_each_record(c, in_fd, out, diag, reader, [&](const io::Field* fields, std::size_t count,
                                                                 const Location& where, std::string_view) {
     if (!reader.parse(fields, count, where, record)) return c.keep_going;
-    auto rotation = rotation_of(c, record, reader, where, diag);
+    auto rotation = rotation_of(c, c.policy, record, reader, where, diag);
     if (!rotation) return c.keep_going;
     if (timed && !times.empty() && !(record.time > times.back())) {
       diag.error(where.record(), fmt::format("time {} is not after the previous key's ({}, {}): times must increase",
@@ -532,7 +554,7 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     times.push_back(record.time);
     previous_where = where.record();
     return true;
-  });
+  }, [](std::string_view, long) { return false; });
   if (status != 0) return status;
   const char* command = timed ? "resample" : "interp";
   if (diag.errors() > 0 && !c.keep_going) return 1;

@@ -7,9 +7,11 @@ namespace rotconv::core {
 namespace {
 
 SinCos sincos_degrees(double degrees) {
-  // fmod is exact; so is subtracting the nearest multiple of 90 (the result is a multiple of
-  // the ulp of the reduced angle and no larger than it).
-  const double r = std::fmod(degrees, 360.0);
+  // Reduce to x in [-45, 45] and a quadrant, exactly. Below 1e15 the nearest multiple of 90 is
+  // exact and so is the subtraction (Sterbenz: both have the same sign and are within a factor
+  // 2 of each other, or the result is the angle itself); larger angles go through fmod, which
+  // is exact too, first.
+  const double r = std::fabs(degrees) < 1e15 ? degrees : std::fmod(degrees, 360.0);
   const double quadrant = std::nearbyint(r / 90.0);
   const double x = r - 90.0 * quadrant;  // in [-45, 45]
   double s = 0, c = 1;
@@ -30,7 +32,7 @@ SinCos sincos_degrees(double degrees) {
   }
   // quadrant is in -4..4; rotate (s, c) by quadrant * 90 degrees.
   // Adding 0.0 turns a -0 (from negating an exact 0) into +0.
-  switch (((static_cast<int>(quadrant) % 4) + 4) % 4) {
+  switch (static_cast<long long>(quadrant) & 3) {
     case 0: return {s + 0.0, c + 0.0};
     case 1: return {c + 0.0, -s + 0.0};
     case 2: return {-s + 0.0, -c + 0.0};

@@ -121,7 +121,7 @@ Result<Rotation> from_quaternion(const double* v, bool scalar_last, const InputP
       return Error{"quaternion norm is " + fmt_number(n) + ", not 1 (--strict, tolerance " +
                    fmt_number(policy.tolerance) + ")"};
   }
-  return Rotation{*q, to_matrix(*q), {0, 0, 0}};
+  return Rotation{*q, policy.need_matrix ? to_matrix(*q) : kIdentity3, {0, 0, 0}};
 }
 
 Result<Rotation> from_matrix(const Matrix3& m, const InputPolicy& policy) {
@@ -139,7 +139,7 @@ Result<Rotation> from_matrix(const Matrix3& m, const InputPolicy& policy) {
       return Error{"not a rotation matrix: max |R^T R - I| is " + fmt_number(err) + ", above the tolerance " +
                    fmt_number(policy.tolerance) + " (--orthonormalize uses the nearest rotation)"};
   }
-  return Rotation{to_quaternion(r), r, {0, 0, 0}};
+  return Rotation{policy.need_quaternion ? to_quaternion(r) : Quaternion{}, r, {0, 0, 0}};
 }
 
 }  // namespace
@@ -155,22 +155,30 @@ Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const 
       break;
     case FormKind::Euler: {
       const Angles3 a = {v[0], v[1], v[2]};
-      r = Rotation{quaternion_from_euler(form.sequence, a, unit), matrix_from_euler(form.sequence, a, unit), {0, 0, 0}};
+      Rotation e;
+      if (policy.need_quaternion) e.q = quaternion_from_euler(form.sequence, a, unit);
+      if (policy.need_matrix) e.m = matrix_from_euler(form.sequence, a, unit);
+      r = e;
       break;
     }
     case FormKind::AxisAngle: {
       const Vec3 axis = {v[0], v[1], v[2]};
-      const auto q = quaternion_from_axis_angle(axis, v[3], unit);
-      if (!q) return Error{"the axis is zero but the angle is not"};
+      if (norm(axis) == 0 && v[3] != 0) return Error{"the axis is zero but the angle is not"};
       if (policy.strict && std::fabs(norm(axis) - 1) > policy.tolerance)
         return Error{"axis length is " + fmt_number(norm(axis)) + ", not 1 (--strict, tolerance " +
                      fmt_number(policy.tolerance) + ")"};
-      r = Rotation{*q, *matrix_from_axis_angle(axis, v[3], unit), {0, 0, 0}};
+      Rotation e;
+      if (policy.need_quaternion) e.q = *quaternion_from_axis_angle(axis, v[3], unit);
+      if (policy.need_matrix) e.m = *matrix_from_axis_angle(axis, v[3], unit);
+      r = e;
       break;
     }
     case FormKind::RotationVector: {
       const Vec3 rv = {v[0], v[1], v[2]};
-      r = Rotation{quaternion_from_rotation_vector(rv, unit), matrix_from_rotation_vector(rv, unit), {0, 0, 0}};
+      Rotation e;
+      if (policy.need_quaternion) e.q = quaternion_from_rotation_vector(rv, unit);
+      if (policy.need_matrix) e.m = matrix_from_rotation_vector(rv, unit);
+      r = e;
       break;
     }
     case FormKind::Matrix:
@@ -198,6 +206,16 @@ Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const 
     for (double x : row) finite = finite && std::isfinite(x);
   if (!finite) return Error{"the numbers are too large to make a rotation"};
   return r;
+}
+
+Needs needs(const std::vector<Form>& forms) {
+  Needs n;
+  for (const Form& f : forms) {
+    const bool q = f.kind == FormKind::Quaternion || f.kind == FormKind::AxisAngle || f.kind == FormKind::RotationVector;
+    n.quaternion = n.quaternion || q;
+    n.matrix = n.matrix || !q;
+  }
+  return n;
 }
 
 FormMaker::FormMaker(std::vector<Form> forms, AngleUnit unit, bool continuity)

@@ -69,11 +69,23 @@ struct InputPolicy {
   bool strict = false;          // a quaternion (or axis) norm away from 1 is an error
   double tolerance = kDefaultTolerance;
   bool orthonormalize = false;  // replace a matrix by the nearest rotation
+  // Which parts of the Rotation the caller will use (see needs()); the others may be left as
+  // the identity, which saves the trigonometry of a route nobody takes.
+  bool need_quaternion = true;
+  bool need_matrix = true;
 };
 
 // The rotation written by `numbers` (form.size() of them). Errors name the offending number
 // (Error::number) or the record as a whole.
 Result<Rotation> rotation_from_numbers(const Form& form, const double* numbers, const InputPolicy& policy);
+
+// Whether writing these forms reads the rotation's quaternion (quat, axisangle, rotvec) and its
+// matrix (matrix, matrix4, Euler angles).
+struct Needs {
+  bool quaternion = false;
+  bool matrix = false;
+};
+Needs needs(const std::vector<Form>& forms);
 
 struct FormNumbers {
   std::array<double, 16> v{};

@@ -3,7 +3,9 @@
 #include <charconv>
 #include <clocale>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <locale.h>
 
 namespace rotconv::io {
@@ -31,9 +33,103 @@ bool overflows(std::string_view text) {
   return std::isinf(v);
 }
 
+// Powers of ten in long double: exact up to 10^27 where long double has a 64-bit significand.
+struct LongPowers {
+  long double p[28];
+  constexpr LongPowers() : p{} {
+    long double x = 1;
+    for (int i = 0; i < 28; ++i) {
+      p[i] = x;
+      x *= 10;
+    }
+  }
+};
+constexpr LongPowers kLongPowers;
+
+// The fast path of parse_number, for decimals of at most 19 significant digits and a decimal
+// exponent within 27 (nearly all real input): the digits as an integer, times or divided by an
+// exact power of ten in x87 extended precision (one rounding, to 64 bits), then rounded to a
+// double. Two roundings give the correctly rounded result unless the first lands exactly on a
+// midpoint between doubles, which is checked. Returns false where it does not apply (then
+// std::from_chars decides); true only for text that is wholly a number of parse_number's form.
+bool parse_fast(std::string_view text, double& value) {
+#if defined(__x86_64__) && __LDBL_MANT_DIG__ == 64
+  const char* s = text.data();
+  const char* const end = s + text.size();
+  bool negative = false;
+  if (s < end && (*s == '+' || *s == '-')) negative = *s++ == '-';
+  const char* const int_begin = s;
+  while (s < end && is_digit(*s)) ++s;
+  const char* const int_end = s;
+  const char* frac_begin = s;
+  const char* frac_end = s;
+  if (s < end && *s == '.') {
+    frac_begin = ++s;
+    while (s < end && is_digit(*s)) ++s;
+    frac_end = s;
+  }
+  if (int_begin == int_end && frac_begin == frac_end) return false;
+  int exponent = 0;
+  if (s < end && (*s == 'e' || *s == 'E')) {
+    ++s;
+    bool eneg = false;
+    if (s < end && (*s == '+' || *s == '-')) eneg = *s++ == '-';
+    if (s == end || !is_digit(*s)) return false;
+    int e = 0;
+    while (s < end && is_digit(*s)) {
+      if (e > 100000) return false;
+      e = e * 10 + (*s++ - '0');
+    }
+    exponent = eneg ? -e : e;
+  }
+  if (s != end) return false;
+  // The significant digits, at most 19 of them (so they fit a 64-bit integer exactly).
+  const char* q = int_begin;
+  while (q < int_end && *q == '0') ++q;
+  std::uint64_t mantissa = 0;
+  if (q == int_end) {  // no integer part: skip the fraction's leading zeros
+    const char* r = frac_begin;
+    while (r < frac_end && *r == '0') ++r;
+    if (frac_end - r > 19) return false;
+    exponent -= static_cast<int>(frac_end - frac_begin);
+    for (; r < frac_end; ++r) mantissa = mantissa * 10 + static_cast<unsigned>(*r - '0');
+  } else {
+    if ((int_end - q) + (frac_end - frac_begin) > 19) return false;
+    for (; q < int_end; ++q) mantissa = mantissa * 10 + static_cast<unsigned>(*q - '0');
+    for (const char* r = frac_begin; r < frac_end; ++r) mantissa = mantissa * 10 + static_cast<unsigned>(*r - '0');
+    exponent -= static_cast<int>(frac_end - frac_begin);
+  }
+  if (mantissa == 0) {
+    value = 0;
+    return true;
+  }
+  if (exponent < -27 || exponent > 27) return false;
+  const long double x = exponent >= 0 ? static_cast<long double>(mantissa) * kLongPowers.p[exponent]
+                                      : static_cast<long double>(mantissa) / kLongPowers.p[-exponent];
+  std::uint64_t significand;
+  std::memcpy(&significand, &x, sizeof significand);  // the low 8 bytes of the 80-bit format
+  if ((significand & 0x7ff) == 0x400) return false;     // on a midpoint: let from_chars decide
+  const double d = static_cast<double>(x);
+  value = negative ? -d : d;
+  return true;
+#else
+  (void)text;
+  (void)value;
+  return false;
+#endif
+}
+
 }  // namespace
 
 NumberError parse_number(std::string_view text, double& value) {
+  if (!reference_paths() && parse_fast(text, value)) {
+    value += 0.0;  // no -0 inside
+    return NumberError::None;
+  }
+  return parse_number_reference(text, value);
+}
+
+NumberError parse_number_reference(std::string_view text, double& value) {
   if (text.empty()) return NumberError::Empty;
   std::string_view body = text;
   if (body[0] == '+') {
@@ -93,7 +189,7 @@ std::string describe(NumberError error, std::string_view text) {
   return {};
 }
 
-char* format_number(char* p, double v, const NumberFormat& format) {
+char* format_number_reference(char* p, double v, const NumberFormat& format) {
   if (v == 0) {
     *p = '0';
     return p + 1;
@@ -101,6 +197,151 @@ char* format_number(char* p, double v, const NumberFormat& format) {
   const auto r = format.lossless ? std::to_chars(p, p + 32, v)
                                  : std::to_chars(p, p + 32, v, std::chars_format::general, format.precision);
   return r.ptr;
+}
+
+bool reference_paths() {
+  static const bool on = [] {
+    const char* e = std::getenv("ROTCONV_REFERENCE");
+    return e && e[0] == '1';
+  }();
+  return on;
+}
+
+namespace {
+
+// Powers of ten as double-double (hi + lo): exact for 10^0..10^27 (the long double
+// subtraction is exact there, and lo then rounds only its own last bit away).
+struct Powers {
+  double hi[28];
+  double lo[28];
+  Powers() {
+    long double x = 1;
+    for (int i = 0; i < 28; ++i) {
+      hi[i] = static_cast<double>(x);
+      lo[i] = static_cast<double>(x - static_cast<long double>(hi[i]));
+      x *= 10;
+    }
+  }
+};
+const Powers kPowers;
+
+constexpr double kDoublePowers[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+
+const char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// The rounding error of ph = a * b, exactly: a b - ph (Dekker's product with Veltkamp's split,
+// as portable as it gets: no FMA instruction needed).
+inline double product_error(double a, double b, double ph) {
+  constexpr double split = 134217729.0;  // 2^27 + 1
+  const double ta = split * a, tb = split * b;
+  const double ah = ta - (ta - a), al = a - ah;
+  const double bh = tb - (tb - b), bl = b - bh;
+  return ((ah * bh - ph) + ah * bl + al * bh) + al * bl;
+}
+
+// printf("%.*g", precision, v) for precision <= 15 and 1e-13 <= |v| < 1e15, v times a power of
+// ten in double-double arithmetic (error about 2^-100 of the product), rounded to `precision`
+// digits. Where the product is too near a rounding tie to decide (or is one), and outside those
+// ranges, it returns nullptr and the caller takes std::to_chars.
+char* format_general_fast(char* out, double v, int precision) {
+  const double a = std::fabs(v);
+  if (precision > 15 || !(a >= 1e-13 && a < 1e15)) return nullptr;
+  std::uint64_t bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  const int e2 = static_cast<int>(bits >> 52) - 1022;  // a = f 2^e2, f in [0.5, 1)
+  // floor((e2 - 1) log10 2), which is floor(log10 a) or one less (78913 / 2^18 ~ log10 2).
+  int k = ((e2 - 1) * 78913) >> 18;
+  const double low = kDoublePowers[precision - 1], high = kDoublePowers[precision];
+  // Scale by 10^p so that the rounded product has `precision` digits; if the estimate of k
+  // was one off, the rounded product says so and the next attempt corrects it.
+  double r = 0;
+  for (int attempt = 0;; ++attempt) {
+    const int p = precision - 1 - k;
+    if (p < 0 || p > 27 || attempt == 3) return nullptr;
+    const double hi = kPowers.hi[p];
+    const double ph = a * hi;
+    const double pl = product_error(a, hi, ph) + a * kPowers.lo[p];  // a 10^p = ph + pl
+    // ph < 1e15 + 1 is an integer plus a fraction that doubles carry exactly; adding and
+    // taking away 2^52 rounds it to the nearest integer (no libm call).
+    r = (ph + 0x1p52) - 0x1p52;
+    const double frac = (ph - r) + pl;
+    if (std::fabs(std::fabs(frac) - 0.5) < 1e-6) return nullptr;  // too near a tie to tell
+    if (frac > 0.5) r += 1;
+    if (frac < -0.5) r -= 1;
+    if (r >= high) {
+      ++k;
+    } else if (r < low) {
+      --k;
+    } else {
+      break;
+    }
+  }
+  // The digits, as 16 with leading zeros: two 8-digit halves, each four pairs. (The array is
+  // longer so that the block copies below never read past it.)
+  char d[40] = {};
+  const auto digits = static_cast<std::uint64_t>(r);
+  const auto upper = static_cast<std::uint32_t>(digits / 100000000), lower = static_cast<std::uint32_t>(digits % 100000000);
+  for (int half = 0; half < 2; ++half) {
+    const std::uint32_t x = half ? lower : upper;
+    const std::uint32_t a4 = x / 10000, b4 = x % 10000;
+    char* q = d + 8 * half;
+    std::memcpy(q, kDigitPairs + 2 * (a4 / 100), 2);
+    std::memcpy(q + 2, kDigitPairs + 2 * (a4 % 100), 2);
+    std::memcpy(q + 4, kDigitPairs + 2 * (b4 / 100), 2);
+    std::memcpy(q + 6, kDigitPairs + 2 * (b4 % 100), 2);
+  }
+  const char* first = d + 16 - precision;
+  int n = precision;
+  while (n > 1 && first[n - 1] == '0') --n;
+  // Copies are of whole 16-byte blocks (the caller's buffer has the room); only n count.
+  char* p = out;
+  if (v < 0) *p++ = '-';
+  if (k < -4 || k >= precision) {
+    *p = first[0];
+    if (n > 1) {
+      p[1] = '.';
+      std::memcpy(p + 2, first + 1, 15);
+      p += n + 1;
+    } else {
+      p += 1;
+    }
+    *p++ = 'e';
+    *p++ = k < 0 ? '-' : '+';
+    const int x = k < 0 ? -k : k;
+    *p++ = kDigitPairs[2 * x];
+    *p++ = kDigitPairs[2 * x + 1];
+  } else if (k >= 0) {
+    // k + 1 digits before the point (zeros where the digits ran out), the rest after it.
+    std::memcpy(p, first, 16);
+    for (int i = n; i <= k; ++i) p[i] = '0';
+    p += k + 1;
+    if (n > k + 1) {
+      *p = '.';
+      std::memcpy(p + 1, first + k + 1, 16);
+      p += n - k;
+    }
+  } else {
+    std::memcpy(p, "0.00000", 8);  // k >= -4: at most three zeros after the point
+    p += 1 - k;
+    std::memcpy(p, first, 16);
+    p += n;
+  }
+  return p;
+}
+
+}  // namespace
+
+char* format_number(char* p, double v, const NumberFormat& format) {
+  if (v == 0) {
+    *p = '0';
+    return p + 1;
+  }
+  if (!format.lossless && !reference_paths())
+    if (char* end = format_general_fast(p, v, format.precision)) return end;
+  return format_number_reference(p, v, format);
 }
 
 }  // namespace rotconv::io

@@ -7,6 +7,7 @@
 // any decimal is rounded to the nearest double.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -15,6 +16,10 @@ namespace rotconv::io {
 enum class NumberError { None, Empty, NotANumber, NotFinite, OutOfRange };
 
 NumberError parse_number(std::string_view text, double& value);
+
+// The same through std::from_chars alone (parse_number takes a faster route for most input);
+// for the tests that compare the two.
+NumberError parse_number_reference(std::string_view text, double& value);
 
 // "'abc' is not a number", "empty field, expected a number", ... (the token quoted by quote()).
 std::string describe(NumberError error, std::string_view text);
@@ -28,7 +33,20 @@ struct NumberFormat {
   bool lossless = false;  // shortest text that reads back to the same double
 };
 
-// Writes v at p (at most 32 characters) and returns the end. Never writes -0.
+// Room format_number needs at p: the text is at most 24 characters, and the fast route stores
+// digits in 16-byte blocks that may reach past the text's end.
+inline constexpr std::size_t kNumberBuffer = 48;
+
+// Writes v at p (kNumberBuffer bytes of room) and returns the end. Never writes -0. Byte for byte
+// what std::to_chars writes (general format at the precision, or shortest when lossless), by a
+// faster route for the common cases.
 char* format_number(char* p, double v, const NumberFormat& format);
+
+// The same through std::to_chars alone: the reference the fast route is tested against.
+char* format_number_reference(char* p, double v, const NumberFormat& format);
+
+// Whether the reference routes are forced (the environment variable ROTCONV_REFERENCE=1), so
+// that tests can compare whole outputs of both.
+bool reference_paths();
 
 }  // namespace rotconv::io

@@ -1,5 +1,7 @@
 #include "io/tokenizer.hpp"
 
+#include "io/number.hpp"
+
 namespace rotconv::io {
 
 namespace {
@@ -32,6 +34,28 @@ inline Kind kind(char c) { return kKinds.k[static_cast<unsigned char>(c)]; }
 inline bool ends_field(Kind k) { return k == Kind::Space || k == Kind::Open || k == Kind::Close || k == Kind::Delimiter; }
 
 }  // namespace
+
+bool simple_numbers(std::string_view line, int n, double* out) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  for (int k = 0; k < n; ++k) {
+    while (p < end && (*p == ' ' || *p == '\t')) ++p;
+    if (k > 0 && p < end && (*p == ',' || *p == ';')) {
+      ++p;
+      while (p < end && (*p == ' ' || *p == '\t')) ++p;
+    }
+    const char* start = p;
+    while (p < end && kind(*p) == Kind::Text) ++p;
+    if (p == start) return false;
+    if (parse_number(std::string_view(start, static_cast<std::size_t>(p - start)), out[k]) != NumberError::None)
+      return false;
+    // The field must end at white space, a delimiter or the line's end (not a bracket, quote
+    // or '#').
+    if (p < end && !(*p == ' ' || *p == '\t' || ((*p == ',' || *p == ';') && k + 1 < n))) return false;
+  }
+  while (p < end && (*p == ' ' || *p == '\t')) ++p;
+  return p == end;
+}
 
 TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::string& scratch,
                         bool csv_empty_fields) {

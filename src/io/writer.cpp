@@ -12,7 +12,7 @@ using core::FormNumbers;
 namespace {
 
 // Room for one number (format_number writes at most 32) and a separator.
-constexpr std::size_t kNumberRoom = 40;
+constexpr std::size_t kNumberRoom = kNumberBuffer;
 
 const char* unit_name(core::AngleUnit unit) { return unit == core::AngleUnit::Degrees ? "deg" : "rad"; }
 
@@ -23,7 +23,7 @@ std::string euler_key(const Form& f) {
 }
 
 std::string format_one(double v, const NumberFormat& nf) {
-  char buf[40];
+  char buf[kNumberBuffer];
   return std::string(buf, format_number(buf, v, nf));
 }
 

@@ -3,6 +3,9 @@
 
 #include <clocale>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
 #include <string>
 
 #include "io/number.hpp"
@@ -19,7 +22,7 @@ NumberError parse(const char* s, double* out = nullptr) {
 }
 
 std::string fmt(double v, int precision = 15, bool lossless = false) {
-  char buf[40];
+  char buf[kNumberBuffer];
   return std::string(buf, format_number(buf, v, {precision, lossless}));
 }
 
@@ -100,5 +103,100 @@ TEST_SUITE("number") {
     CHECK(fmt(0.1 + 0.2, 15, true) == "0.30000000000000004");
     CHECK(fmt(0.5, 15, true) == "0.5");
     CHECK(fmt(-0.0, 15, true) == "0");
+  }
+}
+
+TEST_SUITE("number") {
+  TEST_CASE("the fast formatter writes exactly what std::to_chars writes") {
+    std::mt19937_64 rng(99);
+    std::uniform_real_distribution<double> mant(1, 10);
+    std::uniform_int_distribution<int> expo(-40, 40);
+    std::uniform_int_distribution<std::uint64_t> bits;
+    long compared = 0, differ = 0;
+    auto compare = [&](double v) {
+      for (int precision = 1; precision <= 17; ++precision) {
+        char a[kNumberBuffer], b[kNumberBuffer];
+        const NumberFormat nf{precision, false};
+        const std::string fast(a, format_number(a, v, nf));
+        const std::string ref(b, format_number_reference(b, v, nf));
+        ++compared;
+        if (fast != ref) {
+          ++differ;
+          if (differ < 10) FAIL_CHECK(fast << " != " << ref << " (precision " << precision << ")");
+        }
+      }
+    };
+    for (int n = 0; n < 200000; ++n) {
+      const double v = mant(rng) * std::pow(10.0, expo(rng));
+      compare(n % 2 ? v : -v);
+    }
+    for (int n = 0; n < 100000; ++n) {  // any bit pattern that is a finite double
+      std::uint64_t b = bits(rng);
+      double v;
+      std::memcpy(&v, &b, sizeof v);
+      if (std::isfinite(v)) compare(v);
+    }
+    // Powers of ten, values next to them, ties in decimal, integers, the usual suspects.
+    for (int e = -30; e <= 30; ++e) {
+      const double p = std::pow(10.0, e);
+      for (double v : {p, std::nextafter(p, 0.0), std::nextafter(p, 1e300), 9.5 * p, 0.5 * p, 2.5 * p, 9.99999999999999949 * p})
+        compare(v);
+    }
+    for (double v : {0.125, 0.375, 2.5, 0.5, 1.5, 1234567890123455.0, 0.707106781186547524, 6.123233995736766e-17,
+                     5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, 90.0, 1e15, 1e16, 999999999999999.5})
+      compare(v);
+    CHECK(differ == 0);
+    MESSAGE(compared << " formattings compared");
+  }
+}
+
+TEST_SUITE("number") {
+  TEST_CASE("the fast parser reads exactly what std::from_chars reads") {
+    std::mt19937_64 rng(7);
+    std::uniform_int_distribution<int> ndigits(1, 24), expo(-45, 45), point(0, 30), coin(0, 3), digit(0, 9);
+    long compared = 0, differ = 0;
+    for (int n = 0; n < 300000; ++n) {
+      std::string s;
+      if (coin(rng) == 0) s += '-';
+      else if (coin(rng) == 0) s += '+';
+      const int nd = ndigits(rng), at = point(rng);
+      for (int i = 0; i < nd; ++i) {
+        if (i == at) s += '.';
+        s += static_cast<char>('0' + (i == 0 && coin(rng) ? 1 + digit(rng) % 9 : digit(rng)));
+      }
+      if (at == nd) s += '.';
+      if (coin(rng) != 0) s += (coin(rng) ? "e" : "E") + std::to_string(expo(rng));
+      double a = -1, b = -2;
+      const NumberError ea = parse_number(s, a), eb = parse_number_reference(s, b);
+      ++compared;
+      std::uint64_t ba, bb;
+      std::memcpy(&ba, &a, 8);
+      std::memcpy(&bb, &b, 8);
+      if (ea != eb || (ea == NumberError::None && ba != bb)) {
+        ++differ;
+        if (differ < 10) FAIL_CHECK(s << ": " << a << " vs " << b);
+      }
+    }
+    // Every double printed with 17 digits (and 15, 16) reads back to itself both ways.
+    std::uniform_int_distribution<std::uint64_t> bits;
+    for (int n = 0; n < 200000; ++n) {
+      std::uint64_t bv = bits(rng);
+      double v;
+      std::memcpy(&v, &bv, 8);
+      if (!std::isfinite(v)) continue;
+      for (int digits : {15, 16, 17}) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+        double a = -1, b = -2;
+        const NumberError ea = parse_number(buf, a), eb = parse_number_reference(buf, b);
+        ++compared;
+        if (ea != eb || (ea == NumberError::None && std::memcmp(&a, &b, 8) != 0)) {
+          ++differ;
+          if (differ < 10) FAIL_CHECK(buf);
+        }
+      }
+    }
+    CHECK(differ == 0);
+    MESSAGE(compared << " parses compared");
   }
 }
