@@ -107,10 +107,25 @@ Vec3 log(const Quaternion& q) { return scaled(to_rotation_vector(q), 0.5); }
 
 Quaternion exp(const Vec3& v) { return from_rotvec(scaled(v, 2.0)); }
 
+Arc::Arc(const Quaternion& a, const Quaternion& b) : from(a) {
+  const Quaternion r = conjugate(a) * b;
+  const double s = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
+  if (s > 0) {
+    half_angle = std::atan2(s, r.w);
+    axis = {r.x / s, r.y / s, r.z / s};
+  }
+}
+
+Quaternion Arc::at(double u) const {
+  const double h = u * half_angle;
+  const double c = std::cos(h), s = std::sin(h);
+  return from * Quaternion{c, axis[0] * s, axis[1] * s, axis[2] * s};
+}
+
 Quaternion slerp(const Quaternion& a, const Quaternion& b, double u) {
   if (u == 0) return a;
   if (u == 1) return b;
-  return a * exp(scaled(log(conjugate(a) * b), u));
+  return Arc(a, b).at(u);
 }
 
 Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> times, Method method, bool long_way)
@@ -119,6 +134,8 @@ Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> tim
     const double d = dot(keys_[i - 1], keys_[i]);
     if (long_way ? d > 0 : d < 0) keys_[i] = -keys_[i];
   }
+  if (method_ == Method::Slerp || method_ == Method::Squad)
+    for (std::size_t i = 0; i + 1 < keys_.size(); ++i) arcs_.emplace_back(keys_[i], keys_[i + 1]);
   if (method_ == Method::Squad) prepare_squad();
   if (method_ == Method::Bezier) prepare_bezier();
   if (method_ == Method::Cubic) prepare_cubic();
@@ -134,6 +151,7 @@ void Interpolator::prepare_squad() {
     const Vec3 x = scaled(sub(scaled(before, h1), scaled(after, h0)), 1 / (2 * (h0 + h1)));
     inner_[i] = keys_[i] * exp(x);
   }
+  for (std::size_t i = 0; i + 1 < n; ++i) inner_arcs_.emplace_back(inner_[i], inner_[i + 1]);
 }
 
 void Interpolator::prepare_bezier() {
@@ -144,6 +162,7 @@ void Interpolator::prepare_bezier() {
   if (n == 2) {
     control_a_[0] = slerp(keys_[0], keys_[1], 1.0 / 3);
     control_b_[0] = slerp(keys_[0], keys_[1], 2.0 / 3);
+    make_bezier_arcs();
     return;
   }
   auto doubled = [](const Quaternion& p, const Quaternion& q) {  // reflect p through q
@@ -164,6 +183,13 @@ void Interpolator::prepare_bezier() {
   // Natural ends: the end control point halfway to the neighbouring one.
   control_a_[0] = slerp(keys_[0], control_b_[0], 0.5);
   control_b_[segments - 1] = slerp(keys_[n - 1], control_a_[segments - 1], 0.5);
+  make_bezier_arcs();
+}
+
+void Interpolator::make_bezier_arcs() {
+  for (std::size_t i = 0; i + 1 < keys_.size(); ++i)
+    bezier_arcs_.push_back({Arc(keys_[i], control_a_[i]), Arc(control_a_[i], control_b_[i]),
+                            Arc(control_b_[i], keys_[i + 1])});
 }
 
 void Interpolator::prepare_cubic() {
@@ -263,7 +289,7 @@ Quaternion Interpolator::at(double t, long* key) const {
   const Quaternion& a = keys_[i];
   const Quaternion& b = keys_[i + 1];
   switch (method_) {
-    case Method::Slerp: return slerp(a, b, u);
+    case Method::Slerp: return arcs_[i].at(u);
     case Method::Nlerp: {
       const Quaternion m{(1 - u) * a.w + u * b.w, (1 - u) * a.x + u * b.x, (1 - u) * a.y + u * b.y,
                          (1 - u) * a.z + u * b.z};
@@ -272,11 +298,11 @@ Quaternion Interpolator::at(double t, long* key) const {
       return slerp(a, b, u);
     }
     case Method::Squad:
-      return slerp(slerp(a, b, u), slerp(inner_[i], inner_[i + 1], u), 2 * u * (1 - u));
+      return slerp(arcs_[i].at(u), inner_arcs_[i].at(u), 2 * u * (1 - u));
     case Method::Bezier: {
-      const Quaternion& ca = control_a_[i];
-      const Quaternion& cb = control_b_[i];
-      const Quaternion p01 = slerp(a, ca, u), p12 = slerp(ca, cb, u), p23 = slerp(cb, b, u);
+      // de Casteljau: the first level's arcs are fixed per segment; the rest depend on u.
+      const auto& arcs = bezier_arcs_[i];
+      const Quaternion p01 = arcs[0].at(u), p12 = arcs[1].at(u), p23 = arcs[2].at(u);
       return slerp(slerp(p01, p12, u), slerp(p12, p23, u), u);
     }
     case Method::Cubic: {

@@ -49,6 +49,19 @@ Quaternion exp(const Vec3& half_angle_vector);
 // The great-arc interpolation from a (u = 0) to b (u = 1), as given (no sign flip).
 Quaternion slerp(const Quaternion& a, const Quaternion& b, double u);
 
+// A great arc, prepared once so that each point on it costs one sincos and one product:
+// a^-1 b = (cos h, n sin h) with h = atan2(|v|, w) (accurate near 0 and near pi alike), and
+// slerp(a, b, u) = a (cos uh, n sin uh).
+struct Arc {
+  Quaternion from;
+  Vec3 axis{0, 0, 0};
+  double half_angle = 0;
+
+  Arc() = default;
+  Arc(const Quaternion& a, const Quaternion& b);
+  Quaternion at(double u) const;
+};
+
 class Interpolator {
  public:
   // keys: unit quaternions; times strictly increasing; at least two keys.
@@ -65,10 +78,14 @@ class Interpolator {
   void prepare_squad();
   void prepare_bezier();
   void prepare_cubic();
+  void make_bezier_arcs();
 
   std::vector<Quaternion> keys_;  // with the signs chosen
   std::vector<double> times_;
   Method method_;
+  std::vector<Arc> arcs_;         // key i to key i+1 (slerp, squad)
+  std::vector<Arc> inner_arcs_;   // squad: s_i to s_i+1
+  std::vector<std::array<Arc, 3>> bezier_arcs_;  // key, a, b, next key
   // squad: inner points; bezier: the two control points of each segment.
   std::vector<Quaternion> inner_;
   std::vector<Quaternion> control_a_, control_b_;
