@@ -5,6 +5,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(ROTCONV_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(ROTCONV_WERROR "Treat compiler warnings as errors" OFF)
+if(ROTCONV_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
@@ -43,7 +49,10 @@ add_executable(rotconv src/cli/main.cpp)
 target_link_libraries(rotconv PRIVATE rotconv_cli)
 
 foreach(t rotconv_core rotconv_io rotconv_cli rotconv)
-  target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
+  target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Wno-sign-conversion -Wshadow)
+  if(ROTCONV_WERROR)
+    target_compile_options(${t} PRIVATE -Werror)
+  endif()
 endforeach()
 
 # Install in the standard places: the binary, the manual, and the three shells' completions.
@@ -53,6 +62,9 @@ install(FILES man/rotconv.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES completions/rotconv.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME rotconv)
 install(FILES completions/_rotconv DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
+# Debian's zsh reads /usr/local/share/zsh/site-functions but, under /usr, vendor-completions:
+# the file goes there too, so the .deb (prefix /usr) works.
+install(FILES completions/_rotconv DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
 install(FILES completions/rotconv.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
 
 # A Debian package: cpack -G DEB (dependencies from dpkg-shlibdeps).
@@ -72,5 +84,8 @@ if(CMAKE_PROJECT_NAME STREQUAL PROJECT_NAME)
   include(CTest)
   if(BUILD_TESTING)
     add_subdirectory(tests)
+  endif()
+  if(ROTCONV_FUZZ)
+    add_subdirectory(tests/fuzz)
   endif()
 endif()

@@ -40,6 +40,10 @@ struct Config {
   double step = 0;             // --fps (as a rate) or --dt
   std::vector<double> at;      // --at, --times
   bool clamp = false;
+
+  // Not an option: the most samples interp and resample write (negative: no limit). The fuzz
+  // targets set it, so that an input asking for 10^12 samples does not look like a hang.
+  long sample_limit = -1;
 };
 
 }  // namespace rotconv::cli

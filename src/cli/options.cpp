@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "core/form.hpp"
 #include "core/tolerances.hpp"
 #include "io/number.hpp"
 
@@ -18,9 +19,10 @@ const char* const kTopHelp =
     "\n"
     "Usage:\n"
     "  rotconv [convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]\n"
-    "  rotconv interp    -f FORM [-t FORMS] (--steps N | --at U,...) [--method M] [NUMBER...]\n"
-    "  rotconv resample  -f FORM [-t FORMS] (--fps F | --dt S | --count N | --times T,...) [NUMBER...]\n"
-    "  rotconv --help | --version\n"
+    "  rotconv interp    -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M] [NUMBER...]\n"
+    "  rotconv resample  -f FORM [-t FORM[,FORM...]] (--fps F | --dt S | --count N | --times T[,T...])\n"
+    "                    [--method M] [NUMBER...]\n"
+    "  rotconv --help | --version | --list-forms\n"
     "\n"
     "Commands:\n"
     "  convert   convert each record (the default command)\n"
@@ -29,7 +31,8 @@ const char* const kTopHelp =
     "\n"
     "Forms: quat (w x y z), quat:xyzw, euler:SEQ (SEQ of x y z; upper case intrinsic, lower case\n"
     "extrinsic; e.g. euler:ZYX), rpy, ypr, axisangle, rotvec, matrix, matrix:col, matrix4,\n"
-    "matrix4:col. Angles are in degrees unless --units rad.\n"
+    "matrix4:col ('rotconv --list-forms' lists every spelling). Angles are in degrees unless\n"
+    "--units rad.\n"
     "\n"
     "Records come from the NUMBERs, or else one per line from -i FILE or standard input.\n"
     "\n"
@@ -92,7 +95,8 @@ void add_common(CLI::App* app, Raw& raw, bool sequence) {
          "LIST");
   option(app, "--format", raw.format, "Output format: text, pretty, csv, json, jsonl", "FMT");
   app->add_flag("--no-header", raw.no_header, "Omit the CSV header row");
-  option(app, "--units", raw.units, "Angle unit of input and output: deg (default) or rad", "UNIT");
+  option(app, "--units", raw.units, "Angle unit of input and output: deg (default) or rad (or degrees, radians)",
+         "UNIT");
   option(app, "--in-units", raw.in_units, "Angle unit of the input alone", "UNIT");
   option(app, "--out-units", raw.out_units, "Angle unit of the output alone", "UNIT");
   option(app, "--precision", raw.precision, "Significant digits of output numbers, 1 to 17 (default 15)", "N");
@@ -284,7 +288,9 @@ std::optional<std::string> build(const Raw& raw, Config& c) {
 
 ParseOutcome parse_command_line(int argc, const char* const* argv) {
   ParseOutcome outcome;
-  std::vector<const char*> args(argv, argv + argc);
+  std::vector<const char*> args;
+  args.reserve(static_cast<std::size_t>(argc) + 1);
+  for (int i = 0; i < argc; ++i) args.push_back(argv[i]);
   if (args.size() < 2) {
     outcome.status = 2;
     outcome.err = "no arguments: try 'rotconv -f euler:ZYX -t quat 90 0 0', or see 'rotconv --help'";
@@ -299,6 +305,10 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     outcome.out = fmt::format("rotconv {}\n", ROTCONV_VERSION);
     return outcome;
   }
+  if (first == "--list-forms") {
+    for (const std::string& f : core::form_spellings()) outcome.out += f + "\n";
+    return outcome;
+  }
   // `convert` is the default command: insert it unless a command comes first.
   if (!is_subcommand(first)) {
     if (!first.starts_with('-') && !looks_numeric(first)) {
@@ -306,7 +316,10 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
       outcome.err = fmt::format("unknown command '{}' (commands: convert, interp, resample)", first);
       return outcome;
     }
-    args.insert(args.begin() + 1, "convert");
+    static const char* const kConvert = "convert";
+    args.push_back(nullptr);
+    for (std::size_t i = args.size() - 1; i > 1; --i) args[i] = args[i - 1];
+    args[1] = kConvert;
   }
   // Everything after "--" is a NUMBER, whatever it looks like; CLI11 does not see it.
   std::vector<std::string> after_dashes;
@@ -334,8 +347,21 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   try {
     app.parse(static_cast<int>(args.size()), args.data());
   } catch (const CLI::CallForHelp&) {
-    for (CLI::App* sub : {convert, interp, resample})
-      if (sub->parsed()) outcome.out = sub->help();
+    // CLI11's usage line knows nothing of NUMBERs or the required choices: ours replaces it.
+    const std::pair<CLI::App*, const char*> usages[] = {
+        {convert, "Usage: rotconv [convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]"},
+        {interp, "Usage: rotconv interp -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M]\n"
+                 "                      [options] [NUMBER...]"},
+        {resample, "Usage: rotconv resample -f FORM [-t FORM[,FORM...]]\n"
+                   "                        (--fps F | --dt S | --count N | --times T[,T...]) [--method M]\n"
+                   "                        [options] [NUMBER...]"}};
+    for (const auto& [sub, usage] : usages) {
+      if (!sub->parsed()) continue;
+      std::string text = sub->help("rotconv");
+      const std::size_t line_end = text.find('\n', text.find("Usage:"));
+      if (line_end != std::string::npos) text.replace(text.find("Usage:"), line_end - text.find("Usage:"), usage);
+      outcome.out = text;
+    }
     return outcome;
   } catch (const CLI::ParseError& e) {
     outcome.status = 2;

@@ -590,6 +590,7 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
 
   long sample = 0;
   auto write = [&](double t) {
+    if (c.sample_limit >= 0 && sample >= c.sample_limit) return false;
     long key = -1;
     const core::Quaternion q = interpolator.at(std::clamp(t, t0, t1), &key);  // --clamp: the end keys
     // At a key's own time the key is written exactly as it was read.

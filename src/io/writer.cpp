@@ -395,7 +395,9 @@ class PrettyWriter final : public Writer {
             p.locked[0] = r.numbers[f].gimbal_lock;
             p.locked[1] = r.numbers[f + 1].gimbal_lock;
             pairs.push_back(p);
-            rows.emplace_back("  " + form.sequence.name() + " | " + forms[f + 1].sequence.name(), "");
+            std::string pair_label = "  ";
+            pair_label.append(form.sequence.name()).append(" | ").append(forms[f + 1].sequence.name());
+            rows.emplace_back(std::move(pair_label), "");
             ++f;
           } else {
             rows.emplace_back(label + deg, join(v, 3) + (r.numbers[f].gimbal_lock ? "  (gimbal lock: third angle 0)" : ""));
@@ -487,7 +489,8 @@ std::vector<std::string> column_names(const Form& f) {
       for (int a = 0; a < n; ++a)
         for (int b = 0; b < n; ++b) {
           const int row = f.column_major ? b : a, col = f.column_major ? a : b;
-          names.push_back("m" + std::to_string(row) + std::to_string(col));
+          const char name[] = {'m', static_cast<char>('0' + row), static_cast<char>('0' + col)};
+          names.emplace_back(name, 3);
         }
       return names;
     }

@@ -149,9 +149,9 @@ TEST_SUITE("roundtrip") {
           }
         }
       }
-    for (const auto& [pair, err] : worst) {
-      INFO(pair);
-      CHECK(err < 2e-15);
+    for (const auto& entry : worst) {
+      INFO(entry.first);
+      CHECK(entry.second < 2e-15);
     }
     MESSAGE("worst round-trip rotation error: " << worst_all << " at " << worst_where);
   }

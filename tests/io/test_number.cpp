@@ -165,7 +165,10 @@ TEST_SUITE("number") {
         s += static_cast<char>('0' + (i == 0 && coin(rng) ? 1 + digit(rng) % 9 : digit(rng)));
       }
       if (at == nd) s += '.';
-      if (coin(rng) != 0) s += (coin(rng) ? "e" : "E") + std::to_string(expo(rng));
+      if (coin(rng) != 0) {
+        s += coin(rng) ? 'e' : 'E';
+        s.append(std::to_string(expo(rng)));
+      }
       double a = -1, b = -2;
       const NumberError ea = parse_number(s, a), eb = parse_number_reference(s, b);
       ++compared;

@@ -1,0 +1,149 @@
+# bash completion for rotconv                                  -*- shell-script -*-
+#
+# Install as /usr/share/bash-completion/completions/rotconv (or source it from ~/.bashrc).
+# Works with bash-completion (it uses _init_completion and _filedir when they are defined)
+# and without it (it then reads the command line from COMP_LINE and COMP_POINT).
+#
+# tests/docs checks that the options here are those of `rotconv ... --help` and that the forms
+# are those of core::form_spellings() (src/core/form.cpp).
+
+_rotconv_forms="quat quat:wxyz quat:xyzw rpy ypr axisangle rotvec matrix matrix:row matrix:col
+matrix4 matrix4:row matrix4:col
+euler:XYZ euler:xyz euler:XZY euler:xzy euler:YXZ euler:yxz euler:YZX euler:yzx
+euler:ZXY euler:zxy euler:ZYX euler:zyx euler:XYX euler:xyx euler:XZX euler:xzx
+euler:YXY euler:yxy euler:YZY euler:yzy euler:ZXZ euler:zxz euler:ZYZ euler:zyz
+euler:rxyz euler:sxyz euler:rxzy euler:sxzy euler:ryxz euler:syxz euler:ryzx euler:syzx
+euler:rzxy euler:szxy euler:rzyx euler:szyx euler:rxyx euler:sxyx euler:rxzx euler:sxzx
+euler:ryxy euler:syxy euler:ryzy euler:syzy euler:rzxz euler:szxz euler:rzyz euler:szyz"
+
+# Options of every command (convert, interp, resample), then those of interp and resample.
+_rotconv_common_options="-f --from -t --to -i --input --cols --format --no-header --units
+--in-units --out-units --precision --lossless --unwrap --no-unwrap -q --quiet --keep-going
+--strict --tolerance --orthonormalize -h --help"
+_rotconv_interp_options="--method --long-way --steps --at"
+_rotconv_resample_options="--method --long-way --fps --dt --count --times --clamp --time-col"
+
+# Removes from each COMPREPLY entry the part of the word that readline treats as a separate
+# word (up to the last character of COMP_WORDBREAKS, such as ':' in euler:ZYX or '=' in
+# --format=csv), since readline replaces only what follows it.
+_rotconv_trim_wordbreaks()
+{
+    local word=$1 i prefix=""
+    for ((i = ${#word} - 1; i >= 0; i--)); do
+        if [[ ${COMP_WORDBREAKS-} == *"${word:i:1}"* ]]; then
+            prefix=${word:0:i+1}
+            break
+        fi
+    done
+    [[ -n $prefix ]] || return 0
+    for i in "${!COMPREPLY[@]}"; do
+        COMPREPLY[i]=${COMPREPLY[i]#"$prefix"}
+    done
+}
+
+_rotconv()
+{
+    local cur prev words cword
+    if declare -F _init_completion >/dev/null 2>&1; then
+        # ':' (euler:ZYX) and '=' (--format=csv) stay inside the word.
+        _init_completion -n := || return
+    else
+        COMPREPLY=()
+        if [[ -n ${COMP_LINE-} ]]; then
+            local line=${COMP_LINE:0:${COMP_POINT:-${#COMP_LINE}}}
+            read -r -a words <<<"$line"
+            [[ -z $line || $line == *[[:space:]] ]] && words+=("")
+            cword=$((${#words[@]} - 1))
+        else
+            words=("${COMP_WORDS[@]}")
+            cword=$COMP_CWORD
+        fi
+        cur=${words[cword]-}
+        prev=""
+        ((cword > 0)) && prev=${words[cword - 1]}
+    fi
+
+    # After "--" every argument is a NUMBER.
+    local i
+    for ((i = 1; i < cword; i++)); do
+        [[ ${words[i]} == -- ]] && return
+    done
+
+    # The command: the first argument if it names one, else convert (the default).
+    local command=convert
+    case ${words[1]-} in
+        convert | interp | resample) ((cword > 1)) && command=${words[1]} ;;
+    esac
+
+    # --option=value: complete the value, keeping "--option=" in front.
+    local value_prefix=""
+    if [[ $cur == --*=* ]]; then
+        prev=${cur%%=*}
+        value_prefix=$prev=
+        cur=${cur#*=}
+    fi
+
+    local word=$value_prefix$cur
+    case $prev in
+        -f | --from)
+            mapfile -t COMPREPLY < <(compgen -W "$_rotconv_forms" -P "$value_prefix" -- "$cur")
+            _rotconv_trim_wordbreaks "$word"
+            return
+            ;;
+        -t | --to)
+            # A comma-separated list: complete the last item, keeping the ones before it.
+            local before=""
+            [[ $cur == *,* ]] && before=${cur%,*},
+            mapfile -t COMPREPLY < <(compgen -W "$_rotconv_forms" -P "$value_prefix$before" -- "${cur##*,}")
+            _rotconv_trim_wordbreaks "$word"
+            return
+            ;;
+        -i | --input)
+            if [[ -z $value_prefix ]] && declare -F _filedir >/dev/null 2>&1; then
+                _filedir
+            else
+                compopt -o filenames 2>/dev/null
+                mapfile -t COMPREPLY < <(compgen -f -P "$value_prefix" -- "$cur")
+                _rotconv_trim_wordbreaks "$word"
+            fi
+            return
+            ;;
+        --format)
+            mapfile -t COMPREPLY < <(compgen -W "text pretty csv json jsonl" -P "$value_prefix" -- "$cur")
+            _rotconv_trim_wordbreaks "$word"
+            return
+            ;;
+        --method)
+            mapfile -t COMPREPLY < <(compgen -W "slerp nlerp squad bezier cubic" -P "$value_prefix" -- "$cur")
+            _rotconv_trim_wordbreaks "$word"
+            return
+            ;;
+        --units | --in-units | --out-units)
+            mapfile -t COMPREPLY < <(compgen -W "deg rad" -P "$value_prefix" -- "$cur")
+            _rotconv_trim_wordbreaks "$word"
+            return
+            ;;
+        --cols | --precision | --tolerance | --steps | --at | --fps | --dt | --count | --times | --time-col)
+            # A number or a list: nothing to offer.
+            return
+            ;;
+    esac
+    [[ -n $value_prefix ]] && return
+
+    if ((cword == 1)) && [[ $cur != -* ]]; then
+        mapfile -t COMPREPLY < <(compgen -W "convert interp resample" -- "$cur")
+        return
+    fi
+    if [[ $cur == -* ]]; then
+        local options=$_rotconv_common_options
+        case $command in
+            interp) options+=" $_rotconv_interp_options" ;;
+            resample) options+=" $_rotconv_resample_options" ;;
+        esac
+        ((cword == 1)) && options+=" --version --list-forms"
+        mapfile -t COMPREPLY < <(compgen -W "$options" -- "$cur")
+    fi
+}
+complete -F _rotconv rotconv
+
+# ex: filetype=sh

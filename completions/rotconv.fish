@@ -1,0 +1,111 @@
+# fish completion for rotconv. Install as ~/.config/fish/completions/rotconv.fish (or in
+# /usr/share/fish/vendor_completions.d).
+#
+# tests/docs checks that the options here are those of `rotconv ... --help` and that the forms
+# are those of core::form_spellings() (src/core/form.cpp).
+
+# The command: the first argument if it names one, else convert (the default).
+function __rotconv_command
+    set -l tokens (commandline -opc)
+    if set -q tokens[2]; and contains -- $tokens[2] convert interp resample
+        echo $tokens[2]
+    else
+        echo convert
+    end
+end
+
+function __rotconv_using
+    contains -- (__rotconv_command) $argv
+end
+
+# Nothing typed after "rotconv" yet: the place of a command, or of --version.
+function __rotconv_at_start
+    set -l tokens (commandline -opc)
+    test (count $tokens) -eq 1
+end
+
+# Every FORM spelling, with a description.
+function __rotconv_forms
+    printf '%s\n' \
+        'quat	unit quaternion, scalar first: w x y z' \
+        'quat:wxyz	unit quaternion, scalar first: w x y z' \
+        'quat:xyzw	unit quaternion, scalar last: x y z w' \
+        'rpy	roll pitch yaw about fixed X, Y, Z (= euler:xyz)' \
+        "ypr	yaw pitch roll, intrinsic Z-Y'-X'' (= euler:ZYX)" \
+        'axisangle	axis x y z, then the angle' \
+        'rotvec	rotation vector: unit axis times angle' \
+        'matrix	3x3 rotation matrix, row-major' \
+        'matrix:row	3x3 rotation matrix, row-major' \
+        'matrix:col	3x3 rotation matrix, column-major' \
+        'matrix4	4x4 homogeneous matrix, row-major' \
+        'matrix4:row	4x4 homogeneous matrix, row-major' \
+        'matrix4:col	4x4 homogeneous matrix, column-major'
+    for s in xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz
+        set -l S (string upper -- $s)
+        printf '%s\n' \
+            "euler:$S	intrinsic $S (rotating axes)" \
+            "euler:$s	extrinsic $s (fixed axes)" \
+            "euler:r$s	intrinsic $S (transforms3d spelling of euler:$S)" \
+            "euler:s$s	extrinsic $s (transforms3d spelling of euler:$s)"
+    end
+end
+
+# -t takes a comma-separated list: offer each form after the items already typed.
+function __rotconv_form_list
+    set -l token (string replace -r -- '^--to=' '' (commandline -ct))
+    set -l before (string match -r -- '^.*,' $token)
+    for form in (__rotconv_forms)
+        echo "$before$form"
+    end
+end
+
+# The arguments are numbers: no file names unless an option asks for one.
+complete -c rotconv -f
+
+complete -c rotconv -n __rotconv_at_start -a convert -d 'Convert each record (the default command)'
+complete -c rotconv -n __rotconv_at_start -a interp -d 'Interpolate between keys spaced evenly over u = 0..1'
+complete -c rotconv -n __rotconv_at_start -a resample -d 'Resample timed keys (time, then rotation) at new times'
+complete -c rotconv -n __rotconv_at_start -l version -d 'Print the version and exit'
+complete -c rotconv -n __rotconv_at_start -l list-forms -d 'Print every form spelling and exit'
+
+# Options of every command.
+complete -c rotconv -s f -l from -x -a '(__rotconv_forms)' -d 'Form of the input (required)'
+complete -c rotconv -s t -l to -x -a '(__rotconv_form_list)' -d 'Forms to write, comma-separated'
+complete -c rotconv -s i -l input -r -F -d "Read records from FILE ('-': standard input)"
+complete -c rotconv -l cols -x -d 'Fields holding the rotation: numbers, ranges or header names'
+complete -c rotconv -l format -x -a 'text pretty csv json jsonl' -d 'Output format'
+complete -c rotconv -l no-header -d 'Omit the CSV header row'
+complete -c rotconv -l units -x -a 'deg rad' -d 'Angle unit of input and output'
+complete -c rotconv -l in-units -x -a 'deg rad' -d 'Angle unit of the input alone'
+complete -c rotconv -l out-units -x -a 'deg rad' -d 'Angle unit of the output alone'
+complete -c rotconv -l precision -x -d 'Significant digits of output numbers, 1 to 17'
+complete -c rotconv -l lossless -d 'Write the shortest text that reads back to the same double'
+complete -c rotconv -l unwrap -d 'Continuous Euler angles and quaternion signs'
+complete -c rotconv -l no-unwrap -d 'Canonical Euler angles and quaternion signs'
+complete -c rotconv -s q -l quiet -d 'Do not warn (gimbal lock)'
+complete -c rotconv -l keep-going -d 'Report each bad record, skip it and go on'
+complete -c rotconv -l strict -d 'A quaternion or axis whose norm is not 1 is an error'
+complete -c rotconv -l tolerance -x -d 'Largest |R^T R - I| of an input matrix, |norm - 1| under --strict'
+complete -c rotconv -l orthonormalize -d 'Replace each input matrix by the nearest rotation'
+complete -c rotconv -s h -l help -d 'Print the help and exit'
+
+# interp and resample.
+complete -c rotconv -n '__rotconv_using interp resample' -l method -x -d 'Interpolation method' -a "
+    slerp\t'great arc, constant angular speed (default)'
+    nlerp\t'normalized linear'
+    squad\t'Shoemake\'s spherical quadrangle'
+    bezier\t'Shoemake\'s quaternion Bezier curves'
+    cubic\t'C2 rotation spline'"
+complete -c rotconv -n '__rotconv_using interp resample' -l long-way -d 'Go the long way round between keys'
+
+# interp alone.
+complete -c rotconv -n '__rotconv_using interp' -l steps -x -d 'N samples evenly over u = 0..1, both ends included'
+complete -c rotconv -n '__rotconv_using interp' -l at -x -d 'Samples at these u values in [0, 1], comma-separated'
+
+# resample alone.
+complete -c rotconv -n '__rotconv_using resample' -l fps -x -d 'Samples at t0, t0 + 1/F, ... up to the last key'
+complete -c rotconv -n '__rotconv_using resample' -l dt -x -d 'Samples at t0, t0 + S, ... up to the last key'
+complete -c rotconv -n '__rotconv_using resample' -l count -x -d 'N samples evenly from the first key to the last'
+complete -c rotconv -n '__rotconv_using resample' -l times -x -d 'Samples at these times, comma-separated'
+complete -c rotconv -n '__rotconv_using resample' -l clamp -d "Times outside the keys' span take the end keys"
+complete -c rotconv -n '__rotconv_using resample' -l time-col -x -d 'The field that holds the time (number or header name)'

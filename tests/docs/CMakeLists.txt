@@ -1,0 +1,20 @@
+# Documentation tests: the man page and the shell completions against the tool (its --help
+# and core::form_spellings()). Included from tests/CMakeLists.txt with add_subdirectory(docs).
+# They need bash, groff-base, mandoc, jq, bash-completion, zsh and fish (Debian packages);
+# a test whose program is missing fails and names the package.
+
+set(docs_tests
+  options             # every option of --help in the man page and the completion files
+  forms               # every FORM spelling in the completion files and the man page
+  man_lint            # groff -ww and mandoc -Tlint say nothing
+  man_examples        # the man page's EXAMPLES print what it says
+  completion_bash     # bash, with bash-completion and without
+  completion_zsh      # zsh, compinit in a pseudo terminal
+  completion_fish     # fish, complete -C
+)
+foreach(t ${docs_tests})
+  string(REPLACE "_" "-" name ${t})
+  add_test(NAME docs/${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_${t}.sh $<TARGET_FILE:rotconv> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(docs/${name} PROPERTIES TIMEOUT 300 LABELS docs)
+endforeach()

@@ -1,0 +1,46 @@
+// The record reader: splitting lines into fields, the fast path for plain numbers, and the
+// number parser, on any bytes. Beyond "no crash", it checks what must hold: every field lies
+// within the line (or the scratch buffer), the fast path agrees with the general one, and the
+// fast number parser agrees with std::from_chars bit for bit.
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "io/number.hpp"
+#include "io/tokenizer.hpp"
+
+using namespace rotconv::io;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view line(reinterpret_cast<const char*>(data), size);
+  std::vector<Field> fields;
+  std::string scratch;
+  for (bool csv : {true, false}) {
+    const TokenizeResult r = tokenize(line, fields, scratch, csv);
+    if (!r.ok) continue;
+    for (const Field& f : fields) {
+      const bool in_line = f.text.data() >= line.data() && f.text.data() + f.text.size() <= line.data() + line.size();
+      const bool in_scratch = f.text.data() >= scratch.data() && f.text.data() + f.text.size() <= scratch.data() + scratch.size();
+      if (!in_line && !in_scratch && !f.text.empty()) std::abort();
+      double a = 0, b = 0;
+      const NumberError ea = parse_number(f.text, a), eb = parse_number_reference(f.text, b);
+      if (ea != eb || (ea == NumberError::None && std::memcmp(&a, &b, sizeof a) != 0)) std::abort();
+    }
+    // The fast path takes a line only if the general path reads the same numbers from it.
+    if (csv)
+      for (int n = 1; n <= 16; ++n) {
+        double v[16];
+        if (!simple_numbers(line, n, v)) continue;
+        if (fields.size() != static_cast<std::size_t>(n)) std::abort();
+        for (int k = 0; k < n; ++k) {
+          double w;
+          if (parse_number(fields[static_cast<std::size_t>(k)].text, w) != NumberError::None) std::abort();
+          if (std::memcmp(&w, &v[k], sizeof w) != 0) std::abort();
+        }
+      }
+  }
+  return 0;
+}
