@@ -8,6 +8,7 @@ set(docs_tests
   forms               # every FORM spelling in the completion files and the man page
   man_lint            # groff -ww and mandoc -Tlint say nothing
   man_examples        # the man page's EXAMPLES print what it says
+  readme_examples     # so does the README's tour
   completion_bash     # bash, with bash-completion and without
   completion_zsh      # zsh, compinit in a pseudo terminal
   completion_fish     # fish, complete -C
