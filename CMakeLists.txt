@@ -40,8 +40,15 @@ target_link_libraries(rotconv_io PUBLIC rotconv_core)
 # Everything but main(), so that tests can link the pipeline too.
 add_library(rotconv_cli STATIC
   src/cli/options.cpp
+  src/cli/diagnostics.cpp
+  src/cli/records.cpp
+  src/cli/emitter.cpp
+  src/cli/convert.cpp
+  src/cli/sequence.cpp
   src/cli/pipeline.cpp
 )
+find_package(Threads REQUIRED)
+target_link_libraries(rotconv_cli PUBLIC Threads::Threads)
 target_link_libraries(rotconv_cli PUBLIC rotconv_io CLI11::CLI11 fmt::fmt)
 target_compile_definitions(rotconv_cli PUBLIC ROTCONV_VERSION="${PROJECT_VERSION}")
 

@@ -8,6 +8,9 @@ namespace rotconv::io {
 
 Output::Output(int fd, std::size_t capacity) : fd_(fd), capacity_(capacity), buffer_(new char[capacity]) {}
 
+Output::Output(std::string* sink, std::size_t capacity)
+    : fd_(-1), sink_(sink), capacity_(capacity), buffer_(new char[capacity]) {}
+
 void Output::put(std::string_view s) {
   while (!s.empty()) {
     if (size_ == capacity_) flush();
@@ -19,6 +22,11 @@ void Output::put(std::string_view s) {
 }
 
 void Output::flush() {
+  if (sink_) {
+    sink_->append(buffer_.get(), size_);
+    size_ = 0;
+    return;
+  }
   std::size_t done = 0;
   while (done < size_ && error_ == 0) {
     const ssize_t n = ::write(fd_, buffer_.get() + done, size_ - done);

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <string_view>
 
 namespace rotconv::io {
@@ -10,6 +11,8 @@ namespace rotconv::io {
 class Output {
  public:
   explicit Output(int fd, std::size_t capacity = 1 << 18);
+  // An output to memory: flushing appends to *sink instead of writing to a file.
+  explicit Output(std::string* sink, std::size_t capacity = 1 << 16);
 
   // Room for at least n more bytes (n must be below the capacity); flushes when short of it.
   char* reserve(std::size_t n) {
@@ -35,6 +38,7 @@ class Output {
 
  private:
   int fd_;
+  std::string* sink_ = nullptr;
   std::size_t capacity_;
   std::unique_ptr<char[]> buffer_;
   std::size_t size_ = 0;

@@ -69,6 +69,7 @@ bool LineReader::next(std::string_view& line) {
     std::size_t last = stop;
     if (last > first && base[last - 1] == '\r') --last;
     line = std::string_view(base + first, last - first);
+    consumed_ += stop + skip - begin_;
     begin_ = stop + skip;
     scanned_ = 0;
     ++line_number_;

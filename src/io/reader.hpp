@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string_view>
 
@@ -26,6 +27,8 @@ class LineReader {
   bool next(std::string_view& line);
 
   long line_number() const { return line_number_; }
+  // Bytes of the input taken by the lines returned so far (with their line ends).
+  std::uint64_t consumed() const { return consumed_; }
   int error() const { return error_; }
   // A line longer than kMaxLine ended the input (error() is then 0).
   bool line_too_long() const { return too_long_; }
@@ -41,6 +44,7 @@ class LineReader {
   std::size_t begin_ = 0, end_ = 0;  // the unread bytes
   std::size_t scanned_ = 0;          // bytes after begin_ known to hold no newline
   long line_number_ = 0;
+  std::uint64_t consumed_ = 0;
   bool eof_ = false;
   bool too_long_ = false;
   int error_ = 0;

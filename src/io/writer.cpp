@@ -92,6 +92,7 @@ class CsvWriter final : public Writer {
   CsvWriter(const OutputSpec& spec, Output& out) : spec_(spec), out_(out) {}
 
   void set_field_names(std::vector<std::string> names) override { field_names_ = std::move(names); }
+  void continue_after_records() override { header_done_ = true; }
 
   void write(const OutRecord& r) override {
     if (!header_done_) header();
@@ -289,6 +290,7 @@ class JsonWriter final : public Writer {
   void finish() override {
     if (!lines_) out_.put(count_ > 0 ? "\n]\n" : "[]\n");
   }
+  void continue_after_records() override { count_ = 1; }
 
  private:
   void number(double v) {
@@ -317,6 +319,8 @@ class JsonWriter final : public Writer {
 class PrettyWriter final : public Writer {
  public:
   PrettyWriter(const OutputSpec& spec, Output& out) : spec_(spec), out_(out) {}
+
+  void continue_after_records() override { count_ = 1; }
 
   void write(const OutRecord& r) override {
     if (count_++ > 0) out_.put('\n');

@@ -40,6 +40,10 @@ class Writer {
   virtual void write(const OutRecord& record) = 0;
   // Ends the output (closes a JSON array, writes a CSV header if no record came).
   virtual void finish() {}
+  // From now on, write as if records had been written before: no CSV header, a JSON array's
+  // comma and a pretty block's blank line before the first record. (The chunks of a parallel
+  // run are concatenated after the output's first record.)
+  virtual void continue_after_records() {}
 };
 
 std::unique_ptr<Writer> make_writer(Format format, const OutputSpec& spec, Output& out);

@@ -1,0 +1,58 @@
+// Messages on standard error, and the exit status they add up to.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "io/output.hpp"
+
+namespace rotconv::cli {
+
+// One-line messages, "rotconv: error: WHERE: WHAT", each in a single write so that lines never
+// interleave. The output is flushed first, so every record before a bad one is out before its
+// message. A Diagnostics may instead capture its messages, each with the amount of output
+// written before it (for a worker thread; the main thread replays them in order).
+class Diagnostics {
+ public:
+  struct Message {
+    std::size_t output_offset;  // bytes of output written before it
+    bool error;
+    std::string line;           // with its newline
+  };
+
+  Diagnostics(int fd, io::Output& out, bool quiet) : fd_(fd), out_(out), quiet_(quiet) {}
+  // Capturing: the messages go to `captured`; `written` says how much output there is so far.
+  Diagnostics(io::Output& out, bool quiet, std::vector<Message>* captured, const std::string* written)
+      : fd_(-1), out_(out), quiet_(quiet), captured_(captured), written_(written) {}
+
+  void error(std::string_view where, std::string_view what);
+  void warning(std::string_view where, std::string_view what);
+  // A message captured elsewhere, written now (and counted, if an error).
+  void replay(const Message& m);
+  long errors() const { return errors_; }
+
+ private:
+  void emit(std::string_view kind, bool error, std::string_view where, std::string_view what);
+  void write_line(const std::string& line);
+
+  int fd_;
+  io::Output& out_;
+  bool quiet_;
+  std::vector<Message>* captured_ = nullptr;
+  const std::string* written_ = nullptr;
+  long errors_ = 0;
+};
+
+// A usage error found only once the input is seen (exit status 2).
+struct UsageError {
+  std::string message;
+};
+
+// The exit status once the output is finished: a write failure other than a closed pipe is an
+// error of its own.
+int conclude(io::Output& out, Diagnostics& diag, int status);
+
+}  // namespace rotconv::cli

@@ -1,0 +1,85 @@
+#include "cli/emitter.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+#include "cli/records.hpp"
+
+namespace rotconv::cli {
+
+std::vector<core::Form> every_form() {
+  std::vector<core::Form> forms;
+  for (const char* name : {"quat", "quat:xyzw", "axisangle", "rotvec", "matrix"}) forms.push_back(*core::parse_form(name));
+  const char* const sequences[] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
+  for (const char* s : sequences) {
+    std::string lower(s);
+    for (char& ch : lower) ch = static_cast<char>(ch - 'A' + 'a');
+    forms.push_back(*core::parse_form(std::string("euler:") + s));
+    forms.push_back(*core::parse_form("euler:" + lower));
+  }
+  return forms;
+}
+
+Emitter::Emitter(const Config& c, io::Output& out, Diagnostics& diag, std::vector<core::Form> forms,
+                 io::IndexKind index)
+    : c_(c), out_(out), diag_(diag), all_forms_(forms.empty()),
+      maker_(all_forms_ ? every_form() : std::move(forms), c.out_unit, c.unwrap) {
+  spec_.forms = maker_.forms();
+  spec_.unit = c.out_unit;
+  spec_.number = c.number;
+  spec_.index = index;
+  spec_.csv_header = c.csv_header;
+  writer_ = io::make_writer(c.format, spec_, out_);
+  numbers_.resize(spec_.forms.size());
+}
+
+void Emitter::set_field_names(std::vector<std::string> names) {
+  if (!names_sent_) writer_->set_field_names(std::move(names));
+  names_sent_ = true;
+}
+
+void Emitter::continue_after_records() {
+  names_sent_ = true;
+  writer_->continue_after_records();
+}
+
+bool Emitter::emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
+                   std::string_view label) {
+  continued_ = maker_.has_previous();
+  maker_.make(rotation, numbers_.data());
+  io::OutRecord r;
+  r.fields = fields;
+  r.index = index;
+  r.numbers = numbers_.data();
+  r.label = label;
+  writer_->write(r);
+  out_.maybe_flush();
+  return !c_.quiet && std::any_of(numbers_.begin(), numbers_.end(), [](const auto& n) { return n.gimbal_lock; });
+}
+
+void Emitter::warn(const std::string& where) {
+  int locked = 0;
+  for (std::size_t f = 0; f < spec_.forms.size(); ++f) {
+    if (!numbers_[f].gimbal_lock) continue;
+    ++locked;
+    if (all_forms_) continue;
+    const std::string middle = number_text(numbers_[f].v[1], c_.number);
+    if (continued_ && c_.unwrap)
+      diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): first and third angles split to "
+                                       "follow the previous record",
+                                       spec_.forms[f].name(), middle));
+    else
+      diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): third angle set to 0",
+                                       spec_.forms[f].name(), middle));
+  }
+  if (all_forms_ && locked > 0)
+    diag_.warning(where, fmt::format("{} of the 24 Euler conventions are at gimbal lock: their third angle is set to 0",
+                                     locked));
+}
+
+void Emitter::finish() {
+  writer_->finish();
+  out_.flush();
+}
+
+}  // namespace rotconv::cli

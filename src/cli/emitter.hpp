@@ -1,0 +1,56 @@
+// Records out: the forms asked for, continuity, gimbal-lock warnings, and the writer.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cli/config.hpp"
+#include "cli/diagnostics.hpp"
+#include "core/form.hpp"
+#include "io/output.hpp"
+#include "io/writer.hpp"
+
+namespace rotconv::cli {
+
+// Every form, as convert writes them without -t: both quaternion orders, axis-angle, the
+// rotation vector, the matrix, and the 24 Euler conventions in intrinsic/extrinsic pairs.
+std::vector<core::Form> every_form();
+
+class Emitter {
+ public:
+  // forms empty: every form.
+  Emitter(const Config& c, io::Output& out, Diagnostics& diag, std::vector<core::Form> forms, io::IndexKind index);
+
+  const std::vector<core::Form>& forms() const { return spec_.forms; }
+
+  void set_field_names(std::vector<std::string> names);
+  bool names_sent() const { return names_sent_; }
+  // Writes as if records had been written before (for the chunks of a parallel run, whose first
+  // record is not the output's first).
+  void continue_after_records();
+
+  // Writes one record; true if it is at gimbal lock in some form (then call warn()).
+  bool emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
+            std::string_view label);
+  // The gimbal-lock warnings of the record just written.
+  void warn(const std::string& where);
+
+  void finish();
+
+ private:
+  const Config& c_;
+  io::Output& out_;
+  Diagnostics& diag_;
+  bool all_forms_;
+  core::FormMaker maker_;
+  io::OutputSpec spec_;
+  std::unique_ptr<io::Writer> writer_;
+  std::vector<core::FormNumbers> numbers_;
+  bool names_sent_ = false;
+  bool continued_ = false;
+};
+
+}  // namespace rotconv::cli

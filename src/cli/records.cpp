@@ -1,0 +1,215 @@
+#include "cli/records.hpp"
+
+#include <fcntl.h>
+
+#include <algorithm>
+#include <cerrno>
+
+#include "io/number.hpp"
+
+namespace rotconv::cli {
+
+std::string Location::record() const {
+  if (positional) return fmt::format("argument {}", (*args)[first_field] + 1);
+  return fmt::format("line {}", line);
+}
+
+std::string Location::field(std::size_t f) const {
+  if (positional) return fmt::format("argument {}", (*args)[first_field + f] + 1);
+  return fmt::format("line {}, field {}", line, f + 1);
+}
+
+bool is_number(std::string_view s) {
+  double v;
+  const io::NumberError e = io::parse_number(s, v);
+  return e == io::NumberError::None || e == io::NumberError::NotFinite || e == io::NumberError::OutOfRange;
+}
+
+std::string number_text(double v, const io::NumberFormat& nf) {
+  char buf[io::kNumberBuffer];
+  return std::string(buf, io::format_number(buf, v, nf));
+}
+
+namespace {
+
+// --cols / --time-col items: 1-based numbers, header names, and (for --cols) ranges a-b of
+// either. Returns 0-based field indices.
+std::optional<std::string> resolve_columns(const char* option, const std::string& spec,
+                                           const std::vector<std::string>* header, bool ranges,
+                                           std::vector<int>& cols) {
+  cols.clear();
+  auto number = [](std::string_view s, int& n) {
+    if (s.empty() || s.size() > 9) return false;
+    n = 0;
+    for (char ch : s) {
+      if (ch < '0' || ch > '9') return false;
+      n = n * 10 + (ch - '0');
+    }
+    return n >= 1;
+  };
+  auto field = [&](std::string_view s, int& n) {
+    if (header)
+      for (std::size_t i = 0; i < header->size(); ++i)
+        if ((*header)[i] == s) {
+          n = static_cast<int>(i) + 1;
+          return true;
+        }
+    return number(s, n);
+  };
+  std::string_view rest = spec;
+  while (true) {
+    const std::size_t comma = ranges ? rest.find(',') : std::string_view::npos;
+    const std::string_view item = rest.substr(0, comma);
+    int a = 0, b = 0;
+    const std::size_t dash = item.find('-');
+    if (field(item, a)) {
+      cols.push_back(a - 1);
+    } else if (ranges && dash != std::string_view::npos && field(item.substr(0, dash), a) &&
+               field(item.substr(dash + 1), b)) {
+      if (b < a) return fmt::format("{} {}: the range {} runs backwards", option, spec, item);
+      for (int n = a; n <= b; ++n) cols.push_back(n - 1);
+    } else if (item.empty()) {
+      return fmt::format("{} {}: an empty item", option, spec);
+    } else if (!header) {
+      return fmt::format("{} {}: '{}' is not a field number, and the input has no header line to name it", option,
+                         spec, item);
+    } else {
+      std::string names;
+      for (const auto& h : *header) names += (names.empty() ? "" : ", ") + h;
+      return fmt::format("{} {}: no column named '{}' in the header ({})", option, spec, item, names);
+    }
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    for (std::size_t j = i + 1; j < cols.size(); ++j)
+      if (cols[i] == cols[j]) return fmt::format("{} {}: field {} is named twice", option, spec, cols[i] + 1);
+  return std::nullopt;
+}
+
+}  // namespace
+
+void RecordReader::set_columns(const std::vector<std::string>* header) {
+  has_header_ = header != nullptr;
+  if (header) header_ = *header;
+  const Config& c = *c_;
+  const int need = c.from.size();
+  if (!c.cols.empty()) {
+    if (auto err = resolve_columns("--cols", c.cols, header, true, cols_)) throw UsageError{*err};
+    if (static_cast<int>(cols_.size()) != need)
+      throw UsageError{fmt::format("--cols {}: {} needs {} fields, the list names {}", c.cols, c.from.name(), need,
+                                   cols_.size())};
+  }
+  if (timed_) {
+    time_col_ = 0;
+    if (!c.time_col.empty()) {
+      std::vector<int> t;
+      if (auto err = resolve_columns("--time-col", c.time_col, header, false, t)) throw UsageError{*err};
+      time_col_ = t[0];
+    }
+    if (std::find(cols_.begin(), cols_.end(), time_col_) != cols_.end())
+      throw UsageError{fmt::format("--time-col {}: field {} is also one of --cols", c.time_col.empty() ? "1" : c.time_col,
+                                   time_col_ + 1)};
+  }
+  selected_.clear();
+  auto select = [&](int col) {
+    if (selected_.size() <= static_cast<std::size_t>(col)) selected_.resize(static_cast<std::size_t>(col) + 1, false);
+    selected_[static_cast<std::size_t>(col)] = true;
+  };
+  for (int col : cols_) select(col);
+  if (timed_) select(time_col_);
+}
+
+std::vector<std::string> RecordReader::field_names(const Record& r) const {
+  std::vector<std::string> names;
+  for (std::size_t f : r.passthrough_index)
+    names.push_back(has_header_ && f < header_.size() ? header_[f] : fmt::format("field{}", f + 1));
+  return names;
+}
+
+std::vector<std::string> RecordReader::header_passthrough_names() const {
+  std::vector<std::string> names;
+  if (cols_.empty()) return names;
+  for (std::size_t f = 0; f < header_.size(); ++f)
+    if (!(f < selected_.size() && selected_[f])) names.push_back(header_[f]);
+  return names;
+}
+
+bool RecordReader::parse(const io::Field* fields, std::size_t count, const Location& where, Record& r) {
+  const Config& c = *c_;
+  const int need = c.from.size();
+  r.passthrough.clear();
+  r.passthrough_index.clear();
+  if (!cols_.empty()) {
+    int top = *std::max_element(cols_.begin(), cols_.end());
+    if (timed_) top = std::max(top, time_col_);
+    if (static_cast<std::size_t>(top) >= count) {
+      diag_->error(where.record(), fmt::format("--cols names field {}, but the line has {} field{}", top + 1, count,
+                                               count == 1 ? "" : "s"));
+      return false;
+    }
+    for (int n = 0; n < need; ++n)
+      if (!number(fields, static_cast<std::size_t>(cols_[static_cast<std::size_t>(n)]), where, r.numbers[n])) return false;
+    for (std::size_t f = 0; f < count; ++f)
+      if (f >= selected_.size() || !selected_[f]) {
+        r.passthrough.push_back(fields[f].text);
+        r.passthrough_index.push_back(f);
+      }
+  } else {
+    const std::size_t expected = static_cast<std::size_t>(need) + (timed_ ? 1 : 0);
+    if (count != expected) {
+      if (timed_)
+        diag_->error(where.record(), fmt::format("a time and {}'s {} numbers make {} fields, found {}", c.from.name(),
+                                                 need, expected, count));
+      else
+        diag_->error(where.record(), fmt::format("{} needs {} numbers, found {}", c.from.name(), need, count));
+      return false;
+    }
+    if (timed_ && static_cast<std::size_t>(time_col_) >= count) {
+      diag_->error(where.record(), fmt::format("--time-col names field {}, but the line has {} fields", time_col_ + 1, count));
+      return false;
+    }
+    for (std::size_t f = 0, n = 0; f < count; ++f) {
+      if (timed_ && f == static_cast<std::size_t>(time_col_)) continue;
+      if (!number(fields, f, where, r.numbers[n++])) return false;
+    }
+  }
+  if (timed_ && !number(fields, static_cast<std::size_t>(time_col_), where, r.time)) return false;
+  return true;
+}
+
+std::size_t RecordReader::field_of_number(int n) const {
+  if (!cols_.empty()) return static_cast<std::size_t>(cols_[static_cast<std::size_t>(n)]);
+  if (timed_ && n >= time_col_) return static_cast<std::size_t>(n) + 1;
+  return static_cast<std::size_t>(n);
+}
+
+bool RecordReader::number(const io::Field* fields, std::size_t f, const Location& where, double& v) {
+  const io::NumberError e = io::parse_number(fields[f].text, v);
+  if (e == io::NumberError::None) return true;
+  diag_->error(where.field(f), io::describe(e, fields[f].text));
+  return false;
+}
+
+std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPolicy& policy, const Record& r,
+                                          const RecordReader& reader, const Location& where, Diagnostics& diag) {
+  auto rotation = core::rotation_from_numbers(c.from, r.numbers, policy);
+  if (rotation) return *rotation;
+  const core::Error& e = rotation.error();
+  diag.error(e.number >= 0 ? where.field(reader.field_of_number(e.number)) : where.record(), e.message);
+  return std::nullopt;
+}
+
+int open_input(const Config& c, int in_fd, Diagnostics& diag, bool& close_it) {
+  close_it = false;
+  if (c.input.empty() || c.input == "-") return in_fd;
+  const int fd = ::open(c.input.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    diag.error(c.input, std::strerror(errno));
+    return -1;
+  }
+  close_it = true;
+  return fd;
+}
+
+}  // namespace rotconv::cli

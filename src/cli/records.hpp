@@ -1,0 +1,220 @@
+// Records in: positional numbers or the lines of a file, the header line, --cols and
+// --time-col, the parsing of numbers, and where each record came from (for messages).
+#pragma once
+
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli/config.hpp"
+#include "cli/diagnostics.hpp"
+#include "core/form.hpp"
+#include "io/output.hpp"
+#include "io/reader.hpp"
+#include "io/tokenizer.hpp"
+
+namespace rotconv::cli {
+
+// A parsed input record: the form's numbers, the time (resample), the passed-through fields.
+struct Record {
+  double numbers[16];
+  double time = 0;
+  std::vector<std::string_view> passthrough;
+  std::vector<std::size_t> passthrough_index;  // the field number of each
+};
+
+// Where a record or one of its fields is: "line 3", "line 3, field 2", "argument 4".
+struct Location {
+  bool positional = false;
+  long line = 0;
+  const std::vector<int>* args = nullptr;  // positional: the argument of each field
+  std::size_t first_field = 0;             // positional: the record's first field
+
+  std::string record() const;
+  std::string field(std::size_t f) const;  // f is 0-based within the record's fields
+};
+
+// Whether a field is written as a number, even one that is not finite or out of range: a line
+// of such fields is data (with errors), not a header.
+bool is_number(std::string_view s);
+
+std::string number_text(double v, const io::NumberFormat& nf);
+
+// The field layout of the records: which fields hold the rotation (and the time), which pass
+// through. Reports bad records to its Diagnostics.
+class RecordReader {
+ public:
+  RecordReader(const Config& c, Diagnostics& diag, bool timed) : c_(&c), diag_(&diag), timed_(timed) {}
+
+  // The same layout, reporting to another Diagnostics (for a worker thread).
+  RecordReader with(Diagnostics& diag) const {
+    RecordReader r = *this;
+    r.diag_ = &diag;
+    return r;
+  }
+
+  // Resolves the columns against the header (or its absence). Throws UsageError.
+  void set_columns(const std::vector<std::string>* header);
+
+  // Names of the passed-through fields, for a CSV header.
+  std::vector<std::string> field_names(const Record& r) const;
+  std::vector<std::string> header_passthrough_names() const;
+
+  bool has_cols() const { return !cols_.empty(); }
+
+  // Fills `r` from the fields of one record. False if it is bad (already reported).
+  bool parse(const io::Field* fields, std::size_t count, const Location& where, Record& r);
+
+  // The field an error about number n of the form refers to.
+  std::size_t field_of_number(int n) const;
+
+ private:
+  bool number(const io::Field* fields, std::size_t f, const Location& where, double& v);
+
+  const Config* c_;
+  Diagnostics* diag_;
+  bool timed_;
+  std::vector<int> cols_;
+  int time_col_ = 0;
+  std::vector<bool> selected_;
+  std::vector<std::string> header_;
+  bool has_header_ = false;
+};
+
+// A rotation from a parsed record, or a reported error (naming the field when it can).
+std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPolicy& policy, const Record& r,
+                                          const RecordReader& reader, const Location& where, Diagnostics& diag);
+
+// What a Job offers the loops below:
+//   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view label)
+//     one record's fields; false to stop;
+//   int fast(std::string_view line, long number)
+//     a line, before it is split: 0 if not taken (the general way follows), 1 taken, -1 taken
+//     and stop.
+
+// The lines of a file, one at a time: comments and blank lines, the header on the first line
+// with fields, the fast path, the split into fields.
+template <class Job>
+class LineLoop {
+ public:
+  LineLoop(const Config& c, Diagnostics& diag, RecordReader& reader, Job& job)
+      : c_(c), diag_(diag), reader_(reader), job_(job) {}
+
+  // Skips the header detection (the worker threads see only lines after the first).
+  void set_started() { first_ = false; }
+  bool started() const { return !first_; }
+
+  // False to stop.
+  bool line(std::string_view line, long number) {
+    if (!first_) {
+      const int taken = job_.fast(line, number);
+      if (taken != 0) return taken > 0;
+    }
+    const auto tok = io::tokenize(line, fields_, scratch_);
+    if (!tok.ok) {
+      diag_.error(fmt::format("line {}, field {}", number, tok.field), "a quoted field has no closing quote");
+      return c_.keep_going;
+    }
+    if (fields_.empty()) return true;
+    if (first_) {
+      first_ = false;
+      bool header = true;
+      for (const auto& f : fields_) header = header && !is_number(f.text);
+      if (header) {
+        std::vector<std::string> names;
+        for (const auto& f : fields_) names.emplace_back(f.text);
+        reader_.set_columns(&names);
+        return true;
+      }
+      reader_.set_columns(nullptr);
+    }
+    const Location where{false, number, nullptr, 0};
+    if (c_.format == io::Format::Pretty) label_ = fmt::format("line {}", number);
+    return job_.fields(fields_.data(), fields_.size(), where, std::string_view(label_));
+  }
+
+ private:
+  const Config& c_;
+  Diagnostics& diag_;
+  RecordReader& reader_;
+  Job& job_;
+  std::vector<io::Field> fields_;
+  std::string scratch_;
+  std::string label_;
+  bool first_ = true;
+};
+
+// The positional NUMBERs as records. Returns the exit status so far (2: a count that is not a
+// multiple of the record's size; 1: an empty field).
+template <class Job>
+int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, Job& job) {
+  std::vector<io::Field> fields;
+  std::vector<int> arg_of;
+  std::vector<io::Field> one;
+  std::vector<std::string> scratches(c.positional.size());
+  for (std::size_t a = 0; a < c.positional.size(); ++a) {
+    io::tokenize(c.positional[a], one, scratches[a], false);
+    for (const auto& f : one) {
+      fields.push_back(f);
+      arg_of.push_back(static_cast<int>(a));
+    }
+  }
+  for (std::size_t f = 0; f < fields.size(); ++f)
+    if (fields[f].text.empty() && !fields[f].quoted) {
+      diag.error(fmt::format("argument {}", arg_of[f] + 1), "two commas in a row: empty field, expected a number");
+      return 1;
+    }
+  const bool timed = c.command == Command::Resample;
+  const std::size_t size = static_cast<std::size_t>(c.from.size()) + (timed ? 1 : 0);
+  if (fields.empty() || fields.size() % size != 0) {
+    const std::string per = timed ? fmt::format("a time and {} numbers", size - 1) : fmt::format("{} numbers", size);
+    diag.error(fmt::format("argument {}", c.positional.size()),
+               fmt::format("{} takes {} per record, found {} number{} in all (the last record is incomplete)",
+                           c.from.name(), per, fields.size(), fields.size() == 1 ? "" : "s"));
+    return 2;
+  }
+  reader.set_columns(nullptr);
+  const std::size_t records = fields.size() / size;
+  for (std::size_t r = 0; r < records; ++r) {
+    const Location where{true, 0, &arg_of, r * size};
+    const std::string label = records > 1 && c.format == io::Format::Pretty ? fmt::format("record {}", r + 1) : "";
+    if (!job.fields(fields.data() + r * size, size, where, std::string_view(label))) break;
+  }
+  return 0;
+}
+
+// The input file: -i FILE, or in_fd. Returns the descriptor (and whether to close it), or -1
+// after reporting why it cannot be opened.
+int open_input(const Config& c, int in_fd, Diagnostics& diag, bool& close_it);
+
+// Every record of the positional NUMBERs or of the input, through a LineLoop. Returns the exit
+// status so far.
+template <class Job>
+int read_records(const Config& c, int in_fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job) {
+  if (!c.positional.empty()) return read_positional(c, diag, reader, job);
+  bool close_it = false;
+  const int fd = open_input(c, in_fd, diag, close_it);
+  if (fd < 0) return 1;
+  io::LineReader lines(fd);
+  // Flush before each read that may wait: a terminal or a slow pipe sees each result at once.
+  lines.set_refill_hook([](void* o) { static_cast<io::Output*>(o)->flush(); }, &out);
+  LineLoop<Job> loop(c, diag, reader, job);
+  std::string_view line;
+  while (lines.next(line))
+    if (!loop.line(line, lines.line_number())) break;
+  const bool from_file = !c.input.empty() && c.input != "-";
+  if (lines.error() != 0) diag.error(from_file ? c.input : "standard input", std::strerror(lines.error()));
+  if (lines.line_too_long()) diag.error(fmt::format("line {}", lines.line_number() + 1), "longer than 1 GiB; not read");
+  if (!loop.started()) reader.set_columns(nullptr);  // no data: still check --cols
+  if (close_it) ::close(fd);
+  return 0;
+}
+
+}  // namespace rotconv::cli
