@@ -16,10 +16,11 @@ euler:rxyz euler:sxyz euler:rxzy euler:sxzy euler:ryxz euler:syxz euler:ryzx eul
 euler:rzxy euler:szxy euler:rzyx euler:szyx euler:rxyx euler:sxyx euler:rxzx euler:sxzx
 euler:ryxy euler:syxy euler:ryzy euler:syzy euler:rzxz euler:szxz euler:rzyz euler:szyz"
 
-# Options of every command (convert, interp, resample), then those of interp and resample.
+# Options of every command (convert, interp, resample), then those of each.
 _rotconv_common_options="-f --from -t --to -i --input --cols --format --no-header --units
 --in-units --out-units --precision --lossless --unwrap --no-unwrap -q --quiet --keep-going
 --strict --tolerance --orthonormalize -h --help"
+_rotconv_convert_options="-j --threads"
 _rotconv_interp_options="--method --long-way --steps --at"
 _rotconv_resample_options="--method --long-way --fps --dt --count --times --clamp --time-col"
 
@@ -137,6 +138,7 @@ _rotconv()
     if [[ $cur == -* ]]; then
         local options=$_rotconv_common_options
         case $command in
+            convert) options+=" $_rotconv_convert_options" ;;
             interp) options+=" $_rotconv_interp_options" ;;
             resample) options+=" $_rotconv_resample_options" ;;
         esac

@@ -89,6 +89,9 @@ complete -c rotconv -l tolerance -x -d 'Largest |R^T R - I| of an input matrix, 
 complete -c rotconv -l orthonormalize -d 'Replace each input matrix by the nearest rotation'
 complete -c rotconv -s h -l help -d 'Print the help and exit'
 
+# convert alone.
+complete -c rotconv -n '__rotconv_using convert' -s j -l threads -x -d 'Convert a regular file on N threads (0: one per core)'
+
 # interp and resample.
 complete -c rotconv -n '__rotconv_using interp resample' -l method -x -d 'Interpolation method' -a "
     slerp\t'great arc, constant angular speed (default)'

@@ -66,7 +66,7 @@ std::optional<core::AngleUnit> parse_unit(const std::string& s) {
 // messages and spellings are those of the data.
 struct Raw {
   std::string from, to, input, cols, time_col, format, units, in_units, out_units;
-  std::string precision, tolerance;
+  std::string precision, tolerance, threads;
   bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
   bool keep_going = false, strict = false, orthonormalize = false;
   // interp and resample
@@ -116,6 +116,9 @@ void add_common(CLI::App* app, Raw& raw, bool sequence) {
          "Largest |R^T R - I| of an input matrix, and |norm - 1| under --strict (default 1e-6)", "X");
   app->add_flag("--orthonormalize", raw.orthonormalize,
                 "Replace each input matrix by the nearest rotation instead of rejecting it");
+  if (!sequence)
+    option(app, "-j,--threads", raw.threads,
+           "Convert a regular file's records on N threads (0: one per core); the output is the same", "N");
   app->footer(kFooter);
 }
 
@@ -228,6 +231,11 @@ std::optional<std::string> build(const Raw& raw, Config& c) {
     c.number.precision = static_cast<int>(p);
   }
   c.number.lossless = raw.lossless;
+  if (!raw.threads.empty()) {
+    long n = 1;
+    if (auto err = whole("--threads", raw.threads, 0, 256, n)) return err;
+    c.threads = static_cast<int>(n);
+  }
   c.csv_header = !raw.no_header;
   if (raw.unwrap && raw.no_unwrap) return "--unwrap and --no-unwrap contradict each other";
   c.unwrap = sequence ? !raw.no_unwrap : raw.unwrap;
