@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstring>
 #include <deque>
@@ -115,6 +116,7 @@ class ChunkWorker {
 
   ChunkResult run(const Chunk& chunk) {
     ChunkResult r;
+    bytes_.reserve(chunk.text.size() * 2);  // about what the output takes: grow once at most
     std::string_view text = chunk.text;
     long number = chunk.first_line;
     while (!text.empty()) {
@@ -192,7 +194,7 @@ class ChunkReader {
     }
     if (t.empty()) return std::nullopt;
     offset_ += t.size();
-    for (char ch : t) line_ += ch == '\n';
+    line_ += static_cast<long>(std::count(t.begin(), t.end(), '\n'));
     return chunk;
   }
 

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -328,6 +329,28 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     args.push_back(nullptr);
     for (std::size_t i = args.size() - 1; i > 1; --i) args[i] = args[i - 1];
     args[1] = kConvert;
+  }
+  // -inf, -nan and the like are NUMBERs (bad ones, said so later), not the option -i with
+  // the value "nf": wrapped in parentheses (which the tokenizer treats as space), CLI11 sees a
+  // positional argument. Not after an option that takes a value.
+  static const char* const kTakesValue[] = {"-f", "--from", "-t", "--to", "-i", "--input", "--cols", "--format",
+                                            "--units", "--in-units", "--out-units", "--precision", "--tolerance",
+                                            "-j", "--threads", "--method", "--steps", "--at", "--fps", "--dt",
+                                            "--count", "--times", "--time-col"};
+  std::vector<std::string> wrapped;
+  wrapped.reserve(args.size());
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    if (a == "--") break;
+    std::string lower(a);
+    for (char& ch : lower) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+    const bool word = lower == "-inf" || lower == "-infinity" || lower == "-nan";
+    const std::string_view before = args[i - 1];
+    const bool value = std::any_of(std::begin(kTakesValue), std::end(kTakesValue), [&](const char* o) { return before == o; });
+    if (word && !value) {
+      wrapped.push_back("(" + std::string(a) + ")");
+      args[i] = wrapped.back().c_str();
+    }
   }
   // Everything after "--" is a NUMBER, whatever it looks like; CLI11 does not see it.
   std::vector<std::string> after_dashes;

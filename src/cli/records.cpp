@@ -22,7 +22,13 @@ std::string Location::field(std::size_t f) const {
 bool is_number(std::string_view s) {
   double v;
   const io::NumberError e = io::parse_number(s, v);
-  return e == io::NumberError::None || e == io::NumberError::NotFinite || e == io::NumberError::OutOfRange;
+  if (e == io::NumberError::None || e == io::NumberError::NotFinite || e == io::NumberError::OutOfRange) return true;
+  // Written like a number even if it is not one (0x10, 1_000, 1e, 2deg): no column name starts
+  // so, and taking such a line for a header would drop it without a word.
+  std::size_t i = 0;
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  if (i < s.size() && s[i] == '.') ++i;
+  return i < s.size() && s[i] >= '0' && s[i] <= '9';
 }
 
 std::string number_text(double v, const io::NumberFormat& nf) {
@@ -56,31 +62,40 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
         }
     return number(s, n);
   };
+  auto unknown = [&](std::string_view item) -> std::string {
+    if (item == "0") return fmt::format("{} {}: field numbers start at 1", option, spec);
+    if (!header)
+      return fmt::format("{} {}: '{}' is not a field number, and the input has no header line to name it", option,
+                         spec, item);
+    std::string names;
+    for (const auto& h : *header) names += (names.empty() ? "" : ", ") + h;
+    return fmt::format("{} {}: no column named '{}' in the header ({})", option, spec, item, names);
+  };
   std::string_view rest = spec;
   while (true) {
     const std::size_t comma = ranges ? rest.find(',') : std::string_view::npos;
     const std::string_view item = rest.substr(0, comma);
     int a = 0, b = 0;
     const std::size_t dash = item.find('-');
+    if (item.empty()) return fmt::format("{} {}: an empty item", option, spec);
     if (field(item, a)) {
       cols.push_back(a - 1);
-    } else if (ranges && dash != std::string_view::npos && field(item.substr(0, dash), a) &&
-               field(item.substr(dash + 1), b)) {
+    } else if (ranges && dash != std::string_view::npos && dash > 0 && dash + 1 < item.size()) {
+      const std::string_view from = item.substr(0, dash), to = item.substr(dash + 1);
+      if (!field(from, a)) return unknown(from);
+      if (!field(to, b)) return unknown(to);
       if (b < a) return fmt::format("{} {}: the range {} runs backwards", option, spec, item);
       for (int n = a; n <= b; ++n) cols.push_back(n - 1);
-    } else if (item.empty()) {
-      return fmt::format("{} {}: an empty item", option, spec);
-    } else if (!header) {
-      return fmt::format("{} {}: '{}' is not a field number, and the input has no header line to name it", option,
-                         spec, item);
     } else {
-      std::string names;
-      for (const auto& h : *header) names += (names.empty() ? "" : ", ") + h;
-      return fmt::format("{} {}: no column named '{}' in the header ({})", option, spec, item, names);
+      return unknown(item);
     }
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);
   }
+  if (header)
+    for (int col : cols)
+      if (static_cast<std::size_t>(col) >= header->size())
+        return fmt::format("{} {}: field {} is beyond the header's {} columns", option, spec, col + 1, header->size());
   for (std::size_t i = 0; i < cols.size(); ++i)
     for (std::size_t j = i + 1; j < cols.size(); ++j)
       if (cols[i] == cols[j]) return fmt::format("{} {}: field {} is named twice", option, spec, cols[i] + 1);
@@ -141,13 +156,13 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
   r.passthrough.clear();
   r.passthrough_index.clear();
   if (!cols_.empty()) {
-    int top = *std::max_element(cols_.begin(), cols_.end());
-    if (timed_) top = std::max(top, time_col_);
-    if (static_cast<std::size_t>(top) >= count) {
-      diag_->error(where.record(), fmt::format("--cols names field {}, but the line has {} field{}", top + 1, count,
-                                               count == 1 ? "" : "s"));
-      return false;
-    }
+    const int top = *std::max_element(cols_.begin(), cols_.end());
+    for (const auto& [option, field] : {std::pair{"--cols", top}, std::pair{"--time-col", timed_ ? time_col_ : -1}})
+      if (field >= 0 && static_cast<std::size_t>(field) >= count) {
+        diag_->error(where.record(), fmt::format("{} names field {}, but the line has {} field{}", option, field + 1,
+                                                 count, count == 1 ? "" : "s"));
+        return false;
+      }
     for (int n = 0; n < need; ++n)
       if (!number(fields, static_cast<std::size_t>(cols_[static_cast<std::size_t>(n)]), where, r.numbers[n])) return false;
     for (std::size_t f = 0; f < count; ++f)
@@ -176,6 +191,18 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
   }
   if (timed_ && !number(fields, static_cast<std::size_t>(time_col_), where, r.time)) return false;
   return true;
+}
+
+void RecordReader::too_many_fields(std::size_t count, long line) {
+  const Location where{false, line, nullptr, 0};
+  if (cols_.empty()) {
+    // The same message as for any wrong count (the form needs at most 17).
+    const io::Field none{};
+    Record r;
+    parse(&none, count, where, r);
+    return;
+  }
+  diag_->error(where.record(), fmt::format("{} fields, more than rotconv keeps of a line ({})", count, io::kMaxFields));
 }
 
 std::size_t RecordReader::field_of_number(int n) const {

@@ -41,8 +41,9 @@ struct Location {
   std::string field(std::size_t f) const;  // f is 0-based within the record's fields
 };
 
-// Whether a field is written as a number, even one that is not finite or out of range: a line
-// of such fields is data (with errors), not a header.
+// Whether a field is written as a number, even one that is not finite, out of range, or not a
+// number at all but starts like one (0x10): a line with such a field is data (with errors),
+// not a header.
 bool is_number(std::string_view s);
 
 std::string number_text(double v, const io::NumberFormat& nf);
@@ -74,6 +75,9 @@ class RecordReader {
 
   // The field an error about number n of the form refers to.
   std::size_t field_of_number(int n) const;
+
+  // Reports a line of more fields than tokenize keeps.
+  void too_many_fields(std::size_t count, long line);
 
  private:
   bool number(const io::Field* fields, std::size_t f, const Location& where, double& v);
@@ -123,6 +127,10 @@ class LineLoop {
       return c_.keep_going;
     }
     if (fields_.empty()) return true;
+    if (tok.count > fields_.size()) {  // more fields than tokenize keeps
+      reader_.too_many_fields(tok.count, number);
+      return c_.keep_going;
+    }
     if (first_) {
       first_ = false;
       bool header = true;
@@ -161,6 +169,10 @@ int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, Jo
   std::vector<std::string> scratches(c.positional.size());
   for (std::size_t a = 0; a < c.positional.size(); ++a) {
     io::tokenize(c.positional[a], one, scratches[a], false);
+    if (one.empty()) {  // "" or "[ ]": nothing would be dropped without a word
+      diag.error(fmt::format("argument {}", a + 1), "no numbers in this argument");
+      return 1;
+    }
     for (const auto& f : one) {
       fields.push_back(f);
       arg_of.push_back(static_cast<int>(a));

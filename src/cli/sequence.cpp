@@ -54,21 +54,43 @@ class KeyJob {
 int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   const bool timed = c.command == Command::Resample;
   KeyJob job(c, diag, timed);
+  // Made before the keys are read (it writes nothing until a sample or finish()), so that bad
+  // keys still leave a well-formed output: a CSV header, or [] for json.
+  Emitter emitter(c, out, diag, c.to.empty() ? std::vector<core::Form>{c.from} : c.to,
+                  timed ? io::IndexKind::T : io::IndexKind::U);
+  emitter.set_field_names({});
+  auto fail = [&] {
+    emitter.finish();
+    return conclude(out, diag, 1);
+  };
   const int status = read_records(c, in_fd, out, diag, job.reader(), job);
   std::vector<core::Rotation>& keys = job.keys();
   std::vector<double>& times = job.times();
   if (status != 0) return status;
   const char* command = timed ? "resample" : "interp";
-  if (diag.errors() > 0 && !c.keep_going) return 1;
+  if (diag.errors() > 0 && !c.keep_going) return fail();
   if (keys.size() < 2) {
-    diag.error("", fmt::format("{} needs at least 2 keys, found {}", command, keys.size()));
-    return 1;
+    const std::string where = !c.positional.empty() ? fmt::format("argument {}", c.positional.size())
+                              : !c.input.empty() && c.input != "-" ? c.input : std::string("standard input");
+    diag.error(where, fmt::format("{} needs at least 2 keys, found {}", command, keys.size()));
+    return fail();
   }
   if (!timed)
     for (std::size_t i = 0; i < keys.size(); ++i) times[i] = static_cast<double>(i) / static_cast<double>(keys.size() - 1);
 
   // The sample times, checked before anything is written.
   const double t0 = times.front(), t1 = times.back();
+  if (c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt) {
+    const double step = c.sampling == Config::Sampling::Fps ? 1 / c.step : c.step;
+    constexpr double kMostSamples = 1e12;
+    if ((t1 - t0) / step + 1 > kMostSamples) {
+      diag.error("", fmt::format("{} {}: about {} samples over the keys' times [{}, {}], more than the 1e12 rotconv writes",
+                                 c.sampling == Config::Sampling::Fps ? "--fps" : "--dt", number_text(c.step, c.number),
+                                 number_text((t1 - t0) / step + 1, io::NumberFormat{3, false}),
+                                 number_text(t0, c.number), number_text(t1, c.number)));
+      return 2;
+    }
+  }
   std::vector<double> listed;
   if (c.sampling == Config::Sampling::At || c.sampling == Config::Sampling::Times) {
     for (double t : c.at) {
@@ -86,9 +108,6 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   qs.reserve(keys.size());
   for (const auto& k : keys) qs.push_back(k.q);
   const core::Interpolator interpolator(std::move(qs), times, c.method, c.long_way);
-  Emitter emitter(c, out, diag, c.to.empty() ? std::vector<core::Form>{c.from} : c.to,
-                  timed ? io::IndexKind::T : io::IndexKind::U);
-  emitter.set_field_names({});
 
   long sample = 0;
   auto write = [&](double t) {
@@ -120,8 +139,9 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     case Config::Sampling::Dt: {
       // t0 + k/F (or t0 + k dt), computed afresh each time so that no error accumulates; a
       // sample within rounding of the last key is the last key.
-      const double span = t1 - t0;
-      const double slack = 1e-9 * std::max(span, std::fabs(t1));
+      // The slack: a billionth of a step, and at least the rounding of t0 + k dt itself.
+      const double step = c.sampling == Config::Sampling::Fps ? 1 / c.step : c.step;
+      const double slack = std::max(1e-9 * step, 8e-16 * std::max(std::fabs(t0), std::fabs(t1)));
       for (long k = 0;; ++k) {
         const double kd = static_cast<double>(k);
         double t = c.sampling == Config::Sampling::Fps ? t0 + kd / c.step : t0 + kd * c.step;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace rotconv::core {
 
@@ -41,10 +42,28 @@ namespace {
 const char* const kFormList =
     "quat, quat:xyzw, euler:SEQ, rpy, ypr, axisangle, rotvec, matrix, matrix:col, matrix4, matrix4:col";
 
-std::string fmt_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
+// A number in a message with as few digits as tell the truth about it: at least 6, and more
+// until the text read back is still on the same side of the tolerance as the number itself
+// (so a message never says "norm is 1, not 1"). Messages use the C locale (rotconv never sets
+// another).
+template <class Verdict>
+std::string fmt_number(double v, Verdict same_side) {
+  char buf[40];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (same_side(std::strtod(buf, nullptr))) break;
+  }
   return buf;
+}
+
+std::string fmt_number(double v) {
+  return fmt_number(v, [](double) { return true; });
+}
+
+// v, shown so that |shown - target| > tolerance exactly when |v - target| > tolerance.
+std::string fmt_off(double v, double target, double tolerance) {
+  const bool off = std::fabs(v - target) > tolerance;
+  return fmt_number(v, [&](double shown) { return (std::fabs(shown - target) > tolerance) == off; });
 }
 
 }  // namespace
@@ -118,7 +137,7 @@ Result<Rotation> from_quaternion(const double* v, bool scalar_last, const InputP
   if (policy.strict) {
     const double n = norm(raw);
     if (std::fabs(n - 1) > policy.tolerance)
-      return Error{"quaternion norm is " + fmt_number(n) + ", not 1 (--strict, tolerance " +
+      return Error{"quaternion norm is " + fmt_off(n, 1, policy.tolerance) + ", not 1 (--strict, tolerance " +
                    fmt_number(policy.tolerance) + ")"};
   }
   return Rotation{*q, policy.need_matrix ? to_matrix(*q) : kIdentity3, {0, 0, 0}};
@@ -136,7 +155,7 @@ Result<Rotation> from_matrix(const Matrix3& m, const InputPolicy& policy) {
   } else {
     const double err = orthonormality_error(m);
     if (err > policy.tolerance)
-      return Error{"not a rotation matrix: max |R^T R - I| is " + fmt_number(err) + ", above the tolerance " +
+      return Error{"not a rotation matrix: max |R^T R - I| is " + fmt_off(err, 0, policy.tolerance) + ", above the tolerance " +
                    fmt_number(policy.tolerance) + " (--orthonormalize uses the nearest rotation)"};
   }
   return Rotation{policy.need_quaternion ? to_quaternion(r) : Quaternion{}, r, {0, 0, 0}};
@@ -165,7 +184,7 @@ Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const 
       const Vec3 axis = {v[0], v[1], v[2]};
       if (norm(axis) == 0 && v[3] != 0) return Error{"the axis is zero but the angle is not"};
       if (policy.strict && std::fabs(norm(axis) - 1) > policy.tolerance)
-        return Error{"axis length is " + fmt_number(norm(axis)) + ", not 1 (--strict, tolerance " +
+        return Error{"axis length is " + fmt_off(norm(axis), 1, policy.tolerance) + ", not 1 (--strict, tolerance " +
                      fmt_number(policy.tolerance) + ")"};
       Rotation e;
       if (policy.need_quaternion) e.q = *quaternion_from_axis_angle(axis, v[3], unit);
@@ -189,8 +208,9 @@ Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const 
         const double last[4] = {at(3, 0), at(3, 1), at(3, 2), at(3, 3)};
         if (std::fabs(last[0]) > policy.tolerance || std::fabs(last[1]) > policy.tolerance ||
             std::fabs(last[2]) > policy.tolerance || std::fabs(last[3] - 1) > policy.tolerance)
-          return Error{"the last row of a matrix4 must be 0 0 0 1, found " + fmt_number(last[0]) + " " +
-                       fmt_number(last[1]) + " " + fmt_number(last[2]) + " " + fmt_number(last[3])};
+          return Error{"the last row of a matrix4 must be 0 0 0 1, found " + fmt_off(last[0], 0, policy.tolerance) +
+                       " " + fmt_off(last[1], 0, policy.tolerance) + " " + fmt_off(last[2], 0, policy.tolerance) + " " +
+                       fmt_off(last[3], 1, policy.tolerance)};
       }
       const Matrix3 m = {{{at(0, 0), at(0, 1), at(0, 2)}, {at(1, 0), at(1, 1), at(1, 2)}, {at(2, 0), at(2, 1), at(2, 2)}}};
       r = from_matrix(m, policy);

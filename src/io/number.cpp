@@ -133,8 +133,10 @@ NumberError parse_number_reference(std::string_view text, double& value) {
   if (text.empty()) return NumberError::Empty;
   std::string_view body = text;
   if (body[0] == '+') {
-    // from_chars takes no '+'; allow exactly one, before a digit or the point.
+    // from_chars takes no '+'; allow exactly one, before a digit or the point (or inf/nan,
+    // which are then rejected as such).
     body.remove_prefix(1);
+    if (ieq(body, "inf") || ieq(body, "infinity") || ieq(body, "nan")) return NumberError::NotFinite;
     if (body.empty() || !(is_digit(body[0]) || body[0] == '.')) return NumberError::NotANumber;
   }
   std::string_view unsigned_part = body[0] == '-' ? body.substr(1) : body;
@@ -158,12 +160,62 @@ NumberError parse_number_reference(std::string_view text, double& value) {
   return NumberError::None;
 }
 
+bool is_valid_utf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    std::size_t len;
+    unsigned min;
+    unsigned cp;
+    if (c < 0x80) { ++i; continue; }
+    if ((c & 0xE0) == 0xC0) { len = 2; min = 0x80; cp = c & 0x1F; }
+    else if ((c & 0xF0) == 0xE0) { len = 3; min = 0x800; cp = c & 0x0F; }
+    else if ((c & 0xF8) == 0xF0) { len = 4; min = 0x10000; cp = c & 0x07; }
+    else return false;
+    if (i + len > s.size()) return false;
+    for (std::size_t k = 1; k < len; ++k) {
+      const unsigned char d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += len;
+  }
+  return true;
+}
+
+namespace {
+
+// Whether a valid UTF-8 character is one that shows: not a C1 control, a space other than the
+// plain one, a zero-width or direction mark, or a byte order mark.
+bool visible(std::string_view ch) {
+  const auto b = [&](std::size_t i) { return static_cast<unsigned>(static_cast<unsigned char>(ch[i])); };
+  unsigned cp = 0;
+  if (ch.size() == 2) cp = (b(0) & 0x1F) << 6 | (b(1) & 0x3F);
+  else if (ch.size() == 3) cp = (b(0) & 0x0F) << 12 | (b(1) & 0x3F) << 6 | (b(2) & 0x3F);
+  else cp = (b(0) & 0x07) << 18 | (b(1) & 0x3F) << 12 | (b(2) & 0x3F) << 6 | (b(3) & 0x3F);
+  if (cp <= 0xA0 || cp == 0xAD) return false;
+  if ((cp >= 0x2000 && cp <= 0x200F) || (cp >= 0x2028 && cp <= 0x202F) || (cp >= 0x205F && cp <= 0x206F)) return false;
+  if (cp == 0x3000 || cp == 0xFEFF || cp >= 0xFFF0) return cp > 0xFFFF && cp < 0xE0000;
+  return true;
+}
+
+}  // namespace
+
 std::string quote(std::string_view text) {
   constexpr std::size_t kShown = 40;
   std::string out = "'";
   const std::size_t n = text.size() > kShown + 10 ? kShown : text.size();
   for (std::size_t i = 0; i < n; ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
+    // A whole, valid UTF-8 character above ASCII is shown as it is (a full-width digit reads
+    // better than its bytes); control characters and broken bytes as \xNN.
+    std::size_t len = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 ? 2 : 0;
+    if (len > 0 && i + len <= n && is_valid_utf8(text.substr(i, len)) && visible(text.substr(i, len))) {
+      out.append(text.substr(i, len));
+      i += len - 1;
+      continue;
+    }
     if (c >= 0x20 && c < 0x7f && c != '\\') {
       out += static_cast<char>(c);
     } else {
@@ -184,7 +236,7 @@ std::string describe(NumberError error, std::string_view text) {
     case NumberError::Empty: return "empty field, expected a number";
     case NumberError::NotANumber: return quote(text) + " is not a number";
     case NumberError::NotFinite: return quote(text) + " is not a finite number";
-    case NumberError::OutOfRange: return quote(text) + " is out of range (beyond 1.8e308)";
+    case NumberError::OutOfRange: return quote(text) + " is out of range (the largest double is 1.7976931348623157e308)";
   }
   return {};
 }

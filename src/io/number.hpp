@@ -24,6 +24,9 @@ NumberError parse_number_reference(std::string_view text, double& value);
 // "'abc' is not a number", "empty field, expected a number", ... (the token quoted by quote()).
 std::string describe(NumberError error, std::string_view text);
 
+// Whether text is valid UTF-8 (JSON strings must be; messages show such characters as they are).
+bool is_valid_utf8(std::string_view text);
+
 // A token fit to show inside a one-line message: printable ASCII kept, other bytes as \xNN,
 // and long tokens cut (with the full length said).
 std::string quote(std::string_view text);

@@ -58,7 +58,12 @@ bool simple_numbers(std::string_view line, int n, double* out) {
 }
 
 TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::string& scratch,
-                        bool csv_empty_fields) {
+                        bool csv_empty_fields, std::size_t max_fields) {
+  std::size_t count = 0;
+  auto add = [&](Field f) {
+    ++count;
+    if (fields.size() < max_fields) fields.push_back(f);
+  };
   fields.clear();
   scratch.clear();
   scratch.reserve(line.size());  // string_views into scratch must not move
@@ -90,7 +95,7 @@ TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::
         }
         // On the command line only a delimiter right after another one ("1,,2") makes an
         // empty field; one at the start or end of an argument ("1," "0," ...) is a separator.
-        if (need_field && (csv_empty_fields || seen_delimiter)) fields.push_back({std::string_view(p - 1, 0), false});
+        if (need_field && (csv_empty_fields || seen_delimiter)) add({std::string_view(p - 1, 0), false});
         seen_delimiter = true;
         need_field = true;
         break;
@@ -103,7 +108,7 @@ TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::
       case Kind::Text: {
         const char* start = p;
         while (p < end && !ends_field(kind(*p))) ++p;
-        fields.push_back({std::string_view(start, static_cast<std::size_t>(p - start)), false});
+        add({std::string_view(start, static_cast<std::size_t>(p - start)), false});
         need_field = false;
         absorb = false;
         after_space = false;
@@ -114,7 +119,7 @@ TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::
         const char* start = ++p;
         bool escaped = false;
         for (;;) {
-          if (p >= end) return {false, static_cast<int>(fields.size()) + 1};
+          if (p >= end) return {false, static_cast<int>(count) + 1, count};
           if (*p == '"') {
             if (p + 1 < end && p[1] == '"') {
               escaped = true;
@@ -138,7 +143,7 @@ TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::
           while (p < end && !ends_field(kind(*p))) scratch += *p++;
           text = std::string_view(scratch.data() + at, scratch.size() - at);
         }
-        fields.push_back({text, true});
+        add({text, true});
         need_field = false;
         absorb = false;
         after_space = false;
@@ -147,8 +152,8 @@ TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::
       }
     }
   }
-  if (need_field && seen_delimiter && csv_empty_fields) fields.push_back({std::string_view(end, 0), false});
-  return {};
+  if (need_field && seen_delimiter && csv_empty_fields) add({std::string_view(end, 0), false});
+  return {true, 0, count};
 }
 
 }  // namespace rotconv::io

@@ -22,8 +22,13 @@ struct Field {
 
 struct TokenizeResult {
   bool ok = true;
-  int field = 0;  // 1-based field of an unterminated quote
+  int field = 0;          // 1-based field of an unterminated quote
+  std::size_t count = 0;  // fields in the line, including any beyond max_fields
 };
+
+// The most fields tokenize keeps of a line (their count goes on): a line of fifty million empty
+// fields must not take gigabytes to reject.
+inline constexpr std::size_t kMaxFields = std::size_t{1} << 20;
 
 // Appends the fields of `line` (no line end) to `fields`, after clearing it. Unquoted text of
 // quoted fields with "" inside goes to `scratch`, which must outlive the fields' use.
@@ -36,6 +41,6 @@ struct TokenizeResult {
 bool simple_numbers(std::string_view line, int n, double* out);
 
 TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::string& scratch,
-                        bool csv_empty_fields = true);
+                        bool csv_empty_fields = true, std::size_t max_fields = kMaxFields);
 
 }  // namespace rotconv::io

@@ -72,9 +72,11 @@ class TextWriter final : public Writer {
 
 // ----------------------------------------------------------------------------------------- csv
 
+// RFC 4180 quotes a field with a comma, a quote or a line end; rotconv also quotes one with any
+// other character its own reader would split at or skip (white space, ';', '#', brackets), so
+// that its CSV reads back field for field.
 void put_csv_field(Output& out, std::string_view f) {
-  const bool quote = f.find_first_of(",\"\r\n") != std::string_view::npos ||
-                     (!f.empty() && (f.front() == ' ' || f.back() == ' ' || f.front() == '\t' || f.back() == '\t'));
+  const bool quote = f.find_first_of(",\"\r\n \t\v\f;#[](){}") != std::string_view::npos;
   if (!quote) {
     out.put(f);
     return;
@@ -502,28 +504,5 @@ std::vector<std::string> column_names(const Form& f) {
   return {};
 }
 
-bool is_valid_utf8(std::string_view s) {
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    std::size_t len;
-    unsigned min;
-    unsigned cp;
-    if (c < 0x80) { ++i; continue; }
-    if ((c & 0xE0) == 0xC0) { len = 2; min = 0x80; cp = c & 0x1F; }
-    else if ((c & 0xF0) == 0xE0) { len = 3; min = 0x800; cp = c & 0x0F; }
-    else if ((c & 0xF8) == 0xF0) { len = 4; min = 0x10000; cp = c & 0x07; }
-    else return false;
-    if (i + len > s.size()) return false;
-    for (std::size_t k = 1; k < len; ++k) {
-      const unsigned char d = static_cast<unsigned char>(s[i + k]);
-      if ((d & 0xC0) != 0x80) return false;
-      cp = (cp << 6) | (d & 0x3F);
-    }
-    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
-    i += len;
-  }
-  return true;
-}
 
 }  // namespace rotconv::io

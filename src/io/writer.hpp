@@ -52,7 +52,5 @@ std::unique_ptr<Writer> make_writer(Format format, const OutputSpec& spec, Outpu
 // ZYX_1 ZYX_2 ZYX_3, roll pitch yaw, ax ay az angle, rx ry rz.
 std::vector<std::string> column_names(const core::Form& form);
 
-// Whether text is valid UTF-8 (JSON strings must be).
-bool is_valid_utf8(std::string_view text);
 
 }  // namespace rotconv::io

@@ -10,6 +10,9 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 export PATH="$bin:$PATH"
 export LC_ALL=C
+# A sanitized build (AddressSanitizer maps terabytes of shadow memory) cannot run under the
+# memory limits that some cases set: they look at this to leave the limit out.
+if grep -qa __asan_init "$bin/rotconv" 2>/dev/null; then export ROTCONV_SANITIZED=1; fi
 cd "$dir" || exit 1
 input=/dev/null
 [ -f stdin ] && input=stdin
