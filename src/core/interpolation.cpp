@@ -277,8 +277,17 @@ Quaternion Interpolator::at(double t, long* key) const {
     if (key) *key = static_cast<long>(k);
     return keys_[k];
   }
-  const auto it = std::upper_bound(times_.begin(), times_.end(), t);
-  const std::size_t i = static_cast<std::size_t>(it - times_.begin()) - 1;
+  // Samples mostly come in order: try the last segment (and the next) before searching.
+  std::size_t i = last_segment_;
+  if (!(i + 1 < n && times_[i] <= t && t < times_[i + 1])) {
+    if (i + 2 < n && times_[i + 1] <= t && t < times_[i + 2]) {
+      ++i;
+    } else {
+      const auto it = std::upper_bound(times_.begin(), times_.end(), t);
+      i = static_cast<std::size_t>(it - times_.begin()) - 1;
+    }
+    last_segment_ = i;
+  }
   if (t == times_[i]) {
     if (key) *key = static_cast<long>(i);
     return keys_[i];

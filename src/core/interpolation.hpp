@@ -80,6 +80,7 @@ class Interpolator {
   void prepare_cubic();
   void make_bezier_arcs();
 
+  mutable std::size_t last_segment_ = 0;  // where the last sample fell (a hint, not a state)
   std::vector<Quaternion> keys_;  // with the signs chosen
   std::vector<double> times_;
   Method method_;

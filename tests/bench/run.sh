@@ -54,11 +54,16 @@ job "convert quat -> matrix"           "-f quat -t matrix"                "$work
 job "convert euler:ZYX -> quat, csv"   "-f euler:ZYX -t quat --format csv"   "$work/euler.txt" "$lines"
 job "convert euler:ZYX -> quat, jsonl" "-f euler:ZYX -t quat --format jsonl" "$work/euler.txt" "$lines"
 job "convert euler:ZYX -> quat, json"  "-f euler:ZYX -t quat --format json"  "$work/euler.txt" "$lines"
+job "convert euler:ZYX -> quat, -j 2"  "-j 2 -f euler:ZYX -t quat"         "$work/euler.txt" "$lines"
+job "convert euler:ZYX -> euler:xyz,matrix" "-f euler:ZYX -t euler:xyz,matrix" "$work/euler.txt" "$lines"
 job "interp 10 keys, 1000000 samples (slerp)"  "interp -f quat --steps 1000000"             "$work/keys10.txt"  1000000
 job "interp 10 keys, 1000000 samples (squad)"  "interp -f quat --steps 1000000 --method squad" "$work/keys10.txt" 1000000
+job "interp 10 keys, 1000000 samples, euler:ZYX out" "interp -f quat -t euler:ZYX --steps 1000000" "$work/keys10.txt" 1000000
 job "resample 10000 keys at 10 kHz (slerp)"  "resample -f quat --fps 10000"                 "$work/keys10k.txt" 999901
 job "resample 10000 keys at 10 kHz (cubic)"  "resample -f quat --fps 10000 --method cubic"  "$work/keys10k.txt" 999901
 job "resample 10000 keys at 10 kHz (bezier)" "resample -f quat --fps 10000 --method bezier" "$work/keys10k.txt" 999901
+job "resample 10000 keys at 10 kHz (squad)"  "resample -f quat --fps 10000 --method squad"  "$work/keys10k.txt" 999901
+job "resample 10000 keys at 10 kHz (nlerp)"  "resample -f quat --fps 10000 --method nlerp"  "$work/keys10k.txt" 999901
 
 # Start-up: one conversion on the command line, against the floor on empty input.
 startup() {
