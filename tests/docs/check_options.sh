@@ -57,6 +57,14 @@ th=$(grep -m1 '^\.TH' "$ROOT/man/rotconv.1")
 [[ $th == *"\"$version\""* ]] ||
   fail "man page: .TH says '$th', but 'rotconv --version' prints '$version'"
 
+# The man page's source comment that lists the long options as typed (for anyone searching the
+# source) is exactly those of --help.
+typed=$(grep -m1 '^\.\\" The options as typed' "$ROOT/man/rotconv.1" | grep -oE -- '--[a-z][a-z-]+' | sort -u)
+helped=$( { "$ROTCONV" --help; for c in "${COMMANDS[@]}"; do "$ROTCONV" "$c" --help; done; } 2>/dev/null |
+  grep -oE -- '--[a-z][a-z-]+' | sort -u)
+[[ $typed == "$helped" ]] ||
+  fail "man page: the comment 'The options as typed' lists$(printf ' %s' $typed), but --help shows$(printf ' %s' $helped)"
+
 # The completion files name every option (the completion tests check what they offer).
 all=$(printf '%s\n%s\n' "$all_names" "$only" | sed '/^$/d' | sort -u)
 for file in completions/rotconv.bash completions/_rotconv completions/rotconv.fish; do
