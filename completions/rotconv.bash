@@ -115,7 +115,7 @@ _rotconv()
             return
             ;;
         --method)
-            mapfile -t COMPREPLY < <(compgen -W "slerp nlerp squad bezier cubic" -P "$value_prefix" -- "$cur")
+            mapfile -t COMPREPLY < <(compgen -W "slerp nlerp squad bezier cubic cubic:symmetric" -P "$value_prefix" -- "$cur")
             _rotconv_trim_wordbreaks "$word"
             return
             ;;

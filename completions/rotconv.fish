@@ -98,7 +98,8 @@ complete -c rotconv -n '__rotconv_using interp resample' -l method -x -d 'Interp
     nlerp\t'normalized linear'
     squad\t'Shoemake\'s spherical quadrangle'
     bezier\t'Shoemake\'s quaternion Bezier curves'
-    cubic\t'C2 rotation spline'"
+    cubic\t'C2 rotation spline (scipy\'s RotationSpline)'
+    cubic:symmetric\t'C2 rotation spline, symmetric under reversal'"
 complete -c rotconv -n '__rotconv_using interp resample' -l long-way -d 'Go the long way round between keys'
 
 # interp alone.

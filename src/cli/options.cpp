@@ -124,7 +124,8 @@ void add_common(CLI::App* app, Raw& raw, bool sequence) {
 }
 
 void add_sequence(CLI::App* app, Raw& raw, bool timed) {
-  option(app, "--method", raw.method, "Interpolation: slerp (default), nlerp, squad, bezier, cubic", "M");
+  option(app, "--method", raw.method, "Interpolation: slerp (default), nlerp, squad, bezier, cubic, cubic:symmetric",
+         "M");
   app->add_flag("--long-way", raw.long_way, "Go the long way round between keys (q or -q, whichever is farther)");
   if (!timed) {
     option(app, "--steps", raw.steps, "Write N samples evenly over u = 0..1, both ends included (N >= 2)", "N");
@@ -253,7 +254,8 @@ std::optional<std::string> build(const Raw& raw, Config& c) {
   else if (m == "squad") c.method = core::Method::Squad;
   else if (m == "bezier") c.method = core::Method::Bezier;
   else if (m == "cubic") c.method = core::Method::Cubic;
-  else return "--method " + m + ": expected slerp, nlerp, squad, bezier or cubic";
+  else if (m == "cubic:symmetric") c.method = core::Method::CubicSymmetric;
+  else return "--method " + m + ": expected slerp, nlerp, squad, bezier, cubic or cubic:symmetric";
   c.long_way = raw.long_way;
   c.clamp = raw.clamp;
   // Exactly one way of choosing the samples.

@@ -138,7 +138,8 @@ Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> tim
     for (std::size_t i = 0; i + 1 < keys_.size(); ++i) arcs_.emplace_back(keys_[i], keys_[i + 1]);
   if (method_ == Method::Squad) prepare_squad();
   if (method_ == Method::Bezier) prepare_bezier();
-  if (method_ == Method::Cubic) prepare_cubic();
+  if (method_ == Method::Cubic) prepare_cubic(0);
+  if (method_ == Method::CubicSymmetric) prepare_cubic(0.5);
 }
 
 void Interpolator::prepare_squad() {
@@ -192,7 +193,7 @@ void Interpolator::make_bezier_arcs() {
                             Arc(control_b_[i], keys_[i + 1])});
 }
 
-void Interpolator::prepare_cubic() {
+void Interpolator::prepare_cubic(double centre) {
   const std::size_t n = keys_.size() - 1;  // segments
   std::vector<Vec3> r(n);
   std::vector<double> h(n);
@@ -200,7 +201,7 @@ void Interpolator::prepare_cubic() {
   for (std::size_t k = 0; k < n; ++k) {
     r[k] = to_rotation_vector(conjugate(keys_[k]) * keys_[k + 1]);
     h[k] = times_[k + 1] - times_[k];
-    middle_[k] = keys_[k] * from_rotvec(scaled(r[k], 0.5));
+    middle_[k] = centre == 0 ? keys_[k] : keys_[k] * from_rotvec(scaled(r[k], centre));
   }
   // Angular rates at the keys; the end ones are those of the end segments' arcs.
   std::vector<Vec3> w(n + 1);
@@ -210,8 +211,8 @@ void Interpolator::prepare_cubic() {
   // Rotation-vector derivatives at the segment ends: m' = A(+-r/2) w.
   std::vector<Matrix3> a_start(n), a_end(n);
   for (std::size_t k = 0; k < n; ++k) {
-    a_start[k] = rotvec_dot_from_rate(scaled(r[k], -0.5));
-    a_end[k] = rotvec_dot_from_rate(scaled(r[k], 0.5));
+    a_start[k] = rotvec_dot_from_rate(scaled(r[k], -centre));
+    a_end[k] = rotvec_dot_from_rate(scaled(r[k], 1 - centre));
   }
   if (n >= 2) {
     // Continuity of the angular acceleration at interior key k (1..n-1):
@@ -222,8 +223,8 @@ void Interpolator::prepare_cubic() {
     std::vector<Matrix3> lower(m), upper(m), pivot_inv(m), w_factor(m);
     for (std::size_t e = 0; e < m; ++e) {
       const std::size_t k = e + 1;
-      lower[e] = scaled(rate_from_rotvec_dot(scaled(r[k - 1], 0.5)) * a_start[k - 1], 2 / h[k - 1]);
-      upper[e] = scaled(rate_from_rotvec_dot(scaled(r[k], -0.5)) * a_end[k], 2 / h[k]);
+      lower[e] = scaled(rate_from_rotvec_dot(scaled(r[k - 1], 1 - centre)) * a_start[k - 1], 2 / h[k - 1]);
+      upper[e] = scaled(rate_from_rotvec_dot(scaled(r[k], -centre)) * a_end[k], 2 / h[k]);
     }
     for (std::size_t e = 0; e < m; ++e) {
       const std::size_t k = e + 1;
@@ -239,8 +240,8 @@ void Interpolator::prepare_cubic() {
       for (std::size_t e = 0; e < m; ++e) {
         const std::size_t k = e + 1;
         Vec3 rhs = add(scaled(r[k - 1], 6 / (h[k - 1] * h[k - 1])), scaled(r[k], 6 / (h[k] * h[k])));
-        rhs = add(rhs, acceleration_term(scaled(r[k], -0.5), a_start[k] * w[k]));
-        rhs = sub(rhs, acceleration_term(scaled(r[k - 1], 0.5), a_end[k - 1] * w[k]));
+        rhs = add(rhs, acceleration_term(scaled(r[k], -centre), a_start[k] * w[k]));
+        rhs = sub(rhs, acceleration_term(scaled(r[k - 1], 1 - centre), a_end[k - 1] * w[k]));
         if (e == 0) rhs = sub(rhs, lower[0] * w[0]);
         if (e == m - 1) rhs = sub(rhs, upper[m - 1] * w[n]);
         d[e] = rhs;
@@ -265,7 +266,7 @@ void Interpolator::prepare_cubic() {
       c2[i] = (3 * r[k][i] - 2 * hk * d0[i] - hk * d1[i]) / (hk * hk);
       c3[i] = (-2 * r[k][i] + hk * d0[i] + hk * d1[i]) / (hk * hk * hk);
     }
-    cubic_[k] = {scaled(r[k], -0.5), d0, c2, c3};
+    cubic_[k] = {scaled(r[k], -centre), d0, c2, c3};
   }
 }
 
@@ -314,7 +315,8 @@ Quaternion Interpolator::at(double t, long* key) const {
       const Quaternion p01 = arcs[0].at(u), p12 = arcs[1].at(u), p23 = arcs[2].at(u);
       return slerp(slerp(p01, p12, u), slerp(p12, p23, u), u);
     }
-    case Method::Cubic: {
+    case Method::Cubic:
+    case Method::CubicSymmetric: {
       const auto& c = cubic_[i];
       Vec3 m;
       for (int k = 0; k < 3; ++k) m[k] = c[0][k] + tau * (c[1][k] + tau * (c[2][k] + tau * c[3][k]));

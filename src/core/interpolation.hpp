@@ -22,13 +22,18 @@
 //           2 h_i / (h_i-1 + h_i) and 2 h_i-1 / (h_i-1 + h_i), so the velocity is continuous in
 //           time. End keys aim at the neighbouring control point (a natural end); two keys give
 //           slerp.
-//   cubic   A C2 rotation spline (angular velocity and acceleration continuous), in the manner
-//           of scipy's RotationSpline: on each segment the rotation is M_i exp(m_i(t)) with m_i
-//           a cubic in time and the key angular rates solved from a block-tridiagonal system
-//           (iterated for the non-linear term of the acceleration). Unlike scipy's, each cubic
-//           is written about the segment's midpoint rotation M_i rather than its start, which
-//           makes the curve symmetric: reversing the keys reverses it. End rates are those of
-//           the end segments' arcs, as scipy's; two keys give slerp.
+//   cubic   scipy's RotationSpline: a C2 rotation spline (angular velocity and acceleration
+//           continuous). On each segment the rotation is q_i exp(m_i(t)) with m_i a cubic in
+//           time (a rotation vector, m_i(t_i) = 0), and the key angular rates solve a
+//           block-tridiagonal system, iterated for the non-linear term of the acceleration
+//           (here to convergence; scipy stops at 1e-9). End rates are those of the end
+//           segments' arcs; two keys give slerp. Writing each cubic about the segment's start
+//           makes the curve depend on the direction: reversed keys give a slightly different
+//           curve (by up to a few degrees for keys 60 degrees apart).
+//   cubic:symmetric
+//           The same, but each cubic is written about the segment's midpoint rotation
+//           M_i = q_i (q_i^-1 q_i+1)^(1/2), m_i(t_i) = -r_i/2, m_i(t_i+1) = r_i/2: reversing the
+//           keys reverses the curve.
 #pragma once
 
 #include <array>
@@ -39,7 +44,7 @@
 
 namespace rotconv::core {
 
-enum class Method { Slerp, Nlerp, Squad, Bezier, Cubic };
+enum class Method { Slerp, Nlerp, Squad, Bezier, Cubic, CubicSymmetric };
 
 // log and exp of unit quaternions (half-angle vectors); log of a quaternion with w < 0 has
 // |log| > pi/2 (the rotation the long way round).
@@ -77,7 +82,8 @@ class Interpolator {
  private:
   void prepare_squad();
   void prepare_bezier();
-  void prepare_cubic();
+  // centre 0: each segment's cubic about its start (scipy's); 1/2: about its midpoint.
+  void prepare_cubic(double centre);
   void make_bezier_arcs();
 
   mutable std::size_t last_segment_ = 0;  // where the last sample fell (a hint, not a state)

@@ -99,8 +99,10 @@ Vec3 one_sided_acceleration(const Interpolator& f, double t, int side, double e)
 
 double vdist(const Vec3& a, const Vec3& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); }
 
-const Method kMethods[] = {Method::Slerp, Method::Nlerp, Method::Squad, Method::Bezier, Method::Cubic};
-const char* const kNames[] = {"slerp", "nlerp", "squad", "bezier", "cubic"};
+const Method kMethods[] = {Method::Slerp, Method::Nlerp, Method::Squad, Method::Bezier, Method::Cubic,
+                           Method::CubicSymmetric};
+const char* const kNames[] = {"slerp", "nlerp", "squad", "bezier", "cubic", "cubic:symmetric"};
+constexpr int kMethodCount = 6;
 
 }  // namespace
 
@@ -116,15 +118,19 @@ TEST_SUITE("interpolation") {
     MESSAGE("slerp vs scipy Slerp: worst " << worst << " rad");
   }
 
-  TEST_CASE("cubic compared with scipy's RotationSpline (a different, asymmetric C2 spline)") {
-    double worst = 0;
+  TEST_CASE("cubic is scipy's RotationSpline (scipy stops its iteration at 1e-9)") {
+    double worst = 0, worst_symmetric = 0;
     for (const KeySet& s : read_sets("spline.txt")) {
       const Interpolator f(s.keys, s.times, Method::Cubic, false);
-      for (std::size_t k = 0; k < s.query_times.size(); ++k)
+      const Interpolator g(s.keys, s.times, Method::CubicSymmetric, false);
+      for (std::size_t k = 0; k < s.query_times.size(); ++k) {
         worst = std::max(worst, rotation_distance(f.at(s.query_times[k]), s.expected[k]));
+        worst_symmetric = std::max(worst_symmetric, rotation_distance(g.at(s.query_times[k]), s.expected[k]));
+      }
     }
-    CHECK(worst < 0.2);  // the same kind of curve; scipy's is not symmetric under reversal
-    MESSAGE("cubic vs scipy RotationSpline: largest difference " << worst << " rad");
+    CHECK(worst < 1e-9);
+    MESSAGE("cubic vs scipy RotationSpline: worst " << worst << " rad; cubic:symmetric differs by up to "
+                                                    << worst_symmetric << " rad");
   }
 
   TEST_CASE("every method returns each key exactly at its own time") {
@@ -146,25 +152,25 @@ TEST_SUITE("interpolation") {
 
   TEST_CASE("continuity across interior keys with uneven times (finite differences)") {
     std::mt19937_64 rng(22);
-    double worst_jump[5] = {0, 0, 0, 0, 0};
+    double worst_jump[kMethodCount] = {};
     double worst_accel_jump = 0;
     for (int trial = 0; trial < 10; ++trial) {
       const KeySet s = random_keys(rng, 6);
-      for (int mi = 0; mi < 5; ++mi) {
+      for (int mi = 0; mi < kMethodCount; ++mi) {
         const Interpolator f(s.keys, s.times, kMethods[mi], false);
         for (std::size_t k = 1; k + 1 < s.keys.size(); ++k) {
           const double t = s.times[k];
           const Vec3 before = one_sided_velocity(f, t, -1, 1e-5), after = one_sided_velocity(f, t, +1, 1e-5);
           const double scale = std::max(1.0, std::hypot(after[0], after[1], after[2]));
           worst_jump[mi] = std::max(worst_jump[mi], vdist(before, after) / scale);
-          if (kMethods[mi] == Method::Cubic) {
+          if (kMethods[mi] == Method::Cubic || kMethods[mi] == Method::CubicSymmetric) {
             const Vec3 a0 = one_sided_acceleration(f, t, -1, 1e-3), a1 = one_sided_acceleration(f, t, +1, 1e-3);
             worst_accel_jump = std::max(worst_accel_jump, vdist(a0, a1) / std::max(1.0, std::hypot(a1[0], a1[1], a1[2])));
           }
         }
       }
     }
-    for (int mi = 0; mi < 5; ++mi)
+    for (int mi = 0; mi < kMethodCount; ++mi)
       MESSAGE(std::string(kNames[mi]) << ": largest relative jump of angular velocity at keys " << worst_jump[mi]);
     MESSAGE("cubic: largest relative jump of angular acceleration at keys " << worst_accel_jump);
     // slerp and nlerp turn at the keys; the others are smooth there.
@@ -173,6 +179,7 @@ TEST_SUITE("interpolation") {
     CHECK(worst_jump[2] < 1e-6);
     CHECK(worst_jump[3] < 1e-6);
     CHECK(worst_jump[4] < 1e-6);
+    CHECK(worst_jump[5] < 1e-6);
     CHECK(worst_accel_jump < 1e-4);
   }
 
@@ -186,8 +193,9 @@ TEST_SUITE("interpolation") {
     CHECK(vdist(a0, a1) > 0.05);
   }
 
-  TEST_CASE("reversing the keys reverses the curve") {
+  TEST_CASE("reversing the keys reverses the curve (all but scipy's cubic, which is measured)") {
     std::mt19937_64 rng(24);
+    double scipy_asymmetry = 0;
     for (int trial = 0; trial < 5; ++trial) {
       const KeySet s = random_keys(rng, 6);
       KeySet r;
@@ -195,7 +203,7 @@ TEST_SUITE("interpolation") {
         r.keys.push_back(s.keys[k]);
         r.times.push_back(-s.times[k]);
       }
-      for (int mi = 0; mi < 5; ++mi) {
+      for (int mi = 0; mi < kMethodCount; ++mi) {
         const Interpolator f(s.keys, s.times, kMethods[mi], false);
         const Interpolator g(r.keys, r.times, kMethods[mi], false);
         double worst = 0;
@@ -204,9 +212,15 @@ TEST_SUITE("interpolation") {
           worst = std::max(worst, rotation_distance(f.at(t), g.at(-t)));
         }
         INFO(std::string(kNames[mi]));
-        CHECK(worst < 1e-12);
+        if (kMethods[mi] == Method::Cubic) {
+          scipy_asymmetry = std::max(scipy_asymmetry, worst);
+        } else {
+          CHECK(worst < 1e-12);
+        }
       }
     }
+    CHECK(scipy_asymmetry > 1e-4);  // the reason cubic:symmetric exists
+    MESSAGE("cubic (scipy's): reversed keys give a curve up to " << scipy_asymmetry << " rad away");
   }
 
   TEST_CASE("a rotation about one axis stays on that axis") {
@@ -215,7 +229,7 @@ TEST_SUITE("interpolation") {
     const double times[] = {0, 0.3, 1.9, 2.2, 4, 4.5};
     std::vector<Quaternion> keys;
     for (double a : angles) keys.push_back(*quaternion_from_axis_angle(axis, a, AngleUnit::Degrees));
-    for (int mi = 0; mi < 5; ++mi) {
+    for (int mi = 0; mi < kMethodCount; ++mi) {
       const Interpolator f(keys, std::vector<double>(times, times + 6), kMethods[mi], false);
       double worst = 0;
       for (int j = 0; j <= 300; ++j) {

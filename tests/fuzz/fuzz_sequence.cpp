@@ -16,8 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   c.command = data[0] & 1 ? cli::Command::Resample : cli::Command::Interp;
   c.from = *core::parse_form(spellings[(data[0] >> 1) % spellings.size()]);
   const core::Method methods[] = {core::Method::Slerp, core::Method::Nlerp, core::Method::Squad, core::Method::Bezier,
-                                  core::Method::Cubic};
-  c.method = methods[data[1] % 5];
+                                  core::Method::Cubic, core::Method::CubicSymmetric};
+  c.method = methods[data[1] % 6];
   c.long_way = data[1] & 0x08;
   c.unwrap = !(data[1] & 0x10);
   c.keep_going = data[1] & 0x20;
