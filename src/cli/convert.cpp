@@ -236,9 +236,7 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
     }
   }
   if (!more || stopped || lines.error() != 0 || lines.line_too_long()) {
-    const bool from_file = !c.input.empty() && c.input != "-";
-    if (lines.error() != 0) diag.error(from_file ? c.input : "standard input", std::strerror(lines.error()));
-    if (lines.line_too_long()) diag.error(fmt::format("line {}", lines.line_number() + 1), "longer than 1 GiB; not read");
+    report_input_end(c, diag, lines.error(), lines.line_too_long(), lines.line_number() + 1);
     if (!loop.started()) job.reader().set_columns(nullptr);
     job.finish();
     return conclude(out, diag, 0);
@@ -315,11 +313,7 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
   }
   task_ready.notify_all();
   for (auto& t : pool) t.join();
-  if (!stop) {
-    if (reader.error() != 0) diag.error(!c.input.empty() && c.input != "-" ? c.input : "standard input",
-                                        std::strerror(reader.error()));
-    if (reader.too_long()) diag.error(fmt::format("line {}", reader.line()), "longer than 1 GiB; not read");
-  }
+  if (!stop) report_input_end(c, diag, reader.error(), reader.too_long(), reader.line());
   job.finish();
   return conclude(out, diag, 0);
 }
@@ -328,23 +322,21 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
 
 int run_convert(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   ConvertJob job(c, out, diag, RecordReader(c, diag, false));
-  const int threads = threads_wanted(c);
-  // Chunks need a file that can be read at any offset, and records that do not depend on the
-  // ones before (no --unwrap).
-  if (threads > 1 && c.positional.empty() && !c.unwrap) {
-    bool close_it = false;
-    const int fd = open_input(c, in_fd, diag, close_it);
-    if (fd < 0) return 1;
+  int status = 0;
+  if (!c.positional.empty()) {
+    status = read_positional(c, diag, job.reader(), job);
+  } else {
+    const auto input = open_input(c, in_fd, diag);  // opened once: a FIFO cannot be read twice
+    if (!input) return 1;
+    // Chunks need a file that can be read at any offset, and records that do not depend on
+    // the ones before (no --unwrap).
+    const int threads = threads_wanted(c);
     struct stat st {};
-    const off_t start = ::lseek(fd, 0, SEEK_CUR);
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && start >= 0) {
-      const int status = run_parallel(c, fd, static_cast<std::uint64_t>(start), out, diag, job, threads);
-      if (close_it) ::close(fd);
-      return status;
-    }
-    if (close_it) ::close(fd);
+    const off_t start = ::lseek(input->fd(), 0, SEEK_CUR);
+    if (threads > 1 && !c.unwrap && ::fstat(input->fd(), &st) == 0 && S_ISREG(st.st_mode) && start >= 0)
+      return run_parallel(c, input->fd(), static_cast<std::uint64_t>(start), out, diag, job, threads);
+    status = read_lines(c, input->fd(), out, diag, job.reader(), job);
   }
-  const int status = read_records(c, in_fd, out, diag, job.reader(), job);
   if (status != 0) return status;
   job.finish();
   return conclude(out, diag, 0);

@@ -1,6 +1,7 @@
 #include "cli/emitter.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
 #include "cli/records.hpp"
@@ -44,9 +45,12 @@ void Emitter::continue_after_records() {
 }
 
 bool Emitter::emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
-                   std::string_view label) {
+                   std::string_view label, const double* as_read) {
   continued_ = maker_.has_previous();
   maker_.make(rotation, numbers_.data());
+  if (as_read)
+    for (std::size_t f = 0; f < spec_.forms.size(); ++f)
+      if (spec_.forms[f] == c_.from) keep_as_read(spec_.forms[f], numbers_[f], as_read);
   io::OutRecord r;
   r.fields = fields;
   r.index = index;
@@ -55,6 +59,21 @@ bool Emitter::emit(const core::Rotation& rotation, std::span<const std::string_v
   writer_->write(r);
   out_.maybe_flush();
   return !c_.quiet && std::any_of(numbers_.begin(), numbers_.end(), [](const auto& n) { return n.gimbal_lock; });
+}
+
+void Emitter::keep_as_read(const core::Form& form, core::FormNumbers& n, const double* as_read) const {
+  if (c_.policy.unit != c_.out_unit && form.has_angles()) return;  // the numbers read are in other units
+  // Euler angles may differ by whole turns (continuity adds them); anything else must agree.
+  const bool angles = form.kind == core::FormKind::Euler;
+  const double turn = c_.out_unit == core::AngleUnit::Degrees ? 360.0 : 2 * 3.14159265358979323846;
+  double out[16];
+  for (int i = 0; i < n.n; ++i) {
+    const double wraps = angles ? std::nearbyint((n.v[i] - as_read[i]) / turn) : 0;
+    const double candidate = as_read[i] + wraps * turn;
+    if (!(std::fabs(candidate - n.v[i]) <= 1e-9 * std::max(1.0, std::fabs(n.v[i])))) return;
+    out[i] = candidate;
+  }
+  std::copy(out, out + n.n, n.v.begin());
 }
 
 void Emitter::warn(const std::string& where) {

@@ -32,15 +32,19 @@ class Emitter {
   // record is not the output's first).
   void continue_after_records();
 
-  // Writes one record; true if it is at gimbal lock in some form (then call warn()).
+  // Writes one record; true if it is at gimbal lock in some form (then call warn()). With
+  // `as_read` (the input form's numbers of a key), an output in the input's own form that says
+  // the same (up to whole turns of Euler angles) is written as those numbers, exactly.
   bool emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
-            std::string_view label);
+            std::string_view label, const double* as_read = nullptr);
   // The gimbal-lock warnings of the record just written.
   void warn(const std::string& where);
 
   void finish();
 
  private:
+  void keep_as_read(const core::Form& form, core::FormNumbers& n, const double* as_read) const;
+
   const Config& c_;
   io::Output& out_;
   Diagnostics& diag_;

@@ -227,16 +227,23 @@ std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPoli
   return std::nullopt;
 }
 
-int open_input(const Config& c, int in_fd, Diagnostics& diag, bool& close_it) {
-  close_it = false;
-  if (c.input.empty() || c.input == "-") return in_fd;
+std::optional<Input> open_input(const Config& c, int in_fd, Diagnostics& diag) {
+  if (c.input.empty() || c.input == "-") return Input(in_fd, false);
   const int fd = ::open(c.input.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
     diag.error(c.input, std::strerror(errno));
-    return -1;
+    return std::nullopt;
   }
-  close_it = true;
-  return fd;
+  return Input(fd, true);
+}
+
+std::string input_name(const Config& c) {
+  return c.input.empty() || c.input == "-" ? std::string("standard input") : c.input;
+}
+
+void report_input_end(const Config& c, Diagnostics& diag, int read_error, bool too_long, long line) {
+  if (read_error != 0) diag.error(input_name(c), std::strerror(read_error));
+  if (too_long) diag.error(fmt::format("line {}", line), "longer than 1 GiB; not read");
 }
 
 }  // namespace rotconv::cli

@@ -202,18 +202,36 @@ int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, Jo
   return 0;
 }
 
-// The input file: -i FILE, or in_fd. Returns the descriptor (and whether to close it), or -1
-// after reporting why it cannot be opened.
-int open_input(const Config& c, int in_fd, Diagnostics& diag, bool& close_it);
+// The input: -i FILE (opened here, closed with the Input), or the descriptor given.
+class Input {
+ public:
+  Input(int fd, bool owned) : fd_(fd), owned_(owned) {}
+  Input(Input&& o) noexcept : fd_(o.fd_), owned_(o.owned_) { o.owned_ = false; }
+  Input(const Input&) = delete;
+  Input& operator=(const Input&) = delete;
+  ~Input() {
+    if (owned_) ::close(fd_);
+  }
+  int fd() const { return fd_; }
 
-// Every record of the positional NUMBERs or of the input, through a LineLoop. Returns the exit
-// status so far.
+ private:
+  int fd_;
+  bool owned_;
+};
+
+// Opens -i FILE, or takes in_fd; nothing (after saying why) if the file cannot be opened.
+std::optional<Input> open_input(const Config& c, int in_fd, Diagnostics& diag);
+
+// "standard input", or the -i FILE name: where read errors happened.
+std::string input_name(const Config& c);
+
+// What ended the reading of lines, if not the end of the input: a read error, or a line over
+// the longest rotconv takes (line is its number).
+void report_input_end(const Config& c, Diagnostics& diag, int read_error, bool too_long, long line);
+
+// Every line of the open input through a LineLoop. Returns the exit status so far.
 template <class Job>
-int read_records(const Config& c, int in_fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job) {
-  if (!c.positional.empty()) return read_positional(c, diag, reader, job);
-  bool close_it = false;
-  const int fd = open_input(c, in_fd, diag, close_it);
-  if (fd < 0) return 1;
+int read_lines(const Config& c, int fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job) {
   io::LineReader lines(fd);
   // Flush before each read that may wait: a terminal or a slow pipe sees each result at once.
   lines.set_refill_hook([](void* o) { static_cast<io::Output*>(o)->flush(); }, &out);
@@ -221,12 +239,19 @@ int read_records(const Config& c, int in_fd, io::Output& out, Diagnostics& diag,
   std::string_view line;
   while (lines.next(line))
     if (!loop.line(line, lines.line_number())) break;
-  const bool from_file = !c.input.empty() && c.input != "-";
-  if (lines.error() != 0) diag.error(from_file ? c.input : "standard input", std::strerror(lines.error()));
-  if (lines.line_too_long()) diag.error(fmt::format("line {}", lines.line_number() + 1), "longer than 1 GiB; not read");
+  report_input_end(c, diag, lines.error(), lines.line_too_long(), lines.line_number() + 1);
   if (!loop.started()) reader.set_columns(nullptr);  // no data: still check --cols
-  if (close_it) ::close(fd);
   return 0;
+}
+
+// Every record: the positional NUMBERs, or else the lines of the input (-i FILE or in_fd).
+// Returns the exit status so far.
+template <class Job>
+int read_records(const Config& c, int in_fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job) {
+  if (!c.positional.empty()) return read_positional(c, diag, reader, job);
+  const auto input = open_input(c, in_fd, diag);
+  if (!input) return 1;
+  return read_lines(c, input->fd(), out, diag, reader, job);
 }
 
 }  // namespace rotconv::cli

@@ -1,5 +1,6 @@
 // interp and resample.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "cli/commands.hpp"
@@ -19,6 +20,8 @@ class KeyJob {
 
   RecordReader& reader() { return reader_; }
   std::vector<core::Rotation>& keys() { return keys_; }
+  // Each key's numbers as read, to write the key exactly as it came where that fits.
+  const std::vector<std::array<double, 16>>& numbers() const { return numbers_; }
   std::vector<double>& times() { return times_; }
 
   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view) {
@@ -33,6 +36,8 @@ class KeyJob {
     }
     keys_.push_back(*rotation);
     times_.push_back(record_.time);
+    numbers_.emplace_back();
+    std::copy(record_.numbers, record_.numbers + c_.from.size(), numbers_.back().begin());
     previous_where_ = where.record();
     return true;
   }
@@ -46,6 +51,7 @@ class KeyJob {
   Record record_;
   std::vector<core::Rotation> keys_;
   std::vector<double> times_;
+  std::vector<std::array<double, 16>> numbers_;
   std::string previous_where_;
 };
 
@@ -109,16 +115,33 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   for (const auto& k : keys) qs.push_back(k.q);
   const core::Interpolator interpolator(std::move(qs), times, c.method, c.long_way);
 
+  // A generated time within rounding of a key's time is that key's time (t0 + k dt may miss it
+  // by an ulp), so the key itself is written there.
+  auto snap = [&](double t, double slack) {
+    const auto it = std::lower_bound(times.begin(), times.end(), t - slack);
+    return it != times.end() && std::fabs(*it - t) <= slack ? *it : t;
+  };
+  const bool translated = c.from.kind == core::FormKind::Matrix4;
   long sample = 0;
   auto write = [&](double t) {
     if (c.sample_limit >= 0 && sample >= c.sample_limit) return false;
     long key = -1;
-    const core::Quaternion q = interpolator.at(std::clamp(t, t0, t1), &key);  // --clamp: the end keys
-    // At a key's own time the key is written exactly as it was read.
-    const core::Rotation rotation = key >= 0 ? keys[static_cast<std::size_t>(key)]
-                                             : core::Rotation{q, core::to_matrix(q), {0, 0, 0}};
+    const double at = std::clamp(t, t0, t1);  // --clamp: the end keys
+    const core::Quaternion q = interpolator.at(at, &key);
+    core::Rotation rotation;
+    if (key >= 0) {  // the key as it was read
+      rotation = keys[static_cast<std::size_t>(key)];
+    } else {
+      rotation = {q, core::to_matrix(q), {0, 0, 0}};
+      if (translated) {  // a matrix4's translation moves linearly from key to key
+        const std::size_t i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), at) - times.begin()) - 1;
+        const double u = (at - times[i]) / (times[i + 1] - times[i]);
+        for (int k = 0; k < 3; ++k)
+          rotation.translation[k] = (1 - u) * keys[i].translation[k] + u * keys[i + 1].translation[k];
+      }
+    }
     ++sample;
-    if (emitter.emit(rotation, {}, t, {}))
+    if (emitter.emit(rotation, {}, t, {}, key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data() : nullptr))
       emitter.warn(fmt::format("sample {} ({} {})", sample, timed ? "t" : "u", number_text(t, c.number)));
     return !out.failed();
   };
@@ -131,8 +154,9 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     case Config::Sampling::Steps:
     case Config::Sampling::Count:
       for (long k = 0; k < c.steps; ++k) {
+        const double step = (t1 - t0) / static_cast<double>(c.steps - 1);
         const double t = k == c.steps - 1 ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(c.steps - 1);
-        if (!write(t)) break;
+        if (!write(snap(t, 1e-9 * step))) break;
       }
       break;
     case Config::Sampling::Fps:
@@ -146,7 +170,7 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
         const double kd = static_cast<double>(k);
         double t = c.sampling == Config::Sampling::Fps ? t0 + kd / c.step : t0 + kd * c.step;
         if (t > t1 + slack) break;
-        if (std::fabs(t - t1) <= slack) t = t1;
+        t = snap(t, slack);
         if (!write(t)) break;
         if (t == t1) break;
       }
