@@ -102,6 +102,7 @@ struct ChunkResult {
   std::string output;
   std::vector<Diagnostics::Message> messages;
   bool stop = false;  // a bad record under fail-fast: nothing after this chunk is written
+  std::string failure;  // the worker could not do it (out of memory): the run ends with this
 };
 
 // A worker thread's own converter, writing to memory.
@@ -248,29 +249,55 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
   std::deque<std::pair<std::size_t, Chunk>> tasks;
   std::map<std::size_t, ChunkResult> results;
   bool done = false;
+  int alive = threads;  // workers that could start
   std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      ChunkWorker worker(c, job.reader());
-      for (;;) {
-        std::pair<std::size_t, Chunk> task;
-        {
-          std::unique_lock lock(mutex);
-          task_ready.wait(lock, [&] { return done || !tasks.empty(); });
-          if (tasks.empty()) return;
-          task = std::move(tasks.front());
-          tasks.pop_front();
-        }
-        ChunkResult r = worker.run(task.second);
-        {
-          std::lock_guard lock(mutex);
-          results.emplace(task.first, std::move(r));
-        }
-        result_ready.notify_all();
+  auto work = [&] {
+    std::optional<ChunkWorker> made;
+    try {
+      made.emplace(c, job.reader());
+    } catch (const std::exception&) {
+      std::lock_guard lock(mutex);
+      --alive;  // the others carry on; with none left, the main thread gives up
+      result_ready.notify_all();
+      return;
+    }
+    ChunkWorker& worker = *made;
+    for (;;) {
+      std::pair<std::size_t, Chunk> task;
+      {
+        std::unique_lock lock(mutex);
+        task_ready.wait(lock, [&] { return done || !tasks.empty(); });
+        if (tasks.empty()) return;
+        task = std::move(tasks.front());
+        tasks.pop_front();
       }
-    });
+      ChunkResult r;
+      try {
+        r = worker.run(task.second);
+      } catch (const std::exception& e) {
+        r = ChunkResult{};
+        r.stop = true;
+        r.failure = e.what();
+      }
+      {
+        std::lock_guard lock(mutex);
+        results.emplace(task.first, std::move(r));
+      }
+      result_ready.notify_all();
+    }
+  };
+  for (int t = 0; t < threads; ++t) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::exception&) {  // no more threads: go on with those there are
+      std::lock_guard lock(mutex);
+      alive -= threads - t;
+      break;
+    }
+  }
 
-  const std::size_t window = 2 * static_cast<std::size_t>(threads);
+  // Chunks in flight: enough to keep every worker busy while the main thread writes one out.
+  const std::size_t window = static_cast<std::size_t>(threads) + 2;
   std::size_t queued = 0, written = 0;
   bool input_done = false, stop = false;
   while (!stop) {
@@ -290,9 +317,14 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
     ChunkResult r;
     {
       std::unique_lock lock(mutex);
-      result_ready.wait(lock, [&] { return results.count(written) > 0; });
-      r = std::move(results[written]);
-      results.erase(written);
+      result_ready.wait(lock, [&] { return results.count(written) > 0 || alive == 0; });
+      if (results.count(written) > 0) {
+        r = std::move(results[written]);
+        results.erase(written);
+      } else {
+        r.stop = true;
+        r.failure = "no worker thread could start";
+      }
     }
     ++written;
     // The chunk's output, with its messages where they were made.
@@ -304,6 +336,7 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
     }
     out.put(std::string_view(r.output).substr(at));
     out.maybe_flush();
+    if (!r.failure.empty()) diag.error(fmt::format("line {}", reader.line()), "cannot convert: " + r.failure);
     stop = r.stop || out.failed();
   }
   {

@@ -5,18 +5,18 @@
 #include <fmt/format.h>
 
 #include "cli/records.hpp"
+#include "io/number.hpp"
 
 namespace rotconv::cli {
 
 std::vector<core::Form> every_form() {
   std::vector<core::Form> forms;
   for (const char* name : {"quat", "quat:xyzw", "axisangle", "rotvec", "matrix"}) forms.push_back(*core::parse_form(name));
-  const char* const sequences[] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
-  for (const char* s : sequences) {
-    std::string lower(s);
-    for (char& ch : lower) ch = static_cast<char>(ch - 'A' + 'a');
+  for (const char* s : core::kAxisSequences) {
+    std::string upper(s);
+    for (char& ch : upper) ch = static_cast<char>(ch - 'a' + 'A');
+    forms.push_back(*core::parse_form("euler:" + upper));
     forms.push_back(*core::parse_form(std::string("euler:") + s));
-    forms.push_back(*core::parse_form("euler:" + lower));
   }
   return forms;
 }
@@ -82,7 +82,7 @@ void Emitter::warn(const std::string& where) {
     if (!numbers_[f].gimbal_lock) continue;
     ++locked;
     if (all_forms_) continue;
-    const std::string middle = number_text(numbers_[f].v[1], c_.number);
+    const std::string middle = io::number_string(numbers_[f].v[1], c_.number);
     if (continued_ && c_.unwrap)
       diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): first and third angles split to "
                                        "follow the previous record",

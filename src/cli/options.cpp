@@ -119,7 +119,7 @@ void add_common(CLI::App* app, Raw& raw, bool sequence) {
                 "Replace each input matrix by the nearest rotation instead of rejecting it");
   if (!sequence)
     option(app, "-j,--threads", raw.threads,
-           "Convert a regular file's records on N threads (0: one per core); the output is the same", "N");
+           "Convert a regular file's records on N threads, 1 to 64 (0: one per core); the output is the same", "N");
   app->footer(kFooter);
 }
 
@@ -235,7 +235,7 @@ std::optional<std::string> build(const Raw& raw, Config& c) {
   c.number.lossless = raw.lossless;
   if (!raw.threads.empty()) {
     long n = 1;
-    if (auto err = whole("--threads", raw.threads, 0, 256, n)) return err;
+    if (auto err = whole("--threads", raw.threads, 0, 64, n)) return err;
     c.threads = static_cast<int>(n);
   }
   c.csv_header = !raw.no_header;
@@ -320,49 +320,6 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     for (const std::string& f : core::form_spellings()) outcome.out += f + "\n";
     return outcome;
   }
-  // `convert` is the default command: insert it unless a command comes first.
-  if (!is_subcommand(first)) {
-    if (!first.starts_with('-') && !looks_numeric(first)) {
-      outcome.status = 2;
-      outcome.err = fmt::format("unknown command '{}' (commands: convert, interp, resample)", first);
-      return outcome;
-    }
-    static const char* const kConvert = "convert";
-    args.push_back(nullptr);
-    for (std::size_t i = args.size() - 1; i > 1; --i) args[i] = args[i - 1];
-    args[1] = kConvert;
-  }
-  // -inf, -nan and the like are NUMBERs (bad ones, said so later), not the option -i with
-  // the value "nf": wrapped in parentheses (which the tokenizer treats as space), CLI11 sees a
-  // positional argument. Not after an option that takes a value.
-  static const char* const kTakesValue[] = {"-f", "--from", "-t", "--to", "-i", "--input", "--cols", "--format",
-                                            "--units", "--in-units", "--out-units", "--precision", "--tolerance",
-                                            "-j", "--threads", "--method", "--steps", "--at", "--fps", "--dt",
-                                            "--count", "--times", "--time-col"};
-  std::vector<std::string> wrapped;
-  wrapped.reserve(args.size());
-  for (std::size_t i = 2; i < args.size(); ++i) {
-    const std::string_view a = args[i];
-    if (a == "--") break;
-    std::string lower(a);
-    for (char& ch : lower) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
-    const bool word = lower == "-inf" || lower == "-infinity" || lower == "-nan";
-    const std::string_view before = args[i - 1];
-    const bool value = std::any_of(std::begin(kTakesValue), std::end(kTakesValue), [&](const char* o) { return before == o; });
-    if (word && !value) {
-      wrapped.push_back("(" + std::string(a) + ")");
-      args[i] = wrapped.back().c_str();
-    }
-  }
-  // Everything after "--" is a NUMBER, whatever it looks like; CLI11 does not see it.
-  std::vector<std::string> after_dashes;
-  for (std::size_t i = 2; i < args.size(); ++i)
-    if (std::string_view(args[i]) == "--") {
-      after_dashes.assign(args.begin() + static_cast<long>(i) + 1, args.end());
-      args.resize(i);
-      break;
-    }
-
   CLI::App app{"rotconv", "rotconv"};
   app.set_help_flag();  // the top-level help is ours (kTopHelp)
   app.require_subcommand(1);
@@ -376,6 +333,57 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   add_common(resample, raw, true);
   add_sequence(resample, raw, true);
   for (CLI::App* sub : {convert, interp, resample}) sub->allow_extras();
+
+  // `convert` is the default command: insert it unless a command comes first.
+  const bool defaulted = !is_subcommand(first);
+  if (defaulted) {
+    if (!first.starts_with('-') && !looks_numeric(first)) {
+      outcome.status = 2;
+      outcome.err = fmt::format("unknown command '{}' (commands: convert, interp, resample)", first);
+      return outcome;
+    }
+    static const char* const kConvert = "convert";
+    args.push_back(nullptr);
+    for (std::size_t i = args.size() - 1; i > 1; --i) args[i] = args[i - 1];
+    args[1] = kConvert;
+  }
+  CLI::App* target = std::string_view(args[1]) == "interp" ? interp : std::string_view(args[1]) == "resample" ? resample : convert;
+  // Whether an argument is the value of the option before it (as a word of its own).
+  auto is_value = [&](std::size_t i) {
+    const std::string_view before = args[i - 1];
+    if (!before.starts_with('-') || before.find('=') != std::string_view::npos) return false;
+    const CLI::Option* o = target->get_option_no_throw(std::string(before));
+    return o != nullptr && o->get_items_expected_min() > 0;
+  };
+  // -inf, -nan and the like are NUMBERs (bad ones, said so later), not the option -i with the
+  // value "nf": wrapped in parentheses (which the tokenizer treats as space), CLI11 sees a
+  // positional argument. And a command name after options means it was not put first.
+  std::vector<std::string> wrapped;
+  wrapped.reserve(args.size());
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    if (a == "--") break;
+    if (is_value(i)) continue;
+    if (defaulted && is_subcommand(a)) {
+      outcome.status = 2;
+      outcome.err = fmt::format("'{}' is a command: put it first ('rotconv {} -f FORM ...')", a, a);
+      return outcome;
+    }
+    std::string lower(a);
+    for (char& ch : lower) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+    if (lower == "-inf" || lower == "-infinity" || lower == "-nan") {
+      wrapped.push_back("(" + std::string(a) + ")");
+      args[i] = wrapped.back().c_str();
+    }
+  }
+  // Everything after "--" is a NUMBER, whatever it looks like; CLI11 does not see it.
+  std::vector<std::string> after_dashes;
+  for (std::size_t i = 2; i < args.size(); ++i)
+    if (std::string_view(args[i]) == "--") {
+      after_dashes.assign(args.begin() + static_cast<long>(i) + 1, args.end());
+      args.resize(i);
+      break;
+    }
 
   try {
     app.parse(static_cast<int>(args.size()), args.data());

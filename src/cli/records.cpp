@@ -31,10 +31,6 @@ bool is_number(std::string_view s) {
   return i < s.size() && s[i] >= '0' && s[i] <= '9';
 }
 
-std::string number_text(double v, const io::NumberFormat& nf) {
-  char buf[io::kNumberBuffer];
-  return std::string(buf, io::format_number(buf, v, nf));
-}
 
 namespace {
 

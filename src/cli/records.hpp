@@ -46,7 +46,6 @@ struct Location {
 // not a header.
 bool is_number(std::string_view s);
 
-std::string number_text(double v, const io::NumberFormat& nf);
 
 // The field layout of the records: which fields hold the rotation (and the time), which pass
 // through. Reports bad records to its Diagnostics.
@@ -68,7 +67,6 @@ class RecordReader {
   std::vector<std::string> field_names(const Record& r) const;
   std::vector<std::string> header_passthrough_names() const;
 
-  bool has_cols() const { return !cols_.empty(); }
 
   // Fills `r` from the fields of one record. False if it is bad (already reported).
   bool parse(const io::Field* fields, std::size_t count, const Location& where, Record& r);
@@ -159,33 +157,36 @@ class LineLoop {
   bool first_ = true;
 };
 
-// The positional NUMBERs as records. Returns the exit status so far (2: a count that is not a
-// multiple of the record's size; 1: an empty field).
+// The positional NUMBERs as records. An empty field ("1,,2") is a field, reported as any bad
+// number is; an argument with no number at all ("") is reported where it stands, before the
+// record it comes in. Returns the exit status so far (2: a count that is not a multiple of the
+// record's size).
 template <class Job>
 int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, Job& job) {
   std::vector<io::Field> fields;
   std::vector<int> arg_of;
+  std::vector<std::pair<std::size_t, int>> empty_args;  // (fields before it, argument)
   std::vector<io::Field> one;
   std::vector<std::string> scratches(c.positional.size());
   for (std::size_t a = 0; a < c.positional.size(); ++a) {
     io::tokenize(c.positional[a], one, scratches[a], false);
-    if (one.empty()) {  // "" or "[ ]": nothing would be dropped without a word
-      diag.error(fmt::format("argument {}", a + 1), "no numbers in this argument");
-      return 1;
-    }
+    if (one.empty()) empty_args.emplace_back(fields.size(), static_cast<int>(a));
     for (const auto& f : one) {
       fields.push_back(f);
       arg_of.push_back(static_cast<int>(a));
     }
   }
-  for (std::size_t f = 0; f < fields.size(); ++f)
-    if (fields[f].text.empty() && !fields[f].quoted) {
-      diag.error(fmt::format("argument {}", arg_of[f] + 1), "two commas in a row: empty field, expected a number");
-      return 1;
-    }
   const bool timed = c.command == Command::Resample;
   const std::size_t size = static_cast<std::size_t>(c.from.size()) + (timed ? 1 : 0);
-  if (fields.empty() || fields.size() % size != 0) {
+  if (fields.size() % size != 0) {
+    // "1,,2,3": the empty field is what is wrong, not the count.
+    std::size_t empty = 0, first_empty = fields.size();
+    for (std::size_t f = 0; f < fields.size(); ++f)
+      if (fields[f].text.empty() && !fields[f].quoted && empty++ == 0) first_empty = f;
+    if (empty > 0 && (fields.size() - empty) % size == 0) {
+      diag.error(fmt::format("argument {}", arg_of[first_empty] + 1), "two commas in a row, with no number between them");
+      return 1;
+    }
     const std::string per = timed ? fmt::format("a time and {} numbers", size - 1) : fmt::format("{} numbers", size);
     diag.error(fmt::format("argument {}", c.positional.size()),
                fmt::format("{} takes {} per record, found {} number{} in all (the last record is incomplete)",
@@ -194,11 +195,22 @@ int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, Jo
   }
   reader.set_columns(nullptr);
   const std::size_t records = fields.size() / size;
+  std::size_t next_empty = 0;
+  // The empty arguments that stand before field `upto`; false to stop.
+  auto report_empty = [&](std::size_t upto) {
+    for (; next_empty < empty_args.size() && empty_args[next_empty].first < upto; ++next_empty) {
+      diag.error(fmt::format("argument {}", empty_args[next_empty].second + 1), "no numbers in this argument");
+      if (!c.keep_going) return false;
+    }
+    return true;
+  };
   for (std::size_t r = 0; r < records; ++r) {
+    if (!report_empty(r * size + size)) return 0;
     const Location where{true, 0, &arg_of, r * size};
     const std::string label = records > 1 && c.format == io::Format::Pretty ? fmt::format("record {}", r + 1) : "";
-    if (!job.fields(fields.data() + r * size, size, where, std::string_view(label))) break;
+    if (!job.fields(fields.data() + r * size, size, where, std::string_view(label))) return 0;
   }
+  report_empty(fields.size() + 1);
   return 0;
 }
 

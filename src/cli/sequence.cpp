@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/emitter.hpp"
 #include "cli/records.hpp"
+#include "io/number.hpp"
 #include "core/interpolation.hpp"
 
 namespace rotconv::cli {
@@ -30,7 +31,7 @@ class KeyJob {
     if (!rotation) return c_.keep_going;
     if (timed_ && !times_.empty() && !(record_.time > times_.back())) {
       diag_.error(where.record(), fmt::format("time {} is not after the previous key's ({}, {}): times must increase",
-                                              number_text(record_.time, c_.number), number_text(times_.back(), c_.number),
+                                              io::number_string(record_.time, c_.number), io::number_string(times_.back(), c_.number),
                                               previous_where_));
       return c_.keep_going;
     }
@@ -91,9 +92,9 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     constexpr double kMostSamples = 1e12;
     if ((t1 - t0) / step + 1 > kMostSamples) {
       diag.error("", fmt::format("{} {}: about {} samples over the keys' times [{}, {}], more than the 1e12 rotconv writes",
-                                 c.sampling == Config::Sampling::Fps ? "--fps" : "--dt", number_text(c.step, c.number),
-                                 number_text((t1 - t0) / step + 1, io::NumberFormat{3, false}),
-                                 number_text(t0, c.number), number_text(t1, c.number)));
+                                 c.sampling == Config::Sampling::Fps ? "--fps" : "--dt", io::number_string(c.step, c.number),
+                                 io::number_string((t1 - t0) / step + 1, io::NumberFormat{3, false}),
+                                 io::number_string(t0, c.number), io::number_string(t1, c.number)));
       return 2;
     }
   }
@@ -102,8 +103,8 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     for (double t : c.at) {
       if ((t < t0 || t > t1) && !c.clamp) {
         diag.error("", fmt::format("{} {}: outside the keys' times [{}, {}] (--clamp holds the end keys)",
-                                   timed ? "--times" : "--at", number_text(t, c.number), number_text(t0, c.number),
-                                   number_text(t1, c.number)));
+                                   timed ? "--times" : "--at", io::number_string(t, c.number), io::number_string(t0, c.number),
+                                   io::number_string(t1, c.number)));
         return 2;
       }
       listed.push_back(t);
@@ -142,7 +143,7 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     }
     ++sample;
     if (emitter.emit(rotation, {}, t, {}, key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data() : nullptr))
-      emitter.warn(fmt::format("sample {} ({} {})", sample, timed ? "t" : "u", number_text(t, c.number)));
+      emitter.warn(fmt::format("sample {} ({} {})", sample, timed ? "t" : "u", io::number_string(t, c.number)));
     return !out.failed();
   };
   switch (c.sampling) {

@@ -32,6 +32,10 @@ namespace rotconv::core {
 
 using Angles3 = std::array<double, 3>;
 
+// The 12 axis sequences, Tait-Bryan first, in lower case.
+inline constexpr const char* kAxisSequences[12] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
+                                                   "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
+
 struct EulerSequence {
   std::array<int, 3> axes{2, 1, 0};  // 0 = x, 1 = y, 2 = z
   bool intrinsic = true;

@@ -113,15 +113,14 @@ Result<Form> parse_form(std::string_view text) {
 std::vector<std::string> form_spellings() {
   std::vector<std::string> v = {"quat", "quat:wxyz", "quat:xyzw", "rpy", "ypr", "axisangle", "rotvec",
                                 "matrix", "matrix:row", "matrix:col", "matrix4", "matrix4:row", "matrix4:col"};
-  const char* const sequences[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
-                                   "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
-  for (const char* s : sequences) {
+
+  for (const char* s : kAxisSequences) {
     std::string upper(s);
     for (char& ch : upper) ch = static_cast<char>(ch - 'a' + 'A');
     v.push_back("euler:" + upper);
     v.push_back(std::string("euler:") + s);
   }
-  for (const char* s : sequences) {
+  for (const char* s : kAxisSequences) {
     v.push_back(std::string("euler:r") + s);
     v.push_back(std::string("euler:s") + s);
   }
@@ -144,9 +143,19 @@ Result<Rotation> from_quaternion(const double* v, bool scalar_last, const InputP
 }
 
 Result<Rotation> from_matrix(const Matrix3& m, const InputPolicy& policy) {
-  const double det = determinant(m);
-  if (det < 0)
-    return Error{"not a rotation: the determinant is " + fmt_number(det) + " (a reflection)"};
+  // The determinant's sign, safe from underflow: of the matrix divided by its largest entry.
+  double largest = 0;
+  for (const auto& row : m)
+    for (double v : row) largest = std::fmax(largest, std::fabs(v));
+  Matrix3 unit = m;
+  if (largest > 0)
+    for (auto& row : unit)
+      for (double& v : row) v /= largest;
+  if (determinant(unit) < 0) {
+    const double det = determinant(m);
+    return Error{"not a rotation: the determinant is " + (det < 0 ? fmt_number(det) : std::string("negative")) +
+                 " (a reflection)"};
+  }
   Matrix3 r = m;
   if (policy.orthonormalize) {
     const auto nearest = nearest_rotation(m);
@@ -182,21 +191,24 @@ Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const 
     }
     case FormKind::AxisAngle: {
       const Vec3 axis = {v[0], v[1], v[2]};
-      if (norm(axis) == 0 && v[3] != 0) return Error{"the axis is zero but the angle is not"};
-      if (policy.strict && std::fabs(norm(axis) - 1) > policy.tolerance)
-        return Error{"axis length is " + fmt_off(norm(axis), 1, policy.tolerance) + ", not 1 (--strict, tolerance " +
+      const double length = norm(axis);
+      if (length == 0 && v[3] != 0) return Error{"the axis is zero but the angle is not"};
+      if (policy.strict && std::fabs(length - 1) > policy.tolerance)
+        return Error{"axis length is " + fmt_off(length, 1, policy.tolerance) + ", not 1 (--strict, tolerance " +
                      fmt_number(policy.tolerance) + ")"};
+      // The matrix from the quaternion: as accurate as Rodrigues' formula, and exact in more of
+      // the symmetric cases (120 degrees about (1, 1, 1)).
       Rotation e;
-      if (policy.need_quaternion) e.q = *quaternion_from_axis_angle(axis, v[3], unit);
-      if (policy.need_matrix) e.m = *matrix_from_axis_angle(axis, v[3], unit);
+      e.q = *quaternion_from_axis_angle(axis, v[3], unit);
+      if (policy.need_matrix) e.m = to_matrix(e.q);
       r = e;
       break;
     }
     case FormKind::RotationVector: {
       const Vec3 rv = {v[0], v[1], v[2]};
       Rotation e;
-      if (policy.need_quaternion) e.q = quaternion_from_rotation_vector(rv, unit);
-      if (policy.need_matrix) e.m = matrix_from_rotation_vector(rv, unit);
+      e.q = quaternion_from_rotation_vector(rv, unit);
+      if (policy.need_matrix) e.m = to_matrix(e.q);
       r = e;
       break;
     }
@@ -250,6 +262,7 @@ void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
     FormNumbers& o = out[f];
     o.n = form.size();
     o.gimbal_lock = false;
+    o.lock_split = false;
     double* v = o.v.data();
     switch (form.kind) {
       case FormKind::Quaternion:
@@ -263,10 +276,12 @@ void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
         const EulerAngles e = euler_from_matrix(form.sequence, rotation.m);
         Angles3 a = {from_radians(e.angles[0], unit_), from_radians(e.angles[1], unit_),
                      from_radians(e.angles[2], unit_)};
-        if (continuity_ && has_previous_) a = unwrap_euler(form.sequence, a, e, previous_euler_[f], unit_);
+        const bool unwrap = continuity_ && has_previous_;
+        if (unwrap) a = unwrap_euler(form.sequence, a, e, previous_euler_[f], unit_);
         previous_euler_[f] = a;
         v[0] = a[0]; v[1] = a[1]; v[2] = a[2];
         o.gimbal_lock = e.gimbal_lock;
+        o.lock_split = e.gimbal_lock && unwrap;
         break;
       }
       case FormKind::AxisAngle: {

@@ -90,7 +90,8 @@ Needs needs(const std::vector<Form>& forms);
 struct FormNumbers {
   std::array<double, 16> v{};
   int n = 0;
-  bool gimbal_lock = false;  // Euler angles at gimbal lock (third angle set to 0)
+  bool gimbal_lock = false;  // Euler angles at gimbal lock: third angle set to 0 ...
+  bool lock_split = false;   // ... or, with continuity, the first and third split to follow the last
 };
 
 // Writes rotations in a list of forms, optionally with continuity from one record to the next:

@@ -76,16 +76,6 @@ Vec3 acceleration_term(const Vec3& p, const Vec3& pd) {
   return r;
 }
 
-Matrix3 inverse(const Matrix3& m) {
-  const double det = determinant(m);
-  Matrix3 inv{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
-      inv[i][j] = (m[i1][j1] * m[i2][j2] - m[i1][j2] * m[i2][j1]) / det;
-    }
-  return inv;
-}
 
 Matrix3 scaled(const Matrix3& m, double s) {
   Matrix3 r = m;
@@ -144,26 +134,26 @@ Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> tim
 
 void Interpolator::prepare_squad() {
   const std::size_t n = keys_.size();
-  inner_ = keys_;
+  std::vector<Quaternion> inner = keys_;
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const Vec3 before = log(conjugate(keys_[i - 1]) * keys_[i]);  // L_i-1, seen from q_i
     const Vec3 after = log(conjugate(keys_[i]) * keys_[i + 1]);   // L_i
     const double h0 = times_[i] - times_[i - 1], h1 = times_[i + 1] - times_[i];
     const Vec3 x = scaled(sub(scaled(before, h1), scaled(after, h0)), 1 / (2 * (h0 + h1)));
-    inner_[i] = keys_[i] * exp(x);
+    inner[i] = keys_[i] * exp(x);
   }
-  for (std::size_t i = 0; i + 1 < n; ++i) inner_arcs_.emplace_back(inner_[i], inner_[i + 1]);
+  for (std::size_t i = 0; i + 1 < n; ++i) inner_arcs_.emplace_back(inner[i], inner[i + 1]);
 }
 
 void Interpolator::prepare_bezier() {
   const std::size_t n = keys_.size();
   const std::size_t segments = n - 1;
-  control_a_.assign(segments, {});
-  control_b_.assign(segments, {});
+  // The two control points of each segment: a after its first key, b before its second.
+  std::vector<Quaternion> a_points(segments), b_points(segments);
   if (n == 2) {
-    control_a_[0] = slerp(keys_[0], keys_[1], 1.0 / 3);
-    control_b_[0] = slerp(keys_[0], keys_[1], 2.0 / 3);
-    make_bezier_arcs();
+    a_points[0] = slerp(keys_[0], keys_[1], 1.0 / 3);
+    b_points[0] = slerp(keys_[0], keys_[1], 2.0 / 3);
+    make_bezier_arcs(a_points, b_points);
     return;
   }
   auto doubled = [](const Quaternion& p, const Quaternion& q) {  // reflect p through q
@@ -178,19 +168,19 @@ void Interpolator::prepare_bezier() {
     // A third of the way towards a (and its reflection b), then scaled for uneven spacing.
     const Vec3 towards = scaled(log(conjugate(keys_[i]) * a), 1.0 / 3);
     const double h0 = times_[i] - times_[i - 1], h1 = times_[i + 1] - times_[i];
-    control_a_[i] = keys_[i] * exp(scaled(towards, 2 * h1 / (h0 + h1)));
-    control_b_[i - 1] = keys_[i] * exp(scaled(towards, -2 * h0 / (h0 + h1)));
+    a_points[i] = keys_[i] * exp(scaled(towards, 2 * h1 / (h0 + h1)));
+    b_points[i - 1] = keys_[i] * exp(scaled(towards, -2 * h0 / (h0 + h1)));
   }
   // Natural ends: the end control point halfway to the neighbouring one.
-  control_a_[0] = slerp(keys_[0], control_b_[0], 0.5);
-  control_b_[segments - 1] = slerp(keys_[n - 1], control_a_[segments - 1], 0.5);
-  make_bezier_arcs();
+  a_points[0] = slerp(keys_[0], b_points[0], 0.5);
+  b_points[segments - 1] = slerp(keys_[n - 1], a_points[segments - 1], 0.5);
+  make_bezier_arcs(a_points, b_points);
 }
 
-void Interpolator::make_bezier_arcs() {
+void Interpolator::make_bezier_arcs(const std::vector<Quaternion>& a_points, const std::vector<Quaternion>& b_points) {
   for (std::size_t i = 0; i + 1 < keys_.size(); ++i)
-    bezier_arcs_.push_back({Arc(keys_[i], control_a_[i]), Arc(control_a_[i], control_b_[i]),
-                            Arc(control_b_[i], keys_[i + 1])});
+    bezier_arcs_.push_back({Arc(keys_[i], a_points[i]), Arc(a_points[i], b_points[i]),
+                            Arc(b_points[i], keys_[i + 1])});
 }
 
 void Interpolator::prepare_cubic(double centre) {

@@ -76,26 +76,23 @@ class Interpolator {
   // to that key's index (else to -1) and the key itself is returned.
   Quaternion at(double t, long* key = nullptr) const;
 
-  std::size_t size() const { return keys_.size(); }
-  const std::vector<double>& times() const { return times_; }
 
  private:
   void prepare_squad();
   void prepare_bezier();
   // centre 0: each segment's cubic about its start (scipy's); 1/2: about its midpoint.
   void prepare_cubic(double centre);
-  void make_bezier_arcs();
+  void make_bezier_arcs(const std::vector<Quaternion>& a_points, const std::vector<Quaternion>& b_points);
 
-  mutable std::size_t last_segment_ = 0;  // where the last sample fell (a hint, not a state)
+  // Where the last sample fell, to start the next search there: at() changes it, so one
+  // Interpolator must not be shared between threads.
+  mutable std::size_t last_segment_ = 0;
   std::vector<Quaternion> keys_;  // with the signs chosen
   std::vector<double> times_;
   Method method_;
   std::vector<Arc> arcs_;         // key i to key i+1 (slerp, squad)
   std::vector<Arc> inner_arcs_;   // squad: s_i to s_i+1
   std::vector<std::array<Arc, 3>> bezier_arcs_;  // key, a, b, next key
-  // squad: inner points; bezier: the two control points of each segment.
-  std::vector<Quaternion> inner_;
-  std::vector<Quaternion> control_a_, control_b_;
   // cubic: midpoint rotation and cubic coefficients (m = c0 + c1 t + c2 t^2 + c3 t^3) per segment.
   std::vector<Quaternion> middle_;
   std::vector<std::array<Vec3, 4>> cubic_;

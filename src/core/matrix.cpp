@@ -27,6 +27,18 @@ Matrix3 transpose(const Matrix3& m) {
   return t;
 }
 
+Matrix3 inverse(const Matrix3& m) {
+  const double det = determinant(m);
+  Matrix3 inv{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      // inv[i][j] is the cofactor of m[j][i], over the determinant.
+      const int r1 = (j + 1) % 3, r2 = (j + 2) % 3, c1 = (i + 1) % 3, c2 = (i + 2) % 3;
+      inv[i][j] = (m[r1][c1] * m[r2][c2] - m[r1][c2] * m[r2][c1]) / det;
+    }
+  return inv;
+}
+
 double determinant(const Matrix3& m) {
   return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
          m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
@@ -89,26 +101,23 @@ double frobenius(const Matrix3& m) {
   return std::sqrt(s);
 }
 
-// The inverse transpose by cofactors: cof(m) / det(m).
-Matrix3 inverse_transpose(const Matrix3& m, double det) {
-  Matrix3 c{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      c[i][j] = (m[i1][j1] * m[i2][j2] - m[i1][j2] * m[i2][j1]) / det;
-    }
-  return c;
-}
-
 }  // namespace
 
 std::optional<Matrix3> nearest_rotation(const Matrix3& m) {
-  double det = determinant(m);
-  if (!(det > 0) || !std::isfinite(det)) return std::nullopt;
-  if (orthonormality_error(m) <= kOrthonormalEnough) return m;
+  if (orthonormality_error(m) <= kOrthonormalEnough && determinant(m) > 0) return m;
+  // The polar factor does not change with the scale: divide by the largest entry first, so
+  // that neither the determinant nor the iteration overflows or underflows (1e-200 I is fine).
+  double largest = 0;
+  for (const auto& row : m)
+    for (double v : row) largest = std::max(largest, std::fabs(v));
+  if (!(largest > 0) || !std::isfinite(largest)) return std::nullopt;
   Matrix3 x = m;
+  for (auto& row : x)
+    for (double& v : row) v /= largest;
+  double det = determinant(x);
+  if (!(det > 0) || !std::isfinite(det)) return std::nullopt;
   for (int iter = 0; iter < kPolarMaxIterations; ++iter) {
-    const Matrix3 y = inverse_transpose(x, det);
+    const Matrix3 y = transpose(inverse(x));
     // Higham's scaling speeds up the first steps for a badly scaled matrix; near convergence
     // it is 1 to rounding and is dropped so the iteration ends at the fixed point.
     double g = std::sqrt(frobenius(y) / frobenius(x));

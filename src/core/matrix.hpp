@@ -19,6 +19,8 @@ inline constexpr Matrix3 kIdentity3 = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
 Matrix3 operator*(const Matrix3& a, const Matrix3& b);
 Matrix3 transpose(const Matrix3& m);
 double determinant(const Matrix3& m);
+// By cofactors: adj(m) / det(m) (m must not be singular).
+Matrix3 inverse(const Matrix3& m);
 Vec3 operator*(const Matrix3& m, const Vec3& v);
 
 // The rotation matrix of a non-zero quaternion, from the homogeneous form

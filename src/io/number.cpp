@@ -251,6 +251,11 @@ char* format_number_reference(char* p, double v, const NumberFormat& format) {
   return r.ptr;
 }
 
+std::string number_string(double v, const NumberFormat& format) {
+  char buf[kNumberBuffer];
+  return std::string(buf, format_number(buf, v, format));
+}
+
 bool reference_paths() {
   static const bool on = [] {
     const char* e = std::getenv("ROTCONV_REFERENCE");

@@ -45,6 +45,9 @@ inline constexpr std::size_t kNumberBuffer = 48;
 // faster route for the common cases.
 char* format_number(char* p, double v, const NumberFormat& format);
 
+// format_number into a string (for messages and the pretty format, not the hot path).
+std::string number_string(double v, const NumberFormat& format);
+
 // The same through std::to_chars alone: the reference the fast route is tested against.
 char* format_number_reference(char* p, double v, const NumberFormat& format);
 

@@ -30,16 +30,16 @@ struct TokenizeResult {
 // fields must not take gigabytes to reject.
 inline constexpr std::size_t kMaxFields = std::size_t{1} << 20;
 
-// Appends the fields of `line` (no line end) to `fields`, after clearing it. Unquoted text of
-// quoted fields with "" inside goes to `scratch`, which must outlive the fields' use.
-// `csv_empty_fields` false (for command-line arguments) makes a comma at the start or end a mere
-// separator; only two in a row ("1,,2") enclose an empty field.
 // The fast path for the commonest line: exactly n numbers separated by white space or single
 // commas or semicolons, and nothing else. Writes them to out and returns true; returns false
 // for anything else (then tokenize and the field-by-field checks decide, and say what is
 // wrong). Numbers are parsed as parse_number does, and must be finite.
 bool simple_numbers(std::string_view line, int n, double* out);
 
+// Appends the fields of `line` (no line end) to `fields`, after clearing it. Unquoted text of
+// quoted fields with "" inside goes to `scratch`, which must outlive the fields' use.
+// `csv_empty_fields` false (for command-line arguments) makes a comma at the start or end a mere
+// separator; only two in a row ("1,,2") enclose an empty field.
 TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::string& scratch,
                         bool csv_empty_fields = true, std::size_t max_fields = kMaxFields);
 

@@ -11,7 +11,7 @@ using core::FormNumbers;
 
 namespace {
 
-// Room for one number (format_number writes at most 32) and a separator.
+// Room for one number and its separator: format_number may use all of kNumberBuffer.
 constexpr std::size_t kNumberRoom = kNumberBuffer;
 
 const char* unit_name(core::AngleUnit unit) { return unit == core::AngleUnit::Degrees ? "deg" : "rad"; }
@@ -22,10 +22,6 @@ std::string euler_key(const Form& f) {
   return f.sequence.name();
 }
 
-std::string format_one(double v, const NumberFormat& nf) {
-  char buf[kNumberBuffer];
-  return std::string(buf, format_number(buf, v, nf));
-}
 
 // The index (u or t) and every form's numbers, separated by sep, then the line end.
 void write_numbers(const OutRecord& r, const OutputSpec& spec, Output& out, char sep) {
@@ -333,6 +329,7 @@ class PrettyWriter final : public Writer {
       bool locked[2];
     };
     std::vector<EulerPair> pairs;
+    bool split = false;
     if (!r.label.empty()) rows.emplace_back(std::string(r.label), "");
     if (!r.fields.empty()) {
       std::string v;
@@ -400,13 +397,17 @@ class PrettyWriter final : public Writer {
             }
             p.locked[0] = r.numbers[f].gimbal_lock;
             p.locked[1] = r.numbers[f + 1].gimbal_lock;
+            split = split || r.numbers[f].lock_split || r.numbers[f + 1].lock_split;
             pairs.push_back(p);
             std::string pair_label = "  ";
             pair_label.append(form.sequence.name()).append(" | ").append(forms[f + 1].sequence.name());
             rows.emplace_back(std::move(pair_label), "");
             ++f;
           } else {
-            rows.emplace_back(label + deg, join(v, 3) + (r.numbers[f].gimbal_lock ? "  (gimbal lock: third angle 0)" : ""));
+            const char* lock = !r.numbers[f].gimbal_lock ? ""
+                               : r.numbers[f].lock_split ? "  (gimbal lock: first and third split to follow the last)"
+                                                         : "  (gimbal lock: third angle 0)";
+            rows.emplace_back(label + deg, join(v, 3) + lock);
           }
           break;
         }
@@ -433,7 +434,9 @@ class PrettyWriter final : public Writer {
         while (!line.empty() && line.back() == ' ') line.pop_back();
         rows[p.row].second = line;
       }
-      if (any_lock) rows.emplace_back("", "* gimbal lock: the third angle is set to 0");
+      if (any_lock)
+        rows.emplace_back("", split ? "* gimbal lock: the first and third angles split to follow the last record"
+                                    : "* gimbal lock: the third angle is set to 0");
     }
     std::size_t width = 0;
     for (const auto& row : rows)
@@ -449,7 +452,7 @@ class PrettyWriter final : public Writer {
   }
 
  private:
-  std::string num(double v) const { return format_one(v, spec_.number); }
+  std::string num(double v) const { return number_string(v, spec_.number); }
   std::string join(const double* v, int n) const {
     std::string s;
     for (int i = 0; i < n; ++i) {
