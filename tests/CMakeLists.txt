@@ -1,4 +1,5 @@
 find_package(doctest REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 # Unit and property tests of the maths and of the record layer: one doctest main for all.
 add_executable(rotconv_tests
@@ -11,14 +12,15 @@ add_executable(rotconv_tests
   core/test_interpolation.cpp
   io/test_number.cpp
   io/test_tokenizer.cpp
+  io/test_writer.cpp
 )
-target_link_libraries(rotconv_tests PRIVATE rotconv_cli doctest::doctest)
+target_link_libraries(rotconv_tests PRIVATE rotconv_cli doctest::doctest nlohmann_json::nlohmann_json)
 target_include_directories(rotconv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
 
 # One ctest entry per doctest test suite, so the summary names what failed.
-foreach(suite angles quaternion_matrix euler roundtrip reference interpolation number tokenizer)
+foreach(suite angles quaternion_matrix euler roundtrip reference interpolation number tokenizer writer)
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 
