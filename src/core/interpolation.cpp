@@ -91,6 +91,20 @@ Matrix3 minus(const Matrix3& a, const Matrix3& b) {
   return r;
 }
 
+// slerp for two unit quaternions that are close (well under a right angle apart, as the points
+// of de Casteljau's construction on one Bezier segment are), by Shoemake's formula
+// (sin((1-u) t) p + sin(u t) q) / sin t, with sin t = |q - (p.q) p| and t = atan2(sin t, p.q):
+// no quaternion products, and accurate for small t.
+Quaternion slerp_near(const Quaternion& p, const Quaternion& q, double u) {
+  const double c = dot(p, q);
+  const double ex = q.w - c * p.w, ey = q.x - c * p.x, ez = q.y - c * p.y, ew = q.z - c * p.z;
+  const double s = std::sqrt(ex * ex + ey * ey + ez * ez + ew * ew);
+  if (s == 0) return p;
+  const double t = c > 0 ? std::atan(s / c) : std::numbers::pi / 2 - std::atan(c / s);
+  const double a = std::sin((1 - u) * t) / s, b = std::sin(u * t) / s;
+  return {a * p.w + b * q.w, a * p.x + b * q.x, a * p.y + b * q.y, a * p.z + b * q.z};
+}
+
 }  // namespace
 
 Vec3 log(const Quaternion& q) { return scaled(to_rotation_vector(q), 0.5); }
@@ -101,8 +115,11 @@ Arc::Arc(const Quaternion& a, const Quaternion& b) : from(a) {
   const Quaternion r = conjugate(a) * b;
   const double s = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
   if (s > 0) {
-    half_angle = std::atan2(s, r.w);
-    axis = {r.x / s, r.y / s, r.z / s};
+    // atan2(s, w), by way of atan, which costs half as much and is as accurate here: the
+    // quotient's rounding moves atan by at most that rounding times 1/(1 + x^2) <= 1.
+    half_angle = r.w > 0 ? std::atan(s / r.w) : std::numbers::pi / 2 - std::atan(r.w / s);
+    const double inv = 1 / s;
+    axis = {r.x * inv, r.y * inv, r.z * inv};
   }
 }
 
@@ -303,7 +320,7 @@ Quaternion Interpolator::at(double t, long* key) const {
       // de Casteljau: the first level's arcs are fixed per segment; the rest depend on u.
       const auto& arcs = bezier_arcs_[i];
       const Quaternion p01 = arcs[0].at(u), p12 = arcs[1].at(u), p23 = arcs[2].at(u);
-      return slerp(slerp(p01, p12, u), slerp(p12, p23, u), u);
+      return slerp_near(slerp_near(p01, p12, u), slerp_near(p12, p23, u), u);
     }
     case Method::Cubic:
     case Method::CubicSymmetric: {
