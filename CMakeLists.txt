@@ -49,7 +49,8 @@ add_library(rotconv_cli STATIC
 )
 find_package(Threads REQUIRED)
 target_link_libraries(rotconv_cli PUBLIC Threads::Threads)
-target_link_libraries(rotconv_cli PUBLIC rotconv_io CLI11::CLI11 fmt::fmt)
+# fmt header-only: one shared library fewer to load at start-up (and to depend on).
+target_link_libraries(rotconv_cli PUBLIC rotconv_io CLI11::CLI11 fmt::fmt-header-only)
 target_compile_definitions(rotconv_cli PUBLIC ROTCONV_VERSION="${PROJECT_VERSION}")
 
 add_executable(rotconv src/cli/main.cpp)

@@ -320,20 +320,6 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     for (const std::string& f : core::form_spellings()) outcome.out += f + "\n";
     return outcome;
   }
-  CLI::App app{"rotconv", "rotconv"};
-  app.set_help_flag();  // the top-level help is ours (kTopHelp)
-  app.require_subcommand(1);
-  Raw raw;
-  CLI::App* convert = app.add_subcommand("convert", "Convert each record from one form to others");
-  add_common(convert, raw, false);
-  CLI::App* interp = app.add_subcommand("interp", "Interpolate between keys spaced evenly over u = 0..1");
-  add_common(interp, raw, true);
-  add_sequence(interp, raw, false);
-  CLI::App* resample = app.add_subcommand("resample", "Resample keys given as a time, then a rotation");
-  add_common(resample, raw, true);
-  add_sequence(resample, raw, true);
-  for (CLI::App* sub : {convert, interp, resample}) sub->allow_extras();
-
   // `convert` is the default command: insert it unless a command comes first.
   const bool defaulted = !is_subcommand(first);
   if (defaulted) {
@@ -347,7 +333,29 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     for (std::size_t i = args.size() - 1; i > 1; --i) args[i] = args[i - 1];
     args[1] = kConvert;
   }
-  CLI::App* target = std::string_view(args[1]) == "interp" ? interp : std::string_view(args[1]) == "resample" ? resample : convert;
+  // Only the command given is set up (the others' options would only cost start-up time).
+  const std::string_view command = args[1];
+  CLI::App app{"rotconv", "rotconv"};
+  app.set_help_flag();  // the top-level help is ours (kTopHelp)
+  app.require_subcommand(1);
+  Raw raw;
+  CLI::App* convert = nullptr;
+  CLI::App* interp = nullptr;
+  CLI::App* resample = nullptr;
+  if (command == "interp") {
+    interp = app.add_subcommand("interp", "Interpolate between keys spaced evenly over u = 0..1");
+    add_common(interp, raw, true);
+    add_sequence(interp, raw, false);
+  } else if (command == "resample") {
+    resample = app.add_subcommand("resample", "Resample keys given as a time, then a rotation");
+    add_common(resample, raw, true);
+    add_sequence(resample, raw, true);
+  } else {
+    convert = app.add_subcommand("convert", "Convert each record from one form to others");
+    add_common(convert, raw, false);
+  }
+  CLI::App* target = interp ? interp : resample ? resample : convert;
+  target->allow_extras();
   // Whether an argument is the value of the option before it (as a word of its own).
   auto is_value = [&](std::size_t i) {
     const std::string_view before = args[i - 1];
@@ -397,7 +405,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
                    "                        (--fps F | --dt S | --count N | --times T[,T...]) [--method M]\n"
                    "                        [options] [NUMBER...]"}};
     for (const auto& [sub, usage] : usages) {
-      if (!sub->parsed()) continue;
+      if (sub != target) continue;
       std::string text = sub->help("rotconv");
       const std::size_t line_end = text.find('\n', text.find("Usage:"));
       if (line_end != std::string::npos) text.replace(text.find("Usage:"), line_end - text.find("Usage:"), usage);
@@ -410,9 +418,9 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     return outcome;
   }
 
-  CLI::App* sub = interp->parsed() ? interp : resample->parsed() ? resample : convert;
+  CLI::App* sub = target;
   Config& c = outcome.config;
-  c.command = sub == interp ? Command::Interp : sub == resample ? Command::Resample : Command::Convert;
+  c.command = interp ? Command::Interp : resample ? Command::Resample : Command::Convert;
   // Extras are the positional numbers (CLI11 keeps their order) and unknown options.
   for (const std::string& a : sub->remaining()) {
     if (a.starts_with('-') && !looks_numeric(a) && a != "-") {

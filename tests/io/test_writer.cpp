@@ -25,7 +25,7 @@ std::string write_one(io::Format format, const std::vector<std::string>& form_na
   spec.index = index;
   auto writer = io::make_writer(format, spec, out);
   std::vector<std::string> names;
-  for (std::size_t i = 0; i < fields.size(); ++i) names.push_back("f" + std::to_string(i));
+  for (std::size_t i = 0; i < fields.size(); ++i) names.push_back(std::string("f").append(std::to_string(i)));
   writer->set_field_names(names);
   core::FormMaker maker(spec.forms, core::AngleUnit::Degrees, false);
   std::vector<core::FormNumbers> numbers(spec.forms.size());
