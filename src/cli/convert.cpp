@@ -109,7 +109,7 @@ struct ChunkResult {
 class ChunkWorker {
  public:
   ChunkWorker(const Config& c, const RecordReader& reader)
-      : c_(c), out_(&bytes_), diag_(out_, c.quiet, &messages_, &bytes_), job_(c, out_, diag_, reader.with(diag_)),
+      : out_(&bytes_), diag_(out_, c.quiet, &messages_, &bytes_), job_(c, out_, diag_, reader.with(diag_)),
         loop_(c, diag_, job_.reader(), job_) {
     job_.emitter().continue_after_records();
     loop_.set_started();
@@ -139,7 +139,6 @@ class ChunkWorker {
   }
 
  private:
-  const Config& c_;
   std::string bytes_;
   std::vector<Diagnostics::Message> messages_;
   io::Output out_;

@@ -167,13 +167,8 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
         r.passthrough_index.push_back(f);
       }
   } else {
-    const std::size_t expected = static_cast<std::size_t>(need) + (timed_ ? 1 : 0);
-    if (count != expected) {
-      if (timed_)
-        diag_->error(where.record(), fmt::format("a time and {}'s {} numbers make {} fields, found {}", c.from.name(),
-                                                 need, expected, count));
-      else
-        diag_->error(where.record(), fmt::format("{} needs {} numbers, found {}", c.from.name(), need, count));
+    if (count != static_cast<std::size_t>(need) + (timed_ ? 1 : 0)) {
+      report_count(count, where);
       return false;
     }
     if (timed_ && static_cast<std::size_t>(time_col_) >= count) {
@@ -189,13 +184,20 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
   return true;
 }
 
+void RecordReader::report_count(std::size_t count, const Location& where) {
+  const Config& c = *c_;
+  const int need = c.from.size();
+  if (timed_)
+    diag_->error(where.record(), fmt::format("a time and {}'s {} numbers make {} fields, found {}", c.from.name(), need,
+                                             need + 1, count));
+  else
+    diag_->error(where.record(), fmt::format("{} needs {} numbers, found {}", c.from.name(), need, count));
+}
+
 void RecordReader::too_many_fields(std::size_t count, long line) {
   const Location where{false, line, nullptr, 0};
   if (cols_.empty()) {
-    // The same message as for any wrong count (the form needs at most 17).
-    const io::Field none{};
-    Record r;
-    parse(&none, count, where, r);
+    report_count(count, where);  // the same message as for any wrong count
     return;
   }
   diag_->error(where.record(), fmt::format("{} fields, more than rotconv keeps of a line ({})", count, io::kMaxFields));

@@ -78,6 +78,8 @@ class RecordReader {
   void too_many_fields(std::size_t count, long line);
 
  private:
+  // A record of the wrong number of fields (without --cols).
+  void report_count(std::size_t count, const Location& where);
   bool number(const io::Field* fields, std::size_t f, const Location& where, double& v);
 
   const Config* c_;
