@@ -17,7 +17,7 @@ euler:rzxy euler:szxy euler:rzyx euler:szyx euler:rxyx euler:sxyx euler:rxzx eul
 euler:ryxy euler:syxy euler:ryzy euler:syzy euler:rzxz euler:szxz euler:rzyz euler:szyz"
 
 # Options of every command (convert, interp, resample), then those of each.
-_rotconv_common_options="-f --from -t --to -i --input --cols --format --no-header --units
+_rotconv_common_options="-f --from -t --to -i --input --cols --delimiter --format --no-header --units
 --in-units --out-units --precision --lossless --unwrap --no-unwrap -q --quiet --keep-going
 --strict --tolerance --orthonormalize -h --help"
 _rotconv_convert_options="-j --threads"
@@ -111,6 +111,11 @@ _rotconv()
             ;;
         --format)
             mapfile -t COMPREPLY < <(compgen -W "text pretty csv json jsonl" -P "$value_prefix" -- "$cur")
+            _rotconv_trim_wordbreaks "$word"
+            return
+            ;;
+        --delimiter)
+            mapfile -t COMPREPLY < <(compgen -W "auto comma semicolon tab space any" -P "$value_prefix" -- "$cur")
             _rotconv_trim_wordbreaks "$word"
             return
             ;;

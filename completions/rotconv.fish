@@ -73,6 +73,7 @@ complete -c rotconv -s f -l from -x -a '(__rotconv_forms)' -d 'Form of the input
 complete -c rotconv -s t -l to -x -a '(__rotconv_form_list)' -d 'Forms to write, comma-separated'
 complete -c rotconv -s i -l input -r -F -d "Read records from FILE ('-': standard input)"
 complete -c rotconv -l cols -x -d 'Fields holding the rotation: numbers, ranges or header names'
+complete -c rotconv -l delimiter -x -a 'auto comma semicolon tab space any' -d 'What separates the fields of input lines'
 complete -c rotconv -l format -x -a 'text pretty csv json jsonl' -d 'Output format'
 complete -c rotconv -l no-header -d 'Omit the CSV header row'
 complete -c rotconv -l units -x -a 'deg rad' -d 'Angle unit of input and output'

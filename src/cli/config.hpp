@@ -6,6 +6,7 @@
 
 #include "core/form.hpp"
 #include "core/interpolation.hpp"
+#include "io/tokenizer.hpp"
 #include "io/writer.hpp"
 
 namespace rotconv::cli {
@@ -30,6 +31,7 @@ struct Config {
   // or else the file `input` ("-" or empty: standard input).
   std::vector<std::string> positional;
   std::string input;
+  io::Delimiter delimiter = io::Delimiter::Auto;  // how input lines split into fields
   std::string cols;      // --cols, as written
   std::string time_col;  // --time-col, as written (resample)
 

@@ -66,7 +66,12 @@ class ConvertJob {
   // The common case without the field bookkeeping: a line of exactly the form's numbers.
   // Anything unusual, or any error, goes the general way, which says what is wrong.
   int fast(std::string_view line, long number) {
-    if (!fast_ok_ || !io::simple_numbers(line, c_.from.size(), record_.numbers)) return 0;
+    // Only where the line's field count is sure to be right (a header of another count makes
+    // it an error, said the general way).
+    const std::size_t expected = reader_.expected_fields();
+    if (!fast_ok_ || (expected != 0 && expected != static_cast<std::size_t>(c_.from.size())) ||
+        !io::simple_numbers(line, c_.from.size(), record_.numbers, reader_.delimiter()))
+      return 0;
     auto rotation = core::rotation_from_numbers(c_.from, record_.numbers, policy_);
     if (!rotation) return 0;
     if (!emitter_.names_sent()) emitter_.set_field_names({});
@@ -238,6 +243,7 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
   if (!more || stopped || lines.error() != 0 || lines.line_too_long()) {
     report_input_end(c, diag, lines.error(), lines.line_too_long(), lines.line_number() + 1);
     if (!loop.started()) job.reader().set_columns(nullptr);
+    if (!stopped) loop.finish();
     job.finish();
     return conclude(out, diag, 0);
   }

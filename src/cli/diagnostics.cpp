@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fmt/format.h>
@@ -13,18 +14,38 @@ void Diagnostics::error(std::string_view where, std::string_view what) {
   emit("error", true, where, what);
 }
 
-void Diagnostics::warning(std::string_view where, std::string_view what) {
-  if (!quiet_) emit("warning", false, where, what);
+void Diagnostics::warning(std::string_view where, std::string_view what, std::string_view kind) {
+  if (!quiet_) emit("warning", false, where, what, kind);
 }
 
-void Diagnostics::emit(std::string_view kind, bool error, std::string_view where, std::string_view what) {
+bool Diagnostics::count_repeat(std::string_view kind) {
+  auto it = std::find_if(repeats_.begin(), repeats_.end(), [&](const auto& r) { return r.first == kind; });
+  if (it == repeats_.end()) {
+    repeats_.emplace_back(std::string(kind), 0);
+    it = repeats_.end() - 1;
+  }
+  return ++it->second <= kShownPerKind;
+}
+
+void Diagnostics::summarize() {
+  for (const auto& [kind, count] : repeats_)
+    if (count > kShownPerKind)
+      emit("warning", false, "",
+           fmt::format("{} more {} warnings not shown ({} in all)", count - kShownPerKind, kind, count));
+  repeats_.clear();
+}
+
+void Diagnostics::emit(std::string_view kind, bool error, std::string_view where, std::string_view what,
+                       std::string_view repeat) {
+  // A worker thread's messages are counted where they are replayed, in order.
+  if (!repeat.empty() && !captured_ && !count_repeat(repeat)) return;
   out_.flush();
   std::string line = fmt::format("rotconv: {}: ", kind);
   if (!where.empty()) line += fmt::format("{}: ", where);
   line += what;
   line += '\n';
   if (captured_) {
-    captured_->push_back({written_->size(), error, std::move(line)});
+    captured_->push_back({written_->size(), error, std::move(line), std::string(repeat)});
     return;
   }
   write_line(line);
@@ -32,6 +53,7 @@ void Diagnostics::emit(std::string_view kind, bool error, std::string_view where
 
 void Diagnostics::replay(const Message& m) {
   if (m.error) ++errors_;
+  if (!m.kind.empty() && !count_repeat(m.kind)) return;
   out_.flush();
   write_line(m.line);
 }
@@ -44,6 +66,11 @@ void Diagnostics::write_line(const std::string& line) {
     if (n <= 0) break;
     done += static_cast<std::size_t>(n);
   }
+}
+
+std::string quote_value(std::string_view value) {
+  if (!value.empty() && value.find_first_of(" \t\n") == std::string_view::npos) return std::string(value);
+  return fmt::format("'{}'", value);
 }
 
 int conclude(io::Output& out, Diagnostics& diag, int status) {

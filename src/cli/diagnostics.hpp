@@ -21,7 +21,12 @@ class Diagnostics {
     std::size_t output_offset;  // bytes of output written before it
     bool error;
     std::string line;           // with its newline
+    std::string kind;           // of a warning that may repeat (see warning())
   };
+
+  // The warnings of one kind written one by one; the rest are counted, and summarize() says how
+  // many (100k gimbal-locked lines must not give 100k lines of warnings).
+  static constexpr long kShownPerKind = 5;
 
   Diagnostics(int fd, io::Output& out, bool quiet) : fd_(fd), out_(out), quiet_(quiet) {}
   // Capturing: the messages go to `captured`; `written` says how much output there is so far.
@@ -29,14 +34,21 @@ class Diagnostics {
       : fd_(-1), out_(out), quiet_(quiet), captured_(captured), written_(written) {}
 
   void error(std::string_view where, std::string_view what);
-  void warning(std::string_view where, std::string_view what);
+  // `kind` names a warning that may come once per record ("gimbal-lock"): after kShownPerKind
+  // of a kind the rest are only counted.
+  void warning(std::string_view where, std::string_view what, std::string_view kind = {});
+  // After the run: one line per kind of warning that was not all shown.
+  void summarize();
   // A message captured elsewhere, written now (and counted, if an error).
   void replay(const Message& m);
   long errors() const { return errors_; }
 
  private:
-  void emit(std::string_view kind, bool error, std::string_view where, std::string_view what);
+  void emit(std::string_view kind, bool error, std::string_view where, std::string_view what,
+            std::string_view repeat = {});
   void write_line(const std::string& line);
+  // Counts a warning of a repeating kind; false if it is past the ones shown.
+  bool count_repeat(std::string_view kind);
 
   int fd_;
   io::Output& out_;
@@ -44,7 +56,12 @@ class Diagnostics {
   std::vector<Message>* captured_ = nullptr;
   const std::string* written_ = nullptr;
   long errors_ = 0;
+  std::vector<std::pair<std::string, long>> repeats_;  // kind, warnings of it so far
 };
+
+// An option's value as a message shows it: whole, as written, and in single quotes when it has
+// white space in it or is empty ("--at '0.1, x'"), so that where it starts and ends is plain.
+std::string quote_value(std::string_view value);
 
 // A usage error found only once the input is seen (exit status 2).
 struct UsageError {

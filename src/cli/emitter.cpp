@@ -77,6 +77,8 @@ void Emitter::keep_as_read(const core::Form& form, core::FormNumbers& n, const d
 }
 
 void Emitter::warn(const std::string& where) {
+  // The all-forms table marks each locked set with '*' already.
+  if (all_forms_ && c_.format == io::Format::Pretty) return;
   int locked = 0;
   for (std::size_t f = 0; f < spec_.forms.size(); ++f) {
     if (!numbers_[f].gimbal_lock) continue;
@@ -86,14 +88,17 @@ void Emitter::warn(const std::string& where) {
     if (continued_ && c_.unwrap)
       diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): first and third angles split to "
                                        "follow the previous record",
-                                       spec_.forms[f].name(), middle));
+                                       spec_.forms[f].name(), middle),
+                    "gimbal-lock");
     else
       diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): third angle set to 0",
-                                       spec_.forms[f].name(), middle));
+                                       spec_.forms[f].name(), middle),
+                    "gimbal-lock");
   }
   if (all_forms_ && locked > 0)
     diag_.warning(where, fmt::format("{} of the 24 Euler conventions are at gimbal lock: their third angle is set to 0",
-                                     locked));
+                                     locked),
+                  "gimbal-lock");
 }
 
 void Emitter::finish() {

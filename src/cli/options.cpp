@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 
+#include "cli/diagnostics.hpp"
 #include "core/form.hpp"
 #include "core/tolerances.hpp"
 #include "io/number.hpp"
@@ -66,7 +67,7 @@ std::optional<core::AngleUnit> parse_unit(const std::string& s) {
 // Option values as written; numbers are parsed by rotconv's own number parser, so their
 // messages and spellings are those of the data.
 struct Raw {
-  std::string from, to, input, cols, time_col, format, units, in_units, out_units;
+  std::string from, to, input, cols, time_col, delimiter, format, units, in_units, out_units;
   std::string precision, tolerance, threads;
   bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
   bool keep_going = false, strict = false, orthonormalize = false;
@@ -94,6 +95,10 @@ void add_common(CLI::App* app, Raw& raw, bool sequence) {
   option(app, "--cols", raw.cols,
          "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; other fields pass through",
          "LIST");
+  option(app, "--delimiter", raw.delimiter,
+         "What separates the fields of input lines: auto (default: the first line's comma or semicolon "
+         "alone, else any), comma, semicolon, tab, space, any (white space, commas and semicolons)",
+         "D");
   option(app, "--format", raw.format, "Output format: text, pretty, csv, json, jsonl", "FMT");
   app->add_flag("--no-header", raw.no_header, "Omit the CSV header row");
   option(app, "--units", raw.units, "Angle unit of input and output: deg (default) or rad (or degrees, radians)",
@@ -164,18 +169,29 @@ std::optional<std::string> whole(const char* name, const std::string& text, long
   return std::nullopt;
 }
 
-std::optional<std::string> number_list(const char* name, const std::string& text, std::vector<double>& out) {
-  std::string_view rest = text;
+// The comma-separated items of an option's value, each without the white space around it
+// ("--at '0.1, 0.2'", "-t 'quat, rpy'").
+std::vector<std::string_view> list_items(std::string_view text) {
+  std::vector<std::string_view> items;
   for (;;) {
-    const std::size_t comma = rest.find(',');
-    const std::string_view item = rest.substr(0, comma);
+    const std::size_t comma = text.find(',');
+    std::string_view item = text.substr(0, comma);
+    while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
+    while (!item.empty() && (item.back() == ' ' || item.back() == '\t')) item.remove_suffix(1);
+    items.push_back(item);
+    if (comma == std::string_view::npos) return items;
+    text.remove_prefix(comma + 1);
+  }
+}
+
+std::optional<std::string> number_list(const char* name, const std::string& text, std::vector<double>& out) {
+  for (const std::string_view item : list_items(text)) {
     double v;
     const io::NumberError e = io::parse_number(item, v);
-    if (e != io::NumberError::None) return fmt::format("{} {}: {}", name, text, io::describe(e, item));
+    if (e != io::NumberError::None) return fmt::format("{} {}: {}", name, quote_value(text), io::describe(e, item));
     out.push_back(v);
-    if (comma == std::string_view::npos) return std::nullopt;
-    rest.remove_prefix(comma + 1);
   }
+  return std::nullopt;
 }
 
 std::optional<std::string> build(const Raw& raw, Config& c) {
@@ -185,16 +201,11 @@ std::optional<std::string> build(const Raw& raw, Config& c) {
   if (!from) return "-f " + raw.from + ": " + from.error().message;
   c.from = *from;
   if (!raw.to.empty()) {
-    std::string_view rest = raw.to;
-    for (;;) {
-      const std::size_t comma = rest.find(',');
-      const std::string_view name = rest.substr(0, comma);
-      if (name.empty()) return "-t " + raw.to + ": an empty form name";
+    for (const std::string_view name : list_items(raw.to)) {
+      if (name.empty()) return "-t " + quote_value(raw.to) + ": an empty form name";
       auto f = core::parse_form(name);
-      if (!f) return "-t " + std::string(name) + ": " + f.error().message;
+      if (!f) return "-t " + quote_value(raw.to) + ": " + f.error().message;
       c.to.push_back(*f);
-      if (comma == std::string_view::npos) break;
-      rest.remove_prefix(comma + 1);
     }
   }
   const std::string& f = raw.format;
@@ -243,6 +254,14 @@ std::optional<std::string> build(const Raw& raw, Config& c) {
   c.unwrap = sequence ? !raw.no_unwrap : raw.unwrap;
   c.quiet = raw.quiet;
   c.keep_going = raw.keep_going;
+  const std::string& d = raw.delimiter;
+  if (d.empty() || d == "auto") c.delimiter = io::Delimiter::Auto;
+  else if (d == "comma") c.delimiter = io::Delimiter::Comma;
+  else if (d == "semicolon") c.delimiter = io::Delimiter::Semicolon;
+  else if (d == "tab") c.delimiter = io::Delimiter::Tab;
+  else if (d == "space") c.delimiter = io::Delimiter::Space;
+  else if (d == "any") c.delimiter = io::Delimiter::Any;
+  else return "--delimiter " + quote_value(d) + ": expected auto, comma, semicolon, tab, space or any";
   c.input = raw.input;
   c.cols = raw.cols;
   c.time_col = raw.time_col;
@@ -288,7 +307,7 @@ std::optional<std::string> build(const Raw& raw, Config& c) {
     c.sampling = Config::Sampling::At;
     if (auto err = number_list("--at", raw.at, c.at)) return err;
     for (double u : c.at)
-      if (u < 0 || u > 1) return fmt::format("--at {}: u must be in [0, 1], found {}", raw.at, u);
+      if (u < 0 || u > 1) return fmt::format("--at {}: u must be in [0, 1], found {}", quote_value(raw.at), u);
     return std::nullopt;
   }
   c.sampling = Config::Sampling::Times;
@@ -439,6 +458,12 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   if (!c.positional.empty() && !c.input.empty()) {
     outcome.status = 2;
     outcome.err = "both NUMBERs and -i " + c.input + " given: records come from one or the other";
+    return outcome;
+  }
+  if (!c.positional.empty() && !raw.delimiter.empty()) {
+    outcome.status = 2;
+    outcome.err = "--delimiter says how input lines split; NUMBERs on the command line always split at white space, "
+                  "commas and semicolons";
     return outcome;
   }
   if (!c.positional.empty() && (!c.cols.empty() || !c.time_col.empty())) {

@@ -19,26 +19,13 @@ std::string Location::field(std::size_t f) const {
   return fmt::format("line {}, field {}", line, f + 1);
 }
 
-bool is_number(std::string_view s) {
-  double v;
-  const io::NumberError e = io::parse_number(s, v);
-  if (e == io::NumberError::None || e == io::NumberError::NotFinite || e == io::NumberError::OutOfRange) return true;
-  // Written like a number even if it is not one (0x10, 1_000, 1e, 2deg): no column name starts
-  // so, and taking such a line for a header would drop it without a word.
-  std::size_t i = 0;
-  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-  if (i < s.size() && s[i] == '.') ++i;
-  return i < s.size() && s[i] >= '0' && s[i] <= '9';
-}
-
-
 namespace {
 
 // --cols / --time-col items: 1-based numbers, header names, and (for --cols) ranges a-b of
 // either. Returns 0-based field indices.
 std::optional<std::string> resolve_columns(const char* option, const std::string& spec,
                                            const std::vector<std::string>* header, bool ranges,
-                                           std::vector<int>& cols) {
+                                           io::Delimiter delimiter, std::vector<int>& cols) {
   cols.clear();
   auto number = [](std::string_view s, int& n) {
     if (s.empty() || s.size() > 9) return false;
@@ -59,28 +46,40 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
     return number(s, n);
   };
   auto unknown = [&](std::string_view item) -> std::string {
-    if (item == "0") return fmt::format("{} {}: field numbers start at 1", option, spec);
+    if (item == "0") return fmt::format("{} {}: field numbers start at 1", option, quote_value(spec));
     if (!header)
       return fmt::format("{} {}: '{}' is not a field number, and the input has no header line to name it", option,
-                         spec, item);
+                         quote_value(spec), item);
     std::string names;
     for (const auto& h : *header) names += (names.empty() ? "" : ", ") + h;
-    return fmt::format("{} {}: no column named '{}' in the header ({})", option, spec, item, names);
+    // "Rotation X" in a header split at white space is two names.
+    const bool split = item.find_first_of(" \t") != std::string_view::npos &&
+                       (delimiter == io::Delimiter::Any || delimiter == io::Delimiter::Space);
+    return fmt::format("{} {}: no column named '{}' in the header ({}){}", option, quote_value(spec), item, names,
+                       split ? "; its names were split at white space: --delimiter comma, semicolon or tab keeps "
+                               "names with spaces"
+                             : "");
+  };
+  // Items may have spaces around them ("qw, qx"): only the text between is the name.
+  auto trim = [](std::string_view t) {
+    while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
+    while (!t.empty() && (t.back() == ' ' || t.back() == '\t')) t.remove_suffix(1);
+    return t;
   };
   std::string_view rest = spec;
   while (true) {
     const std::size_t comma = ranges ? rest.find(',') : std::string_view::npos;
-    const std::string_view item = rest.substr(0, comma);
+    const std::string_view item = trim(rest.substr(0, comma));
     int a = 0, b = 0;
     const std::size_t dash = item.find('-');
-    if (item.empty()) return fmt::format("{} {}: an empty item", option, spec);
+    if (item.empty()) return fmt::format("{} {}: an empty item", option, quote_value(spec));
     if (field(item, a)) {
       cols.push_back(a - 1);
     } else if (ranges && dash != std::string_view::npos && dash > 0 && dash + 1 < item.size()) {
-      const std::string_view from = item.substr(0, dash), to = item.substr(dash + 1);
+      const std::string_view from = trim(item.substr(0, dash)), to = trim(item.substr(dash + 1));
       if (!field(from, a)) return unknown(from);
       if (!field(to, b)) return unknown(to);
-      if (b < a) return fmt::format("{} {}: the range {} runs backwards", option, spec, item);
+      if (b < a) return fmt::format("{} {}: the range {} runs backwards", option, quote_value(spec), item);
       for (int n = a; n <= b; ++n) cols.push_back(n - 1);
     } else {
       return unknown(item);
@@ -91,35 +90,39 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
   if (header)
     for (int col : cols)
       if (static_cast<std::size_t>(col) >= header->size())
-        return fmt::format("{} {}: field {} is beyond the header's {} columns", option, spec, col + 1, header->size());
+        return fmt::format("{} {}: field {} is beyond the header's {} columns", option, quote_value(spec), col + 1, header->size());
   for (std::size_t i = 0; i < cols.size(); ++i)
     for (std::size_t j = i + 1; j < cols.size(); ++j)
-      if (cols[i] == cols[j]) return fmt::format("{} {}: field {} is named twice", option, spec, cols[i] + 1);
+      if (cols[i] == cols[j]) return fmt::format("{} {}: field {} is named twice", option, quote_value(spec), cols[i] + 1);
   return std::nullopt;
 }
 
 }  // namespace
 
-void RecordReader::set_columns(const std::vector<std::string>* header) {
+void RecordReader::set_columns(const std::vector<std::string>* header, long line) {
   has_header_ = header != nullptr;
-  if (header) header_ = *header;
+  if (header) {
+    header_ = *header;
+    expected_ = header->size();
+    expected_line_ = line;
+  }
   const Config& c = *c_;
   const int need = c.from.size();
   if (!c.cols.empty()) {
-    if (auto err = resolve_columns("--cols", c.cols, header, true, cols_)) throw UsageError{*err};
+    if (auto err = resolve_columns("--cols", c.cols, header, true, delimiter_, cols_)) throw UsageError{*err};
     if (static_cast<int>(cols_.size()) != need)
-      throw UsageError{fmt::format("--cols {}: {} needs {} fields, the list names {}", c.cols, c.from.name(), need,
+      throw UsageError{fmt::format("--cols {}: {} needs {} fields, the list names {}", quote_value(c.cols), c.from.name(), need,
                                    cols_.size())};
   }
   if (timed_) {
     time_col_ = 0;
     if (!c.time_col.empty()) {
       std::vector<int> t;
-      if (auto err = resolve_columns("--time-col", c.time_col, header, false, t)) throw UsageError{*err};
+      if (auto err = resolve_columns("--time-col", c.time_col, header, false, delimiter_, t)) throw UsageError{*err};
       time_col_ = t[0];
     }
     if (std::find(cols_.begin(), cols_.end(), time_col_) != cols_.end())
-      throw UsageError{fmt::format("--time-col {}: field {} is also one of --cols", c.time_col.empty() ? "1" : c.time_col,
+      throw UsageError{fmt::format("--time-col {}: field {} is also one of --cols", c.time_col.empty() ? "1" : quote_value(c.time_col),
                                    time_col_ + 1)};
   }
   selected_.clear();
@@ -151,12 +154,25 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
   const int need = c.from.size();
   r.passthrough.clear();
   r.passthrough_index.clear();
+  // Every line has the header's number of fields (or the first record's): a row with one more
+  // or one fewer would put its values under the wrong names. Without a header and --cols the
+  // form's own count below is the rule.
+  if (!where.positional) {
+    if (first_record_ == 0) first_record_ = where.line;
+    if (expected_ == 0) {
+      expected_ = count;
+      expected_line_ = where.line;
+    } else if (count != expected_ && (has_header_ || !cols_.empty())) {
+      report_mismatch(count, where, fields);
+      return false;
+    }
+  }
   if (!cols_.empty()) {
     const int top = *std::max_element(cols_.begin(), cols_.end());
     for (const auto& [option, field] : {std::pair{"--cols", top}, std::pair{"--time-col", timed_ ? time_col_ : -1}})
       if (field >= 0 && static_cast<std::size_t>(field) >= count) {
-        diag_->error(where.record(), fmt::format("{} names field {}, but the line has {} field{}", option, field + 1,
-                                                 count, count == 1 ? "" : "s"));
+        diag_->error(where.record(), fmt::format("{} names field {}, but the line has {} field{}{}", option, field + 1,
+                                                 count, count == 1 ? "" : "s", separator_hint(fields, count)));
         return false;
       }
     for (int n = 0; n < need; ++n)
@@ -168,7 +184,7 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
       }
   } else {
     if (count != static_cast<std::size_t>(need) + (timed_ ? 1 : 0)) {
-      report_count(count, where);
+      report_count(count, where, fields);
       return false;
     }
     if (timed_ && static_cast<std::size_t>(time_col_) >= count) {
@@ -184,20 +200,67 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
   return true;
 }
 
-void RecordReader::report_count(std::size_t count, const Location& where) {
+std::string RecordReader::separator_hint(const io::Field* fields, std::size_t count) const {
+  const char* name = delimiter_ == io::Delimiter::Comma       ? "a comma"
+                     : delimiter_ == io::Delimiter::Semicolon ? "a semicolon"
+                     : delimiter_ == io::Delimiter::Tab       ? "a tab"
+                                                              : nullptr;
+  if (!name || !fields) return "";
+  // Only where splitting at white space too would give the fields wanted ("1 0 0 0" in a
+  // comma-separated file), not for any junk with a space in it.
+  std::size_t words = 0;
+  bool spaced = false;
+  for (std::size_t f = 0; f < count; ++f) {
+    std::size_t w = 0;
+    bool in_word = false;
+    for (char ch : fields[f].text) {
+      const bool space = ch == ' ' || ch == '\t';
+      if (!space && !in_word) ++w;
+      in_word = !space;
+    }
+    spaced = spaced || (!fields[f].quoted && w > 1);
+    words += std::max<std::size_t>(w, 1);
+  }
+  const std::size_t size = static_cast<std::size_t>(c_->from.size()) + (timed_ ? 1 : 0);
+  if (spaced && (words == size || (expected_ != 0 && words == expected_)))
+      return fmt::format("; only {} separates fields in this input{}, so white space does not "
+                         "(--delimiter any splits at both)",
+                         name, c_->delimiter == io::Delimiter::Auto ? " (its first line has it)" : "");
+  return "";
+}
+
+void RecordReader::report_count(std::size_t count, const Location& where, const io::Field* fields) {
   const Config& c = *c_;
   const int need = c.from.size();
+  const std::size_t size = static_cast<std::size_t>(need) + (timed_ ? 1 : 0);
+  // A log with more columns than the rotation: --cols picks them (said at its first record,
+  // where a run on such a log stops).
+  std::string hint;
+  if (!where.positional && count > size && where.line == first_record_)
+    hint = timed_ ? fmt::format(" (--cols and --time-col pick the fields that hold them)")
+                  : fmt::format(" (--cols picks the {} fields that hold them)", need);
+  hint += separator_hint(fields, count);
   if (timed_)
-    diag_->error(where.record(), fmt::format("a time and {}'s {} numbers make {} fields, found {}", c.from.name(), need,
-                                             need + 1, count));
+    diag_->error(where.record(), fmt::format("a time and {}'s {} numbers make {} fields, found {}{}", c.from.name(), need,
+                                             need + 1, count, hint));
   else
-    diag_->error(where.record(), fmt::format("{} needs {} numbers, found {}", c.from.name(), need, count));
+    diag_->error(where.record(), fmt::format("{} needs {} numbers, found {}{}", c.from.name(), need, count, hint));
+}
+
+void RecordReader::report_mismatch(std::size_t count, const Location& where, const io::Field* fields) {
+  std::string hint;
+  if (count == expected_ + 1 && !fields[count - 1].quoted && fields[count - 1].text.empty())
+    hint = " (the last one is empty: the line ends with a separator)";
+  if (hint.empty()) hint = separator_hint(fields, count);
+  diag_->error(where.record(), fmt::format("{} field{}, but {} (line {}) has {}{}", count, count == 1 ? "" : "s",
+                                           has_header_ ? "the header" : "the first record", expected_line_, expected_,
+                                           hint));
 }
 
 void RecordReader::too_many_fields(std::size_t count, long line) {
   const Location where{false, line, nullptr, 0};
   if (cols_.empty()) {
-    report_count(count, where);  // the same message as for any wrong count
+    report_count(count, where, nullptr);  // the same message as for any wrong count
     return;
   }
   diag_->error(where.record(), fmt::format("{} fields, more than rotconv keeps of a line ({})", count, io::kMaxFields));
@@ -212,7 +275,12 @@ std::size_t RecordReader::field_of_number(int n) const {
 bool RecordReader::number(const io::Field* fields, std::size_t f, const Location& where, double& v) {
   const io::NumberError e = io::parse_number(fields[f].text, v);
   if (e == io::NumberError::None) return true;
-  diag_->error(where.field(f), io::describe(e, fields[f].text));
+  std::string what = io::describe(e, fields[f].text);
+  // resample's time: a file whose first field is not the time says so here.
+  if (e == io::NumberError::NotANumber && timed_ && f == static_cast<std::size_t>(time_col_) && !where.positional &&
+      c_->time_col.empty())
+    what += fmt::format("; field {} is taken as the time (--time-col names another)", f + 1);
+  diag_->error(where.field(f), what);
   return false;
 }
 

@@ -41,11 +41,6 @@ struct Location {
   std::string field(std::size_t f) const;  // f is 0-based within the record's fields
 };
 
-// Whether a field is written as a number, even one that is not finite, out of range, or not a
-// number at all but starts like one (0x10): a line with such a field is data (with errors),
-// not a header.
-bool is_number(std::string_view s);
-
 
 // The field layout of the records: which fields hold the rotation (and the time), which pass
 // through. Reports bad records to its Diagnostics.
@@ -60,8 +55,17 @@ class RecordReader {
     return r;
   }
 
-  // Resolves the columns against the header (or its absence). Throws UsageError.
-  void set_columns(const std::vector<std::string>* header);
+  // Resolves the columns against the header (or its absence; `line` is the header's line).
+  // Throws UsageError.
+  void set_columns(const std::vector<std::string>* header, long line = 0);
+
+  // How the lines are split: the configured delimiter, or (Auto) the one the first line with
+  // fields shows (LineLoop decides once, before the header).
+  io::Delimiter delimiter() const { return delimiter_; }
+  void set_delimiter(io::Delimiter d) { delimiter_ = d; }
+  // The number of fields every line must have (the header's, or the first record's); 0 until
+  // it is known.
+  std::size_t expected_fields() const { return expected_; }
 
   // Names of the passed-through fields, for a CSV header.
   std::vector<std::string> field_names(const Record& r) const;
@@ -78,8 +82,13 @@ class RecordReader {
   void too_many_fields(std::size_t count, long line);
 
  private:
-  // A record of the wrong number of fields (without --cols).
-  void report_count(std::size_t count, const Location& where);
+  // A record of the wrong number of fields for the form (without --cols).
+  void report_count(std::size_t count, const Location& where, const io::Field* fields);
+  // A line whose field count is not the header's (or the first record's).
+  void report_mismatch(std::size_t count, const Location& where, const io::Field* fields);
+  // What may explain a record of the wrong size: a one-separator file whose line is separated
+  // by white space. Empty, or a sentence starting with "; ".
+  std::string separator_hint(const io::Field* fields, std::size_t count) const;
   bool number(const io::Field* fields, std::size_t f, const Location& where, double& v);
 
   const Config* c_;
@@ -90,6 +99,10 @@ class RecordReader {
   std::vector<bool> selected_;
   std::vector<std::string> header_;
   bool has_header_ = false;
+  io::Delimiter delimiter_ = io::Delimiter::Any;
+  std::size_t expected_ = 0;
+  long expected_line_ = 0;  // the line that set it
+  long first_record_ = 0;   // the line of the first record
 };
 
 // A rotation from a parsed record, or a reported error (naming the field when it can).
@@ -119,9 +132,19 @@ class LineLoop {
   bool line(std::string_view line, long number) {
     if (!first_) {
       const int taken = job_.fast(line, number);
-      if (taken != 0) return taken > 0;
+      if (taken != 0) {
+        records_ = true;
+        return taken > 0;
+      }
     }
-    const auto tok = io::tokenize(line, fields_, scratch_);
+    auto tok = io::tokenize(line, fields_, scratch_, true, first_ ? io::Delimiter::Any : reader_.delimiter());
+    if (tok.ok && first_ && !fields_.empty()) {
+      // The first line with fields says how every line is split (unless --delimiter did).
+      io::Delimiter d = c_.delimiter;
+      if (d == io::Delimiter::Auto) d = io::detect_delimiter(line);
+      reader_.set_delimiter(d);
+      if (d != io::Delimiter::Any) tok = io::tokenize(line, fields_, scratch_, true, d);
+    }
     if (!tok.ok) {
       diag_.error(fmt::format("line {}, field {}", number, tok.field), "a quoted field has no closing quote");
       return c_.keep_going;
@@ -134,18 +157,28 @@ class LineLoop {
     if (first_) {
       first_ = false;
       bool header = true;
-      for (const auto& f : fields_) header = header && !is_number(f.text);
+      for (const auto& f : fields_) header = header && !io::looks_like_number(f.text);
       if (header) {
         std::vector<std::string> names;
         for (const auto& f : fields_) names.emplace_back(f.text);
-        reader_.set_columns(&names);
+        reader_.set_columns(&names, number);
+        header_line_ = number;
         return true;
       }
       reader_.set_columns(nullptr);
     }
+    records_ = true;
     const Location where{false, number, nullptr, 0};
     if (c_.format == io::Format::Pretty) label_ = fmt::format("line {}", number);
     return job_.fields(fields_.data(), fields_.size(), where, std::string_view(label_));
+  }
+
+  // After the last line: a header with nothing after it says so (else the run would write
+  // nothing, without a word).
+  void finish() {
+    if (header_line_ > 0 && !records_)
+      diag_.warning(fmt::format("line {}", header_line_),
+                    "read as a header (no field is a number), and no record follows it");
   }
 
  private:
@@ -157,6 +190,8 @@ class LineLoop {
   std::string scratch_;
   std::string label_;
   bool first_ = true;
+  long header_line_ = 0;  // the header's line, if there is one
+  bool records_ = false;  // a line with fields came after the first
 };
 
 // The positional NUMBERs as records. An empty field ("1,,2") is a field, reported as any bad
@@ -251,10 +286,15 @@ int read_lines(const Config& c, int fd, io::Output& out, Diagnostics& diag, Reco
   lines.set_refill_hook([](void* o) { static_cast<io::Output*>(o)->flush(); }, &out);
   LineLoop<Job> loop(c, diag, reader, job);
   std::string_view line;
+  bool stopped = false;
   while (lines.next(line))
-    if (!loop.line(line, lines.line_number())) break;
+    if (!loop.line(line, lines.line_number())) {
+      stopped = true;
+      break;
+    }
   report_input_end(c, diag, lines.error(), lines.line_too_long(), lines.line_number() + 1);
   if (!loop.started()) reader.set_columns(nullptr);  // no data: still check --cols
+  if (!stopped) loop.finish();
   return 0;
 }
 

@@ -401,4 +401,16 @@ char* format_number(char* p, double v, const NumberFormat& format) {
   return format_number_reference(p, v, format);
 }
 
+bool looks_like_number(std::string_view s) {
+  double v;
+  const NumberError e = parse_number(s, v);
+  if (e == NumberError::None || e == NumberError::NotFinite || e == NumberError::OutOfRange) return true;
+  // Written like a number even if it is not one: no column name starts so, and taking such a
+  // line for a header would drop it without a word.
+  std::size_t i = 0;
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  if (i < s.size() && s[i] == '.') ++i;
+  return i < s.size() && s[i] >= '0' && s[i] <= '9';
+}
+
 }  // namespace rotconv::io

@@ -21,6 +21,11 @@ NumberError parse_number(std::string_view text, double& value);
 // for the tests that compare the two.
 NumberError parse_number_reference(std::string_view text, double& value);
 
+// Whether a field is written as a number, even one that is not finite, out of range, or not a
+// number at all but starts like one (0x10, 1_000, 2deg): a line with such a field is data (with
+// errors), not a header, and brackets around it are not part of it.
+bool looks_like_number(std::string_view text);
+
 // "'abc' is not a number", "empty field, expected a number", ... (the token quoted by quote()).
 std::string describe(NumberError error, std::string_view text);
 

@@ -1,12 +1,21 @@
 // Splitting a line of text into fields.
 //
-// Fields are separated by runs of white space, or by a comma or semicolon (with any white space
-// around it). Between two commas (or at the start or end of a line with commas) is an empty
+// Two ways, chosen by a Delimiter:
+//
+// Any (the mixture; always used for command-line arguments): fields are separated by runs of
+// white space, or by a comma or semicolon (with any white space around it). Between two commas (or at the start or end of a line with commas) is an empty
 // field, as in CSV, so columns never shift. Brackets, braces and parentheses count as white
 // space, and a comma right after a closing one separates nothing more ("[1,2],[3,4]" is four
 // fields), so Python and JSON arrays paste as they are. A field that starts with a double quote
 // runs to the closing quote ("" inside is one quote), separators included. A '#' at the start
 // of a line or after white space starts a comment that runs to the end of the line.
+// Space is the same with ',' and ';' as text.
+//
+// Comma, Semicolon, Tab (one separator, as in CSV): only that character separates, and each
+// field is trimmed of the white space around it, so "joint name,qw" is two fields and a header
+// name may hold spaces. Every separator makes a field ("a,,b" and "a," have an empty one).
+// Brackets around a number are dropped ("[1" and "0]" of "[1, 0, 0, 0]" are 1 and 0), other
+// brackets are text ("Rotation (X)"). Quoting and comments are as above.
 #pragma once
 
 #include <string>
@@ -14,6 +23,15 @@
 #include <vector>
 
 namespace rotconv::io {
+
+enum class Delimiter { Auto, Comma, Semicolon, Tab, Space, Any };
+
+// The separator of a file whose first line with fields is `line` (for Delimiter::Auto): Comma
+// or Semicolon when the line has that one (outside quotes and comments) and not the other,
+// else Any. A line whose pieces between separators are themselves numbers separated by white
+// space ("1 0 0; 0 1 0; 0 0 1"), or that starts with a bracket (a pasted array, "[1, 0, 0]"),
+// is the mixture too: Any.
+Delimiter detect_delimiter(std::string_view line);
 
 struct Field {
   std::string_view text;
@@ -30,17 +48,20 @@ struct TokenizeResult {
 // fields must not take gigabytes to reject.
 inline constexpr std::size_t kMaxFields = std::size_t{1} << 20;
 
-// The fast path for the commonest line: exactly n numbers separated by white space or single
-// commas or semicolons, and nothing else. Writes them to out and returns true; returns false
+// The fast path for the commonest line: exactly n numbers separated as the delimiter says
+// (Any: white space or single commas or semicolons; Comma: one comma and any white space
+// around it; ...), and nothing else. Writes them to out and returns true; returns false
 // for anything else (then tokenize and the field-by-field checks decide, and say what is
 // wrong). Numbers are parsed as parse_number does, and must be finite.
-bool simple_numbers(std::string_view line, int n, double* out);
+bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimiter = Delimiter::Any);
 
 // Appends the fields of `line` (no line end) to `fields`, after clearing it. Unquoted text of
 // quoted fields with "" inside goes to `scratch`, which must outlive the fields' use.
 // `csv_empty_fields` false (for command-line arguments) makes a comma at the start or end a mere
-// separator; only two in a row ("1,,2") enclose an empty field.
+// separator; only two in a row ("1,,2") enclose an empty field (it applies to Any and Space).
+// Auto is taken as Any.
 TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::string& scratch,
-                        bool csv_empty_fields = true, std::size_t max_fields = kMaxFields);
+                        bool csv_empty_fields = true, Delimiter delimiter = Delimiter::Any,
+                        std::size_t max_fields = kMaxFields);
 
 }  // namespace rotconv::io

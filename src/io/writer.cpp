@@ -47,6 +47,19 @@ void write_numbers(const OutRecord& r, const OutputSpec& spec, Output& out, char
   out.commit(p);
 }
 
+// Characters at which rotconv's reader splits a line or that it skips: a field holding one is
+// quoted, so that the output reads back field for field.
+constexpr std::string_view kSplitting = ",\"\r\n \t\v\f;#[](){}";
+
+void put_quoted(Output& out, std::string_view f) {
+  out.put('"');
+  for (char c : f) {
+    if (c == '"') out.put('"');
+    out.put(c);
+  }
+  out.put('"');
+}
+
 // ---------------------------------------------------------------------------------------- text
 
 class TextWriter final : public Writer {
@@ -54,8 +67,13 @@ class TextWriter final : public Writer {
   TextWriter(const OutputSpec& spec, Output& out) : spec_(spec), out_(out) {}
 
   void write(const OutRecord& r) override {
+    // Passed-through fields as written, quoted where they hold a separator (or are empty), as
+    // in CSV: "a, b" 180 0 0 reads back as the three numbers after one field.
     for (std::string_view f : r.fields) {
-      out_.put(f);
+      if (f.empty() || f.find_first_of(kSplitting) != std::string_view::npos)
+        put_quoted(out_, f);
+      else
+        out_.put(f);
       out_.put(' ');
     }
     write_numbers(r, spec_, out_, ' ');
@@ -72,17 +90,10 @@ class TextWriter final : public Writer {
 // other character its own reader would split at or skip (white space, ';', '#', brackets), so
 // that its CSV reads back field for field.
 void put_csv_field(Output& out, std::string_view f) {
-  const bool quote = f.find_first_of(",\"\r\n \t\v\f;#[](){}") != std::string_view::npos;
-  if (!quote) {
+  if (f.find_first_of(kSplitting) == std::string_view::npos)
     out.put(f);
-    return;
-  }
-  out.put('"');
-  for (char c : f) {
-    if (c == '"') out.put('"');
-    out.put(c);
-  }
-  out.put('"');
+  else
+    put_quoted(out, f);
 }
 
 class CsvWriter final : public Writer {

@@ -245,6 +245,8 @@ run_completion_cases() {
   expect "rotconv interp -f quat --method " "$(printf '%s\n' slerp nlerp squad bezier cubic cubic:symmetric)"
   expect "rotconv --format=j" "$(printf '%s\n' --format=json --format=jsonl)"
   expect "rotconv -f quat --units " "$(printf '%s\n' deg rad)"
+  expect "rotconv -f quat --delimiter " "$(printf '%s\n' auto comma semicolon tab space any)"
+  expect "rotconv -f quat --delimiter=s" "$(printf '%s\n' --delimiter=semicolon --delimiter=space)"
   expect "rotconv -f quat --in-units " "$(printf '%s\n' deg rad)"
   expect "rotconv -f quat --out-units r" "rad"
   expect "rotconv -f quat -i $work/k" "$(printf '%s\n' "$work/keys.csv" "$work/kite.txt")"

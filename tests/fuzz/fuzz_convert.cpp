@@ -27,6 +27,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   c.number.lossless = data[3] & 0x80;
   if (data[3] & 0x40) c.cols = "2-" + std::to_string(1 + c.from.size());
   if (data[3] & 0x20) c.quiet = true;
+  const io::Delimiter delimiters[] = {io::Delimiter::Auto, io::Delimiter::Comma, io::Delimiter::Semicolon,
+                                      io::Delimiter::Tab, io::Delimiter::Space, io::Delimiter::Any};
+  c.delimiter = delimiters[(data[0] / spellings.size()) % 6];
   fuzz::run(c, data + 4, size - 4);
   return 0;
 }

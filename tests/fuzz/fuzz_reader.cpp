@@ -18,8 +18,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view line(reinterpret_cast<const char*>(data), size);
   std::vector<Field> fields;
   std::string scratch;
-  for (bool csv : {true, false}) {
-    const TokenizeResult r = tokenize(line, fields, scratch, csv);
+  (void)detect_delimiter(line);
+  for (int mode = 0; mode < 6; ++mode) {
+    // The mixture on the command line (csv false) and in files, then each one-separator mode.
+    static const Delimiter kModes[] = {Delimiter::Any, Delimiter::Any, Delimiter::Comma, Delimiter::Semicolon,
+                                       Delimiter::Tab, Delimiter::Space};
+    const bool csv = mode != 0;
+    const Delimiter d = kModes[mode];
+    const TokenizeResult r = tokenize(line, fields, scratch, csv, d);
     if (!r.ok) continue;
     for (const Field& f : fields) {
       const bool in_line = f.text.data() >= line.data() && f.text.data() + f.text.size() <= line.data() + line.size();
@@ -33,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (csv)
       for (int n = 1; n <= 16; ++n) {
         double v[16];
-        if (!simple_numbers(line, n, v)) continue;
+        if (!simple_numbers(line, n, v, d)) continue;
         if (fields.size() != static_cast<std::size_t>(n)) std::abort();
         for (int k = 0; k < n; ++k) {
           double w;

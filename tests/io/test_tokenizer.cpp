@@ -10,10 +10,10 @@ using namespace rotconv::io;
 
 namespace {
 
-std::vector<std::string> split(std::string_view line, bool csv = true) {
+std::vector<std::string> split(std::string_view line, bool csv = true, Delimiter d = Delimiter::Any) {
   std::vector<Field> fields;
   std::string scratch;
-  const auto r = tokenize(line, fields, scratch, csv);
+  const auto r = tokenize(line, fields, scratch, csv, d);
   REQUIRE(r.ok);
   std::vector<std::string> out;
   for (const auto& f : fields) out.emplace_back(f.text);
@@ -79,5 +79,79 @@ TEST_SUITE("tokenizer") {
   TEST_CASE("odd bytes are just text") {
     CHECK(split(std::string("a\0b 1", 5)) == V{std::string("a\0b", 3), "1"});
     CHECK(split("\xff\xfe 2") == V{"\xff\xfe", "2"});
+  }
+
+  TEST_CASE("one separator: only it separates, fields trimmed") {
+    const auto comma = [](std::string_view l) { return split(l, true, Delimiter::Comma); };
+    CHECK(comma("joint name,qw,qx") == V{"joint name", "qw", "qx"});
+    CHECK(comma("  left arm  ,  1 , 0 ") == V{"left arm", "1", "0"});
+    CHECK(comma("a,,b") == V{"a", "", "b"});
+    CHECK(comma("a,") == V{"a", ""});
+    CHECK(comma(",a") == V{"", "a"});
+    CHECK(comma("a, ,b") == V{"a", "", "b"});
+    CHECK(comma("1 2,3") == V{"1 2", "3"});
+    CHECK(comma("a;b,c") == V{"a;b", "c"});
+    // Brackets around numbers go, other brackets stay.
+    CHECK(comma("[1, 0, 0, 0]") == V{"1", "0", "0", "0"});
+    CHECK(comma("[[1,0],[0,1]]") == V{"1", "0", "0", "1"});
+    CHECK(comma("Rotation (X),(a),[deg]") == V{"Rotation (X)", "(a)", "[deg]"});
+    CHECK(comma("[inf,-nan]") == V{"inf", "-nan"});
+    CHECK(comma("1,[],2") == V{"1", "", "2"});
+    // Quotes and comments as in the mixture.
+    CHECK(comma("\"a, b\" ,1") == V{"a, b", "1"});
+    CHECK(comma("\"say \"\"hi\"\"\",2") == V{"say \"hi\"", "2"});
+    CHECK(comma("\"ab\"cd,e") == V{"abcd", "e"});
+    CHECK(comma("1,2 # note") == V{"1", "2"});
+    CHECK(comma("1,2, # note") == V{"1", "2", ""});
+    CHECK(comma("a,#b") == V{"a", "#b"});
+    CHECK(comma("# all comment, really") == V{});
+    CHECK(comma("   ") == V{});
+    CHECK(split("a;b c;d", true, Delimiter::Semicolon) == V{"a", "b c", "d"});
+    CHECK(split("a b\t1 \t 2", true, Delimiter::Tab) == V{"a b", "1", "2"});
+    CHECK(split("a\t\tb", true, Delimiter::Tab) == V{"a", "", "b"});
+    std::vector<Field> fields;
+    std::string scratch;
+    const auto r = tokenize("1,\"open", fields, scratch, true, Delimiter::Comma);
+    CHECK_FALSE(r.ok);
+    CHECK(r.field == 2);
+  }
+
+  TEST_CASE("space: commas and semicolons are text") {
+    CHECK(split("x,y 1;2 [3]", true, Delimiter::Space) == V{"x,y", "1;2", "3"});
+  }
+
+  TEST_CASE("a newline in an argument separates") {
+    CHECK(split("[[1, 0],\n [0, 1]]", false) == V{"1", "0", "0", "1"});
+  }
+
+  TEST_CASE("the first line chooses the separator") {
+    CHECK(detect_delimiter("joint name,qw,qx,qy,qz") == Delimiter::Comma);
+    CHECK(detect_delimiter("1,0,0,0") == Delimiter::Comma);
+    CHECK(detect_delimiter("1, 0, 0, 0") == Delimiter::Comma);
+    CHECK(detect_delimiter("name;qw;qx") == Delimiter::Semicolon);
+    CHECK(detect_delimiter("1 0 0 0") == Delimiter::Any);
+    CHECK(detect_delimiter("\"a, b\" 1 0 0 0") == Delimiter::Any);  // inside quotes
+    CHECK(detect_delimiter("1 0 0 0 # x, y") == Delimiter::Any);    // inside a comment
+    CHECK(detect_delimiter("1,0;0,0") == Delimiter::Any);           // both: the mixture
+    CHECK(detect_delimiter("[1, 0, 0, 0]") == Delimiter::Any);      // a pasted array
+    CHECK(detect_delimiter("  (20; 0; 0)") == Delimiter::Any);
+    CHECK(detect_delimiter("1 0 0; 0 1 0; 0 0 1") == Delimiter::Any);  // rows of numbers
+    CHECK(detect_delimiter("left arm;1;0") == Delimiter::Semicolon);
+  }
+
+  TEST_CASE("the fast path follows the separator") {
+    double v[4];
+    CHECK(simple_numbers("1,0,0,0", 4, v, Delimiter::Comma));
+    CHECK(simple_numbers(" 1 , 0,0 ,0 ", 4, v, Delimiter::Comma));
+    CHECK_FALSE(simple_numbers("1 0 0 0", 4, v, Delimiter::Comma));
+    CHECK_FALSE(simple_numbers("1;0;0;0", 4, v, Delimiter::Comma));
+    CHECK_FALSE(simple_numbers("1,0,0,0,", 4, v, Delimiter::Comma));
+    CHECK(simple_numbers("1;0;0;0", 4, v, Delimiter::Semicolon));
+    CHECK(simple_numbers("1\t0 \t0\t0", 4, v, Delimiter::Tab));
+    CHECK_FALSE(simple_numbers("1 0\t0\t0", 4, v, Delimiter::Tab));
+    CHECK(simple_numbers("1 0 0 0", 4, v, Delimiter::Space));
+    CHECK_FALSE(simple_numbers("1,0,0,0", 4, v, Delimiter::Space));
+    CHECK(simple_numbers("1, 0;0 0", 4, v, Delimiter::Any));
+    CHECK(v[0] == 1);
   }
 }
