@@ -1,7 +1,7 @@
-// The floor: the simplest C++ program that does rotconv's commonest job, as the issue
-// describes it. Reads "yaw pitch roll" lines (degrees, intrinsic ZYX) in big blocks, parses
-// with std::from_chars, applies the half-angle formula, writes "w x y z" with std::to_chars at
-// 15 significant digits into a big buffer, and writes that in big blocks. No error handling
+// The floor: the simplest C++ program that does rotconv's commonest job (the yardstick of the
+// first release's speed goal). Reads "yaw pitch roll" lines (degrees, intrinsic ZYX) in big
+// blocks, parses with std::from_chars, applies the half-angle formula, writes "w x y z" with
+// std::to_chars at 15 significant digits into a big buffer, and writes that in big blocks. No error handling
 // worth the name: it is a yardstick, not a tool.
 #include <unistd.h>
 

@@ -220,7 +220,7 @@ run_completion_cases() {
     done
   }
 
-  # The brief's lines.
+  # The commonest completions.
   expect "rotconv -f eu" "$(grep '^eu' <<<"$forms")"
   expect "rotconv -t quat,eu" "$(grep '^eu' <<<"$forms" | sed 's/^/quat,/')"
   expect "rotconv interp --me" "--method"

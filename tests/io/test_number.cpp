@@ -2,6 +2,8 @@
 #include <doctest/doctest.h>
 
 #include <clocale>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -69,14 +71,35 @@ TEST_SUITE("number") {
   }
 
   TEST_CASE("parsing ignores the locale") {
+    // A locale whose decimal point is a comma. CI generates de_DE.UTF-8 (Debian's locales,
+    // locale-gen) and sets ROTCONV_REQUIRE_LOCALE=1, so there the test cannot pass vacuously.
     const char* old = std::setlocale(LC_ALL, nullptr);
     const std::string saved = old ? old : "C";
-    if (std::setlocale(LC_ALL, "de_DE.UTF-8") || std::setlocale(LC_ALL, "fr_FR.UTF-8")) {
-      double v;
-      CHECK(parse("1.5", &v) == NumberError::None);
-      CHECK(v == 1.5);
-      CHECK(fmt(1.5) == "1.5");
+    const char* got = nullptr;
+    for (const char* name : {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8"})
+      if ((got = std::setlocale(LC_ALL, name))) break;
+    const char* required = std::getenv("ROTCONV_REQUIRE_LOCALE");
+    if (!got) {
+      if (required && std::string(required) == "1") FAIL("no de_DE or fr_FR locale, but ROTCONV_REQUIRE_LOCALE=1");
+      MESSAGE("no locale with a decimal comma on this machine: the test is skipped");
+      return;
     }
+    // The locale really is in force: the C library now reads and writes a decimal comma.
+    REQUIRE(std::string(std::localeconv()->decimal_point) == ",");
+    CHECK(std::strtod("1,5", nullptr) == 1.5);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f", 1.5);
+    CHECK(std::string(buf) == "1,5");
+    // rotconv does not follow it.
+    double v = 0;
+    CHECK(parse("1.5", &v) == NumberError::None);
+    CHECK(v == 1.5);
+    CHECK(parse("1,5", &v) == NumberError::NotANumber);
+    CHECK(parse_number_reference("2.25", v) == NumberError::None);
+    CHECK(v == 2.25);
+    CHECK(fmt(1.5) == "1.5");
+    CHECK(fmt(-0.125, 15, true) == "-0.125");
+    CHECK(fmt(1e-7) == "1e-07");
     std::setlocale(LC_ALL, saved.c_str());
   }
 

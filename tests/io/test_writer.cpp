@@ -1,5 +1,5 @@
 // The writers: JSON that any parser reads back (nlohmann::json here), CSV that rotconv's own
-// tokenizer reads back field for field, and the schema of CLI.md.
+// tokenizer reads back field for field, and the record schema of the man page (OUTPUT).
 #include <doctest/doctest.h>
 
 #include <nlohmann/json.hpp>
@@ -48,7 +48,7 @@ const std::vector<std::string> kTricky = {"plain", "with \"quotes\"", "back\\sla
 }  // namespace
 
 TEST_SUITE("writer") {
-  TEST_CASE("json: valid, an array, the schema of CLI.md, pass-through strings intact") {
+  TEST_CASE("json: valid, an array, the schema of the man page, pass-through strings intact") {
     std::vector<std::string_view> fields(kTricky.begin(), kTricky.end());
     const std::string text = write_one(io::Format::Json, {"quat", "euler:ZYX", "rpy", "matrix4:col", "axisangle", "rotvec"},
                                        fields, io::IndexKind::T);
@@ -61,14 +61,20 @@ TEST_SUITE("writer") {
     CHECK(r["t"].get<double>() == 0.25);
     CHECK(r["quat"]["w"].get<double>() == 0.5);
     CHECK(r["quat"]["z"].get<double>() == 0.5);
-    CHECK(r["euler"]["ZYX"].size() == 3);
-    CHECK(r["euler"]["rpy"].size() == 3);
-    CHECK(r["matrix4"].size() == 4);
-    CHECK(r["matrix4"][0][3].get<double>() == 1);  // rows, whatever the storage order
-    CHECK(r["matrix4"][2][3].get<double>() == 3);
-    CHECK(r["matrix4"][3][3].get<double>() == 1);
-    CHECK(r["axisangle"]["angle"].get<double>() == doctest::Approx(120));
-    CHECK(r["rotvec"].size() == 3);
+    // q = (1, 1, 1, 1)/2 is 120 degrees about (1, 1, 1): x -> y -> z -> x (values from scipy
+    // 1.10: as_euler("ZYX") = as_euler("xyz") = [90, 0, 90], as_rotvec = 69.28203230275508 each).
+    using V = std::vector<double>;
+    CHECK(r["euler"]["ZYX"].get<V>() == V{90, 0, 90});
+    CHECK(r["euler"]["rpy"].get<V>() == V{90, 0, 90});
+    // matrix4:col is written as rows, whatever the storage order, with the translation.
+    CHECK(r["matrix4"].get<std::vector<V>>() == std::vector<V>{{0, 0, 1, 1}, {1, 0, 0, 2}, {0, 1, 0, 3}, {0, 0, 0, 1}});
+    const double third = 0.577350269189626;  // 1/sqrt(3) to 15 digits, as written
+    CHECK(r["axisangle"]["axis"].get<V>() == V{third, third, third});
+    CHECK(r["axisangle"]["angle"].get<double>() == 120);
+    for (int i = 0; i < 3; ++i) CHECK(r["rotvec"][i].get<double>() == 69.2820323027551);
+    CHECK(r["quat"]["x"].get<double>() == 0.5);
+    CHECK(r["quat"]["y"].get<double>() == 0.5);
+    CHECK(r.size() == 8);  // fields, t, quat, euler, matrix4, axisangle, rotvec, units: and nothing else
     CHECK(r["units"].get<std::string>() == "deg");
   }
 
@@ -93,6 +99,21 @@ TEST_SUITE("writer") {
     REQUIRE(io::tokenize(row, got, scratch).ok);
     REQUIRE(got.size() == fields.size() + 4);
     for (std::size_t i = 0; i < fields.size(); ++i) CHECK(got[i].text == fields[i]);
-    CHECK(header.ends_with(",qw,qx,qy,qz"));
+    for (std::size_t i = 0; i < 4; ++i) CHECK(got[fields.size() + i].text == "0.5");
+    CHECK(header == "f0,f1,f2,f3,f4,f5,f6,f7,f8,qw,qx,qy,qz");
+  }
+
+  TEST_CASE("text: passed-through fields with separators are quoted and read back") {
+    std::vector<std::string_view> fields;
+    for (const auto& t : kTricky)
+      if (t.find('\n') == std::string::npos) fields.push_back(t);
+    const std::string text = write_one(io::Format::Text, {"rpy"}, fields);
+    CHECK(text.starts_with("plain \"with \"\"quotes\"\"\" back\\slash \"tab\there\" "));
+    CHECK(text.ends_with(" 90 0 90\n"));
+    std::vector<io::Field> got;
+    std::string scratch;
+    REQUIRE(io::tokenize(std::string_view(text).substr(0, text.size() - 1), got, scratch).ok);
+    REQUIRE(got.size() == fields.size() + 3);
+    for (std::size_t i = 0; i < fields.size(); ++i) CHECK(got[i].text == fields[i]);
   }
 }
