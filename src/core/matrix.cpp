@@ -121,7 +121,7 @@ std::optional<Matrix3> nearest_rotation(const Matrix3& m) {
     // Higham's scaling speeds up the first steps for a badly scaled matrix; near convergence
     // it is 1 to rounding and is dropped so the iteration ends at the fixed point.
     double g = std::sqrt(frobenius(y) / frobenius(x));
-    if (std::fabs(g - 1) < 1e-3) g = 1;
+    if (std::fabs(g - 1) < kPolarScalingOff) g = 1;
     Matrix3 next{};
     double change = 0;
     for (int i = 0; i < 3; ++i)

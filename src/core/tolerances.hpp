@@ -31,6 +31,10 @@ inline constexpr double kOrthonormalEnough = 4e-16;
 // than this; convergence is quadratic, so the last step is far smaller still.
 inline constexpr double kPolarConvergence = 1e-15;
 inline constexpr int kPolarMaxIterations = 100;
+// Higham's scaling factor g of the polar iteration is dropped (set to 1) once it is this close
+// to 1: it then changes the iterate by less than the quadratic step itself, and leaving it in
+// would keep the iteration from settling exactly on its fixed point.
+inline constexpr double kPolarScalingOff = 1e-3;
 
 // The cubic spline's key rates solve a linear system whose right side holds a small non-linear
 // term of the rates themselves; a fixed-point iteration converges linearly, well inside this
