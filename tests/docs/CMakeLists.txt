@@ -9,6 +9,7 @@ set(docs_tests
   man_lint            # groff -ww and mandoc -Tlint say nothing
   man_examples        # the man page's EXAMPLES print what it says
   readme_examples     # so does the README's tour
+  readme_quickstart   # the README's first command, as root without sudo and as a user with it
   completion_bash     # bash, with bash-completion and without
   completion_zsh      # zsh, compinit in a pseudo terminal
   completion_fish     # fish, complete -C
@@ -19,3 +20,5 @@ foreach(t ${docs_tests})
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_${t}.sh $<TARGET_FILE:rotconv> ${CMAKE_SOURCE_DIR})
   set_tests_properties(docs/${name} PROPERTIES TIMEOUT 300 LABELS docs)
 endforeach()
+# The quick start builds the rotconv target from scratch once (in a copy of the tree).
+set_tests_properties(docs/readme-quickstart PROPERTIES TIMEOUT 900)
