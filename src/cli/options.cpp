@@ -92,7 +92,10 @@ void add_common(CLI::App* app, Raw& raw, bool sequence) {
   option(app, "-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given",
          "FILE");
   option(app, "--cols", raw.cols,
-         "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; other fields pass through",
+         sequence ? "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; no other field "
+                    "passes through"
+                  : "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; other fields pass "
+                    "through",
          "LIST");
   option(app, "--format", raw.format, "Output format: text, pretty, csv, json, jsonl", "FMT");
   app->add_flag("--no-header", raw.no_header, "Omit the CSV header row");
