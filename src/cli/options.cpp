@@ -93,7 +93,10 @@ void add_common(CLI::App* app, Raw& raw, bool sequence) {
   option(app, "-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given",
          "FILE");
   option(app, "--cols", raw.cols,
-         "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; other fields pass through",
+         sequence ? "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; no other field "
+                    "passes through"
+                  : "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; other fields pass "
+                    "through",
          "LIST");
   option(app, "--delimiter", raw.delimiter,
          "What separates the fields of input lines: auto (default: the first line's comma or semicolon "
