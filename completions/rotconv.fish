@@ -83,7 +83,7 @@ complete -c rotconv -l precision -x -d 'Significant digits of output numbers, 1 
 complete -c rotconv -l lossless -d 'Write the shortest text that reads back to the same double'
 complete -c rotconv -l unwrap -d 'Continuous Euler angles and quaternion signs'
 complete -c rotconv -l no-unwrap -d 'Canonical Euler angles and quaternion signs'
-complete -c rotconv -s q -l quiet -d 'Do not warn (gimbal lock)'
+complete -c rotconv -s q -l quiet -d 'Do not warn (gimbal lock, a header alone)'
 complete -c rotconv -l keep-going -d 'Report each bad record, skip it and go on'
 complete -c rotconv -l strict -d 'A quaternion or axis whose norm is not 1 is an error'
 complete -c rotconv -l tolerance -x -d 'Largest |R^T R - I| of an input matrix, |norm - 1| under --strict'

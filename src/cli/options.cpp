@@ -118,7 +118,7 @@ void add_common(CLI::App* app, Raw& raw, bool sequence) {
                   "Make each record's Euler angles (and quaternion sign) the equivalent nearest the previous record's");
     app->add_flag("--no-unwrap", raw.no_unwrap, "Canonical angles and signs (the default)");
   }
-  app->add_flag("-q,--quiet", raw.quiet, "Do not warn (gimbal lock)");
+  app->add_flag("-q,--quiet", raw.quiet, "Do not warn (gimbal lock, a header with no record after it)");
   app->add_flag("--keep-going", raw.keep_going, "Report each bad record, skip it and go on (exit status 1 at the end)");
   app->add_flag("--strict", raw.strict, "A quaternion (or axis) whose norm is not 1 within the tolerance is an error");
   option(app, "--tolerance", raw.tolerance,
