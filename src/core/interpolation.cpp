@@ -16,81 +16,6 @@ Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] 
 
 Quaternion from_rotvec(const Vec3& r) { return quaternion_from_rotation_vector(r, AngleUnit::Radians); }
 
-Matrix3 skew(const Vec3& v) { return {{{0, -v[2], v[1]}, {v[2], 0, -v[0]}, {-v[1], v[0], 0}}}; }
-
-Matrix3 combine(double a, const Matrix3& s, double b, const Matrix3& s2) {
-  Matrix3 m{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m[i][j] = (i == j ? 1.0 : 0.0) + a * s[i][j] + b * s2[i][j];
-  return m;
-}
-
-// The right Jacobian J(p): the body angular rate of R exp(p(t)) is J(p) p'. Series below
-// 1e-2 rad, where the closed forms cancel.
-Matrix3 rate_from_rotvec_dot(const Vec3& p) {
-  const double t = norm(p), t2 = t * t;
-  double k1, k2;
-  if (t < 1e-2) {
-    k1 = 0.5 - t2 / 24 + t2 * t2 / 720;
-    k2 = 1.0 / 6 - t2 / 120 + t2 * t2 / 5040;
-  } else {
-    k1 = (1 - std::cos(t)) / t2;
-    k2 = (t - std::sin(t)) / (t2 * t);
-  }
-  const Matrix3 s = skew(p);
-  return combine(-k1, s, k2, s * s);
-}
-
-// Its inverse: the rotation vector's derivative from the body angular rate.
-Matrix3 rotvec_dot_from_rate(const Vec3& p) {
-  const double t = norm(p), t2 = t * t;
-  double k;
-  if (t < 1e-2) {
-    k = 1.0 / 12 + t2 / 720 + t2 * t2 / 30240;
-  } else {
-    k = (1 - 0.5 * t / std::tan(0.5 * t)) / t2;
-  }
-  const Matrix3 s = skew(p);
-  return combine(0.5, s, k, s * s);
-}
-
-// The angular acceleration of R exp(p(t)) is J(p) p'' + n(p, p'): this is n (as scipy's
-// _angular_acceleration_nonlinear_term).
-Vec3 acceleration_term(const Vec3& p, const Vec3& pd) {
-  const double t = norm(p), t2 = t * t;
-  double k1, k2, k3;
-  if (t < 1e-2) {
-    k1 = 1.0 / 12 - t2 / 180 + t2 * t2 / 6720;
-    k2 = -1.0 / 60 + t2 / 1260 - t2 * t2 / 60480;
-    k3 = 1.0 / 6 - t2 / 120 + t2 * t2 / 5040;
-  } else {
-    const double s = std::sin(t), c = std::cos(t);
-    k1 = (-t * s - 2 * (c - 1)) / (t2 * t2);
-    k2 = (-2 * t + 3 * s - t * c) / (t2 * t2 * t);
-    k3 = (t - s) / (t2 * t);
-  }
-  const double d = dot(p, pd);
-  const Vec3 cp = cross(p, pd), ccp = cross(p, cp), dccp = cross(pd, cp);
-  Vec3 r;
-  for (int i = 0; i < 3; ++i) r[i] = d * (k1 * cp[i] + k2 * ccp[i]) + k3 * dccp[i];
-  return r;
-}
-
-
-Matrix3 scaled(const Matrix3& m, double s) {
-  Matrix3 r = m;
-  for (auto& row : r)
-    for (double& v : row) v *= s;
-  return r;
-}
-
-Matrix3 minus(const Matrix3& a, const Matrix3& b) {
-  Matrix3 r{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[i][j] = a[i][j] - b[i][j];
-  return r;
-}
-
 // slerp for two unit quaternions that are close (well under a right angle apart, as the points
 // of de Casteljau's construction on one Bezier segment are), by Shoemake's formula
 // (sin((1-u) t) p + sin(u t) q) / sin t, with sin t = |q - (p.q) p| and t = atan2(sin t, p.q):
@@ -135,44 +60,19 @@ Quaternion slerp(const Quaternion& a, const Quaternion& b, double u) {
   return Arc(a, b).at(u);
 }
 
-Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> times, Method method, bool long_way)
-    : keys_(std::move(keys)), times_(std::move(times)), method_(method) {
-  for (std::size_t i = 1; i < keys_.size(); ++i) {
-    const double d = dot(keys_[i - 1], keys_[i]);
-    if (long_way ? d > 0 : d < 0) keys_[i] = -keys_[i];
-  }
-  if (method_ == Method::Slerp || method_ == Method::Squad)
-    for (std::size_t i = 0; i + 1 < keys_.size(); ++i) arcs_.emplace_back(keys_[i], keys_[i + 1]);
-  if (method_ == Method::Squad) prepare_squad();
-  if (method_ == Method::Bezier) prepare_bezier();
-  if (method_ == Method::Cubic) prepare_cubic(0);
-  if (method_ == Method::CubicSymmetric) prepare_cubic(0.5);
+namespace {
+
+// Squad's inner point s_i at an interior key (see the header).
+Quaternion squad_inner(const Quaternion& before, const Quaternion& key, const Quaternion& after, double h0, double h1) {
+  const Vec3 l0 = log(conjugate(before) * key);  // L_i-1, seen from q_i
+  const Vec3 l1 = log(conjugate(key) * after);   // L_i
+  const Vec3 x = scaled(sub(scaled(l0, h1), scaled(l1, h0)), 1 / (2 * (h0 + h1)));
+  return key * exp(x);
 }
 
-void Interpolator::prepare_squad() {
-  const std::size_t n = keys_.size();
-  std::vector<Quaternion> inner = keys_;
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const Vec3 before = log(conjugate(keys_[i - 1]) * keys_[i]);  // L_i-1, seen from q_i
-    const Vec3 after = log(conjugate(keys_[i]) * keys_[i + 1]);   // L_i
-    const double h0 = times_[i] - times_[i - 1], h1 = times_[i + 1] - times_[i];
-    const Vec3 x = scaled(sub(scaled(before, h1), scaled(after, h0)), 1 / (2 * (h0 + h1)));
-    inner[i] = keys_[i] * exp(x);
-  }
-  for (std::size_t i = 0; i + 1 < n; ++i) inner_arcs_.emplace_back(inner[i], inner[i + 1]);
-}
-
-void Interpolator::prepare_bezier() {
-  const std::size_t n = keys_.size();
-  const std::size_t segments = n - 1;
-  // The two control points of each segment: a after its first key, b before its second.
-  std::vector<Quaternion> a_points(segments), b_points(segments);
-  if (n == 2) {
-    a_points[0] = slerp(keys_[0], keys_[1], 1.0 / 3);
-    b_points[0] = slerp(keys_[0], keys_[1], 2.0 / 3);
-    make_bezier_arcs(a_points, b_points);
-    return;
-  }
+// Bezier's control points at an interior key: a after it, b before it (see the header).
+std::pair<Quaternion, Quaternion> bezier_controls(const Quaternion& before, const Quaternion& key, const Quaternion& after,
+                                                  double h0, double h1) {
   auto doubled = [](const Quaternion& p, const Quaternion& q) {  // reflect p through q
     const double d = 2 * dot(p, q);
     return Quaternion{d * q.w - p.w, d * q.x - p.x, d * q.y - p.y, d * q.z - p.z};
@@ -180,101 +80,244 @@ void Interpolator::prepare_bezier() {
   auto bisect = [](const Quaternion& p, const Quaternion& q) {
     return *normalized({p.w + q.w, p.x + q.x, p.y + q.y, p.z + q.z});
   };
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const Quaternion a = bisect(doubled(keys_[i - 1], keys_[i]), keys_[i + 1]);
-    // A third of the way towards a (and its reflection b), then scaled for uneven spacing.
-    const Vec3 towards = scaled(log(conjugate(keys_[i]) * a), 1.0 / 3);
-    const double h0 = times_[i] - times_[i - 1], h1 = times_[i + 1] - times_[i];
-    a_points[i] = keys_[i] * exp(scaled(towards, 2 * h1 / (h0 + h1)));
-    b_points[i - 1] = keys_[i] * exp(scaled(towards, -2 * h0 / (h0 + h1)));
-  }
-  // Natural ends: the end control point halfway to the neighbouring one.
-  a_points[0] = slerp(keys_[0], b_points[0], 0.5);
-  b_points[segments - 1] = slerp(keys_[n - 1], a_points[segments - 1], 0.5);
-  make_bezier_arcs(a_points, b_points);
+  const Quaternion a = bisect(doubled(before, key), after);
+  // A third of the way towards a (and its reflection b), then scaled for uneven spacing.
+  const Vec3 towards = scaled(log(conjugate(key) * a), 1.0 / 3);
+  return {key * exp(scaled(towards, 2 * h1 / (h0 + h1))), key * exp(scaled(towards, -2 * h0 / (h0 + h1)))};
 }
 
-void Interpolator::make_bezier_arcs(const std::vector<Quaternion>& a_points, const std::vector<Quaternion>& b_points) {
-  for (std::size_t i = 0; i + 1 < keys_.size(); ++i)
-    bezier_arcs_.push_back({Arc(keys_[i], a_points[i]), Arc(a_points[i], b_points[i]),
-                            Arc(b_points[i], keys_[i + 1])});
+}  // namespace
+
+Segment::Segment(Method method, const Quaternion* before, const Quaternion& from, const Quaternion& to,
+                 const Quaternion* after, double h_before, double h, double h_after)
+    : method_(method), from_(from), to_(to) {
+  switch (method) {
+    case Method::Slerp: arcs_[0] = Arc(from, to); break;
+    case Method::Nlerp: break;
+    case Method::Squad: {
+      arcs_[0] = Arc(from, to);
+      const Quaternion s0 = before ? squad_inner(*before, from, to, h_before, h) : from;
+      const Quaternion s1 = after ? squad_inner(from, to, *after, h, h_after) : to;
+      arcs_[1] = Arc(s0, s1);
+      break;
+    }
+    case Method::Bezier: {
+      Quaternion a, b;
+      if (!before && !after) {  // two keys: the great arc
+        a = slerp(from, to, 1.0 / 3);
+        b = slerp(from, to, 2.0 / 3);
+      } else {
+        // Natural ends: the end control point halfway to the neighbouring one.
+        if (after) b = bezier_controls(from, to, *after, h, h_after).second;
+        if (before) a = bezier_controls(*before, from, to, h_before, h).first;
+        if (!before) a = slerp(from, b, 0.5);
+        if (!after) b = slerp(to, a, 0.5);
+      }
+      arcs_ = {Arc(from, a), Arc(a, b), Arc(b, to)};
+      break;
+    }
+    case Method::Cubic:
+    case Method::CubicSymmetric: break;  // CubicSegment
+  }
+}
+
+Quaternion Segment::at(double u) const {
+  switch (method_) {
+    case Method::Slerp: return arcs_[0].at(u);
+    case Method::Nlerp: {
+      const Quaternion& a = from_;
+      const Quaternion& b = to_;
+      const Quaternion m{(1 - u) * a.w + u * b.w, (1 - u) * a.x + u * b.x, (1 - u) * a.y + u * b.y,
+                         (1 - u) * a.z + u * b.z};
+      // A zero sum can only come from opposite keys with --long-way at u = 1/2.
+      if (auto q = normalized(m)) return *q;
+      return slerp(a, b, u);
+    }
+    case Method::Squad: return slerp(arcs_[0].at(u), arcs_[1].at(u), 2 * u * (1 - u));
+    case Method::Bezier: {
+      // de Casteljau: the first level's arcs are fixed per segment; the rest depend on u.
+      const Quaternion p01 = arcs_[0].at(u), p12 = arcs_[1].at(u), p23 = arcs_[2].at(u);
+      return slerp_near(slerp_near(p01, p12, u), slerp_near(p12, p23, u), u);
+    }
+    case Method::Cubic:
+    case Method::CubicSymmetric: break;
+  }
+  return from_;
+}
+
+namespace {
+
+// For p = s r (s = -centre at a segment's start, 1 - centre at its end), with t = |p|: the
+// constants of the right Jacobian J(p) = I - j1 [p]x + j2 [p]x^2 (the body rate of R exp(p(t))
+// is J(p) p'), of its inverse A(p) = I + [p]x / 2 + a [p]x^2, and of the non-linear term
+// n(p, p') of the angular acceleration J(p) p'' + n(p, p') (scipy's
+// _angular_acceleration_nonlinear_term), applied by cross products. Series below 1e-2 rad,
+// where the closed forms cancel.
+struct ArcTerms {
+  Vec3 p;
+  double j1, j2, a, n1, n2, n3;
+  bool zero;
+};
+
+ArcTerms arc_terms(const Vec3& r, double s) {
+  ArcTerms e;
+  e.p = scaled(r, s);
+  e.zero = s == 0;
+  const double t = norm(e.p), t2 = t * t;
+  if (t < 1e-2) {
+    e.j1 = 0.5 - t2 / 24 + t2 * t2 / 720;
+    e.j2 = 1.0 / 6 - t2 / 120 + t2 * t2 / 5040;
+    e.a = 1.0 / 12 + t2 / 720 + t2 * t2 / 30240;
+    e.n1 = 1.0 / 12 - t2 / 180 + t2 * t2 / 6720;
+    e.n2 = -1.0 / 60 + t2 / 1260 - t2 * t2 / 60480;
+    e.n3 = 1.0 / 6 - t2 / 120 + t2 * t2 / 5040;
+  } else {
+    const double sn = std::sin(t), c = std::cos(t);
+    e.j1 = (1 - c) / t2;
+    e.j2 = (t - sn) / (t2 * t);
+    e.a = (1 - 0.5 * t / std::tan(0.5 * t)) / t2;
+    e.n1 = (-t * sn - 2 * (c - 1)) / (t2 * t2);
+    e.n2 = (-2 * t + 3 * sn - t * c) / (t2 * t2 * t);
+    e.n3 = e.j2;
+  }
+  return e;
+}
+
+// A(p) v = v + p x v / 2 + a p x (p x v): the rotation vector's derivative from the rate.
+Vec3 apply_a(const ArcTerms& e, const Vec3& v) {
+  if (e.zero) return v;
+  const Vec3 c = cross(e.p, v), cc = cross(e.p, c);
+  return {v[0] + 0.5 * c[0] + e.a * cc[0], v[1] + 0.5 * c[1] + e.a * cc[1], v[2] + 0.5 * c[2] + e.a * cc[2]};
+}
+
+// J(p) v = v - j1 p x v + j2 p x (p x v): the rate from the rotation vector's derivative.
+Vec3 apply_j(const ArcTerms& e, const Vec3& v) {
+  if (e.zero) return v;
+  const Vec3 c = cross(e.p, v), cc = cross(e.p, c);
+  return {v[0] - e.j1 * c[0] + e.j2 * cc[0], v[1] - e.j1 * c[1] + e.j2 * cc[1], v[2] - e.j1 * c[2] + e.j2 * cc[2]};
+}
+
+Vec3 nonlinear(const ArcTerms& e, const Vec3& pd) {
+  if (e.zero) return {0, 0, 0};
+  const Vec3& p = e.p;
+  const double d = dot(p, pd);
+  const Vec3 cp = cross(p, pd), ccp = cross(p, cp), dccp = cross(pd, cp);
+  Vec3 r;
+  for (int i = 0; i < 3; ++i) r[i] = d * (e.n1 * cp[i] + e.n2 * ccp[i]) + e.n3 * dccp[i];
+  return r;
+}
+
+}  // namespace
+
+void cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::span<Vec3> w, double centre) {
+  const std::size_t n = r.size();  // segments
+  auto h = [&](std::size_t k) { return times[k + 1] - times[k]; };
+  // Start: the end rates are those of the end segments' arcs, the others the mean of the two
+  // arcs' (as scipy starts).
+  w[0] = scaled(r[0], 1 / h(0));
+  w[n] = scaled(r[n - 1], 1 / h(n - 1));
+  for (std::size_t k = 1; k < n; ++k) w[k] = scaled(add(scaled(r[k - 1], 1 / h(k - 1)), scaled(r[k], 1 / h(k))), 0.5);
+  if (n < 2) return;
+  // Continuity of the angular acceleration at interior key k (1..n-1):
+  //   2 J(e_k-1) A(s_k-1) w_k-1 / h_k-1 + 4 (1/h_k-1 + 1/h_k) w_k + 2 J(s_k) A(e_k) w_k+1 / h_k
+  //     = 6 (r_k-1 / h_k-1^2 + r_k / h_k^2) + n(s_k, A(s_k) w_k) - n(e_k-1, A(e_k-1) w_k)
+  // with s_k = -centre r_k, e_k = (1 - centre) r_k (scipy's RotationSpline for centre 0).
+  // Gauss-Seidel: each w_k in turn from its equation, its neighbours and its own non-linear
+  // term as they stand. The diagonal dominates (the off-diagonal blocks have norm at most
+  // pi/2 for keys less than a half turn apart), so the sweeps converge, about as fast as the
+  // direct solve with the non-linear term iterated, and they keep no factorization: per key
+  // only r, t and w.
+  // Each segment's terms and powers of 1/h, made once a sweep and kept for the next key. The
+  // right side is summed in long double: its terms nearly cancel, and a double sum would leave
+  // the rates a few ulps from those of the direct solve.
+  struct SegmentTerms {
+    ArcTerms start, end;
+    double inv, two, six;  // 1/h, 2/h, 6/h^2
+  };
+  auto segment_terms = [&](std::size_t k) {
+    const double hk = h(k);
+    return SegmentTerms{arc_terms(r[k], -centre), arc_terms(r[k], 1 - centre), 1 / hk, 2 / hk, 6 / (hk * hk)};
+  };
+  double best = 1e300;
+  int stale = 0;
+  for (int iteration = 0; iteration < kCubicMaxIterations; ++iteration) {
+    double change = 0;
+    SegmentTerms before = segment_terms(0);
+    for (std::size_t k = 1; k < n; ++k) {
+      const SegmentTerms after = segment_terms(k);
+      const Vec3 lower = apply_j(before.end, apply_a(before.start, w[k - 1]));
+      const Vec3 upper = apply_j(after.start, apply_a(after.end, w[k + 1]));
+      const Vec3 n_start = nonlinear(after.start, apply_a(after.start, w[k]));
+      const Vec3 n_end = nonlinear(before.end, apply_a(before.end, w[k]));
+      using Long = long double;
+      const Long inv_diag = 1 / Long(4 * (before.inv + after.inv));
+      for (int i = 0; i < 3; ++i) {
+        const Long rhs = Long(r[k - 1][i]) * before.six + Long(r[k][i]) * after.six + n_start[i] - n_end[i] -
+                         Long(before.two) * lower[i] - Long(after.two) * upper[i];
+        const double next = static_cast<double>(rhs * inv_diag);
+        change = std::max(change, std::fabs(next - w[k][i]) / (1 + std::fabs(next)));
+        w[k][i] = next;
+      }
+      before = after;
+    }
+    if (change == 0) break;
+    // Below kCubicNoise, sweeps that bring no new smallest change are at the rounding noise.
+    if (change < best) {
+      best = change;
+      stale = 0;
+    } else if (best <= kCubicNoise && ++stale >= kCubicStaleSweeps) {
+      break;
+    }
+  }
+}
+
+CubicSegment::CubicSegment(const Quaternion& q, const Vec3& r, double h, const Vec3& w0, const Vec3& w1, double centre) {
+  const Vec3 d0 = apply_a(arc_terms(r, -centre), w0), d1 = apply_a(arc_terms(r, 1 - centre), w1);
+  Vec3 c2, c3;
+  for (int i = 0; i < 3; ++i) {
+    c2[i] = (3 * r[i] - 2 * h * d0[i] - h * d1[i]) / (h * h);
+    c3[i] = (-2 * r[i] + h * d0[i] + h * d1[i]) / (h * h * h);
+  }
+  middle = centre == 0 ? q : q * from_rotvec(scaled(r, centre));
+  coeffs = {scaled(r, -centre), d0, c2, c3};
+}
+
+Quaternion CubicSegment::at(double tau) const {
+  const auto& c = coeffs;
+  Vec3 m;
+  for (int k = 0; k < 3; ++k) m[k] = c[0][k] + tau * (c[1][k] + tau * (c[2][k] + tau * c[3][k]));
+  return middle * from_rotvec(m);
+}
+
+Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> times, Method method, bool long_way)
+    : keys_(std::move(keys)), times_(std::move(times)), method_(method) {
+  for (std::size_t i = 1; i < keys_.size(); ++i) {
+    const double d = dot(keys_[i - 1], keys_[i]);
+    if (long_way ? d > 0 : d < 0) keys_[i] = -keys_[i];
+  }
+  if (method_ == Method::Cubic) prepare_cubic(0);
+  if (method_ == Method::CubicSymmetric) prepare_cubic(0.5);
 }
 
 void Interpolator::prepare_cubic(double centre) {
   const std::size_t n = keys_.size() - 1;  // segments
-  std::vector<Vec3> r(n);
-  std::vector<double> h(n);
-  middle_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    r[k] = to_rotation_vector(conjugate(keys_[k]) * keys_[k + 1]);
-    h[k] = times_[k + 1] - times_[k];
-    middle_[k] = centre == 0 ? keys_[k] : keys_[k] * from_rotvec(scaled(r[k], centre));
+  std::vector<Vec3> r(n), w(n + 1);
+  for (std::size_t k = 0; k < n; ++k) r[k] = to_rotation_vector(conjugate(keys_[k]) * keys_[k + 1]);
+  cubic_rates(r, times_, w, centre);
+  cubic_.reserve(n);
+  for (std::size_t k = 0; k < n; ++k)
+    cubic_.emplace_back(keys_[k], r[k], times_[k + 1] - times_[k], w[k], w[k + 1], centre);
+}
+
+const Segment& Interpolator::segment(std::size_t i) const {
+  if (made_segment_ != i) {
+    const std::size_t n = keys_.size();
+    segment_ = Segment(method_, i > 0 ? &keys_[i - 1] : nullptr, keys_[i], keys_[i + 1], i + 2 < n ? &keys_[i + 2] : nullptr,
+                       i > 0 ? times_[i] - times_[i - 1] : 0, times_[i + 1] - times_[i],
+                       i + 2 < n ? times_[i + 2] - times_[i + 1] : 0);
+    made_segment_ = i;
   }
-  // Angular rates at the keys; the end ones are those of the end segments' arcs.
-  std::vector<Vec3> w(n + 1);
-  w[0] = scaled(r[0], 1 / h[0]);
-  w[n] = scaled(r[n - 1], 1 / h[n - 1]);
-  for (std::size_t k = 1; k < n; ++k) w[k] = scaled(add(scaled(r[k - 1], 1 / h[k - 1]), scaled(r[k], 1 / h[k])), 0.5);
-  // Rotation-vector derivatives at the segment ends: m' = A(+-r/2) w.
-  std::vector<Matrix3> a_start(n), a_end(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    a_start[k] = rotvec_dot_from_rate(scaled(r[k], -centre));
-    a_end[k] = rotvec_dot_from_rate(scaled(r[k], 1 - centre));
-  }
-  if (n >= 2) {
-    // Continuity of the angular acceleration at interior key k (1..n-1):
-    //   2 D_k-1 w_k-1 / h_k-1 + 4 (1/h_k-1 + 1/h_k) w_k + 2 C_k w_k+1 / h_k
-    //     = 6 (r_k-1 / h_k-1^2 + r_k / h_k^2) + n(-r_k/2, m'_k(0)) - n(r_k-1/2, m'_k-1(h))
-    // with C_k = J(-r_k/2) A(r_k/2), D_k = J(r_k/2) A(-r_k/2). Block-tridiagonal; factor once.
-    const std::size_t m = n - 1;
-    std::vector<Matrix3> lower(m), upper(m), pivot_inv(m), w_factor(m);
-    for (std::size_t e = 0; e < m; ++e) {
-      const std::size_t k = e + 1;
-      lower[e] = scaled(rate_from_rotvec_dot(scaled(r[k - 1], 1 - centre)) * a_start[k - 1], 2 / h[k - 1]);
-      upper[e] = scaled(rate_from_rotvec_dot(scaled(r[k], -centre)) * a_end[k], 2 / h[k]);
-    }
-    for (std::size_t e = 0; e < m; ++e) {
-      const std::size_t k = e + 1;
-      Matrix3 diag = scaled(kIdentity3, 4 * (1 / h[k - 1] + 1 / h[k]));
-      if (e > 0) {
-        w_factor[e] = lower[e] * pivot_inv[e - 1];
-        diag = minus(diag, w_factor[e] * upper[e - 1]);
-      }
-      pivot_inv[e] = inverse(diag);
-    }
-    std::vector<Vec3> d(m);
-    for (int iteration = 0; iteration < kCubicMaxIterations; ++iteration) {
-      for (std::size_t e = 0; e < m; ++e) {
-        const std::size_t k = e + 1;
-        Vec3 rhs = add(scaled(r[k - 1], 6 / (h[k - 1] * h[k - 1])), scaled(r[k], 6 / (h[k] * h[k])));
-        rhs = add(rhs, acceleration_term(scaled(r[k], -centre), a_start[k] * w[k]));
-        rhs = sub(rhs, acceleration_term(scaled(r[k - 1], 1 - centre), a_end[k - 1] * w[k]));
-        if (e == 0) rhs = sub(rhs, lower[0] * w[0]);
-        if (e == m - 1) rhs = sub(rhs, upper[m - 1] * w[n]);
-        d[e] = rhs;
-      }
-      for (std::size_t e = 1; e < m; ++e) d[e] = sub(d[e], w_factor[e] * d[e - 1]);
-      double change = 0;
-      Vec3 next = pivot_inv[m - 1] * d[m - 1];
-      for (std::size_t e = m; e-- > 0;) {
-        if (e < m - 1) next = pivot_inv[e] * sub(d[e], upper[e] * w[e + 2]);
-        for (int i = 0; i < 3; ++i) change = std::max(change, std::fabs(next[i] - w[e + 1][i]) / (1 + std::fabs(next[i])));
-        w[e + 1] = next;
-      }
-      if (change <= kCubicConvergence) break;
-    }
-  }
-  cubic_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec3 d0 = a_start[k] * w[k], d1 = a_end[k] * w[k + 1];
-    const double hk = h[k];
-    Vec3 c2, c3;
-    for (int i = 0; i < 3; ++i) {
-      c2[i] = (3 * r[k][i] - 2 * hk * d0[i] - hk * d1[i]) / (hk * hk);
-      c3[i] = (-2 * r[k][i] + hk * d0[i] + hk * d1[i]) / (hk * hk * hk);
-    }
-    cubic_[k] = {scaled(r[k], -centre), d0, c2, c3};
-  }
+  return segment_;
 }
 
 Quaternion Interpolator::at(double t, long* key) const {
@@ -302,35 +345,8 @@ Quaternion Interpolator::at(double t, long* key) const {
   }
   const double h = times_[i + 1] - times_[i];
   const double tau = t - times_[i];
-  const double u = tau / h;
-  const Quaternion& a = keys_[i];
-  const Quaternion& b = keys_[i + 1];
-  switch (method_) {
-    case Method::Slerp: return arcs_[i].at(u);
-    case Method::Nlerp: {
-      const Quaternion m{(1 - u) * a.w + u * b.w, (1 - u) * a.x + u * b.x, (1 - u) * a.y + u * b.y,
-                         (1 - u) * a.z + u * b.z};
-      // A zero sum can only come from opposite keys with --long-way at u = 1/2.
-      if (auto q = normalized(m)) return *q;
-      return slerp(a, b, u);
-    }
-    case Method::Squad:
-      return slerp(arcs_[i].at(u), inner_arcs_[i].at(u), 2 * u * (1 - u));
-    case Method::Bezier: {
-      // de Casteljau: the first level's arcs are fixed per segment; the rest depend on u.
-      const auto& arcs = bezier_arcs_[i];
-      const Quaternion p01 = arcs[0].at(u), p12 = arcs[1].at(u), p23 = arcs[2].at(u);
-      return slerp_near(slerp_near(p01, p12, u), slerp_near(p12, p23, u), u);
-    }
-    case Method::Cubic:
-    case Method::CubicSymmetric: {
-      const auto& c = cubic_[i];
-      Vec3 m;
-      for (int k = 0; k < 3; ++k) m[k] = c[0][k] + tau * (c[1][k] + tau * (c[2][k] + tau * c[3][k]));
-      return middle_[i] * from_rotvec(m);
-    }
-  }
-  return a;
+  if (method_ == Method::Cubic || method_ == Method::CubicSymmetric) return cubic_[i].at(tau);
+  return segment(i).at(tau / h);
 }
 
 }  // namespace rotconv::core

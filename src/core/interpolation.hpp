@@ -25,8 +25,9 @@
 //   cubic   scipy's RotationSpline: a C2 rotation spline (angular velocity and acceleration
 //           continuous). On each segment the rotation is q_i exp(m_i(t)) with m_i a cubic in
 //           time (a rotation vector, m_i(t_i) = 0), and the key angular rates solve a
-//           block-tridiagonal system, iterated for the non-linear term of the acceleration
-//           (here to convergence; scipy stops at 1e-9). End rates are those of the end
+//           block-tridiagonal system with a non-linear term of the acceleration, solved here by
+//           Gauss-Seidel sweeps to convergence (scipy solves the linear part directly and
+//           iterates the non-linear term to 1e-9; the fixed point is the same). End rates are those of the end
 //           segments' arcs; two keys give slerp. Writing each cubic about the segment's start
 //           makes the curve depend on the direction: reversed keys give a slightly different
 //           curve (by up to a few degrees for keys 60 degrees apart).
@@ -38,6 +39,7 @@
 
 #include <array>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "core/quaternion.hpp"
@@ -67,6 +69,39 @@ struct Arc {
   Quaternion at(double u) const;
 };
 
+// One segment (key i to key i+1) of slerp, nlerp, squad or bezier, made from the keys around
+// it alone, so that a long sequence can be interpolated from a window of four keys:
+// before = q_i-1 (null at the first key), from = q_i, to = q_i+1, after = q_i+2 (null at the
+// last key), signs already chosen; h_before, h, h_after the durations of the segments
+// i-1, i, i+1 (those of missing keys are not used).
+class Segment {
+ public:
+  Segment() = default;
+  Segment(Method method, const Quaternion* before, const Quaternion& from, const Quaternion& to, const Quaternion* after,
+          double h_before, double h, double h_after);
+  // The rotation at u = (t - t_i) / h_i, 0 < u < 1.
+  Quaternion at(double u) const;
+
+ private:
+  Method method_ = Method::Slerp;
+  Quaternion from_, to_;
+  std::array<Arc, 3> arcs_;  // slerp: the key arc; squad: the key arc and the inner one; bezier: de Casteljau's first level
+};
+
+// The cubic spline's key rates (rad per time unit, body frame): r[k] is the rotation vector of
+// q_k^-1 q_k+1 (k < n), times[k] the key times (n + 1 of them), w the n + 1 rates, solved in
+// place. centre as for Interpolator: 0 is scipy's cubic, 1/2 cubic:symmetric.
+void cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::span<Vec3> w, double centre);
+
+// One cubic segment from its start key q_k (sign chosen), r_k, h_k and the rates at its ends.
+struct CubicSegment {
+  Quaternion middle;           // the rotation each cubic is written about
+  std::array<Vec3, 4> coeffs;  // m(tau) = c0 + c1 tau + c2 tau^2 + c3 tau^3, tau = t - t_k
+  CubicSegment() = default;
+  CubicSegment(const Quaternion& q, const Vec3& r, double h, const Vec3& w0, const Vec3& w1, double centre);
+  Quaternion at(double tau) const;
+};
+
 class Interpolator {
  public:
   // keys: unit quaternions; times strictly increasing; at least two keys.
@@ -78,24 +113,19 @@ class Interpolator {
 
 
  private:
-  void prepare_squad();
-  void prepare_bezier();
   // centre 0: each segment's cubic about its start (scipy's); 1/2: about its midpoint.
   void prepare_cubic(double centre);
-  void make_bezier_arcs(const std::vector<Quaternion>& a_points, const std::vector<Quaternion>& b_points);
+  const Segment& segment(std::size_t i) const;
 
-  // Where the last sample fell, to start the next search there: at() changes it, so one
-  // Interpolator must not be shared between threads.
+  // Where the last sample fell, to start the next search there, and that segment's curve:
+  // at() changes them, so one Interpolator must not be shared between threads.
   mutable std::size_t last_segment_ = 0;
+  mutable std::size_t made_segment_ = static_cast<std::size_t>(-1);
+  mutable Segment segment_;
   std::vector<Quaternion> keys_;  // with the signs chosen
   std::vector<double> times_;
   Method method_;
-  std::vector<Arc> arcs_;         // key i to key i+1 (slerp, squad)
-  std::vector<Arc> inner_arcs_;   // squad: s_i to s_i+1
-  std::vector<std::array<Arc, 3>> bezier_arcs_;  // key, a, b, next key
-  // cubic: midpoint rotation and cubic coefficients (m = c0 + c1 t + c2 t^2 + c3 t^3) per segment.
-  std::vector<Quaternion> middle_;
-  std::vector<std::array<Vec3, 4>> cubic_;
+  std::vector<CubicSegment> cubic_;
 };
 
 }  // namespace rotconv::core

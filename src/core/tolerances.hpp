@@ -33,10 +33,24 @@ inline constexpr double kPolarConvergence = 1e-15;
 inline constexpr int kPolarMaxIterations = 100;
 
 // The cubic spline's key rates solve a linear system whose right side holds a small non-linear
-// term of the rates themselves; a fixed-point iteration converges linearly, well inside this
-// many steps for any keys less than half a turn apart, and stops when no rate changes by more
-// than this (relative), which is the rounding level of the solve.
-inline constexpr int kCubicMaxIterations = 100;
+// term of the rates themselves; Gauss-Seidel sweeps converge linearly (by about half a digit
+// a sweep for random keys a right angle apart, faster for smooth motion), well inside this many
+// sweeps for any keys less than half a turn apart, and stop when no rate changes by more than
+// kCubicConvergence (relative), the rounding level of one sweep. Long sequences of large
+// rotations do not get there: their sums' rounding keeps the changes near 1e-14. So a sweep
+// that brings no new smallest change, kCubicStaleSweeps times in a row once the change is
+// below kCubicNoise, ends the iteration too: the rates are then at their rounding noise.
+inline constexpr int kCubicMaxIterations = 200;
 inline constexpr double kCubicConvergence = 1e-15;
+inline constexpr double kCubicNoise = 1e-12;
+inline constexpr int kCubicStaleSweeps = 2;
 
 }  // namespace rotconv::core
+
+// resample: a sample time of the --fps/--dt/--count grid within a billionth of a step of a
+// key's time is that key (the key is written, as read). The grid itself is exact; this absorbs
+// key times printed from doubles with 17 digits (0.029999999999999999 for 0.03, as many
+// loggers write them), which the grid would otherwise miss by 1e-18, and the last key with
+// it. Taking the key for a sample a billionth of a step away changes the rotation by a
+// billionth of the motion over a step: below the 15 digits written.
+inline constexpr long kSampleSnapParts = 1'000'000'000;
