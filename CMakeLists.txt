@@ -23,6 +23,8 @@ add_library(rotconv_core STATIC
   src/core/euler.cpp
   src/core/form.cpp
   src/core/interpolation.cpp
+  src/core/decimal.cpp
+  src/core/sampling.cpp
 )
 target_include_directories(rotconv_core PUBLIC src)
 target_compile_features(rotconv_core PUBLIC cxx_std_20)
@@ -45,6 +47,7 @@ add_library(rotconv_cli STATIC
   src/cli/emitter.cpp
   src/cli/convert.cpp
   src/cli/sequence.cpp
+  src/cli/resample.cpp
   src/cli/pipeline.cpp
 )
 find_package(Threads REQUIRED)

@@ -39,7 +39,9 @@ struct Config {
   enum class Sampling { None, Steps, At, Fps, Dt, Count, Times } sampling = Sampling::None;
   long steps = 0;              // --steps, --count
   double step = 0;             // --fps (as a rate) or --dt
+  std::string step_text;       // --fps or --dt as written
   std::vector<double> at;      // --at, --times
+  std::vector<std::string> at_text;  // --times as written, item by item
   bool clamp = false;
 
   // Not an option: the most samples interp and resample write (negative: no limit). The fuzz

@@ -45,7 +45,7 @@ void Emitter::continue_after_records() {
 }
 
 bool Emitter::emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
-                   std::string_view label, const double* as_read) {
+                   std::string_view label, const double* as_read, std::string_view index_text) {
   continued_ = maker_.has_previous();
   maker_.make(rotation, numbers_.data());
   if (as_read)
@@ -54,6 +54,7 @@ bool Emitter::emit(const core::Rotation& rotation, std::span<const std::string_v
   io::OutRecord r;
   r.fields = fields;
   r.index = index;
+  r.index_text = index_text;
   r.numbers = numbers_.data();
   r.label = label;
   writer_->write(r);

@@ -35,8 +35,9 @@ class Emitter {
   // Writes one record; true if it is at gimbal lock in some form (then call warn()). With
   // `as_read` (the input form's numbers of a key), an output in the input's own form that says
   // the same (up to whole turns of Euler angles) is written as those numbers, exactly.
+  // `index_text`, if not empty, is written for the index (resample's times, written exactly).
   bool emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
-            std::string_view label, const double* as_read = nullptr);
+            std::string_view label, const double* as_read = nullptr, std::string_view index_text = {});
   // The gimbal-lock warnings of the record just written.
   void warn(const std::string& where);
 

@@ -164,7 +164,8 @@ std::optional<std::string> whole(const char* name, const std::string& text, long
   return std::nullopt;
 }
 
-std::optional<std::string> number_list(const char* name, const std::string& text, std::vector<double>& out) {
+std::optional<std::string> number_list(const char* name, const std::string& text, std::vector<double>& out,
+                                       std::vector<std::string>* texts = nullptr) {
   std::string_view rest = text;
   for (;;) {
     const std::size_t comma = rest.find(',');
@@ -173,6 +174,7 @@ std::optional<std::string> number_list(const char* name, const std::string& text
     const io::NumberError e = io::parse_number(item, v);
     if (e != io::NumberError::None) return fmt::format("{} {}: {}", name, text, io::describe(e, item));
     out.push_back(v);
+    if (texts) texts->emplace_back(item);
     if (comma == std::string_view::npos) return std::nullopt;
     rest.remove_prefix(comma + 1);
   }
@@ -278,10 +280,12 @@ std::optional<std::string> build(const Raw& raw, Config& c) {
   }
   if (!raw.fps.empty()) {
     c.sampling = Config::Sampling::Fps;
+    c.step_text = raw.fps;
     return positive("--fps", raw.fps, c.step);
   }
   if (!raw.dt.empty()) {
     c.sampling = Config::Sampling::Dt;
+    c.step_text = raw.dt;
     return positive("--dt", raw.dt, c.step);
   }
   if (!raw.at.empty()) {
@@ -292,7 +296,7 @@ std::optional<std::string> build(const Raw& raw, Config& c) {
     return std::nullopt;
   }
   c.sampling = Config::Sampling::Times;
-  return number_list("--times", raw.times, c.at);
+  return number_list("--times", raw.times, c.at, &c.at_text);
 }
 
 }  // namespace

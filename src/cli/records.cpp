@@ -181,6 +181,7 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
     }
   }
   if (timed_ && !number(fields, static_cast<std::size_t>(time_col_), where, r.time)) return false;
+  if (timed_) r.time_text = fields[time_col_].text;
   return true;
 }
 

@@ -26,6 +26,7 @@ namespace rotconv::cli {
 struct Record {
   double numbers[16];
   double time = 0;
+  std::string_view time_text;  // the time field as read (resample), valid while the line is
   std::vector<std::string_view> passthrough;
   std::vector<std::size_t> passthrough_index;  // the field number of each
 };

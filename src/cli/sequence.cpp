@@ -59,7 +59,8 @@ class KeyJob {
 }  // namespace
 
 int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
-  const bool timed = c.command == Command::Resample;
+  if (c.command == Command::Resample) return run_resample(c, in_fd, out, diag);
+  const bool timed = false;
   KeyJob job(c, diag, timed);
   // Made before the keys are read (it writes nothing until a sample or finish()), so that bad
   // keys still leave a well-formed output: a CSV header, or [] for json.

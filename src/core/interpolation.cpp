@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/axis_angle.hpp"
 #include "core/matrix.hpp"
@@ -161,8 +162,9 @@ struct ArcTerms {
 
 ArcTerms arc_terms(const Vec3& r, double s) {
   ArcTerms e;
-  e.p = scaled(r, s);
   e.zero = s == 0;
+  if (e.zero) return e;  // J = A = I, n = 0
+  e.p = scaled(r, s);
   const double t = norm(e.p), t2 = t * t;
   if (t < 1e-2) {
     e.j1 = 0.5 - t2 / 24 + t2 * t2 / 720;
@@ -238,27 +240,45 @@ void cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::sp
     const double hk = h(k);
     return SegmentTerms{arc_terms(r[k], -centre), arc_terms(r[k], 1 - centre), 1 / hk, 2 / hk, 6 / (hk * hk)};
   };
+  // A key whose update changed nothing, next to keys that changed nothing since, would come out
+  // the same again: it is skipped (one byte a key; most keys settle long before the last).
+  std::vector<std::uint8_t> moved(n + 1, 1);
+  moved[0] = moved[n] = 0;  // the end rates are fixed
   double best = 1e300;
   int stale = 0;
   for (int iteration = 0; iteration < kCubicMaxIterations; ++iteration) {
     double change = 0;
-    SegmentTerms before = segment_terms(0);
+    SegmentTerms before;
+    Vec3 end_rate{};              // A(e_k-1) w_k: m' at the end of segment k-1
+    std::size_t made = 0;         // before and end_rate are for key `made` (0: none)
     for (std::size_t k = 1; k < n; ++k) {
+      if (!moved[k - 1] && !moved[k] && !moved[k + 1]) continue;
+      if (made != k) {
+        before = segment_terms(k - 1);
+        end_rate = apply_a(before.end, w[k]);
+      }
       const SegmentTerms after = segment_terms(k);
+      // A(e_k) w_k+1 is needed here and, with w_k+1 as it stands, at key k + 1.
+      const Vec3 next_end_rate = apply_a(after.end, w[k + 1]);
       const Vec3 lower = apply_j(before.end, apply_a(before.start, w[k - 1]));
-      const Vec3 upper = apply_j(after.start, apply_a(after.end, w[k + 1]));
+      const Vec3 upper = apply_j(after.start, next_end_rate);
       const Vec3 n_start = nonlinear(after.start, apply_a(after.start, w[k]));
-      const Vec3 n_end = nonlinear(before.end, apply_a(before.end, w[k]));
+      const Vec3 n_end = nonlinear(before.end, end_rate);
       using Long = long double;
       const Long inv_diag = 1 / Long(4 * (before.inv + after.inv));
+      bool any = false;
       for (int i = 0; i < 3; ++i) {
         const Long rhs = Long(r[k - 1][i]) * before.six + Long(r[k][i]) * after.six + n_start[i] - n_end[i] -
                          Long(before.two) * lower[i] - Long(after.two) * upper[i];
         const double next = static_cast<double>(rhs * inv_diag);
         change = std::max(change, std::fabs(next - w[k][i]) / (1 + std::fabs(next)));
+        any = any || next != w[k][i];
         w[k][i] = next;
       }
+      moved[k] = any;
       before = after;
+      end_rate = next_end_rate;
+      made = k + 1;
     }
     if (change == 0) break;
     // Below kCubicNoise, sweeps that bring no new smallest change are at the rounding noise.

@@ -45,8 +45,6 @@ inline constexpr double kCubicConvergence = 1e-15;
 inline constexpr double kCubicNoise = 1e-12;
 inline constexpr int kCubicStaleSweeps = 2;
 
-}  // namespace rotconv::core
-
 // resample: a sample time of the --fps/--dt/--count grid within a billionth of a step of a
 // key's time is that key (the key is written, as read). The grid itself is exact; this absorbs
 // key times printed from doubles with 17 digits (0.029999999999999999 for 0.03, as many
@@ -54,3 +52,5 @@ inline constexpr int kCubicStaleSweeps = 2;
 // it. Taking the key for a sample a billionth of a step away changes the rotation by a
 // billionth of the motion over a step: below the 15 digits written.
 inline constexpr long kSampleSnapParts = 1'000'000'000;
+
+}  // namespace rotconv::core

@@ -28,7 +28,13 @@ void write_numbers(const OutRecord& r, const OutputSpec& spec, Output& out, char
   char* p = out.reserve(kNumberRoom * 17);
   bool any = false;
   if (spec.index != IndexKind::None) {
-    p = format_number(p, r.index, spec.number);
+    if (r.index_text.empty()) {
+      p = format_number(p, r.index, spec.number);
+    } else {
+      out.commit(p);
+      out.put(r.index_text);
+      p = out.reserve(kNumberRoom * 17);
+    }
     any = true;
   }
   for (std::size_t f = 0; f < spec.forms.size(); ++f) {
@@ -217,7 +223,8 @@ class JsonWriter final : public Writer {
     }
     if (spec_.index != IndexKind::None) {
       key(spec_.index == IndexKind::U ? "u" : "t");
-      number(r.index);
+      if (r.index_text.empty()) number(r.index);
+      else out_.put(r.index_text);
     }
     for (const JsonEntry& e : entries_) {
       const Form& form = spec_.forms[e.form];
@@ -340,7 +347,7 @@ class PrettyWriter final : public Writer {
       rows.emplace_back("fields", v);
     }
     if (spec_.index != IndexKind::None)
-      rows.emplace_back(spec_.index == IndexKind::U ? "u" : "t", num(r.index));
+      rows.emplace_back(spec_.index == IndexKind::U ? "u" : "t", r.index_text.empty() ? num(r.index) : std::string(r.index_text));
     const std::string deg = std::string(" (") + unit_name(spec_.unit) + ")";
     const auto& forms = spec_.forms;
     for (std::size_t f = 0; f < forms.size(); ++f) {

@@ -28,6 +28,7 @@ struct OutputSpec {
 struct OutRecord {
   std::span<const std::string_view> fields;  // passed through unchanged
   double index = 0;                           // u or t
+  std::string_view index_text;                // if not empty, written instead of index (resample's t)
   const core::FormNumbers* numbers = nullptr; // one per form of the spec
   std::string_view label;                     // heading of a pretty block ("line 3"); may be empty
 };

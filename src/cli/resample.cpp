@@ -1,0 +1,598 @@
+// resample: keys (a time, then a rotation) in, samples at new times out.
+//
+// Times are exact (core/sampling.hpp says how each is written). slerp, nlerp, squad and bezier
+// need only the keys around a sample, so the keys stream through a window of four and each
+// sample is written as soon as the keys around it are read: constant memory. --count needs the
+// last key's time before the first sample, and cubic solves for every key's rate at once: those
+// keep the keys, compactly (each key's numbers as read and its time; the cubic adds r, t and w),
+// and sample once all are read.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+
+#include "cli/commands.hpp"
+#include "cli/emitter.hpp"
+#include "cli/records.hpp"
+#include "core/axis_angle.hpp"
+#include "core/decimal.hpp"
+#include "core/interpolation.hpp"
+#include "core/sampling.hpp"
+#include "core/tolerances.hpp"
+#include "io/number.hpp"
+
+namespace rotconv::cli {
+
+namespace {
+
+// A time: exact where it fits (a key's or a --times decimal, a grid time), else a double.
+struct Time {
+  bool exact = false;
+  core::Rational r;
+  int decimals = 0;  // as written (exact decimals only)
+  double value = std::nan("");  // the double; for exact times only where known
+
+  double approx() const { return std::isnan(value) ? core::to_double(r) : value; }
+};
+
+Time time_from_text(std::string_view text, double value) {
+  Time t;
+  t.value = value;
+  if (const auto d = core::parse_decimal(text)) {
+    t.exact = true;
+    t.r = core::to_rational(*d);
+    t.decimals = d->decimals;
+  }
+  return t;
+}
+
+int compare(const Time& a, const Time& b) {
+  if (a.exact && b.exact) return core::compare(a.r, b.r);
+  const double x = a.approx(), y = b.approx();
+  return x < y ? -1 : x > y ? 1 : 0;
+}
+
+// t - t0 as a double: the exact difference where both are exact, so that epoch times keep
+// every digit in the interpolation.
+double offset(const Time& t, const Time& t0) {
+  if (t.exact && t0.exact)
+    if (const auto d = core::subtract(t.r, t0.r)) return core::to_double(*d);
+  return t.approx() - t0.approx();
+}
+
+// A time's text: the exact value in fixed notation (for key and --times times, as read), or
+// the double as any number is written.
+std::string time_text(const Time& t, const io::NumberFormat& number) {
+  if (t.exact) {
+    char buf[core::kFixedBuffer];
+    if (char* end = core::write_fixed(buf, t.r, t.decimals)) return std::string(buf, end);
+  }
+  return io::number_string(t.approx(), number);
+}
+
+// A key in the window.
+struct Key {
+  core::Rotation rotation;        // as read
+  std::array<double, 16> numbers{};  // the form's numbers as read
+  core::Quaternion q;             // sign chosen against the previous key
+  Time time;
+  double offset = 0;              // time - t0
+  int decimals = 0;               // the most decimals of the keys up to this one
+};
+
+// Storage in fixed chunks: no doubling peak, no copying as it grows.
+template <class T>
+class Chunked {
+ public:
+  void push_back(const T& v) {
+    if (size_ % kChunk == 0) chunks_.emplace_back(new T[kChunk]);
+    chunks_.back()[size_ % kChunk] = v;
+    ++size_;
+  }
+  const T& operator[](std::size_t i) const { return chunks_[i / kChunk][i % kChunk]; }
+  std::size_t size() const { return size_; }
+
+ private:
+  static constexpr std::size_t kChunk = 1 << 14;
+  std::vector<std::unique_ptr<T[]>> chunks_;
+  std::size_t size_ = 0;
+};
+
+// Keys kept for --count and cubic: the numbers as read, and the time as a 64-bit mantissa and
+// its decimals (9 bytes), or, for the rare time that needs more, in a side list.
+class KeyStore {
+ public:
+  explicit KeyStore(int numbers) : per_key_(static_cast<std::size_t>(numbers)) {}
+
+  void push(const double* numbers, const Time& t) {
+    for (std::size_t i = 0; i < per_key_; ++i) numbers_.push_back(numbers[i]);
+    const std::size_t k = mantissas_.size();
+    if (t.exact && t.r.num >= INT64_MIN && t.r.num <= INT64_MAX) {
+      mantissas_.push_back(static_cast<std::int64_t>(t.r.num));
+      decimals_.push_back(static_cast<std::int8_t>(t.decimals));
+    } else {
+      mantissas_.push_back(0);
+      decimals_.push_back(-1);
+      wide_.emplace_back(k, t);
+    }
+  }
+  std::size_t size() const { return mantissas_.size(); }
+  void numbers(std::size_t k, double* out) const {
+    for (std::size_t i = 0; i < per_key_; ++i) out[i] = numbers_[k * per_key_ + i];
+  }
+  Time time(std::size_t k) const {
+    if (decimals_[k] < 0)
+      return std::lower_bound(wide_.begin(), wide_.end(), k, [](const auto& w, std::size_t i) { return w.first < i; })->second;
+    Time t;
+    t.exact = true;
+    t.decimals = decimals_[k];
+    t.r = {mantissas_[k], core::power_of_ten(t.decimals)};
+    return t;
+  }
+
+ private:
+  std::size_t per_key_;
+  Chunked<double> numbers_;
+  Chunked<std::int64_t> mantissas_;
+  Chunked<std::int8_t> decimals_;
+  std::vector<std::pair<std::size_t, Time>> wide_;
+};
+
+// The cubic spline's data for all keys, once solved.
+struct CubicData {
+  std::vector<double> offsets;  // t_k - t0
+  std::vector<core::Vec3> r, w;
+  double centre = 0;
+};
+
+// A sample time with what is written for it.
+struct Sample {
+  Time time;
+  double offset = 0;
+  std::size_t order = 0;  // --times: the place in the list
+};
+
+// One sample, computed and waiting to be written (--times).
+struct Held {
+  bool ready = false;
+  core::Rotation rotation;
+  std::array<double, 16> numbers{};
+  bool as_read = false;
+  std::string text;
+};
+
+// The samples: made and written in time order from the keys as they come.
+class Sampler {
+ public:
+  Sampler(const Config& c, Emitter& emitter, io::Output& out, const CubicData* cubic)
+      : c_(c), emitter_(emitter), out_(out), cubic_(cubic) {
+    grid_ = c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt ||
+            c.sampling == Config::Sampling::Count;
+    lookahead_ = (c.method == core::Method::Squad || c.method == core::Method::Bezier) ? 2 : 1;
+    precision_ = c.number.lossless ? 17 : c.number.precision;
+    if (!grid_) {
+      for (std::size_t i = 0; i < c.at.size(); ++i) {
+        Sample s;
+        s.time = time_from_text(c.at_text[i], c.at[i]);
+        s.order = i;
+        listed_.push_back(s);
+      }
+      std::stable_sort(listed_.begin(), listed_.end(), [](const Sample& a, const Sample& b) { return compare(a.time, b.time) < 0; });
+      held_.resize(listed_.size());
+    }
+  }
+
+  // --count: the grid from the first key's time to the last's.
+  void set_last(const Time& t0, const Time& t1) {
+    count_ = c_.steps;
+    if (t0.exact && t1.exact)
+      if (const auto d = core::subtract(t1.r, t0.r))
+        if (const auto s = core::divide(*d, c_.steps - 1)) exact_ = core::TimeGrid::make(t0.r, *s);
+    if (exact_) step_exact_ = exact_->step();
+    last_ = t1;
+  }
+
+  // The next key; false to stop (the output failed or the sample limit was reached).
+  bool push(Key key) {
+    if (count_keys_ == 0) start(key);
+    key.offset = offset(key.time, t0_);
+    decimals_ = std::max(decimals_, key.time.exact ? key.time.decimals : 0);
+    key.decimals = decimals_;
+    window_.push_back(std::move(key));
+    ++count_keys_;
+    // Segment s needs keys s .. s + lookahead (s - 1 is kept for squad and bezier).
+    while (!stopped_ && next_segment_ + lookahead_ < count_keys_) segment(next_segment_++);
+    // The samples at the newest key need no more keys: written now, before any bad key after it.
+    if (count_keys_ >= 2 && next_segment_ + 1 == count_keys_) {
+      const Key& k = at(count_keys_ - 1);
+      while (!stopped_ && has_sample() && snaps(current(), k.time)) {
+        put(current(), k.rotation, &k, k.decimals);
+        advance();
+      }
+    }
+    return !stopped_;
+  }
+
+  // The keys have ended (there are at least two): the last segments and the samples at the last
+  // key or beyond it.
+  void finish() {
+    while (!stopped_ && next_segment_ + 1 < count_keys_) segment(next_segment_++);
+    if (stopped_) return;
+    const Key& last = at(count_keys_ - 1);
+    while (!stopped_ && has_sample()) {
+      const Sample s = current();
+      const int cmp = compare(s.time, last.time);
+      if (grid_ && cmp > 0 && !snaps(s, last.time)) break;
+      if (cmp > 0 && !grid_ && !c_.clamp) break;  // outside: reported by the caller
+      put(s, last.rotation, &last, last.decimals);
+      advance();
+      if (grid_ && cmp >= 0) break;
+    }
+  }
+
+  // --times (without --clamp): whether every listed time lies within the keys' (then the
+  // samples are written), and the first that does not.
+  const Sample* outside(const Time& t1) const {
+    for (const Sample& s : listed_)
+      if (compare(s.time, t0_) < 0 || compare(s.time, t1) > 0) return &s;
+    return nullptr;
+  }
+
+  // Writes the --times samples computed so far, in the list's order, up to the first that is
+  // not.
+  void release() {
+    for (; released_ < held_.size() && held_[released_].ready && !stopped_; ++released_) {
+      Held& h = held_[released_];
+      write(h.rotation, h.as_read ? h.numbers.data() : nullptr, h.text);
+      h = Held{};
+    }
+  }
+
+ private:
+  void start(const Key& first) {
+    t0_ = first.time;
+    if (c_.sampling == Config::Sampling::Fps || c_.sampling == Config::Sampling::Dt) {
+      double step = c_.sampling == Config::Sampling::Fps ? 1 / c_.step : c_.step;
+      step_ = step;
+      if (t0_.exact)
+        if (const auto d = core::parse_decimal(c_.step_text)) {
+          const core::Rational given = core::to_rational(*d);
+          const auto s = c_.sampling == Config::Sampling::Fps ? core::reciprocal(given) : std::optional(core::reduced(given));
+          if (s) exact_ = core::TimeGrid::make(t0_.r, *s);
+        }
+      if (exact_) step_exact_ = exact_->step();
+    }
+  }
+
+  const Key& at(std::size_t k) const { return window_[k - base_]; }
+
+  bool has_sample() const {
+    if (!grid_) return next_listed_ < listed_.size();
+    if (count_ >= 0 && k_ >= count_) return false;
+    return !(exact_ && !exact_->at(k_));
+  }
+
+  Sample current() const {
+    if (!grid_) {
+      Sample s = listed_[next_listed_];
+      s.offset = offset(s.time, t0_);
+      return s;
+    }
+    Sample s;
+    if (exact_) {
+      s.time.exact = true;
+      s.time.r = *exact_->at(k_);
+      s.offset = exact_->offset(k_);
+    } else {
+      // Doubles, as before exact times: t0 + k/F (or k dt), afresh each time so that no error
+      // accumulates; --count's last sample is the last key.
+      const double kd = static_cast<double>(k_), t0 = t0_.approx();
+      double t;
+      if (count_ >= 0)
+        t = k_ == count_ - 1 ? last_.approx() : t0 + (last_.approx() - t0) * kd / static_cast<double>(count_ - 1);
+      else
+        t = c_.sampling == Config::Sampling::Fps ? t0 + kd / c_.step : t0 + kd * c_.step;
+      s.time.value = t;
+      s.offset = t - t0;
+    }
+    return s;
+  }
+  void advance() {
+    if (grid_) ++k_;
+    else ++next_listed_;
+  }
+
+  // Whether a grid sample is taken for the key at time t: exactly there, or (grid times) within
+  // a kSampleSnapParts-th of a step of it.
+  bool snaps(const Sample& s, const Time& t) const {
+    if (!grid_) return compare(s.time, t) == 0;
+    if (s.time.exact && t.exact && exact_) return core::snaps(s.time.r, t.r, *step_exact_);
+    const double step = count_ >= 0 ? (last_.approx() - t0_.approx()) / static_cast<double>(count_ - 1) : step_;
+    const double slack = std::max(step / static_cast<double>(core::kSampleSnapParts),
+                                  8e-16 * std::max(std::fabs(t0_.approx()), std::fabs(t.approx())));
+    return std::fabs(s.time.approx() - t.approx()) <= slack;
+  }
+
+  // Segment i: key i to key i + 1; `ended`: there are no more keys.
+  void segment(std::size_t i) {
+    const Key& a = at(i);
+    const Key& b = at(i + 1);
+    const Key* before = i > 0 ? &at(i - 1) : nullptr;
+    const Key* after = i + 2 < count_keys_ ? &at(i + 2) : nullptr;
+    if (i == 0) {  // --times before the first key (--clamp): the first key
+      while (!stopped_ && !grid_ && has_sample() && compare(current().time, a.time) < 0) {
+        put(current(), a.rotation, &a, a.decimals);
+        advance();
+      }
+    }
+    bool made = false;
+    core::Segment curve;
+    core::CubicSegment cubic;
+    const double h = b.offset - a.offset;
+    while (!stopped_ && has_sample()) {
+      const Sample s = current();
+      if (compare(s.time, b.time) >= 0 || (grid_ && snaps(s, b.time))) break;
+      if (snaps(s, a.time)) {
+        put(s, a.rotation, &a, b.decimals);
+      } else {
+        if (!made) {
+          made = true;
+          if (cubic_) {
+            cubic = core::CubicSegment(a.q, cubic_->r[i], h, cubic_->w[i], cubic_->w[i + 1], cubic_->centre);
+          } else {
+            curve = core::Segment(c_.method, before ? &before->q : nullptr, a.q, b.q, after ? &after->q : nullptr,
+                                  before ? a.offset - before->offset : 0, h, after ? after->offset - b.offset : 0);
+          }
+        }
+        const double tau = std::clamp(s.offset - a.offset, 0.0, h);
+        const double u = tau / h;
+        const core::Quaternion q = cubic_ ? cubic.at(tau) : curve.at(u);
+        core::Rotation rotation{q, core::to_matrix(q), {0, 0, 0}};
+        if (c_.from.kind == core::FormKind::Matrix4)  // a matrix4's translation moves linearly from key to key
+          for (int k = 0; k < 3; ++k)
+            rotation.translation[k] = (1 - u) * a.rotation.translation[k] + u * b.rotation.translation[k];
+        put(s, rotation, nullptr, b.decimals);
+      }
+      advance();
+    }
+    // Keep keys i .. i + 2 (the next segment's before, from, to, after).
+    while (base_ + 1 < i + 1 && !window_.empty()) {
+      window_.pop_front();
+      ++base_;
+    }
+  }
+
+  // One sample, with the rotation of a key (as read) or an interpolated one.
+  void put(const Sample& s, const core::Rotation& rotation, const Key* key, int decimals) {
+    std::string text;
+    if (grid_ && s.time.exact) {
+      char buf[core::kFixedBuffer];
+      char* end = core::write_time(buf, s.time.r, decimals, precision_);
+      text = end ? std::string(buf, end) : io::number_string(s.time.approx(), c_.number);
+    } else {
+      text = time_text(s.time, c_.number);
+    }
+    if (grid_) {
+      write(rotation, key ? key->numbers.data() : nullptr, text);
+      return;
+    }
+    Held& h = held_[s.order];
+    h.ready = true;
+    h.rotation = rotation;
+    h.as_read = key != nullptr;
+    if (key) h.numbers = key->numbers;
+    h.text = std::move(text);
+    if (c_.clamp) release();
+  }
+
+  void write(const core::Rotation& rotation, const double* as_read, const std::string& text) {
+    if (c_.sample_limit >= 0 && written_ >= c_.sample_limit) {
+      stopped_ = true;
+      return;
+    }
+    ++written_;
+    if (emitter_.emit(rotation, {}, 0, {}, as_read, text)) emitter_.warn(fmt::format("sample {} (t {})", written_, text));
+    if (out_.failed()) stopped_ = true;
+  }
+
+  const Config& c_;
+  Emitter& emitter_;
+  io::Output& out_;
+  const CubicData* cubic_;
+  bool grid_ = false;
+  std::size_t lookahead_ = 1;
+  int precision_ = 15;
+  Time t0_, last_;
+  double step_ = 0;
+  std::optional<core::TimeGrid> exact_;
+  std::optional<core::Rational> step_exact_;
+  long count_ = -1;  // --count: the number of samples
+  long k_ = 0;       // the next grid sample
+  std::vector<Sample> listed_;  // --times, in time order
+  std::size_t next_listed_ = 0;
+  std::vector<Held> held_;      // --times, in the list's order
+  std::size_t released_ = 0;
+  std::deque<Key> window_;
+  std::size_t base_ = 0;        // the key index of window_.front()
+  std::size_t count_keys_ = 0;
+  std::size_t next_segment_ = 0;
+  int decimals_ = 0;
+  long written_ = 0;
+  bool stopped_ = false;
+};
+
+// Reads the keys (for LineLoop and read_positional): each good key goes to the sampler
+// (streaming) or the store.
+class ResampleJob {
+ public:
+  ResampleJob(const Config& c, Diagnostics& diag, Sampler* sampler, KeyStore* store)
+      : c_(c), diag_(diag), reader_(c, diag, true), sampler_(sampler), store_(store) {}
+
+  RecordReader& reader() { return reader_; }
+  std::size_t keys() const { return keys_; }
+  const Time& first() const { return first_; }
+  const Time& last() const { return last_; }
+  bool stopped() const { return stopped_; }
+
+  bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view) {
+    if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
+    auto rotation = rotation_of(c_, c_.policy, record_, reader_, where, diag_);
+    if (!rotation) return c_.keep_going;
+    const Time t = time_from_text(record_.time_text, record_.time);
+    if (keys_ > 0 && compare(t, last_) <= 0) {
+      diag_.error(where.record(), fmt::format("time {} is not after the previous key's ({}, {}): times must increase",
+                                              time_text(t, c_.number), time_text(last_, c_.number), previous_where_));
+      return c_.keep_going;
+    }
+    if (keys_ == 0) first_ = t;
+    last_ = t;
+    previous_where_ = where.record();
+    ++keys_;
+    if (store_) {
+      store_->push(record_.numbers, t);
+      return true;
+    }
+    if (bound_exceeded(t)) return false;
+    Key key;
+    key.rotation = *rotation;
+    std::copy(record_.numbers, record_.numbers + c_.from.size(), key.numbers.begin());
+    key.q = rotation->q;
+    if (keys_ > 1) {
+      const double d = core::dot(previous_q_, key.q);
+      if (c_.long_way ? d > 0 : d < 0) key.q = -key.q;
+    }
+    previous_q_ = key.q;
+    key.time = t;
+    if (!sampler_->push(std::move(key))) {
+      stopped_ = true;
+      return false;
+    }
+    return true;
+  }
+  int fast(std::string_view, long) { return 0; }
+
+  // --fps/--dt: whether the keys so far span more samples than rotconv writes (then said).
+  bool bound_exceeded(const Time& t) {
+    if (c_.sampling != Config::Sampling::Fps && c_.sampling != Config::Sampling::Dt) return false;
+    const double step = c_.sampling == Config::Sampling::Fps ? 1 / c_.step : c_.step;
+    const double samples = offset(t, first_) / step + 1;
+    constexpr double kMostSamples = 1e12;
+    if (!(samples > kMostSamples)) return false;
+    diag_.error("", fmt::format("{} {}: about {} samples over the keys' times [{}, {}], more than the 1e12 rotconv writes",
+                                c_.sampling == Config::Sampling::Fps ? "--fps" : "--dt", io::number_string(c_.step, c_.number),
+                                io::number_string(samples, io::NumberFormat{3, false}), time_text(first_, c_.number),
+                                time_text(t, c_.number)));
+    bound_ = true;
+    return true;
+  }
+  bool bound() const { return bound_; }
+
+ private:
+  const Config& c_;
+  Diagnostics& diag_;
+  RecordReader reader_;
+  Record record_;
+  Sampler* sampler_;
+  KeyStore* store_;
+  std::size_t keys_ = 0;
+  Time first_, last_;
+  core::Quaternion previous_q_;
+  std::string previous_where_;
+  bool stopped_ = false;
+  bool bound_ = false;
+};
+
+}  // namespace
+
+int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
+  // Made before the keys are read (it writes nothing until a sample or finish()), so that bad
+  // keys still leave a well-formed output: a CSV header, or [] for json.
+  Emitter emitter(c, out, diag, c.to.empty() ? std::vector<core::Form>{c.from} : c.to, io::IndexKind::T);
+  emitter.set_field_names({});
+  auto fail = [&](int status) {
+    emitter.finish();
+    return conclude(out, diag, status);
+  };
+  const bool cubic = c.method == core::Method::Cubic || c.method == core::Method::CubicSymmetric;
+  const bool stored = cubic || c.sampling == Config::Sampling::Count;
+  const bool listed = c.sampling == Config::Sampling::Times;
+  CubicData cubic_data;
+  std::optional<KeyStore> store;
+  if (stored) store.emplace(c.from.size());
+  Sampler sampler(c, emitter, out, cubic ? &cubic_data : nullptr);
+  ResampleJob job(c, diag, stored ? nullptr : &sampler, store ? &*store : nullptr);
+  const int status = read_records(c, in_fd, out, diag, job.reader(), job);
+  if (status != 0) return status;
+  if (job.bound()) return fail(2);
+  if (job.stopped()) return fail(0);  // the output failed: conclude says so
+  // --times without --clamp writes nothing before every listed time is known to lie within the
+  // keys' times, which a bad key leaves unknown.
+  if (diag.errors() > 0 && !c.keep_going) return fail(1);
+  if (job.keys() < 2) {
+    const std::string where = !c.positional.empty() ? fmt::format("argument {}", c.positional.size())
+                              : !c.input.empty() && c.input != "-" ? c.input : std::string("standard input");
+    diag.error(where, fmt::format("resample needs at least 2 keys, found {}", job.keys()));
+    return fail(1);
+  }
+  const Time& t0 = job.first();
+  const Time& t1 = job.last();
+  if (listed && !c.clamp) {
+    // Checked before anything is written: the samples wait until the end.
+    if (const Sample* s = sampler.outside(t1)) {
+      diag.error("", fmt::format("--times {}: outside the keys' times [{}, {}] (--clamp holds the end keys)",
+                                 time_text(s->time, c.number), time_text(t0, c.number), time_text(t1, c.number)));
+      return fail(2);
+    }
+  }
+  if (stored) {
+    if ((c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt) && job.bound_exceeded(t1))
+      return fail(2);
+    if (c.sampling == Config::Sampling::Count) sampler.set_last(t0, t1);
+    const std::size_t n = store->size();
+    // The keys again, in order, from their numbers as read.
+    double numbers[16];
+    core::Quaternion previous;
+    auto key_at = [&](std::size_t k) {
+      Key key;
+      store->numbers(k, numbers);
+      key.rotation = *core::rotation_from_numbers(c.from, numbers, c.policy);
+      std::copy(numbers, numbers + c.from.size(), key.numbers.begin());
+      key.q = key.rotation.q;
+      if (k > 0) {
+        const double d = core::dot(previous, key.q);
+        if (c.long_way ? d > 0 : d < 0) key.q = -key.q;
+      }
+      previous = key.q;
+      key.time = store->time(k);
+      return key;
+    };
+    if (cubic) {
+      cubic_data.centre = c.method == core::Method::Cubic ? 0 : 0.5;
+      cubic_data.offsets.resize(n);
+      cubic_data.r.resize(n - 1);
+      cubic_data.w.resize(n);
+      core::Quaternion q_before;
+      for (std::size_t k = 0; k < n; ++k) {
+        const Key key = key_at(k);
+        cubic_data.offsets[k] = offset(key.time, t0);
+        if (k > 0) cubic_data.r[k - 1] = core::to_rotation_vector(core::conjugate(q_before) * key.q);
+        q_before = key.q;
+      }
+      core::cubic_rates(cubic_data.r, cubic_data.offsets, cubic_data.w, cubic_data.centre);
+      cubic_data.offsets = {};
+    }
+    bool going = true;
+    for (std::size_t k = 0; k < n && going; ++k) going = sampler.push(key_at(k));
+    if (going) sampler.finish();
+  } else {
+    sampler.finish();
+  }
+  if (listed) sampler.release();
+  emitter.finish();
+  return conclude(out, diag, diag.errors() > 0 ? 1 : 0);
+}
+
+}  // namespace rotconv::cli

@@ -1,0 +1,267 @@
+#include "core/decimal.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+
+namespace rotconv::core {
+
+namespace {
+
+struct Powers {
+  Int128 p[kMaxDigits + 1];
+  constexpr Powers() : p{} {
+    Int128 x = 1;
+    for (int i = 0; i <= kMaxDigits; ++i) {
+      p[i] = x;
+      if (i < kMaxDigits) x *= 10;
+    }
+  }
+};
+constexpr Powers kPowers;
+
+UInt128 magnitude(Int128 v) { return v < 0 ? UInt128(0) - static_cast<UInt128>(v) : static_cast<UInt128>(v); }
+
+UInt128 gcd(UInt128 a, UInt128 b) {
+  while (b != 0) {
+    const UInt128 t = a % b;
+    a = b;
+    b = t;
+  }
+  return a;
+}
+
+// The 256-bit product of two unsigned 128-bit numbers, as (high, low) halves.
+struct U256 {
+  UInt128 hi, lo;
+};
+U256 multiply_wide(UInt128 a, UInt128 b) {
+  const UInt128 mask = (UInt128(1) << 64) - 1;
+  const UInt128 a0 = a & mask, a1 = a >> 64, b0 = b & mask, b1 = b >> 64;
+  const UInt128 p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+  const UInt128 mid = (p00 >> 64) + (p01 & mask) + (p10 & mask);
+  return {p11 + (p01 >> 64) + (p10 >> 64) + (mid >> 64), (p00 & mask) | (mid << 64)};
+}
+int compare_wide(const U256& a, const U256& b) {
+  if (a.hi != b.hi) return a.hi < b.hi ? -1 : 1;
+  if (a.lo != b.lo) return a.lo < b.lo ? -1 : 1;
+  return 0;
+}
+
+bool checked_multiply(Int128 a, Int128 b, Int128& r) { return !__builtin_mul_overflow(a, b, &r); }
+bool checked_add(Int128 a, Int128 b, Int128& r) { return !__builtin_add_overflow(a, b, &r); }
+
+// A result is kept only while both its parts stay below 10^38 in size, so that two of them can
+// always be aligned and compared.
+bool fits(const Rational& r) { return magnitude(r.num) < static_cast<UInt128>(kPowers.p[kMaxDigits]) &&
+                                      static_cast<UInt128>(r.den) < static_cast<UInt128>(kPowers.p[kMaxDigits]); }
+
+std::optional<Rational> kept(const Rational& r) {
+  const Rational c = reduced(r);
+  if (!fits(c)) return std::nullopt;
+  return c;
+}
+
+}  // namespace
+
+Int128 power_of_ten(int n) { return kPowers.p[n]; }
+
+std::optional<Decimal> parse_decimal(std::string_view text) {
+  std::size_t i = 0;
+  const std::size_t n = text.size();
+  bool negative = false;
+  if (i < n && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
+  Int128 mantissa = 0;
+  int digits = 0;       // significant digits in the mantissa (leading zeros not counted)
+  int fraction = 0;     // digits after the point
+  bool any = false;
+  auto digit = [&](char ch) {
+    any = true;
+    if (mantissa == 0 && ch == '0') return true;
+    if (++digits > kMaxDigits) return false;
+    mantissa = mantissa * 10 + (ch - '0');
+    return true;
+  };
+  for (; i < n && text[i] >= '0' && text[i] <= '9'; ++i)
+    if (!digit(text[i])) return std::nullopt;
+  if (i < n && text[i] == '.') {
+    for (++i; i < n && text[i] >= '0' && text[i] <= '9'; ++i) {
+      if (!digit(text[i])) return std::nullopt;
+      ++fraction;
+    }
+  }
+  if (!any) return std::nullopt;
+  long exponent = 0;
+  if (i < n && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    bool eneg = false;
+    if (i < n && (text[i] == '+' || text[i] == '-')) eneg = text[i++] == '-';
+    if (i == n) return std::nullopt;
+    for (; i < n && text[i] >= '0' && text[i] <= '9'; ++i) {
+      exponent = exponent * 10 + (text[i] - '0');
+      if (exponent > 100000) return std::nullopt;
+    }
+    if (eneg) exponent = -exponent;
+  }
+  if (i != n) return std::nullopt;
+  long decimals = fraction - exponent;
+  if (decimals < 0) {  // 1e3: 1000, with no decimals
+    if (-decimals > kMaxDigits) return mantissa == 0 ? std::optional<Decimal>(Decimal{0, 0}) : std::nullopt;
+    Int128 m;
+    if (!checked_multiply(mantissa, kPowers.p[-decimals], m) || m >= kPowers.p[kMaxDigits]) return std::nullopt;
+    mantissa = m;
+    decimals = 0;
+  }
+  if (decimals > kMaxDigits) {
+    if (mantissa != 0) return std::nullopt;
+    decimals = kMaxDigits;
+  }
+  return Decimal{negative ? -mantissa : mantissa, static_cast<int>(decimals)};
+}
+
+Rational to_rational(const Decimal& d) { return {d.mantissa, kPowers.p[d.decimals]}; }
+
+Rational reduced(const Rational& a) {
+  const UInt128 g = gcd(magnitude(a.num), static_cast<UInt128>(a.den));
+  if (g <= 1) return a;
+  return {a.num / static_cast<Int128>(g), a.den / static_cast<Int128>(g)};
+}
+
+Rational absolute(const Rational& a) { return {a.num < 0 ? -a.num : a.num, a.den}; }
+
+int compare(const Rational& a, const Rational& b) {
+  const int sa = (a.num > 0) - (a.num < 0), sb = (b.num > 0) - (b.num < 0);
+  if (sa != sb) return sa < sb ? -1 : 1;
+  if (sa == 0) return 0;
+  const int c = compare_wide(multiply_wide(magnitude(a.num), static_cast<UInt128>(b.den)),
+                             multiply_wide(magnitude(b.num), static_cast<UInt128>(a.den)));
+  return sa > 0 ? c : -c;
+}
+
+std::optional<Rational> add(const Rational& a, const Rational& b) {
+  const Int128 g = static_cast<Int128>(gcd(static_cast<UInt128>(a.den), static_cast<UInt128>(b.den)));
+  const Int128 fa = b.den / g, fb = a.den / g;  // lcm = a.den * fa = b.den * fb
+  Int128 den, x, y, num;
+  if (!checked_multiply(a.den, fa, den) || !checked_multiply(a.num, fa, x) || !checked_multiply(b.num, fb, y) ||
+      !checked_add(x, y, num))
+    return std::nullopt;
+  return kept({num, den});
+}
+
+std::optional<Rational> subtract(const Rational& a, const Rational& b) { return add(a, {-b.num, b.den}); }
+
+std::optional<Rational> multiply(const Rational& a, Int128 k) {
+  const Rational r = reduced(a);
+  const Int128 g = static_cast<Int128>(gcd(magnitude(k), static_cast<UInt128>(r.den)));
+  Int128 num;
+  if (g == 0 || !checked_multiply(r.num, k / g, num)) return std::nullopt;
+  return kept({num, r.den / g});
+}
+
+std::optional<Rational> divide(const Rational& a, Int128 k) {
+  if (k == 0) return std::nullopt;
+  const Rational r = reduced(a);
+  const Int128 g = static_cast<Int128>(gcd(magnitude(r.num), magnitude(k)));
+  Int128 den;
+  const Int128 kk = k / (g == 0 ? 1 : g);
+  if (!checked_multiply(r.den, kk < 0 ? -kk : kk, den)) return std::nullopt;
+  const Int128 num = (g == 0 ? r.num : r.num / g) * (kk < 0 ? -1 : 1);
+  return kept({num, den});
+}
+
+std::optional<Rational> reciprocal(const Rational& a) {
+  if (a.num == 0) return std::nullopt;
+  return kept(a.num < 0 ? Rational{-a.den, -a.num} : Rational{a.den, a.num});
+}
+
+double to_double(const Rational& r) {
+  constexpr Int128 k53 = Int128(1) << 53;
+  const UInt128 m = magnitude(r.num);
+  if (m < static_cast<UInt128>(k53)) {
+    // Exact powers of ten up to 10^22 in a double: one correctly rounded division.
+    for (int d = 0; d <= 22; ++d)
+      if (r.den == kPowers.p[d]) return static_cast<double>(r.num) / static_cast<double>(kPowers.p[d]);
+    if (r.den < k53) return static_cast<double>(r.num) / static_cast<double>(r.den);
+  }
+  if (const auto d = finite_decimals(r); d && *d <= kMaxDigits) {
+    char buf[kFixedBuffer];
+    if (char* end = write_fixed(buf, r, *d)) {
+      double v = 0;
+      std::from_chars(buf, end, v);
+      return v;
+    }
+  }
+  return static_cast<double>(static_cast<long double>(r.num) / static_cast<long double>(r.den));
+}
+
+std::optional<int> finite_decimals(const Rational& r) {
+  Rational c = reduced(r);
+  Int128 den = c.den;
+  int twos = 0, fives = 0;
+  while (den % 2 == 0) {
+    den /= 2;
+    ++twos;
+  }
+  while (den % 5 == 0) {
+    den /= 5;
+    ++fives;
+  }
+  if (den != 1) return std::nullopt;
+  return twos > fives ? twos : fives;
+}
+
+int decimal_exponent(const Rational& r) {
+  const UInt128 m = magnitude(r.num), den = static_cast<UInt128>(r.den);
+  // An estimate from the doubles, then corrected exactly: 10^e <= m / den < 10^(e+1).
+  int e = static_cast<int>(std::floor(std::log10(static_cast<long double>(m)) - std::log10(static_cast<long double>(den))));
+  auto at_least = [&](int x) {  // m / den >= 10^x
+    if (x >= 0) return compare_wide(multiply_wide(m, 1), multiply_wide(den, static_cast<UInt128>(kPowers.p[x < kMaxDigits ? x : kMaxDigits]))) >= 0;
+    const int y = -x < kMaxDigits ? -x : kMaxDigits;
+    return compare_wide(multiply_wide(m, static_cast<UInt128>(kPowers.p[y])), multiply_wide(den, 1)) >= 0;
+  };
+  while (!at_least(e)) --e;
+  while (at_least(e + 1)) ++e;
+  return e;
+}
+
+char* write_fixed(char* p, const Rational& r, int decimals) {
+  const UInt128 m = magnitude(r.num), den = static_cast<UInt128>(r.den);
+  // q = round(m 10^decimals / den), half away from zero.
+  UInt128 scaled;
+  if (__builtin_mul_overflow(m, static_cast<UInt128>(kPowers.p[decimals]), &scaled)) return nullptr;
+  UInt128 q = scaled / den;
+  const UInt128 rest = scaled % den;
+  if (rest >= den - rest) ++q;
+  // The digits, least significant first, then the trailing zeros after the point dropped.
+  char digits[kFixedBuffer];
+  int count = 0;
+  if (q >> 64 == 0) {
+    std::uint64_t v = static_cast<std::uint64_t>(q);
+    do {
+      digits[count++] = static_cast<char>('0' + v % 10);
+      v /= 10;
+    } while (v != 0);
+  } else {
+    do {
+      digits[count++] = static_cast<char>('0' + static_cast<int>(q % 10));
+      q /= 10;
+    } while (q != 0);
+  }
+  while (count < decimals + 1) digits[count++] = '0';  // 0.005: the zeros before the 5
+  int skip = 0;  // trailing zeros after the point, not written
+  while (skip < decimals && digits[skip] == '0') ++skip;
+  bool zero = true;
+  for (int i = skip; i < count; ++i) zero = zero && digits[i] == '0';
+  if (zero) {  // never "-0"
+    *p++ = '0';
+    return p;
+  }
+  if (r.num < 0) *p++ = '-';
+  for (int i = count - 1; i >= skip; --i) {
+    *p++ = digits[i];
+    if (i == decimals && skip < decimals) *p++ = '.';
+  }
+  return p;
+}
+
+}  // namespace rotconv::core
