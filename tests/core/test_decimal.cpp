@@ -1,0 +1,157 @@
+// Exact decimals and sample times: parsing as written, exact comparison and arithmetic, the
+// text of key and grid times (core/sampling.hpp's rule), and the grid itself.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "core/decimal.hpp"
+#include "core/sampling.hpp"
+
+using namespace rotconv::core;
+
+namespace {
+
+Rational dec(const char* text) {
+  const auto d = parse_decimal(text);
+  REQUIRE(d);
+  return to_rational(*d);
+}
+
+std::string fixed(const Rational& r, int decimals) {
+  char buf[kFixedBuffer];
+  char* end = write_fixed(buf, r, decimals);
+  REQUIRE(end);
+  return std::string(buf, end);
+}
+
+// A key time written as read.
+std::string as_read(const char* text) {
+  const auto d = parse_decimal(text);
+  REQUIRE(d);
+  return fixed(to_rational(*d), d->decimals);
+}
+
+std::string sample_text(const Rational& t, int key_decimals, int precision = 15) {
+  char buf[kFixedBuffer];
+  char* end = write_time(buf, t, key_decimals, precision);
+  REQUIRE(end);
+  return std::string(buf, end);
+}
+
+}  // namespace
+
+TEST_SUITE("decimal") {
+  TEST_CASE("parsing keeps the value and the decimals as written") {
+    struct Case {
+      const char* text;
+      long long mantissa;
+      int decimals;
+    } cases[] = {{"1700000000.123456", 1700000000123456, 6}, {"1.5e-3", 15, 4}, {"1e3", 1000, 0}, {"1.50", 150, 2},
+                 {"+1", 1, 0}, {".5", 5, 1}, {"5.", 5, 0}, {"-0.25", -25, 2}, {"1.50e1", 150, 1}, {"-0", 0, 0},
+                 {"0.000", 0, 3}, {"1700000000123456789", 1700000000123456789LL, 0}, {"12E+2", 1200, 0}};
+    for (const auto& c : cases) {
+      CAPTURE(c.text);
+      const auto d = parse_decimal(c.text);
+      REQUIRE(d);
+      CHECK(d->mantissa == c.mantissa);
+      CHECK(d->decimals == c.decimals);
+    }
+    for (const char* bad : {"", "+", "-", ".", "e3", "1e", "1e+", "1x", "0x10", "inf", "1,5", "1e-400", "1e300",
+                            "123456789012345678901234567890123456789"})
+      CHECK_MESSAGE(!parse_decimal(bad), bad);
+    CHECK(parse_decimal("12345678901234567890123456789012345678"));  // 38 digits fit
+    CHECK(parse_decimal("0e999"));                                   // zero fits whatever the exponent
+  }
+
+  TEST_CASE("key times are written as read: fixed, trailing zeros dropped, never -0") {
+    CHECK(as_read("1.50") == "1.5");
+    CHECK(as_read("+1") == "1");
+    CHECK(as_read(".5") == "0.5");
+    CHECK(as_read("1e3") == "1000");
+    CHECK(as_read("1.5e-3") == "0.0015");
+    CHECK(as_read("-0.000") == "0");
+    CHECK(as_read("-2.50") == "-2.5");
+    CHECK(as_read("1700000000.123456") == "1700000000.123456");
+    CHECK(as_read("1700000000123456789") == "1700000000123456789");
+    CHECK(as_read("1e-20") == "0.00000000000000000001");
+  }
+
+  TEST_CASE("exact comparison, even where doubles are equal, and arithmetic") {
+    CHECK(compare(dec("1700000000123456789"), dec("1700000000123456790")) < 0);
+    CHECK(compare(dec("1.50"), dec("1.5")) == 0);
+    CHECK(compare(dec("-1"), dec("0.5")) < 0);
+    CHECK(compare(dec("0.1"), Rational{1, 10}) == 0);
+    // Products beyond 128 bits: 10^37 against a number with 37 decimals.
+    CHECK(compare(dec("10000000000000000000000000000000000000"), dec("1.0000000000000000000000000000000000001")) > 0);
+    CHECK(compare(Rational{1, 3}, Rational{333333333333, 1000000000000}) > 0);
+    const auto d = subtract(dec("1700000000.153456"), dec("1700000000.123456"));
+    REQUIRE(d);
+    CHECK(compare(*d, dec("0.03")) == 0);
+    CHECK(to_double(*d) == 0.03);
+    CHECK(to_double(dec("1700000000123456789")) == 1700000000123456789.0);
+    CHECK(to_double(Rational{1, 3}) == 1.0 / 3);
+    CHECK(finite_decimals(Rational{1, 8}) == 3);
+    CHECK(!finite_decimals(Rational{1, 30}));
+    CHECK(finite_decimals(Rational{3, 30}) == 1);
+    CHECK(decimal_exponent(Rational{1, 30}) == -2);
+    CHECK(decimal_exponent(dec("1700000000.5")) == 9);
+    CHECK(decimal_exponent(dec("0.001")) == -3);
+    CHECK(decimal_exponent(dec("999.999")) == 2);
+    CHECK(!multiply(dec("10000000000000000000000000000000000000"), 100));  // does not fit
+  }
+
+  TEST_CASE("rounding is to nearest, half away from zero") {
+    CHECK(fixed(dec("0.125"), 2) == "0.13");
+    CHECK(fixed(dec("-0.125"), 2) == "-0.13");
+    CHECK(fixed(dec("0.124"), 2) == "0.12");
+    CHECK(fixed(dec("-0.004"), 2) == "0");
+    CHECK(fixed(dec("9.999"), 2) == "10");
+    CHECK(fixed(Rational{2, 3}, 0) == "1");
+  }
+
+  TEST_CASE("sample times: exact where finite, else the larger of the keys' decimals and 15 digits") {
+    CHECK(sample_text(Rational{1, 30}, 0) == "0.0333333333333333");
+    CHECK(sample_text(Rational{31, 30}, 0) == "1.03333333333333");
+    CHECK(sample_text(Rational{1, 3}, 0, 17) == "0.33333333333333333");
+    CHECK(sample_text(Rational{1, 3}, 0, 3) == "0.333");
+    // Epoch seconds with microseconds at 30 per second: six decimals, not 15 digits' five.
+    const auto t = add(dec("1700000000.123456"), Rational{1, 30});
+    REQUIRE(t);
+    CHECK(sample_text(*t, 6) == "1700000000.156789");
+    CHECK(sample_text(*t, 0) == "1700000000.15679");
+    // Nanoseconds at 30 per second: whole nanoseconds.
+    const auto ns = add(dec("1700000000123456789"), Rational{1000000000, 30});
+    REQUIRE(ns);
+    CHECK(sample_text(*ns, 0) == "1700000000156790122");
+    // Finite: exact, whatever the precision.
+    CHECK(sample_text(dec("1700000000.12345"), 6, 3) == "1700000000.12345");
+    CHECK(sample_text(dec("0.00001"), 0) == "0.00001");
+  }
+
+  TEST_CASE("the grid: t0 + k s exactly, never drifting, with its decimals") {
+    const auto grid = TimeGrid::make(dec("1700000000.123456"), *reciprocal(dec("100")));
+    REQUIRE(grid);
+    CHECK(grid->decimals() == 6);
+    const auto t = grid->at(1000000000);  // ten million seconds later
+    REQUIRE(t);
+    CHECK(compare(*t, dec("1710000000.123456")) == 0);
+    CHECK(grid->offset(3) == 0.03);
+    const auto thirty = TimeGrid::make(dec("0"), *reciprocal(dec("30")));
+    REQUIRE(thirty);
+    CHECK(!thirty->decimals());
+    CHECK(compare(*thirty->at(30), dec("1")) == 0);
+    const auto fps = TimeGrid::make(dec("0"), *reciprocal(dec("29.97")));
+    REQUIRE(fps);
+    CHECK(compare(*fps->at(2997), dec("100")) == 0);
+    CHECK(!TimeGrid::make(dec("0"), Rational{0, 1}));
+  }
+
+  TEST_CASE("a grid time within a billionth of a step of a key's time snaps to it, no further") {
+    const Rational step{1, 100};
+    CHECK(snaps(dec("0.03"), dec("0.029999999999999999"), step));
+    CHECK(snaps(dec("4999.99"), dec("4999.9899999999998"), step));
+    CHECK(!snaps(dec("0.03"), dec("0.0300001"), step));
+    // Nanosecond keys 1 ns apart, sampled every half nanosecond: never merged.
+    CHECK(!snaps(dec("1700000000123456789.5"), dec("1700000000123456790"), Rational{1, 2}));
+  }
+}
