@@ -205,9 +205,10 @@ class Sampler {
     ++count_keys_;
     // Segment s needs keys s .. s + lookahead (s - 1 is kept for squad and bezier).
     while (!stopped_ && next_segment_ + lookahead_ < count_keys_) segment(next_segment_++);
-    // The samples at the newest key need no more keys: written now, before any bad key after it.
-    if (count_keys_ >= 2 && next_segment_ + 1 == count_keys_) {
-      const Key& k = at(count_keys_ - 1);
+    // The samples at the key where the next segment starts need no more keys: written now,
+    // before any bad key after it.
+    if (count_keys_ >= 2 && next_segment_ < count_keys_) {
+      const Key& k = at(next_segment_);
       while (!stopped_ && has_sample() && snaps(current(), k.time)) {
         put(current(), k.rotation, &k, k.decimals);
         advance();

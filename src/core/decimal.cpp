@@ -226,12 +226,19 @@ int decimal_exponent(const Rational& r) {
 
 char* write_fixed(char* p, const Rational& r, int decimals) {
   const UInt128 m = magnitude(r.num), den = static_cast<UInt128>(r.den);
-  // q = round(m 10^decimals / den), half away from zero.
-  UInt128 scaled;
-  if (__builtin_mul_overflow(m, static_cast<UInt128>(kPowers.p[decimals]), &scaled)) return nullptr;
-  UInt128 q = scaled / den;
-  const UInt128 rest = scaled % den;
-  if (rest >= den - rest) ++q;
+  // q = round(m 10^decimals / den), half away from zero; exactly m 10^decimals / den when den
+  // divides the power of ten (a decimal written with its own decimals, as key times are).
+  const UInt128 power = static_cast<UInt128>(kPowers.p[decimals]);
+  UInt128 q;
+  if (power % den == 0) {
+    if (__builtin_mul_overflow(m, power / den, &q)) return nullptr;
+  } else {
+    UInt128 scaled;
+    if (__builtin_mul_overflow(m, power, &scaled)) return nullptr;
+    q = scaled / den;
+    const UInt128 rest = scaled % den;
+    if (rest >= den - rest) ++q;
+  }
   // The digits, least significant first, then the trailing zeros after the point dropped.
   char digits[kFixedBuffer];
   int count = 0;
