@@ -5,6 +5,7 @@
 #
 # Usage: tests/bench/run.sh [BUILD_DIR] [LINES]      (defaults: build, 1000000)
 #        RUNS=7 tests/bench/run.sh ...               (runs per timing, default 5)
+#        RESAMPLE_KEYS=500000 tests/bench/run.sh ... (keys for resample_many.sh, default 2000000)
 # The build must include the tests (cmake -DBUILD_TESTING=ON, the default), which builds the
 # floor and the input generator.
 set -euo pipefail
@@ -86,6 +87,12 @@ if [ -x /usr/bin/time ]; then
   echo "peak RSS: convert $((4 * lines)) lines: $(rss "'$rc' -f euler:ZYX -t quat < '$work/euler4.txt'") KiB;" \
        "convert $lines lines: $(rss "'$rc' -f euler:ZYX -t quat < '$work/euler.txt'") KiB;" \
        "resample to 999901 samples: $(rss "'$rc' resample -f quat --fps 10000 --method cubic < '$work/keys10k.txt'") KiB"
+fi
+
+# resample of many keys: streaming (slerp) against keeping them (cubic), time and memory.
+if [ -x /usr/bin/time ]; then
+  echo
+  "$here/resample_many.sh" "$build" "${RESAMPLE_KEYS:-2000000}"
 fi
 
 # The peer: the fastest scipy script we know (numpy loadtxt, Rotation, one big format).
