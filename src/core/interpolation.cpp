@@ -165,7 +165,8 @@ ArcTerms arc_terms(const Vec3& r, double s) {
   e.zero = s == 0;
   if (e.zero) return e;  // J = A = I, n = 0
   e.p = scaled(r, s);
-  const double t = norm(e.p), t2 = t * t;
+  // |p| <= 2 pi: no overflow for the plain formula.
+  const double t = std::sqrt(dot(e.p, e.p)), t2 = t * t;
   if (t < 1e-2) {
     e.j1 = 0.5 - t2 / 24 + t2 * t2 / 720;
     e.j2 = 1.0 / 6 - t2 / 120 + t2 * t2 / 5040;
