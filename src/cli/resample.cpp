@@ -193,6 +193,7 @@ class Sampler {
         if (const auto s = core::divide(*d, c_.steps - 1)) exact_ = core::TimeGrid::make(t0.r, *s);
     if (exact_) step_exact_ = exact_->step();
     last_ = t1;
+    step_ = (t1.approx() - t0.approx()) / static_cast<double>(c_.steps - 1);
   }
 
   // The next key; false to stop (the output failed or the sample limit was reached).
@@ -209,7 +210,7 @@ class Sampler {
     // before any bad key after it.
     if (count_keys_ >= 2 && next_segment_ < count_keys_) {
       const Key& k = at(next_segment_);
-      while (!stopped_ && has_sample() && snaps(current(), k.time)) {
+      while (!stopped_ && has_sample() && snaps(current(), k)) {
         put(current(), k.rotation, &k, k.decimals);
         advance();
       }
@@ -226,7 +227,7 @@ class Sampler {
     while (!stopped_ && has_sample()) {
       const Sample s = current();
       const int cmp = compare(s.time, last.time);
-      if (grid_ && cmp > 0 && !snaps(s, last.time)) break;
+      if (grid_ && cmp > 0 && !snaps(s, last)) break;
       if (cmp > 0 && !grid_ && !c_.clamp) break;  // outside: reported by the caller
       put(s, last.rotation, &last, last.decimals);
       advance();
@@ -308,9 +309,17 @@ class Sampler {
 
   // Whether a grid sample is taken for the key at time t: exactly there, or (grid times) within
   // a kSampleSnapParts-th of a step of it.
-  bool snaps(const Sample& s, const Time& t) const {
+  bool snaps(const Sample& s, const Key& key) const {
+    const Time& t = key.time;
     if (!grid_) return compare(s.time, t) == 0;
-    if (s.time.exact && t.exact && exact_) return core::snaps(s.time.r, t.r, *step_exact_);
+    if (s.time.exact && t.exact && exact_) {
+      // Most samples are far from every key: told by their offsets from t0 (doubles, within
+      // an ulp or two of the exact ones) before the exact test.
+      const double gap = std::fabs(s.offset - key.offset);
+      const double margin = 1e-15 * std::max(std::fabs(s.offset), std::fabs(key.offset));
+      if (gap > 2 * step_ / static_cast<double>(core::kSampleSnapParts) + margin) return false;
+      return core::snaps(s.time.r, t.r, *step_exact_);
+    }
     const double step = count_ >= 0 ? (last_.approx() - t0_.approx()) / static_cast<double>(count_ - 1) : step_;
     const double slack = std::max(step / static_cast<double>(core::kSampleSnapParts),
                                   8e-16 * std::max(std::fabs(t0_.approx()), std::fabs(t.approx())));
@@ -335,8 +344,8 @@ class Sampler {
     const double h = b.offset - a.offset;
     while (!stopped_ && has_sample()) {
       const Sample s = current();
-      if (compare(s.time, b.time) >= 0 || (grid_ && snaps(s, b.time))) break;
-      if (snaps(s, a.time)) {
+      if (compare(s.time, b.time) >= 0 || (grid_ && snaps(s, b))) break;
+      if (snaps(s, a)) {
         put(s, a.rotation, &a, b.decimals);
       } else {
         if (!made) {
@@ -371,7 +380,9 @@ class Sampler {
     std::string text;
     if (grid_ && s.time.exact) {
       char buf[core::kFixedBuffer];
-      char* end = core::write_time(buf, s.time.r, decimals, precision_);
+      // A finite grid's times have at most its decimals: written exactly, with no test.
+      char* end = exact_ && exact_->decimals() ? core::write_fixed(buf, s.time.r, *exact_->decimals())
+                                               : core::write_time(buf, s.time.r, decimals, precision_);
       text = end ? std::string(buf, end) : io::number_string(s.time.approx(), c_.number);
     } else {
       text = time_text(s.time, c_.number);
