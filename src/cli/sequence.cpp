@@ -1,4 +1,4 @@
-// interp and resample.
+// interp (resample is cli/resample.cpp).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,35 +11,26 @@
 
 namespace rotconv::cli {
 
-// interp and resample: read every key, then write the samples as they are computed.
+// interp: read every key, then write the samples as they are computed.
 namespace {
 
 // Collects the keys (for LineLoop and read_positional).
 class KeyJob {
  public:
-  KeyJob(const Config& c, Diagnostics& diag, bool timed) : c_(c), diag_(diag), timed_(timed), reader_(c, diag, timed) {}
+  KeyJob(const Config& c, Diagnostics& diag) : c_(c), diag_(diag), reader_(c, diag, false) {}
 
   RecordReader& reader() { return reader_; }
   std::vector<core::Rotation>& keys() { return keys_; }
   // Each key's numbers as read, to write the key exactly as it came where that fits.
   const std::vector<std::array<double, 16>>& numbers() const { return numbers_; }
-  std::vector<double>& times() { return times_; }
 
   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view) {
     if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
     auto rotation = rotation_of(c_, c_.policy, record_, reader_, where, diag_);
     if (!rotation) return c_.keep_going;
-    if (timed_ && !times_.empty() && !(record_.time > times_.back())) {
-      diag_.error(where.record(), fmt::format("time {} is not after the previous key's ({}, {}): times must increase",
-                                              io::number_string(record_.time, c_.number), io::number_string(times_.back(), c_.number),
-                                              previous_where_));
-      return c_.keep_going;
-    }
     keys_.push_back(*rotation);
-    times_.push_back(record_.time);
     numbers_.emplace_back();
     std::copy(record_.numbers, record_.numbers + c_.from.size(), numbers_.back().begin());
-    previous_where_ = where.record();
     return true;
   }
   int fast(std::string_view, long) { return 0; }
@@ -47,25 +38,20 @@ class KeyJob {
  private:
   const Config& c_;
   Diagnostics& diag_;
-  bool timed_;
   RecordReader reader_;
   Record record_;
   std::vector<core::Rotation> keys_;
-  std::vector<double> times_;
   std::vector<std::array<double, 16>> numbers_;
-  std::string previous_where_;
 };
 
 }  // namespace
 
 int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   if (c.command == Command::Resample) return run_resample(c, in_fd, out, diag);
-  const bool timed = false;
-  KeyJob job(c, diag, timed);
+  KeyJob job(c, diag);
   // Made before the keys are read (it writes nothing until a sample or finish()), so that bad
   // keys still leave a well-formed output: a CSV header, or [] for json.
-  Emitter emitter(c, out, diag, c.to.empty() ? std::vector<core::Form>{c.from} : c.to,
-                  timed ? io::IndexKind::T : io::IndexKind::U);
+  Emitter emitter(c, out, diag, c.to.empty() ? std::vector<core::Form>{c.from} : c.to, io::IndexKind::U);
   emitter.set_field_names({});
   auto fail = [&] {
     emitter.finish();
@@ -73,38 +59,24 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   };
   const int status = read_records(c, in_fd, out, diag, job.reader(), job);
   std::vector<core::Rotation>& keys = job.keys();
-  std::vector<double>& times = job.times();
   if (status != 0) return status;
-  const char* command = timed ? "resample" : "interp";
   if (diag.errors() > 0 && !c.keep_going) return fail();
   if (keys.size() < 2) {
     const std::string where = !c.positional.empty() ? fmt::format("argument {}", c.positional.size())
                               : !c.input.empty() && c.input != "-" ? c.input : std::string("standard input");
-    diag.error(where, fmt::format("{} needs at least 2 keys, found {}", command, keys.size()));
+    diag.error(where, fmt::format("interp needs at least 2 keys, found {}", keys.size()));
     return fail();
   }
-  if (!timed)
-    for (std::size_t i = 0; i < keys.size(); ++i) times[i] = static_cast<double>(i) / static_cast<double>(keys.size() - 1);
-
-  // The sample times, checked before anything is written.
+  // The keys at u = 0, 1/(K-1), ..., 1.
+  std::vector<double> times(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) times[i] = static_cast<double>(i) / static_cast<double>(keys.size() - 1);
   const double t0 = times.front(), t1 = times.back();
-  if (c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt) {
-    const double step = c.sampling == Config::Sampling::Fps ? 1 / c.step : c.step;
-    constexpr double kMostSamples = 1e12;
-    if ((t1 - t0) / step + 1 > kMostSamples) {
-      diag.error("", fmt::format("{} {}: about {} samples over the keys' times [{}, {}], more than the 1e12 rotconv writes",
-                                 c.sampling == Config::Sampling::Fps ? "--fps" : "--dt", io::number_string(c.step, c.number),
-                                 io::number_string((t1 - t0) / step + 1, io::NumberFormat{3, false}),
-                                 io::number_string(t0, c.number), io::number_string(t1, c.number)));
-      return 2;
-    }
-  }
   std::vector<double> listed;
-  if (c.sampling == Config::Sampling::At || c.sampling == Config::Sampling::Times) {
+  if (c.sampling == Config::Sampling::At) {
     for (double t : c.at) {
       if ((t < t0 || t > t1) && !c.clamp) {
-        diag.error("", fmt::format("{} {}: outside the keys' times [{}, {}] (--clamp holds the end keys)",
-                                   timed ? "--times" : "--at", io::number_string(t, c.number), io::number_string(t0, c.number),
+        diag.error("", fmt::format("--at {}: outside the keys' times [{}, {}] (--clamp holds the end keys)",
+                                   io::number_string(t, c.number), io::number_string(t0, c.number),
                                    io::number_string(t1, c.number)));
         return 2;
       }
@@ -117,8 +89,8 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   for (const auto& k : keys) qs.push_back(k.q);
   const core::Interpolator interpolator(std::move(qs), times, c.method, c.long_way);
 
-  // A generated time within rounding of a key's time is that key's time (t0 + k dt may miss it
-  // by an ulp), so the key itself is written there.
+  // A generated u within rounding of a key's u is that key's (k / (N - 1) may miss it by an
+  // ulp), so the key itself is written there.
   auto snap = [&](double t, double slack) {
     const auto it = std::lower_bound(times.begin(), times.end(), t - slack);
     return it != times.end() && std::fabs(*it - t) <= slack ? *it : t;
@@ -144,41 +116,18 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     }
     ++sample;
     if (emitter.emit(rotation, {}, t, {}, key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data() : nullptr))
-      emitter.warn(fmt::format("sample {} ({} {})", sample, timed ? "t" : "u", io::number_string(t, c.number)));
+      emitter.warn(fmt::format("sample {} (u {})", sample, io::number_string(t, c.number)));
     return !out.failed();
   };
-  switch (c.sampling) {
-    case Config::Sampling::At:
-    case Config::Sampling::Times:
-      for (double t : listed)
-        if (!write(t)) break;
-      break;
-    case Config::Sampling::Steps:
-    case Config::Sampling::Count:
-      for (long k = 0; k < c.steps; ++k) {
-        const double step = (t1 - t0) / static_cast<double>(c.steps - 1);
-        const double t = k == c.steps - 1 ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(c.steps - 1);
-        if (!write(snap(t, 1e-9 * step))) break;
-      }
-      break;
-    case Config::Sampling::Fps:
-    case Config::Sampling::Dt: {
-      // t0 + k/F (or t0 + k dt), computed afresh each time so that no error accumulates; a
-      // sample within rounding of the last key is the last key.
-      // The slack: a billionth of a step, and at least the rounding of t0 + k dt itself.
-      const double step = c.sampling == Config::Sampling::Fps ? 1 / c.step : c.step;
-      const double slack = std::max(1e-9 * step, 8e-16 * std::max(std::fabs(t0), std::fabs(t1)));
-      for (long k = 0;; ++k) {
-        const double kd = static_cast<double>(k);
-        double t = c.sampling == Config::Sampling::Fps ? t0 + kd / c.step : t0 + kd * c.step;
-        if (t > t1 + slack) break;
-        t = snap(t, slack);
-        if (!write(t)) break;
-        if (t == t1) break;
-      }
-      break;
+  if (c.sampling == Config::Sampling::At) {
+    for (double t : listed)
+      if (!write(t)) break;
+  } else if (c.sampling == Config::Sampling::Steps) {
+    for (long k = 0; k < c.steps; ++k) {
+      const double step = (t1 - t0) / static_cast<double>(c.steps - 1);
+      const double t = k == c.steps - 1 ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(c.steps - 1);
+      if (!write(snap(t, 1e-9 * step))) break;
     }
-    case Config::Sampling::None: break;
   }
   emitter.finish();
   return conclude(out, diag, 0);
