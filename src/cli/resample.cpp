@@ -176,7 +176,9 @@ class Sampler {
     if (!grid_) {
       for (std::size_t i = 0; i < c.at.size(); ++i) {
         Sample s;
-        s.time = time_from_text(c.at_text[i], c.at[i]);
+        // A Config made without the texts (not from the command line) has doubles only.
+        if (i < c.at_text.size()) s.time = time_from_text(c.at_text[i], c.at[i]);
+        else s.time.value = c.at[i];
         s.order = i;
         listed_.push_back(s);
       }

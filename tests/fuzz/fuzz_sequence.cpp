@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "core/form.hpp"
 #include "fuzz_support.hpp"
 
@@ -37,6 +39,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     c.step = c.sampling == cli::Config::Sampling::Dt ? 1 / value : value;
     c.steps = 2 + data[3] % 50;
     c.at = {-1, 0, 0.5, 1e6, 3};
+    c.at_text = {"-1", "0", "0.5", "1e6", "3"};
+    if (data[3] & 0x80) c.step_text = fmt::format("{}", c.step);  // the exact grid (else doubles)
   }
   fuzz::run(c, data + 4, size - 4);
   return 0;
