@@ -14,13 +14,16 @@ for f in "$rc" "$gen" /usr/bin/time; do [ -x "$f" ] || { echo "missing $f" >&2; 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$gen" quat "$keys" timed > "$work/keys.txt"
+# bytes/key: the peak above that of the streaming run (which holds no keys), per key.
 printf '%-44s %9s %12s %10s\n' "resample of $keys keys" "seconds" "peak KiB" "bytes/key"
 for fps in 100 1000; do
+  base=0
   for method in slerp cubic; do
     /usr/bin/time -o "$work/time" -f '%e %M' "$rc" resample -f quat --fps "$fps" --method "$method" \
       < "$work/keys.txt" > /dev/null
     read -r seconds kib < "$work/time"
-    awk -v n="--fps $fps --method $method" -v s="$seconds" -v k="$kib" -v c="$keys" \
-      'BEGIN {printf "%-44s %9.2f %12d %10.1f\n", n, s, k, k * 1024 / c}'
+    [ "$method" = slerp ] && base=$kib
+    awk -v n="--fps $fps --method $method" -v s="$seconds" -v k="$kib" -v b="$base" -v c="$keys" \
+      'BEGIN {printf "%-44s %9.2f %12d %10.1f\n", n, s, k, (k - b) * 1024 / c}'
   done
 done
