@@ -175,12 +175,12 @@ ArcTerms arc_terms(const Vec3& r, double s) {
     e.n2 = -1.0 / 60 + t2 / 1260 - t2 * t2 / 60480;
     e.n3 = 1.0 / 6 - t2 / 120 + t2 * t2 / 5040;
   } else {
-    const double sn = std::sin(t), c = std::cos(t);
-    e.j1 = (1 - c) / t2;
-    e.j2 = (t - sn) / (t2 * t);
-    e.a = (1 - 0.5 * t / std::tan(0.5 * t)) / t2;
-    e.n1 = (-t * sn - 2 * (c - 1)) / (t2 * t2);
-    e.n2 = (-2 * t + 3 * sn - t * c) / (t2 * t2 * t);
+    const double sn = std::sin(t), c = std::cos(t), i2 = 1 / t2, i3 = i2 / t;
+    e.j1 = (1 - c) * i2;
+    e.j2 = (t - sn) * i3;
+    e.a = (1 - 0.5 * t / std::tan(0.5 * t)) * i2;
+    e.n1 = (-t * sn - 2 * (c - 1)) * (i2 * i2);
+    e.n2 = (-2 * t + 3 * sn - t * c) * (i2 * i3);
     e.n3 = e.j2;
   }
   return e;
