@@ -33,15 +33,14 @@ inline constexpr double kPolarConvergence = 1e-15;
 inline constexpr int kPolarMaxIterations = 100;
 
 // The cubic spline's key rates solve a linear system whose right side holds a small non-linear
-// term of the rates themselves; Gauss-Seidel sweeps converge linearly (by about half a digit
-// a sweep for random keys a right angle apart, faster for smooth motion), well inside this many
-// sweeps for any keys less than half a turn apart, and stop when no rate changes by more than
-// kCubicConvergence (relative), the rounding level of one sweep. Long sequences of large
-// rotations do not get there: their sums' rounding keeps the changes near 1e-14. So a sweep
-// that brings no new smallest change, kCubicStaleSweeps times in a row once the change is
-// below kCubicNoise, ends the iteration too: the rates are then at their rounding noise.
+// term of the rates themselves; Gauss-Seidel sweeps converge linearly (about half a digit a
+// sweep for random keys a right angle apart, faster for smooth motion), well inside this many
+// sweeps for any keys less than half a turn apart. They stop when a sweep changes no rate at
+// all, which small and smooth key sets reach. Long sequences of large rotations do not: the
+// rounding of their sums keeps the changes near 1e-14. So once the largest change (relative)
+// is below kCubicNoise, kCubicStaleSweeps sweeps in a row that bring no new smallest change end
+// the iteration too: the rates are then at their rounding noise.
 inline constexpr int kCubicMaxIterations = 200;
-inline constexpr double kCubicConvergence = 1e-15;
 inline constexpr double kCubicNoise = 1e-12;
 inline constexpr int kCubicStaleSweeps = 2;
 
