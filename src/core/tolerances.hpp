@@ -33,8 +33,8 @@ inline constexpr double kPolarConvergence = 1e-15;
 inline constexpr int kPolarMaxIterations = 100;
 
 // The cubic spline's key rates solve a linear system whose right side holds a small non-linear
-// term of the rates themselves; Gauss-Seidel sweeps converge linearly (about half a digit a
-// sweep for random keys a right angle apart, faster for smooth motion), well inside this many
+// term of the rates themselves; Gauss-Seidel sweeps converge linearly (the change about halves
+// each sweep for random keys a right angle apart, faster for smooth motion), well inside this many
 // sweeps for any keys less than half a turn apart. They stop when a sweep changes no rate at
 // all, which small and smooth key sets reach. Long sequences of large rotations do not: the
 // rounding of their sums keeps the changes near 1e-14. So once the largest change (relative)
