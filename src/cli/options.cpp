@@ -187,12 +187,15 @@ std::vector<std::string_view> list_items(std::string_view text) {
   }
 }
 
-std::optional<std::string> number_list(const char* name, const std::string& text, std::vector<double>& out) {
+// The numbers of a list option (and, given `texts`, each item as written).
+std::optional<std::string> number_list(const char* name, const std::string& text, std::vector<double>& out,
+                                       std::vector<std::string>* texts = nullptr) {
   for (const std::string_view item : list_items(text)) {
     double v;
     const io::NumberError e = io::parse_number(item, v);
     if (e != io::NumberError::None) return fmt::format("{} {}: {}", name, quote_value(text), io::describe(e, item));
     out.push_back(v);
+    if (texts) texts->emplace_back(item);
   }
   return std::nullopt;
 }
@@ -300,10 +303,12 @@ std::optional<std::string> build(const Raw& raw, Config& c) {
   }
   if (!raw.fps.empty()) {
     c.sampling = Config::Sampling::Fps;
+    c.step_text = raw.fps;
     return positive("--fps", raw.fps, c.step);
   }
   if (!raw.dt.empty()) {
     c.sampling = Config::Sampling::Dt;
+    c.step_text = raw.dt;
     return positive("--dt", raw.dt, c.step);
   }
   if (!raw.at.empty()) {
@@ -314,7 +319,7 @@ std::optional<std::string> build(const Raw& raw, Config& c) {
     return std::nullopt;
   }
   c.sampling = Config::Sampling::Times;
-  return number_list("--times", raw.times, c.at);
+  return number_list("--times", raw.times, c.at, &c.at_text);
 }
 
 }  // namespace

@@ -37,10 +37,23 @@ inline constexpr int kPolarMaxIterations = 100;
 inline constexpr double kPolarScalingOff = 1e-3;
 
 // The cubic spline's key rates solve a linear system whose right side holds a small non-linear
-// term of the rates themselves; a fixed-point iteration converges linearly, well inside this
-// many steps for any keys less than half a turn apart, and stops when no rate changes by more
-// than this (relative), which is the rounding level of the solve.
-inline constexpr int kCubicMaxIterations = 100;
-inline constexpr double kCubicConvergence = 1e-15;
+// term of the rates themselves; Gauss-Seidel sweeps converge linearly (the change about halves
+// each sweep for random keys a right angle apart, faster for smooth motion), well inside this many
+// sweeps for any keys less than half a turn apart. They stop when a sweep changes no rate at
+// all, which small and smooth key sets reach. Long sequences of large rotations do not: the
+// rounding of their sums keeps the changes near 1e-14. So once the largest change (relative)
+// is below kCubicNoise, kCubicStaleSweeps sweeps in a row that bring no new smallest change end
+// the iteration too: the rates are then at their rounding noise.
+inline constexpr int kCubicMaxIterations = 200;
+inline constexpr double kCubicNoise = 1e-12;
+inline constexpr int kCubicStaleSweeps = 2;
+
+// resample: a sample time of the --fps/--dt/--count grid within a billionth of a step of a
+// key's time is that key (the key is written, as read). The grid itself is exact; this absorbs
+// key times printed from doubles with 17 digits (0.029999999999999999 for 0.03, as many
+// loggers write them), which the grid would otherwise miss by 1e-18, and the last key with
+// it. Taking the key for a sample a billionth of a step away changes the rotation by a
+// billionth of the motion over a step: below the 15 digits written.
+inline constexpr long kSampleSnapParts = 1'000'000'000;
 
 }  // namespace rotconv::core
