@@ -41,12 +41,14 @@ target_link_libraries(rotconv_io PUBLIC rotconv_core)
 
 # Everything but main(), so that tests can link the pipeline too.
 add_library(rotconv_cli STATIC
+  src/cli/option_groups.cpp
   src/cli/options.cpp
+  src/cli/commands.cpp
   src/cli/diagnostics.cpp
   src/cli/records.cpp
   src/cli/emitter.cpp
   src/cli/convert.cpp
-  src/cli/sequence.cpp
+  src/cli/interp.cpp
   src/cli/resample.cpp
   src/cli/pipeline.cpp
 )

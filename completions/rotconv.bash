@@ -147,7 +147,7 @@ _rotconv()
             interp) options+=" $_rotconv_interp_options" ;;
             resample) options+=" $_rotconv_resample_options" ;;
         esac
-        ((cword == 1)) && options+=" --version --list-forms"
+        ((cword == 1)) && options+=" --version --list-forms --list-commands"
         mapfile -t COMPREPLY < <(compgen -W "$options" -- "$cur")
     fi
 }

@@ -67,6 +67,7 @@ complete -c rotconv -n __rotconv_at_start -a interp -d 'Interpolate between keys
 complete -c rotconv -n __rotconv_at_start -a resample -d 'Resample timed keys (time, then rotation) at new times'
 complete -c rotconv -n __rotconv_at_start -l version -d 'Print the version and exit'
 complete -c rotconv -n __rotconv_at_start -l list-forms -d 'Print every form spelling and exit'
+complete -c rotconv -n __rotconv_at_start -l list-commands -d 'Print every command name and exit'
 
 # Options of every command.
 complete -c rotconv -s f -l from -x -a '(__rotconv_forms)' -d 'Form of the input (required)'

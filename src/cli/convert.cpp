@@ -16,7 +16,7 @@
 #include <optional>
 #include <thread>
 
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
 #include "cli/emitter.hpp"
 #include "cli/records.hpp"
 #include "io/number.hpp"
@@ -358,6 +358,9 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
 
 }  // namespace
 
+namespace {
+
+// convert: each record in, its forms out, streaming (or in parallel chunks with --threads).
 int run_convert(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   ConvertJob job(c, out, diag, RecordReader(c, diag, false));
   int status = 0;
@@ -379,5 +382,34 @@ int run_convert(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
   job.finish();
   return conclude(out, diag, 0);
 }
+
+void add_convert_options(CLI::App* app, Options& raw) {
+  add_common(app, raw, false);
+  option(app, "-j,--threads", raw.threads,
+         "Convert a regular file's records on N threads, 1 to 64 (0: one per core); the output is the same", "N");
+}
+
+std::optional<std::string> configure_convert(const Options& raw, Config& c) {
+  if (!raw.threads.empty()) {
+    long n = 1;
+    if (auto err = whole("--threads", raw.threads, 0, 64, n)) return err;
+    c.threads = static_cast<int>(n);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+const CommandSpec kConvertCommand = {
+    "convert",
+    Command::Convert,
+    "convert each record (the default command)",
+    "Convert each record from one form to others",
+    "[convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
+    "Usage: rotconv [convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
+    add_convert_options,
+    configure_convert,
+    run_convert,
+};
 
 }  // namespace rotconv::cli

@@ -3,51 +3,50 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
 #include <optional>
 
-#include "cli/diagnostics.hpp"
+#include "cli/command.hpp"
 #include "core/form.hpp"
-#include "core/tolerances.hpp"
-#include "io/number.hpp"
 
 namespace rotconv::cli {
 
 namespace {
 
-const char* const kTopHelp =
-    "rotconv: convert 3D rotations between forms, and interpolate between them\n"
-    "\n"
-    "Usage:\n"
-    "  rotconv [convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]\n"
-    "  rotconv interp    -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M] [NUMBER...]\n"
-    "  rotconv resample  -f FORM [-t FORM[,FORM...]] (--fps F | --dt S | --count N | --times T[,T...])\n"
-    "                    [--method M] [NUMBER...]\n"
-    "  rotconv --help | --version | --list-forms\n"
-    "\n"
-    "Commands:\n"
-    "  convert   convert each record (the default command)\n"
-    "  interp    interpolate between keys spaced evenly over u = 0..1\n"
-    "  resample  resample timed keys (time, then rotation) at new times\n"
-    "\n"
-    "Forms: quat (w x y z), quat:xyzw, euler:SEQ (SEQ of x y z; upper case intrinsic, lower case\n"
-    "extrinsic; e.g. euler:ZYX), rpy, ypr, axisangle, rotvec, matrix, matrix:col, matrix4,\n"
-    "matrix4:col ('rotconv --list-forms' lists every spelling). Angles are in degrees unless\n"
-    "--units rad.\n"
-    "\n"
-    "Records come from the NUMBERs, or else one per line from -i FILE or standard input.\n"
-    "\n"
-    "Examples:\n"
-    "  rotconv -f euler:ZYX -t quat 90 0 0\n"
-    "  rotconv -f quat:xyzw -t rpy --format csv < poses.txt\n"
-    "  rotconv resample -f euler:ZYX --fps 30 --method squad < keys.csv\n"
-    "\n"
-    "Run 'rotconv COMMAND --help' for its options; 'man rotconv' has everything else.\n";
+// The top-level help: the usage lines and the command list come from the registry.
+std::string top_help() {
+  std::string text =
+      "rotconv: convert 3D rotations between forms, and interpolate between them\n"
+      "\n"
+      "Usage:\n";
+  for (const CommandSpec* c : commands()) text += fmt::format("  rotconv {}\n", c->usage);
+  text +=
+      "  rotconv --help | --version | --list-forms | --list-commands\n"
+      "\n"
+      "Commands:\n";
+  for (const CommandSpec* c : commands()) text += fmt::format("  {:<10}{}\n", c->name, c->summary);
+  text +=
+      "\n"
+      "Forms: quat (w x y z), quat:xyzw, euler:SEQ (SEQ of x y z; upper case intrinsic, lower case\n"
+      "extrinsic; e.g. euler:ZYX), rpy, ypr, axisangle, rotvec, matrix, matrix:col, matrix4,\n"
+      "matrix4:col ('rotconv --list-forms' lists every spelling). Angles are in degrees unless\n"
+      "--units rad.\n"
+      "\n"
+      "Records come from the NUMBERs, or else one per line from -i FILE or standard input.\n"
+      "\n"
+      "Examples:\n"
+      "  rotconv -f euler:ZYX -t quat 90 0 0\n"
+      "  rotconv -f quat:xyzw -t rpy --format csv < poses.txt\n"
+      "  rotconv resample -f euler:ZYX --fps 30 --method squad < keys.csv\n"
+      "\n"
+      "Run 'rotconv COMMAND --help' for its options; 'man rotconv' has everything else.\n";
+  return text;
+}
 
-const char* const kFooter = "\nForms, formats, conventions and examples: man rotconv";
-
-bool is_subcommand(std::string_view s) { return s == "convert" || s == "interp" || s == "resample"; }
+std::string command_names() {
+  std::string names;
+  for (const CommandSpec* c : commands()) names += (names.empty() ? "" : ", ") + std::string(c->name);
+  return names;
+}
 
 // Whether an argument is meant as numbers rather than a word: it starts like a number or an
 // array ("-90", ".5", "+1", "[1,0]").
@@ -58,269 +57,6 @@ bool looks_numeric(std::string_view s) {
   return i < s.size() && ((s[i] >= '0' && s[i] <= '9') || s[i] == '.');
 }
 
-std::optional<core::AngleUnit> parse_unit(const std::string& s) {
-  if (s == "deg" || s == "degrees") return core::AngleUnit::Degrees;
-  if (s == "rad" || s == "radians") return core::AngleUnit::Radians;
-  return std::nullopt;
-}
-
-// Option values as written; numbers are parsed by rotconv's own number parser, so their
-// messages and spellings are those of the data.
-struct Raw {
-  std::string from, to, input, cols, time_col, delimiter, format, units, in_units, out_units;
-  std::string precision, tolerance, threads;
-  bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
-  bool keep_going = false, strict = false, orthonormalize = false;
-  // interp and resample
-  std::string method, at, times, steps, count, fps, dt;
-  bool long_way = false, clamp = false;
-};
-
-CLI::Option* option(CLI::App* app, const char* names, std::string& value, const char* help, const char* type) {
-  return app->add_option(names, value, help)->type_name(type)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-}
-
-void add_common(CLI::App* app, Raw& raw, bool sequence) {
-  app->set_help_flag("-h,--help", "Print this help and exit");
-  option(app, "-f,--from", raw.from,
-         "Form of the input (required): quat, quat:xyzw, euler:SEQ, rpy, ypr, axisangle, rotvec, matrix, "
-         "matrix:col, matrix4, matrix4:col",
-         "FORM");
-  option(app, "-t,--to", raw.to,
-         sequence ? "Forms to write, comma-separated (default: the input's form)"
-                  : "Forms to write, comma-separated, in that order (default: every form, pretty)",
-         "FORM[,FORM...]");
-  option(app, "-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given",
-         "FILE");
-  option(app, "--cols", raw.cols,
-         sequence ? "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; no other field "
-                    "passes through"
-                  : "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; other fields pass "
-                    "through",
-         "LIST");
-  option(app, "--delimiter", raw.delimiter,
-         "What separates the fields of input lines: auto (default: the first line's comma or semicolon "
-         "alone, else any), comma, semicolon, tab, space, any (white space, commas and semicolons)",
-         "D");
-  option(app, "--format", raw.format, "Output format: text, pretty, csv, json, jsonl", "FMT");
-  app->add_flag("--no-header", raw.no_header, "Omit the CSV header row");
-  option(app, "--units", raw.units, "Angle unit of input and output: deg (default) or rad (or degrees, radians)",
-         "UNIT");
-  option(app, "--in-units", raw.in_units, "Angle unit of the input alone", "UNIT");
-  option(app, "--out-units", raw.out_units, "Angle unit of the output alone", "UNIT");
-  option(app, "--precision", raw.precision, "Significant digits of output numbers, 1 to 17 (default 15)", "N");
-  app->add_flag("--lossless", raw.lossless, "Write the shortest text that reads back to the same double");
-  if (sequence) {
-    app->add_flag("--unwrap", raw.unwrap, "Continuous Euler angles and quaternion signs (the default here)");
-    app->add_flag("--no-unwrap", raw.no_unwrap, "Canonical Euler angles and quaternion signs instead");
-  } else {
-    app->add_flag("--unwrap", raw.unwrap,
-                  "Make each record's Euler angles (and quaternion sign) the equivalent nearest the previous record's");
-    app->add_flag("--no-unwrap", raw.no_unwrap, "Canonical angles and signs (the default)");
-  }
-  app->add_flag("-q,--quiet", raw.quiet, "Do not warn (gimbal lock, a header with no record after it)");
-  app->add_flag("--keep-going", raw.keep_going, "Report each bad record, skip it and go on (exit status 1 at the end)");
-  app->add_flag("--strict", raw.strict, "A quaternion (or axis) whose norm is not 1 within the tolerance is an error");
-  option(app, "--tolerance", raw.tolerance,
-         "Largest |R^T R - I| of an input matrix, and |norm - 1| under --strict (default 1e-6)", "X");
-  app->add_flag("--orthonormalize", raw.orthonormalize,
-                "Replace each input matrix by the nearest rotation instead of rejecting it");
-  if (!sequence)
-    option(app, "-j,--threads", raw.threads,
-           "Convert a regular file's records on N threads, 1 to 64 (0: one per core); the output is the same", "N");
-  app->footer(kFooter);
-}
-
-void add_sequence(CLI::App* app, Raw& raw, bool timed) {
-  option(app, "--method", raw.method, "Interpolation: slerp (default), nlerp, squad, bezier, cubic, cubic:symmetric",
-         "M");
-  app->add_flag("--long-way", raw.long_way, "Go the long way round between keys (q or -q, whichever is farther)");
-  if (!timed) {
-    option(app, "--steps", raw.steps, "Write N samples evenly over u = 0..1, both ends included (N >= 2)", "N");
-    option(app, "--at", raw.at, "Write samples at these u values in [0, 1], comma-separated", "U[,U...]");
-  } else {
-    option(app, "--fps", raw.fps, "Samples at t0, t0 + 1/F, ... up to the last key", "F");
-    option(app, "--dt", raw.dt, "Samples at t0, t0 + S, ... up to the last key", "S");
-    option(app, "--count", raw.count, "N samples evenly from the first key to the last, both included (N >= 2)", "N");
-    option(app, "--times", raw.times, "Samples at these times, comma-separated", "T[,T...]");
-    app->add_flag("--clamp", raw.clamp, "Times outside the keys' span take the end keys instead of being an error");
-    option(app, "--time-col", raw.time_col, "The field holding the time: a 1-based number or a header name "
-                                            "(default: the first)",
-           "N|NAME");
-  }
-}
-
-// The largest --steps or --count: far more samples than anyone waits for, well inside a long.
-constexpr long kMost = 1'000'000'000'000L;
-
-// A number option: positive (and finite), or a whole number in a range.
-std::optional<std::string> positive(const char* name, const std::string& text, double& v) {
-  const io::NumberError e = io::parse_number(text, v);
-  if (e != io::NumberError::None) return fmt::format("{} {}: {}", name, text, io::describe(e, text));
-  if (!(v > 0)) return fmt::format("{} {}: expected a positive number", name, text);
-  return std::nullopt;
-}
-
-std::optional<std::string> whole(const char* name, const std::string& text, long lo, long hi, long& n) {
-  double v;
-  const io::NumberError e = io::parse_number(text, v);
-  if (e != io::NumberError::None || v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
-    if (hi == kMost) return fmt::format("{} {}: expected a whole number, at least {}", name, text, lo);
-    return fmt::format("{} {}: expected a whole number from {} to {}", name, text, lo, hi);
-  }
-  n = static_cast<long>(v);
-  return std::nullopt;
-}
-
-// The comma-separated items of an option's value, each without the white space around it
-// ("--at '0.1, 0.2'", "-t 'quat, rpy'").
-std::vector<std::string_view> list_items(std::string_view text) {
-  std::vector<std::string_view> items;
-  for (;;) {
-    const std::size_t comma = text.find(',');
-    std::string_view item = text.substr(0, comma);
-    while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
-    while (!item.empty() && (item.back() == ' ' || item.back() == '\t')) item.remove_suffix(1);
-    items.push_back(item);
-    if (comma == std::string_view::npos) return items;
-    text.remove_prefix(comma + 1);
-  }
-}
-
-// The numbers of a list option (and, given `texts`, each item as written).
-std::optional<std::string> number_list(const char* name, const std::string& text, std::vector<double>& out,
-                                       std::vector<std::string>* texts = nullptr) {
-  for (const std::string_view item : list_items(text)) {
-    double v;
-    const io::NumberError e = io::parse_number(item, v);
-    if (e != io::NumberError::None) return fmt::format("{} {}: {}", name, quote_value(text), io::describe(e, item));
-    out.push_back(v);
-    if (texts) texts->emplace_back(item);
-  }
-  return std::nullopt;
-}
-
-std::optional<std::string> build(const Raw& raw, Config& c) {
-  const bool sequence = c.command != Command::Convert;
-  if (raw.from.empty()) return "-f/--from is missing: name the input's form, e.g. -f quat or -f euler:ZYX";
-  auto from = core::parse_form(raw.from);
-  if (!from) return "-f " + raw.from + ": " + from.error().message;
-  c.from = *from;
-  if (!raw.to.empty()) {
-    for (const std::string_view name : list_items(raw.to)) {
-      if (name.empty()) return "-t " + quote_value(raw.to) + ": an empty form name";
-      auto f = core::parse_form(name);
-      if (!f) return "-t " + quote_value(raw.to) + ": " + f.error().message;
-      c.to.push_back(*f);
-    }
-  }
-  const std::string& f = raw.format;
-  if (f.empty()) {
-    c.format = (c.to.empty() && !sequence) ? io::Format::Pretty : io::Format::Text;
-  } else if (f == "text" || f == "pretty" || f == "csv" || f == "json" || f == "jsonl") {
-    c.format = f == "text" ? io::Format::Text : f == "pretty" ? io::Format::Pretty : f == "csv" ? io::Format::Csv
-             : f == "json" ? io::Format::Json : io::Format::Jsonl;
-  } else {
-    return "--format " + f + ": expected text, pretty, csv, json or jsonl";
-  }
-  core::AngleUnit in = core::AngleUnit::Degrees, out = core::AngleUnit::Degrees;
-  struct UnitOption {
-    const char* name;
-    const std::string* value;
-    core::AngleUnit* in;
-    core::AngleUnit* out;
-  } units[] = {{"--units", &raw.units, &in, &out}, {"--in-units", &raw.in_units, &in, nullptr},
-               {"--out-units", &raw.out_units, nullptr, &out}};
-  for (const auto& u : units) {
-    if (u.value->empty()) continue;
-    const auto unit = parse_unit(*u.value);
-    if (!unit) return std::string(u.name) + " " + *u.value + ": expected deg or rad";
-    if (u.in) *u.in = *unit;
-    if (u.out) *u.out = *unit;
-  }
-  c.policy.unit = in;
-  c.out_unit = out;
-  c.policy.strict = raw.strict;
-  c.policy.orthonormalize = raw.orthonormalize;
-  if (!raw.tolerance.empty())
-    if (auto err = positive("--tolerance", raw.tolerance, c.policy.tolerance)) return err;
-  if (!raw.precision.empty()) {
-    long p = 15;
-    if (auto err = whole("--precision", raw.precision, 1, 17, p)) return err;
-    c.number.precision = static_cast<int>(p);
-  }
-  c.number.lossless = raw.lossless;
-  if (!raw.threads.empty()) {
-    long n = 1;
-    if (auto err = whole("--threads", raw.threads, 0, 64, n)) return err;
-    c.threads = static_cast<int>(n);
-  }
-  c.csv_header = !raw.no_header;
-  if (raw.unwrap && raw.no_unwrap) return "--unwrap and --no-unwrap contradict each other";
-  c.unwrap = sequence ? !raw.no_unwrap : raw.unwrap;
-  c.quiet = raw.quiet;
-  c.keep_going = raw.keep_going;
-  const std::string& d = raw.delimiter;
-  if (d.empty() || d == "auto") c.delimiter = io::Delimiter::Auto;
-  else if (d == "comma") c.delimiter = io::Delimiter::Comma;
-  else if (d == "semicolon") c.delimiter = io::Delimiter::Semicolon;
-  else if (d == "tab") c.delimiter = io::Delimiter::Tab;
-  else if (d == "space") c.delimiter = io::Delimiter::Space;
-  else if (d == "any") c.delimiter = io::Delimiter::Any;
-  else return "--delimiter " + quote_value(d) + ": expected auto, comma, semicolon, tab, space or any";
-  c.input = raw.input;
-  c.cols = raw.cols;
-  c.time_col = raw.time_col;
-  if (!sequence) return std::nullopt;
-
-  const std::string& m = raw.method;
-  if (m.empty() || m == "slerp") c.method = core::Method::Slerp;
-  else if (m == "nlerp") c.method = core::Method::Nlerp;
-  else if (m == "squad") c.method = core::Method::Squad;
-  else if (m == "bezier") c.method = core::Method::Bezier;
-  else if (m == "cubic") c.method = core::Method::Cubic;
-  else if (m == "cubic:symmetric") c.method = core::Method::CubicSymmetric;
-  else return "--method " + m + ": expected slerp, nlerp, squad, bezier, cubic or cubic:symmetric";
-  c.long_way = raw.long_way;
-  c.clamp = raw.clamp;
-  // Exactly one way of choosing the samples.
-  std::vector<std::string> given;
-  for (const auto& [name, value] : {std::pair{"--steps", &raw.steps}, std::pair{"--at", &raw.at},
-                                    std::pair{"--fps", &raw.fps}, std::pair{"--dt", &raw.dt},
-                                    std::pair{"--count", &raw.count}, std::pair{"--times", &raw.times}})
-    if (!value->empty()) given.emplace_back(name);
-  if (given.empty())
-    return c.command == Command::Resample ? "say where to sample: --fps F, --dt S, --count N or --times T,..."
-                                          : "say where to sample: --steps N or --at U,...";
-  if (given.size() > 1) return given[0] + " and " + given[1] + " both choose the samples: give one";
-  if (!raw.steps.empty()) {
-    c.sampling = Config::Sampling::Steps;
-    return whole("--steps", raw.steps, 2, kMost, c.steps);
-  }
-  if (!raw.count.empty()) {
-    c.sampling = Config::Sampling::Count;
-    return whole("--count", raw.count, 2, kMost, c.steps);
-  }
-  if (!raw.fps.empty()) {
-    c.sampling = Config::Sampling::Fps;
-    c.step_text = raw.fps;
-    return positive("--fps", raw.fps, c.step);
-  }
-  if (!raw.dt.empty()) {
-    c.sampling = Config::Sampling::Dt;
-    c.step_text = raw.dt;
-    return positive("--dt", raw.dt, c.step);
-  }
-  if (!raw.at.empty()) {
-    c.sampling = Config::Sampling::At;
-    if (auto err = number_list("--at", raw.at, c.at)) return err;
-    for (double u : c.at)
-      if (u < 0 || u > 1) return fmt::format("--at {}: u must be in [0, 1], found {}", quote_value(raw.at), u);
-    return std::nullopt;
-  }
-  c.sampling = Config::Sampling::Times;
-  return number_list("--times", raw.times, c.at, &c.at_text);
-}
 
 }  // namespace
 
@@ -336,7 +72,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   }
   const std::string_view first = args[1];
   if (first == "-h" || first == "--help" || first == "help") {
-    outcome.out = kTopHelp;
+    outcome.out = top_help();
     return outcome;
   }
   if (first == "--version" || first == "-V") {
@@ -347,41 +83,30 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     for (const std::string& f : core::form_spellings()) outcome.out += f + "\n";
     return outcome;
   }
+  if (first == "--list-commands") {
+    for (const CommandSpec* c : commands()) outcome.out += std::string(c->name) + "\n";
+    return outcome;
+  }
   // `convert` is the default command: insert it unless a command comes first.
-  const bool defaulted = !is_subcommand(first);
+  const bool defaulted = find_command(first) == nullptr;
   if (defaulted) {
     if (!first.starts_with('-') && !looks_numeric(first)) {
       outcome.status = 2;
-      outcome.err = fmt::format("unknown command '{}' (commands: convert, interp, resample)", first);
+      outcome.err = fmt::format("unknown command '{}' (commands: {})", first, command_names());
       return outcome;
     }
-    static const char* const kConvert = "convert";
     args.push_back(nullptr);
     for (std::size_t i = args.size() - 1; i > 1; --i) args[i] = args[i - 1];
-    args[1] = kConvert;
+    args[1] = commands()[0]->name.data();  // the default command (names are literals)
   }
   // Only the command given is set up (the others' options would only cost start-up time).
-  const std::string_view command = args[1];
+  const CommandSpec& spec = *find_command(args[1]);
   CLI::App app{"rotconv", "rotconv"};
-  app.set_help_flag();  // the top-level help is ours (kTopHelp)
+  app.set_help_flag();  // the top-level help is ours (top_help)
   app.require_subcommand(1);
-  Raw raw;
-  CLI::App* convert = nullptr;
-  CLI::App* interp = nullptr;
-  CLI::App* resample = nullptr;
-  if (command == "interp") {
-    interp = app.add_subcommand("interp", "Interpolate between keys spaced evenly over u = 0..1");
-    add_common(interp, raw, true);
-    add_sequence(interp, raw, false);
-  } else if (command == "resample") {
-    resample = app.add_subcommand("resample", "Resample keys given as a time, then a rotation");
-    add_common(resample, raw, true);
-    add_sequence(resample, raw, true);
-  } else {
-    convert = app.add_subcommand("convert", "Convert each record from one form to others");
-    add_common(convert, raw, false);
-  }
-  CLI::App* target = interp ? interp : resample ? resample : convert;
+  Options raw;
+  CLI::App* target = app.add_subcommand(std::string(spec.name), spec.description);
+  spec.add_options(target, raw);
   target->allow_extras();
   // Whether an argument is the value of the option before it (as a word of its own).
   auto is_value = [&](std::size_t i) {
@@ -399,7 +124,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     const std::string_view a = args[i];
     if (a == "--") break;
     if (is_value(i)) continue;
-    if (defaulted && is_subcommand(a)) {
+    if (defaulted && find_command(a)) {
       outcome.status = 2;
       outcome.err = fmt::format("'{}' is a command: put it first ('rotconv {} -f FORM ...')", a, a);
       return outcome;
@@ -424,20 +149,11 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     app.parse(static_cast<int>(args.size()), args.data());
   } catch (const CLI::CallForHelp&) {
     // CLI11's usage line knows nothing of NUMBERs or the required choices: ours replaces it.
-    const std::pair<CLI::App*, const char*> usages[] = {
-        {convert, "Usage: rotconv [convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]"},
-        {interp, "Usage: rotconv interp -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M]\n"
-                 "                      [options] [NUMBER...]"},
-        {resample, "Usage: rotconv resample -f FORM [-t FORM[,FORM...]]\n"
-                   "                        (--fps F | --dt S | --count N | --times T[,T...]) [--method M]\n"
-                   "                        [options] [NUMBER...]"}};
-    for (const auto& [sub, usage] : usages) {
-      if (sub != target) continue;
-      std::string text = sub->help("rotconv");
-      const std::size_t line_end = text.find('\n', text.find("Usage:"));
-      if (line_end != std::string::npos) text.replace(text.find("Usage:"), line_end - text.find("Usage:"), usage);
-      outcome.out = text;
-    }
+    std::string text = target->help("rotconv");
+    const std::size_t at = text.find("Usage:");
+    const std::size_t line_end = text.find('\n', at);
+    if (at != std::string::npos && line_end != std::string::npos) text.replace(at, line_end - at, spec.help_usage);
+    outcome.out = text;
     return outcome;
   } catch (const CLI::ParseError& e) {
     outcome.status = 2;
@@ -447,7 +163,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
 
   CLI::App* sub = target;
   Config& c = outcome.config;
-  c.command = interp ? Command::Interp : resample ? Command::Resample : Command::Convert;
+  c.command = spec.id;
   // Extras are the positional numbers (CLI11 keeps their order) and unknown options.
   for (const std::string& a : sub->remaining()) {
     if (a.starts_with('-') && !looks_numeric(a) && a != "-") {
@@ -458,7 +174,9 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     c.positional.push_back(a);
   }
   c.positional.insert(c.positional.end(), after_dashes.begin(), after_dashes.end());
-  if (auto err = build(raw, c)) {
+  auto err = build_common(raw, c);
+  if (!err) err = spec.configure(raw, c);
+  if (err) {
     outcome.status = 2;
     outcome.err = *err;
     return outcome;

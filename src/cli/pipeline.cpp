@@ -1,6 +1,6 @@
 #include "cli/pipeline.hpp"
 
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
 #include "io/output.hpp"
 
@@ -11,7 +11,7 @@ int run(const Config& c, int in_fd, int out_fd, int err_fd) {
   Diagnostics diag(err_fd, out, c.quiet);
   int status = 2;
   try {
-    status = c.command == Command::Convert ? run_convert(c, in_fd, out, diag) : run_sequence(c, in_fd, out, diag);
+    status = command_spec(c.command).run(c, in_fd, out, diag);
   } catch (const UsageError& e) {
     diag.error("", e.message);
   }

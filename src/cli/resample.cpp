@@ -14,7 +14,7 @@
 #include <memory>
 #include <optional>
 
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
 #include "cli/emitter.hpp"
 #include "cli/records.hpp"
 #include "core/axis_angle.hpp"
@@ -519,8 +519,8 @@ class ResampleJob {
   bool bound_ = false;
 };
 
-}  // namespace
-
+// resample: the keys streamed through a window (slerp, nlerp, squad, bezier at --fps, --dt or
+// --times) or kept compactly (--count, cubic), the samples written as soon as they can be.
 int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   // Made before the keys are read (it writes nothing until a sample or finish()), so that bad
   // keys still leave a well-formed output: a CSV header, or [] for json.
@@ -608,5 +608,27 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   emitter.finish();
   return conclude(out, diag, diag.errors() > 0 ? 1 : 0);
 }
+
+void add_resample_options(CLI::App* app, Options& raw) {
+  add_common(app, raw, true);
+  add_sequence(app, raw, true);
+}
+
+}  // namespace
+
+const CommandSpec kResampleCommand = {
+    "resample",
+    Command::Resample,
+    "resample timed keys (time, then rotation) at new times",
+    "Resample keys given as a time, then a rotation",
+    "resample  -f FORM [-t FORM[,FORM...]] (--fps F | --dt S | --count N | --times T[,T...])\n"
+    "                    [--method M] [NUMBER...]",
+    "Usage: rotconv resample -f FORM [-t FORM[,FORM...]]\n"
+    "                        (--fps F | --dt S | --count N | --times T[,T...]) [--method M]\n"
+    "                        [options] [NUMBER...]",
+    add_resample_options,
+    build_sequence,
+    run_resample,
+};
 
 }  // namespace rotconv::cli

@@ -10,7 +10,9 @@ export LC_ALL=C
 
 ROTCONV=${1:?usage: $0 ROTCONV REPO_ROOT}
 ROOT=${2:?usage: $0 ROTCONV REPO_ROOT}
-COMMANDS=(convert interp resample)
+# The commands, from the registry itself (src/cli/commands.cpp).
+mapfile -t COMMANDS < <("$ROTCONV" --list-commands)
+((${#COMMANDS[@]} > 0)) || { echo "FAIL: 'rotconv --list-commands' printed nothing" >&2; exit 1; }
 
 failures=0
 # fail MESSAGE...: report one failure and go on (the script exits 1 at the end).

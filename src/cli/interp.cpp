@@ -3,7 +3,7 @@
 #include <array>
 #include <cmath>
 
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
 #include "cli/emitter.hpp"
 #include "cli/records.hpp"
 #include "io/number.hpp"
@@ -44,10 +44,7 @@ class KeyJob {
   std::vector<std::array<double, 16>> numbers_;
 };
 
-}  // namespace
-
-int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
-  if (c.command == Command::Resample) return run_resample(c, in_fd, out, diag);
+int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   KeyJob job(c, diag);
   // Made before the keys are read (it writes nothing until a sample or finish()), so that bad
   // keys still leave a well-formed output: a CSV header, or [] for json.
@@ -132,5 +129,25 @@ int run_sequence(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   emitter.finish();
   return conclude(out, diag, 0);
 }
+
+void add_interp_options(CLI::App* app, Options& raw) {
+  add_common(app, raw, true);
+  add_sequence(app, raw, false);
+}
+
+}  // namespace
+
+const CommandSpec kInterpCommand = {
+    "interp",
+    Command::Interp,
+    "interpolate between keys spaced evenly over u = 0..1",
+    "Interpolate between keys spaced evenly over u = 0..1",
+    "interp    -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M] [NUMBER...]",
+    "Usage: rotconv interp -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M]\n"
+    "                      [options] [NUMBER...]",
+    add_interp_options,
+    build_sequence,
+    run_interp,
+};
 
 }  // namespace rotconv::cli

@@ -1,0 +1,47 @@
+// The commands: each is one file (convert.cpp, interp.cpp, resample.cpp, ...) that defines its
+// CommandSpec, and one line of the registry (commands.cpp). The registry drives dispatch, the
+// top-level --help (usage lines and the command list), each command's --help, and
+// `rotconv --list-commands`, which the docs and completion tests read.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "cli/config.hpp"
+#include "cli/diagnostics.hpp"
+#include "cli/option_groups.hpp"
+#include "io/output.hpp"
+
+namespace rotconv::cli {
+
+struct CommandSpec {
+  std::string_view name;
+  Command id;
+  const char* summary;      // its line in the top-level help's command list
+  const char* description;  // the first line of its own --help
+  const char* usage;        // its usage after "rotconv ", as the top-level help lists it
+  const char* help_usage;   // the Usage: line(s) of its own --help
+  // Adds its options (the shared groups it takes, then its own).
+  void (*add_options)(CLI::App* app, Options& raw);
+  // Validates its own options into c (after the shared ones); a message on error.
+  std::optional<std::string> (*configure)(const Options& raw, Config& c);
+  // Runs on a validated Config: records from in_fd (unless positional), results to out,
+  // messages to diag. Returns the exit status.
+  int (*run)(const Config& c, int in_fd, io::Output& out, Diagnostics& diag);
+};
+
+// Every command, in the order the help lists them; the first is the default command.
+std::span<const CommandSpec* const> commands();
+const CommandSpec* find_command(std::string_view name);
+const CommandSpec& command_spec(Command id);
+
+// Each command file's spec (listed in commands.cpp).
+extern const CommandSpec kConvertCommand;
+extern const CommandSpec kInterpCommand;
+extern const CommandSpec kResampleCommand;
+
+}  // namespace rotconv::cli

@@ -1,0 +1,45 @@
+// The options commands share, in groups, and the parsing of their values into a Config. Each
+// command (cli/command.hpp) adds the groups it takes and its own options.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cli/config.hpp"
+
+namespace rotconv::cli {
+
+// Option values as written; numbers are parsed by rotconv's own number parser, so their
+// messages and spellings are those of the data.
+struct Options {
+  std::string from, to, input, cols, time_col, delimiter, format, units, in_units, out_units;
+  std::string precision, tolerance, threads;
+  bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
+  bool keep_going = false, strict = false, orthonormalize = false;
+  // interp and resample
+  std::string method, at, times, steps, count, fps, dt;
+  bool long_way = false, clamp = false;
+};
+
+// An option with a value, taken as written (the last one wins when given twice).
+CLI::Option* option(CLI::App* app, const char* names, std::string& value, const char* help, const char* type);
+
+// The options of every command that reads and writes rotations (sequence: interp and resample,
+// whose defaults differ).
+void add_common(CLI::App* app, Options& raw, bool sequence);
+// interp and resample: the method and where to sample (timed: resample's).
+void add_sequence(CLI::App* app, Options& raw, bool timed);
+
+// The validated values of add_common's options (c.command already set). A message on error.
+std::optional<std::string> build_common(const Options& raw, Config& c);
+// The validated values of add_sequence's options.
+std::optional<std::string> build_sequence(const Options& raw, Config& c);
+
+// A whole number option in [lo, hi].
+std::optional<std::string> whole(const char* name, const std::string& text, long lo, long hi, long& n);
+
+}  // namespace rotconv::cli
