@@ -111,8 +111,9 @@ bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimit
       return false;
     // The field must end at white space, a separator or the line's end (not a bracket, quote
     // or '#').
+    if (p == end) continue;
     const bool at_separator = sep ? *p == sep : any && (*p == ',' || *p == ';');
-    if (p < end && !(*p == ' ' || *p == '\t' || (at_separator && k + 1 < n))) return false;
+    if (!(*p == ' ' || *p == '\t' || (at_separator && k + 1 < n))) return false;
   }
   skip_blank();
   return p == end;
