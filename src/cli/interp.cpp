@@ -83,7 +83,7 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 
   std::vector<core::Quaternion> qs;
   qs.reserve(keys.size());
-  for (const auto& k : keys) qs.push_back(k.q);
+  for (const auto& k : keys) qs.push_back(k.q());
   const core::Interpolator interpolator(std::move(qs), times, c.method, c.long_way);
 
   // A generated u within rounding of a key's u is that key's (k / (N - 1) may miss it by an

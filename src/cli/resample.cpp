@@ -473,7 +473,7 @@ class ResampleJob {
     Key key;
     key.rotation = *rotation;
     std::copy(record_.numbers, record_.numbers + c_.from.size(), key.numbers.begin());
-    key.q = rotation->q;
+    key.q = rotation->q();
     if (keys_ > 1) {
       const double d = core::dot(previous_q_, key.q);
       if (c_.long_way ? d > 0 : d < 0) key.q = -key.q;
@@ -574,7 +574,7 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
       store->numbers(k, numbers);
       key.rotation = *core::rotation_from_numbers(c.from, numbers, c.policy);
       std::copy(numbers, numbers + c.from.size(), key.numbers.begin());
-      key.q = key.rotation.q;
+      key.q = key.rotation.q();
       if (k > 0) {
         const double d = core::dot(previous, key.q);
         if (c.long_way ? d > 0 : d < 0) key.q = -key.q;

@@ -139,7 +139,7 @@ Result<Rotation> from_quaternion(const double* v, bool scalar_last, const InputP
       return Error{"quaternion norm is " + fmt_off(n, 1, policy.tolerance) + ", not 1 (--strict, tolerance " +
                    fmt_number(policy.tolerance) + ")"};
   }
-  return Rotation{*q, policy.need_matrix ? to_matrix(*q) : kIdentity3, {0, 0, 0}};
+  return policy.need_matrix ? Rotation(*q, to_matrix(*q)) : Rotation::from_quaternion(*q);
 }
 
 Result<Rotation> from_matrix(const Matrix3& m, const InputPolicy& policy) {
@@ -167,7 +167,7 @@ Result<Rotation> from_matrix(const Matrix3& m, const InputPolicy& policy) {
       return Error{"not a rotation matrix: max |R^T R - I| is " + fmt_off(err, 0, policy.tolerance) + ", above the tolerance " +
                    fmt_number(policy.tolerance) + " (--orthonormalize uses the nearest rotation)"};
   }
-  return Rotation{policy.need_quaternion ? to_quaternion(r) : Quaternion{}, r, {0, 0, 0}};
+  return policy.need_quaternion ? Rotation(to_quaternion(r), r) : Rotation::from_matrix(r);
 }
 
 }  // namespace
@@ -183,10 +183,12 @@ Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const 
       break;
     case FormKind::Euler: {
       const Angles3 a = {v[0], v[1], v[2]};
-      Rotation e;
-      if (policy.need_quaternion) e.q = quaternion_from_euler(form.sequence, a, unit);
-      if (policy.need_matrix) e.m = matrix_from_euler(form.sequence, a, unit);
-      r = e;
+      if (!policy.need_matrix)
+        r = Rotation::from_quaternion(quaternion_from_euler(form.sequence, a, unit));
+      else if (!policy.need_quaternion)
+        r = Rotation::from_matrix(matrix_from_euler(form.sequence, a, unit));
+      else
+        r = Rotation(quaternion_from_euler(form.sequence, a, unit), matrix_from_euler(form.sequence, a, unit));
       break;
     }
     case FormKind::AxisAngle: {
@@ -198,18 +200,12 @@ Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const 
                      fmt_number(policy.tolerance) + ")"};
       // The matrix from the quaternion: as accurate as Rodrigues' formula, and exact in more of
       // the symmetric cases (120 degrees about (1, 1, 1)).
-      Rotation e;
-      e.q = *quaternion_from_axis_angle(axis, v[3], unit);
-      if (policy.need_matrix) e.m = to_matrix(e.q);
-      r = e;
+      r = Rotation::from_quaternion(*quaternion_from_axis_angle(axis, v[3], unit));
       break;
     }
     case FormKind::RotationVector: {
       const Vec3 rv = {v[0], v[1], v[2]};
-      Rotation e;
-      e.q = quaternion_from_rotation_vector(rv, unit);
-      if (policy.need_matrix) e.m = to_matrix(e.q);
-      r = e;
+      r = Rotation::from_quaternion(quaternion_from_rotation_vector(rv, unit));
       break;
     }
     case FormKind::Matrix:
@@ -232,12 +228,17 @@ Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const 
   }
   if (!r) return r;
   // Finite numbers can still overflow on the way (a rotation vector of length 1e308 * sqrt 3).
-  const Quaternion& q = r->q;
-  bool finite = std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
-  for (const auto& row : r->m)
-    for (double x : row) finite = finite && std::isfinite(x);
-  if (!finite) return Error{"the numbers are too large to make a rotation"};
+  if (!r->finite()) return Error{"the numbers are too large to make a rotation"};
   return r;
+}
+
+bool Rotation::finite() const {
+  bool ok = true;
+  if (has_q_) ok = std::isfinite(q_.w) && std::isfinite(q_.x) && std::isfinite(q_.y) && std::isfinite(q_.z);
+  if (has_m_)
+    for (const auto& row : m_)
+      for (double x : row) ok = ok && std::isfinite(x);
+  return ok;
 }
 
 Needs needs(const std::vector<Form>& forms) {
@@ -254,7 +255,7 @@ FormMaker::FormMaker(std::vector<Form> forms, AngleUnit unit, bool continuity)
     : forms_(std::move(forms)), unit_(unit), continuity_(continuity), previous_euler_(forms_.size()) {}
 
 void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
-  Quaternion q = canonical(rotation.q);
+  Quaternion q = canonical(rotation.q());
   if (continuity_ && has_previous_ && dot(q, previous_q_) < 0) q = -q;
   const double angle_scale = unit_ == AngleUnit::Degrees ? kDegreesPerRadian : 1.0;
   for (std::size_t f = 0; f < forms_.size(); ++f) {
@@ -273,7 +274,7 @@ void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
         }
         break;
       case FormKind::Euler: {
-        const EulerAngles e = euler_from_matrix(form.sequence, rotation.m);
+        const EulerAngles e = euler_from_matrix(form.sequence, rotation.m());
         Angles3 a = {from_radians(e.angles[0], unit_), from_radians(e.angles[1], unit_),
                      from_radians(e.angles[2], unit_)};
         const bool unwrap = continuity_ && has_previous_;
@@ -300,7 +301,7 @@ void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
         const int n = form.kind == FormKind::Matrix ? 3 : 4;
         auto put = [&](int row, int col, double x) { v[form.column_major ? col * n + row : row * n + col] = x; };
         for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) put(i, j, rotation.m[i][j]);
+          for (int j = 0; j < 3; ++j) put(i, j, rotation.m()[i][j]);
         if (n == 4) {
           for (int i = 0; i < 3; ++i) put(i, 3, rotation.translation[i]);
           put(3, 0, 0); put(3, 1, 0); put(3, 2, 0); put(3, 3, 1);

@@ -57,11 +57,51 @@ std::vector<std::string> form_spellings();
 
 // A rotation as both a unit quaternion and a matrix, each computed from the input by its most
 // accurate route (so that exact input gives exact matrix entries, and a quaternion need not be
-// squared out of a matrix or the other way), plus the translation of a matrix4.
-struct Rotation {
-  Quaternion q;
-  Matrix3 m = kIdentity3;
+// squared out of a matrix or the other way), plus the translation of a matrix4. It is always
+// complete: a part that was not made (InputPolicy says which are needed) is computed from the
+// other on first use, so no reader ever sees a stand-in. (The cache makes a const Rotation
+// unfit to share between threads; every thread has its own.)
+class Rotation {
+ public:
+  Rotation() = default;  // the identity
+  Rotation(const Quaternion& q, const Matrix3& m, const Vec3& t = {0, 0, 0}) : translation(t), q_(q), m_(m) {}
+  // Only one part; the other is made on first use.
+  static Rotation from_quaternion(const Quaternion& q, const Vec3& t = {0, 0, 0}) {
+    Rotation r(q, kIdentity3, t);
+    r.has_m_ = false;
+    return r;
+  }
+  static Rotation from_matrix(const Matrix3& m, const Vec3& t = {0, 0, 0}) {
+    Rotation r(Quaternion{}, m, t);
+    r.has_q_ = false;
+    return r;
+  }
+
+  const Quaternion& q() const {
+    if (!has_q_) {
+      q_ = to_quaternion(m_);
+      has_q_ = true;
+    }
+    return q_;
+  }
+  const Matrix3& m() const {
+    if (!has_m_) {
+      m_ = to_matrix(q_);
+      has_m_ = true;
+    }
+    return m_;
+  }
+
+  // Whether the parts made so far are finite (a part made from a finite one is finite too).
+  bool finite() const;
+
   Vec3 translation{0, 0, 0};
+
+ private:
+  mutable Quaternion q_;
+  mutable Matrix3 m_ = kIdentity3;
+  mutable bool has_q_ = true;
+  mutable bool has_m_ = true;
 };
 
 struct InputPolicy {
@@ -69,8 +109,8 @@ struct InputPolicy {
   bool strict = false;          // a quaternion (or axis) norm away from 1 is an error
   double tolerance = kDefaultTolerance;
   bool orthonormalize = false;  // replace a matrix by the nearest rotation
-  // Which parts of the Rotation the caller will use (see needs()); the others may be left as
-  // the identity, which saves the trigonometry of a route nobody takes.
+  // Which parts of the Rotation the caller will use (see needs()); the others are left to be
+  // made on first use, which saves the trigonometry of a route nobody takes.
   bool need_quaternion = true;
   bool need_matrix = true;
 };

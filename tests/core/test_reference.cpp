@@ -132,7 +132,7 @@ TEST_SUITE("reference") {
       const FormNumbers e = numbers_of("euler:" + seq, rotation_of("quat", qv));
       // Whatever the angles, they are the rotation.
       const Rotation back = rotation_of(("euler:" + seq).c_str(), e.v.data());
-      const double err = rotation_distance(back.q, q);
+      const double err = rotation_distance(back.q(), q);
       worst_rotation = std::max(worst_rotation, err);
       INFO(seq, " ", kind, " ", known[0], " ", known[1], " ", known[2]);
       CHECK(err < 2e-15);

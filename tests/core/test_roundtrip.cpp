@@ -138,8 +138,8 @@ TEST_SUITE("roundtrip") {
           for (const Form& b : forms) {
             const auto r2 = through(b, *r1, unit);
             REQUIRE(r2);
-            const double err = std::max(rotation_distance(r2->q, c.q),
-                                        rotconv::test::max_abs_diff(r2->m, to_matrix(c.q)));
+            const double err = std::max(rotation_distance(r2->q(), c.q),
+                                        rotconv::test::max_abs_diff(r2->m(), to_matrix(c.q)));
             double& w = worst[a.name() + " -> " + b.name()];
             w = std::max(w, err);
             if (err > worst_all) {
