@@ -210,6 +210,154 @@ Vec3 nonlinear(const ArcTerms& e, const Vec3& pd) {
   return r;
 }
 
+// 3x3 matrices as their columns.
+using Mat3 = std::array<Vec3, 3>;
+
+Vec3 times(const Mat3& m, const Vec3& v) {
+  Vec3 r;
+  for (int i = 0; i < 3; ++i) r[i] = m[0][i] * v[0] + m[1][i] * v[1] + m[2][i] * v[2];
+  return r;
+}
+
+Mat3 times(const Mat3& a, const Mat3& b) { return {times(a, b[0]), times(a, b[1]), times(a, b[2])}; }
+
+Mat3 times(double s, const Mat3& a) { return {scaled(a[0], s), scaled(a[1], s), scaled(a[2], s)}; }
+
+// I + x [p]x + y [p]x^2, with [p]x^2 = p p^T - |p|^2 I.
+Mat3 cross_matrix(const Vec3& p, double x, double y) {
+  const double pp = dot(p, p);
+  Mat3 m;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) m[j][i] = (i == j ? 1 - y * pp : 0) + y * p[i] * p[j];
+  m[1][0] -= x * p[2], m[2][0] += x * p[1], m[0][1] += x * p[2], m[2][1] -= x * p[0], m[0][2] -= x * p[1], m[1][2] += x * p[0];
+  return m;
+}
+
+// The matrices of A(p) and J(p) (apply_a, apply_j).
+Mat3 a_matrix(const ArcTerms& e) { return e.zero ? cross_matrix({0, 0, 0}, 0, 0) : cross_matrix(e.p, 0.5, e.a); }
+Mat3 j_matrix(const ArcTerms& e) { return e.zero ? cross_matrix({0, 0, 0}, 0, 0) : cross_matrix(e.p, -e.j1, e.j2); }
+
+// The derivative of nonlinear(e, pd) in pd (it is quadratic in pd), as a matrix: along v it is
+// (p.v)(n1 p x pd + n2 p x (p x pd)) + (p.pd)(n1 p x v + n2 p x (p x v))
+//   + n3 (v x (p x pd) + pd x (p x v)).
+Mat3 nonlinear_derivative(const ArcTerms& e, const Vec3& pd) {
+  if (e.zero) return {};
+  const Vec3& p = e.p;
+  const double d = dot(p, pd);
+  const Vec3 cp = cross(p, pd), ccp = cross(p, cp);
+  Vec3 u;
+  for (int i = 0; i < 3; ++i) u[i] = e.n1 * cp[i] + e.n2 * ccp[i];
+  Mat3 m = cross_matrix(p, d * e.n1, d * e.n2);  // d (I + n1 [p]x + n2 [p]x^2), less d I below
+  for (int j = 0; j < 3; ++j) {
+    m[j][j] -= 1;
+    Vec3 v{0, 0, 0};
+    v[j] = 1;
+    const Vec3 a = cross(v, cp), b = cross(pd, cross(p, v));
+    for (int i = 0; i < 3; ++i) m[j][i] += u[i] * p[j] + e.n3 * (a[i] + b[i]);
+  }
+  return m;
+}
+
+// The inverse by the adjugate: the matrices inverted here are strongly diagonally dominant.
+Mat3 inverse(const Mat3& m) {
+  const Vec3 c0 = cross(m[1], m[2]), c1 = cross(m[2], m[0]), c2 = cross(m[0], m[1]);
+  const double inv_det = 1 / dot(m[0], c0);
+  // Rows of the inverse are the cross products over the determinant.
+  return {Vec3{c0[0] * inv_det, c1[0] * inv_det, c2[0] * inv_det}, Vec3{c0[1] * inv_det, c1[1] * inv_det, c2[1] * inv_det},
+          Vec3{c0[2] * inv_det, c1[2] * inv_det, c2[2] * inv_det}};
+}
+
+// Newton's method for the interior key rates w_1..w_n-1 (see cubic_rates for the equations):
+// each pass takes the keys in blocks of kCubicNewtonBlock, solves the Jacobian's block-tridiagonal
+// system (3x3 blocks, Thomas' algorithm) on the block widened by kCubicNewtonOverlap keys each
+// side, with zero corrections beyond, and applies the corrections within the block; the next
+// block's residuals are those of the rates so corrected. Only a window's factor is kept, never
+// one per key. The residual is that of the Gauss-Seidel update (long double right side); the
+// Jacobian only has to be near the true one for the step to converge, and the step from a far
+// start (the initial rates) contracts fast: the passes stop when the rates are at their rounding
+// noise (tolerances.hpp), or when a pass changed them by more than kCubicNewtonContraction times
+// the pass before (Slow: the Gauss-Seidel sweeps carry on from there), or by no less than the
+// pass before (Diverged, or not a number: they start again from the initial rates).
+enum class Newton { Converged, Slow, Diverged };
+
+template <class Terms>
+Newton newton_rates(std::span<const Vec3> r, std::span<Vec3> w, const Terms& segment_terms) {
+  using Long = long double;
+  const std::size_t n = r.size();  // segments; the unknowns are w[1..n-1]
+  using SegmentTerms = decltype(segment_terms(0));
+  struct Row {
+    Mat3 c;  // M_k^-1 U_k
+    Vec3 y;  // M_k^-1 (R_k - L_k y_k-1)
+  };
+  std::vector<SegmentTerms> seg;
+  std::vector<Row> rows;
+  double previous = 1e300;
+  for (int pass = 0; pass < kCubicNewtonMaxPasses; ++pass) {
+    double step = 0;
+    for (std::size_t first = 1; first < n; first += kCubicNewtonBlock) {
+      const std::size_t last = std::min(n, first + kCubicNewtonBlock);  // the block: keys [first, last)
+      const std::size_t a = first > kCubicNewtonOverlap ? first - kCubicNewtonOverlap : 1;
+      const std::size_t b = std::min(n, last + kCubicNewtonOverlap);  // the window: keys [a, b)
+      seg.clear();
+      for (std::size_t k = a - 1; k < b; ++k) seg.push_back(segment_terms(k));
+      rows.resize(b - a);
+      for (std::size_t k = a; k < b; ++k) {
+        const SegmentTerms& before = seg[k - a];
+        const SegmentTerms& after = seg[k - a + 1];
+        const Vec3 end_rate = apply_a(before.end, w[k]);
+        const Vec3 start_rate = apply_a(after.start, w[k]);
+        const Vec3 lower = apply_j(before.end, apply_a(before.start, w[k - 1]));
+        const Vec3 upper = apply_j(after.start, apply_a(after.end, w[k + 1]));
+        const Vec3 n_start = nonlinear(after.start, start_rate);
+        const Vec3 n_end = nonlinear(before.end, end_rate);
+        const double diag = 4 * (before.inv + after.inv);
+        Vec3 res;
+        for (int i = 0; i < 3; ++i) {
+          const Long rhs = Long(r[k - 1][i]) * before.six + Long(r[k][i]) * after.six + n_start[i] - n_end[i] -
+                           Long(before.two) * lower[i] - Long(after.two) * upper[i];
+          res[i] = static_cast<double>(rhs - Long(diag) * w[k][i]);
+        }
+        // The Jacobian's blocks: L_k, M_k (with the non-linear term's derivative), U_k.
+        const Mat3 a_end = a_matrix(before.end), a_start = a_matrix(after.start);
+        const Mat3 lo = times(before.two, times(j_matrix(before.end), a_matrix(before.start)));
+        const Mat3 up = times(after.two, times(j_matrix(after.start), a_matrix(after.end)));
+        const Mat3 dn_end = times(nonlinear_derivative(before.end, end_rate), a_end);
+        const Mat3 dn_start = times(nonlinear_derivative(after.start, start_rate), a_start);
+        Mat3 m;
+        for (int j = 0; j < 3; ++j) {
+          m[j] = sub(dn_end[j], dn_start[j]);
+          m[j][j] += diag;
+        }
+        if (k > a) {
+          const Row& p = rows[k - a - 1];
+          const Mat3 lc = times(lo, p.c);
+          for (int j = 0; j < 3; ++j) m[j] = sub(m[j], lc[j]);
+          res = sub(res, times(lo, p.y));
+        }
+        const Mat3 inv = inverse(m);
+        rows[k - a] = Row{times(inv, up), times(inv, res)};
+      }
+      Vec3 x{0, 0, 0};
+      for (std::size_t k = b; k-- > a;) {
+        const Row& row = rows[k - a];
+        x = sub(row.y, times(row.c, x));
+        if (k < first || k >= last) continue;
+        for (int i = 0; i < 3; ++i) {
+          const double next = w[k][i] + x[i];
+          step = std::max(step, std::fabs(next - w[k][i]) / (1 + std::fabs(next)));
+          w[k][i] = next;
+        }
+      }
+    }
+    // Converging at least as fast as this pass did, the next step would be below the noise.
+    if (step <= kCubicNoise || (pass > 0 && step * (step / previous) <= kCubicNoise)) return Newton::Converged;
+    if (!(step < previous)) return Newton::Diverged;
+    if (step > kCubicNewtonContraction * previous) return Newton::Slow;
+    previous = step;
+  }
+  return Newton::Slow;
+}
+
 }  // namespace
 
 void cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::span<Vec3> w, double centre) {
@@ -217,22 +365,27 @@ void cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::sp
   auto h = [&](std::size_t k) { return times[k + 1] - times[k]; };
   // Start: the end rates are those of the end segments' arcs, the others the mean of the two
   // arcs' (as scipy starts).
-  w[0] = scaled(r[0], 1 / h(0));
-  w[n] = scaled(r[n - 1], 1 / h(n - 1));
-  for (std::size_t k = 1; k < n; ++k) w[k] = scaled(add(scaled(r[k - 1], 1 / h(k - 1)), scaled(r[k], 1 / h(k))), 0.5);
+  auto start = [&] {
+    w[0] = scaled(r[0], 1 / h(0));
+    w[n] = scaled(r[n - 1], 1 / h(n - 1));
+    for (std::size_t k = 1; k < n; ++k) w[k] = scaled(add(scaled(r[k - 1], 1 / h(k - 1)), scaled(r[k], 1 / h(k))), 0.5);
+  };
+  start();
   if (n < 2) return;
   // Continuity of the angular acceleration at interior key k (1..n-1):
   //   2 J(e_k-1) A(s_k-1) w_k-1 / h_k-1 + 4 (1/h_k-1 + 1/h_k) w_k + 2 J(s_k) A(e_k) w_k+1 / h_k
   //     = 6 (r_k-1 / h_k-1^2 + r_k / h_k^2) + n(s_k, A(s_k) w_k) - n(e_k-1, A(e_k-1) w_k)
   // with s_k = -centre r_k, e_k = (1 - centre) r_k (scipy's RotationSpline for centre 0).
-  // Gauss-Seidel: each w_k in turn from its equation, its neighbours and its own non-linear
-  // term as they stand. The diagonal dominates (the off-diagonal blocks have norm at most
-  // pi/2 for keys less than a half turn apart), so the sweeps converge, about as fast as the
-  // direct solve with the non-linear term iterated, and they keep no factorization: per key
-  // only r, t and w.
-  // Each segment's terms and powers of 1/h, made once a sweep and kept for the next key. The
-  // right side is summed in long double: its terms nearly cancel, and a double sum would leave
-  // the rates a few ulps from those of the direct solve.
+  // Newton's method (newton_rates): the Jacobian is block tridiagonal, the non-linear term's
+  // derivative only on its diagonal blocks, so a step is one block-tridiagonal solve; done on
+  // overlapping windows of keys, it keeps no factorization of the whole: per key only r, t and
+  // w. Where its steps do not shrink fast (keys near a half turn apart), Gauss-Seidel sweeps
+  // carry on from there: each w_k in turn from its equation, its neighbours and its own
+  // non-linear term as they stand. The diagonal dominates (the off-diagonal blocks have norm at
+  // most pi/2 for keys less than a half turn apart), so the sweeps converge, linearly.
+  // Each segment's terms and powers of 1/h, made once a sweep (or window) and kept for the next
+  // key. The right side is summed in long double: its terms nearly cancel, and a double sum
+  // would leave the rates a few ulps from those of the direct solve.
   struct SegmentTerms {
     ArcTerms start, end;
     double inv, two, six;  // 1/h, 2/h, 6/h^2
@@ -241,6 +394,11 @@ void cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::sp
     const double hk = h(k);
     return SegmentTerms{arc_terms(r[k], -centre), arc_terms(r[k], 1 - centre), 1 / hk, 2 / hk, 6 / (hk * hk)};
   };
+  switch (newton_rates(r, w, segment_terms)) {
+    case Newton::Converged: return;
+    case Newton::Slow: break;
+    case Newton::Diverged: start(); break;
+  }
   // A key whose update changed nothing, next to keys that changed nothing since, would come out
   // the same again: it is skipped (one byte a key; most keys settle long before the last).
   std::vector<std::uint8_t> moved(n + 1, 1);

@@ -26,8 +26,10 @@
 //           continuous). On each segment the rotation is q_i exp(m_i(t)) with m_i a cubic in
 //           time (a rotation vector, m_i(t_i) = 0), and the key angular rates solve a
 //           block-tridiagonal system with a non-linear term of the acceleration, solved here by
-//           Gauss-Seidel sweeps to convergence (scipy solves the linear part directly and
-//           iterates the non-linear term to 1e-9; the fixed point is the same). End rates are those of the end
+//           Newton's method to the rounding noise, each step a block-tridiagonal solve on
+//           overlapping windows of keys, Gauss-Seidel sweeps where it does not converge fast
+//           (scipy solves the linear part directly and iterates the non-linear term to 1e-9;
+//           the fixed point is the same). End rates are those of the end
 //           segments' arcs; two keys give slerp. Writing each cubic about the segment's start
 //           makes the curve depend on the direction: reversed keys give a slightly different
 //           curve (by up to a few degrees for keys 60 degrees apart).

@@ -1,6 +1,8 @@
 // Every numerical threshold of the core, each with the reason for its value.
 #pragma once
 
+#include <cstddef>
+
 namespace rotconv::core {
 
 // Gimbal lock is declared when the middle Euler angle is this close (in radians) to its
@@ -37,16 +39,37 @@ inline constexpr int kPolarMaxIterations = 100;
 inline constexpr double kPolarScalingOff = 1e-3;
 
 // The cubic spline's key rates solve a linear system whose right side holds a small non-linear
-// term of the rates themselves; Gauss-Seidel sweeps converge linearly (the change about halves
-// each sweep for random keys a right angle apart, faster for smooth motion), well inside this many
-// sweeps for any keys less than half a turn apart. They stop when a sweep changes no rate at
-// all, which small and smooth key sets reach. Long sequences of large rotations do not: the
-// rounding of their sums keeps the changes near 1e-14. So once the largest change (relative)
-// is below kCubicNoise, kCubicStaleSweeps sweeps in a row that bring no new smallest change end
-// the iteration too: the rates are then at their rounding noise.
+// term of the rates themselves, solved by Newton's method (core/interpolation.cpp). Its steps
+// shrink quadratically (measured: 5 passes from the start to the rounding noise for random keys
+// 0.01 s apart, 2 for smooth motion); once a pass changed no rate by more than kCubicNoise
+// (relative), or changed them so much less than the pass before that the next, shrinking at
+// least as fast, would be below it, the rates are at their rounding noise and it stops. A pass
+// costs little more than a Gauss-Seidel sweep, which about halves the change: a pass that does
+// not at least halve it (kCubicNewtonContraction) is no better than sweeps, and Gauss-Seidel
+// takes over. Its sweeps converge linearly (the change about halves each sweep for
+// random keys a right angle apart, faster for smooth motion), well inside
+// kCubicMaxIterations sweeps for any keys less than half a turn apart. They stop when a sweep
+// changes no rate at all, which small and smooth key sets reach. Long sequences of large
+// rotations do not: the rounding of their sums keeps the changes near 1e-14. So once the
+// largest change (relative) is below kCubicNoise, kCubicStaleSweeps sweeps in a row that bring
+// no new smallest change end the iteration too: the rates are then at their rounding noise.
 inline constexpr int kCubicMaxIterations = 200;
 inline constexpr double kCubicNoise = 1e-12;
 inline constexpr int kCubicStaleSweeps = 2;
+// kCubicNewtonMaxPasses only bounds the work: passes that keep halving the change reach the
+// noise well inside it from the initial rates.
+inline constexpr int kCubicNewtonMaxPasses = 30;
+inline constexpr double kCubicNewtonContraction = 0.5;
+// Each Newton pass solves its block-tridiagonal system on blocks of kCubicNewtonBlock keys, each
+// widened by kCubicNewtonOverlap keys a side with zero corrections beyond, so that only a window's
+// factor is kept (about 1.2 MB), never one a key. The off-diagonal blocks of a row are together
+// at most pi/4 of its diagonal (keys less than a half turn apart), so the inverse falls off at
+// least as (pi/4)^d d keys away (its Neumann series), and the corrections within a block are
+// those of the whole system to (pi/4)^64 / (1 - pi/4), 1e-6, of themselves at worst (random keys:
+// far less): the steps still shrink fast down to the noise, and the overlap costs about 3% more
+// work.
+inline constexpr std::size_t kCubicNewtonBlock = 4096;
+inline constexpr std::size_t kCubicNewtonOverlap = 64;
 
 // resample: a sample time of the --fps/--dt/--count grid within a billionth of a step of a
 // key's time is that key (the key is written, as read). The grid itself is exact; this absorbs
