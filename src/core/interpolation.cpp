@@ -318,16 +318,18 @@ Newton newton_rates(std::span<const Vec3> r, std::span<Vec3> w, const Terms& seg
           res[i] = static_cast<double>(rhs - Long(diag) * w[k][i]);
         }
         // The Jacobian's blocks: L_k, M_k (with the non-linear term's derivative), U_k.
-        const Mat3 a_end = a_matrix(before.end), a_start = a_matrix(after.start);
-        const Mat3 lo = times(before.two, times(j_matrix(before.end), a_matrix(before.start)));
-        const Mat3 up = times(after.two, times(j_matrix(after.start), a_matrix(after.end)));
-        const Mat3 dn_end = times(nonlinear_derivative(before.end, end_rate), a_end);
-        const Mat3 dn_start = times(nonlinear_derivative(after.start, start_rate), a_start);
-        Mat3 m;
-        for (int j = 0; j < 3; ++j) {
-          m[j] = sub(dn_end[j], dn_start[j]);
-          m[j][j] += diag;
+        // (A zero arc, each segment's start for scipy's cubic, has J = A = I and n = 0.)
+        auto product = [](const ArcTerms& left, const ArcTerms& right) {
+          return left.zero ? a_matrix(right) : right.zero ? j_matrix(left) : times(j_matrix(left), a_matrix(right));
+        };
+        const Mat3 lo = times(before.two, product(before.end, before.start));
+        const Mat3 up = times(after.two, product(after.start, after.end));
+        Mat3 m = times(nonlinear_derivative(before.end, end_rate), a_matrix(before.end));
+        if (!after.start.zero) {
+          const Mat3 dn_start = times(nonlinear_derivative(after.start, start_rate), a_matrix(after.start));
+          for (int j = 0; j < 3; ++j) m[j] = sub(m[j], dn_start[j]);
         }
+        for (int j = 0; j < 3; ++j) m[j][j] += diag;
         if (k > a) {
           const Row& p = rows[k - a - 1];
           const Mat3 lc = times(lo, p.c);
