@@ -44,4 +44,7 @@ extern const CommandSpec kConvertCommand;
 extern const CommandSpec kInterpCommand;
 extern const CommandSpec kResampleCommand;
 
+// What interp and resample say when the cubic spline's key rates do not settle.
+extern const char* const kCubicUnsolved;
+
 }  // namespace rotconv::cli

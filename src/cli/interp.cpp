@@ -85,6 +85,10 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   qs.reserve(keys.size());
   for (const auto& k : keys) qs.push_back(k.q());
   const core::Interpolator interpolator(std::move(qs), times, c.method, c.long_way);
+  if (!interpolator.solved()) {
+    diag.error(input_name(c), kCubicUnsolved);
+    return fail();
+  }
 
   // A generated u within rounding of a key's u is that key's (k / (N - 1) may miss it by an
   // ulp), so the key itself is written there.

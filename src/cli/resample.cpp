@@ -26,6 +26,10 @@
 
 namespace rotconv::cli {
 
+const char* const kCubicUnsolved =
+    "the cubic spline has no solution for these keys (its key rates do not settle: large rotations between keys "
+    "whose time steps differ greatly); slerp, squad or bezier interpolate them";
+
 namespace {
 
 // A time: exact where it fits (a key's or a --times decimal, a grid time), else a double.
@@ -595,7 +599,11 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
         if (k > 0) cubic_data.r[k - 1] = core::to_rotation_vector(core::conjugate(q_before) * key.q);
         q_before = key.q;
       }
-      core::cubic_rates(cubic_data.r, cubic_data.offsets, cubic_data.w, cubic_data.centre);
+      if (!core::cubic_rates(cubic_data.r, cubic_data.offsets, cubic_data.w, cubic_data.centre)) {
+        diag.error(input_name(c), kCubicUnsolved);
+        emitter.finish();
+        return conclude(out, diag, 1);
+      }
       cubic_data.offsets = {};
     }
     bool going = true;

@@ -362,7 +362,7 @@ Newton newton_rates(std::span<const Vec3> r, std::span<Vec3> w, const Terms& seg
 
 }  // namespace
 
-void cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::span<Vec3> w, double centre) {
+bool cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::span<Vec3> w, double centre) {
   const std::size_t n = r.size();  // segments
   auto h = [&](std::size_t k) { return times[k + 1] - times[k]; };
   // Start: the end rates are those of the end segments' arcs, the others the mean of the two
@@ -372,8 +372,14 @@ void cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::sp
     w[n] = scaled(r[n - 1], 1 / h(n - 1));
     for (std::size_t k = 1; k < n; ++k) w[k] = scaled(add(scaled(r[k - 1], 1 / h(k - 1)), scaled(r[k], 1 / h(k))), 0.5);
   };
+  // Rates that are not finite, or sweeps that never reach the rounding noise, are no spline.
+  auto finite = [&] {
+    for (const Vec3& v : w)
+      if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) return false;
+    return true;
+  };
   start();
-  if (n < 2) return;
+  if (n < 2) return finite();
   // Continuity of the angular acceleration at interior key k (1..n-1):
   //   2 J(e_k-1) A(s_k-1) w_k-1 / h_k-1 + 4 (1/h_k-1 + 1/h_k) w_k + 2 J(s_k) A(e_k) w_k+1 / h_k
   //     = 6 (r_k-1 / h_k-1^2 + r_k / h_k^2) + n(s_k, A(s_k) w_k) - n(e_k-1, A(e_k-1) w_k)
@@ -397,7 +403,7 @@ void cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::sp
     return SegmentTerms{arc_terms(r[k], -centre), arc_terms(r[k], 1 - centre), 1 / hk, 2 / hk, 6 / (hk * hk)};
   };
   switch (newton_rates(r, w, segment_terms)) {
-    case Newton::Converged: return;
+    case Newton::Converged: return finite();
     case Newton::Slow: break;
     case Newton::Diverged: start(); break;
   }
@@ -441,15 +447,16 @@ void cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::sp
       end_rate = next_end_rate;
       made = k + 1;
     }
-    if (change == 0) break;
+    if (change == 0) return finite();
     // Below kCubicNoise, sweeps that bring no new smallest change are at the rounding noise.
     if (change < best) {
       best = change;
       stale = 0;
     } else if (best <= kCubicNoise && ++stale >= kCubicStaleSweeps) {
-      break;
+      return finite();
     }
   }
+  return best <= kCubicNoise && finite();
 }
 
 CubicSegment::CubicSegment(const Quaternion& q, const Vec3& r, double h, const Vec3& w0, const Vec3& w1, double centre) {
@@ -484,7 +491,7 @@ void Interpolator::prepare_cubic(double centre) {
   const std::size_t n = keys_.size() - 1;  // segments
   std::vector<Vec3> r(n), w(n + 1);
   for (std::size_t k = 0; k < n; ++k) r[k] = to_rotation_vector(conjugate(keys_[k]) * keys_[k + 1]);
-  cubic_rates(r, times_, w, centre);
+  solved_ = cubic_rates(r, times_, w, centre);
   cubic_.reserve(n);
   for (std::size_t k = 0; k < n; ++k)
     cubic_.emplace_back(keys_[k], r[k], times_[k + 1] - times_[k], w[k], w[k + 1], centre);

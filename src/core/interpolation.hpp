@@ -92,8 +92,10 @@ class Segment {
 
 // The cubic spline's key rates (rad per time unit, body frame): r[k] is the rotation vector of
 // q_k^-1 q_k+1 (k < n), times[k] the key times (n + 1 of them), w the n + 1 rates, solved in
-// place. centre as for Interpolator: 0 is scipy's cubic, 1/2 cubic:symmetric.
-void cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::span<Vec3> w, double centre);
+// place. centre as for Interpolator: 0 is scipy's cubic, 1/2 cubic:symmetric. False if they
+// do not settle (large rotations between keys whose time steps differ by orders of magnitude
+// can make the iteration diverge): then there is no spline to sample.
+[[nodiscard]] bool cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::span<Vec3> w, double centre);
 
 // One cubic segment from its start key q_k (sign chosen), r_k, h_k and the rates at its ends.
 struct CubicSegment {
@@ -112,7 +114,8 @@ class Interpolator {
   // The rotation at time t (clamped to [t_0, t_n]). If t is a key's time exactly, *key is set
   // to that key's index (else to -1) and the key itself is returned.
   Quaternion at(double t, long* key = nullptr) const;
-
+  // False if the method is cubic and its key rates did not settle (see cubic_rates).
+  bool solved() const { return solved_; }
 
  private:
   // centre 0: each segment's cubic about its start (scipy's); 1/2: about its midpoint.
@@ -127,6 +130,7 @@ class Interpolator {
   std::vector<Quaternion> keys_;  // with the signs chosen
   std::vector<double> times_;
   Method method_;
+  bool solved_ = true;
   std::vector<CubicSegment> cubic_;
 };
 
