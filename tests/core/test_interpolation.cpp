@@ -128,7 +128,12 @@ TEST_SUITE("interpolation") {
         worst_symmetric = std::max(worst_symmetric, rotation_distance(g.at(s.query_times[k]), s.expected[k]));
       }
     }
-    CHECK(worst < 1e-9);
+    CHECK(worst < 1e-9);   // scipy's own stopping point
+    CHECK(worst < 1e-11);  // measured 3.6e-12: both iterate to about the same rates
+    // cubic:symmetric is another curve through the same keys with the same end rates: near
+    // scipy's (measured 0.036 rad on these keys 20 to 80 degrees apart), but not the same.
+    CHECK(worst_symmetric > 1e-4);
+    CHECK(worst_symmetric < 0.1);
     MESSAGE("cubic vs scipy RotationSpline: worst " << worst << " rad; cubic:symmetric differs by up to "
                                                     << worst_symmetric << " rad");
   }
