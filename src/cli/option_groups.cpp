@@ -7,6 +7,7 @@
 #include "cli/diagnostics.hpp"
 #include "core/form.hpp"
 #include "io/number.hpp"
+#include "io/tokenizer.hpp"
 
 namespace rotconv::cli {
 
@@ -43,10 +44,7 @@ std::vector<std::string_view> list_items(std::string_view text) {
   std::vector<std::string_view> items;
   for (;;) {
     const std::size_t comma = text.find(',');
-    std::string_view item = text.substr(0, comma);
-    while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
-    while (!item.empty() && (item.back() == ' ' || item.back() == '\t')) item.remove_suffix(1);
-    items.push_back(item);
+    items.push_back(io::trim_blanks(text.substr(0, comma)));
     if (comma == std::string_view::npos) return items;
     text.remove_prefix(comma + 1);
   }

@@ -61,11 +61,7 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
                              : "");
   };
   // Items may have spaces around them ("qw, qx"): only the text between is the name.
-  auto trim = [](std::string_view t) {
-    while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
-    while (!t.empty() && (t.back() == ' ' || t.back() == '\t')) t.remove_suffix(1);
-    return t;
-  };
+  auto trim = io::trim_blanks;
   std::string_view rest = spec;
   while (true) {
     const std::size_t comma = ranges ? rest.find(',') : std::string_view::npos;

@@ -52,6 +52,12 @@ inline bool blank(char c, char sep) {
 
 }  // namespace
 
+std::string_view trim_blanks(std::string_view t) {
+  while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
+  while (!t.empty() && (t.back() == ' ' || t.back() == '\t')) t.remove_suffix(1);
+  return t;
+}
+
 Delimiter detect_delimiter(std::string_view line) {
   // A line that starts with a bracket is a pasted array ("[1, 0, 0, 0]", "(20; 0; 0)"): the
   // mixture, as on the command line. CSV lines do not start so.

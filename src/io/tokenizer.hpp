@@ -48,6 +48,9 @@ struct TokenizeResult {
 // fields must not take gigabytes to reject.
 inline constexpr std::size_t kMaxFields = std::size_t{1} << 20;
 
+// text without the spaces and tabs around it ("qw, qx" items of an option's list).
+std::string_view trim_blanks(std::string_view text);
+
 // The fast path for the commonest line: exactly n numbers separated as the delimiter says
 // (Any: white space or single commas or semicolons; Comma: one comma and any white space
 // around it; ...), and nothing else. Writes them to out and returns true; returns false
