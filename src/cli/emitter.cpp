@@ -25,13 +25,13 @@ Emitter::Emitter(const Config& c, io::Output& out, Diagnostics& diag, std::vecto
                  io::IndexKind index)
     : c_(c), out_(out), diag_(diag), all_forms_(forms.empty()),
       maker_(all_forms_ ? every_form() : std::move(forms), c.out_unit, c.unwrap) {
-  spec_.forms = maker_.forms();
+  for (const core::Form& f : maker_.forms()) spec_.columns.push_back(io::Column::of(f));
   spec_.unit = c.out_unit;
   spec_.number = c.number;
   spec_.index = index;
   spec_.csv_header = c.csv_header;
   writer_ = io::make_writer(c.format, spec_, out_);
-  numbers_.resize(spec_.forms.size());
+  numbers_.resize(spec_.columns.size());
 }
 
 void Emitter::set_field_names(std::vector<std::string> names) {
@@ -49,8 +49,8 @@ bool Emitter::emit(const core::Rotation& rotation, std::span<const std::string_v
   continued_ = maker_.has_previous();
   maker_.make(rotation, numbers_.data());
   if (as_read)
-    for (std::size_t f = 0; f < spec_.forms.size(); ++f)
-      if (spec_.forms[f] == c_.from) keep_as_read(spec_.forms[f], numbers_[f], as_read);
+    for (std::size_t f = 0; f < maker_.forms().size(); ++f)
+      if (maker_.forms()[f] == c_.from) keep_as_read(maker_.forms()[f], numbers_[f], as_read);
   io::OutRecord r;
   r.fields = fields;
   r.index = index;
@@ -81,7 +81,7 @@ void Emitter::warn(const std::string& where) {
   // The all-forms table marks each locked set with '*' already.
   if (all_forms_ && c_.format == io::Format::Pretty) return;
   int locked = 0;
-  for (std::size_t f = 0; f < spec_.forms.size(); ++f) {
+  for (std::size_t f = 0; f < maker_.forms().size(); ++f) {
     if (!numbers_[f].gimbal_lock) continue;
     ++locked;
     if (all_forms_) continue;
@@ -89,11 +89,11 @@ void Emitter::warn(const std::string& where) {
     if (continued_ && c_.unwrap)
       diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): first and third angles split to "
                                        "follow the previous record",
-                                       spec_.forms[f].name(), middle),
+                                       maker_.forms()[f].name(), middle),
                     "gimbal-lock");
     else
       diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): third angle set to 0",
-                                       spec_.forms[f].name(), middle),
+                                       maker_.forms()[f].name(), middle),
                     "gimbal-lock");
   }
   if (all_forms_ && locked > 0)

@@ -24,7 +24,7 @@ class Emitter {
   // forms empty: every form.
   Emitter(const Config& c, io::Output& out, Diagnostics& diag, std::vector<core::Form> forms, io::IndexKind index);
 
-  const std::vector<core::Form>& forms() const { return spec_.forms; }
+  const std::vector<core::Form>& forms() const { return maker_.forms(); }
 
   void set_field_names(std::vector<std::string> names);
   bool names_sent() const { return names_sent_; }

@@ -6,20 +6,60 @@
 
 namespace rotconv::core {
 
-int Form::size() const {
-  switch (kind) {
-    case FormKind::Quaternion: return 4;
-    case FormKind::Euler: return 3;
-    case FormKind::AxisAngle: return 4;
-    case FormKind::RotationVector: return 3;
-    case FormKind::Matrix: return 9;
-    case FormKind::Matrix4: return 16;
-  }
-  return 0;
+namespace {
+
+// The forms' traits (FormInfo), in FormKind's order.
+constexpr FormInfo kForms[] = {
+    {FormKind::Quaternion, "quat", 4, false, true, Layout::Quaternion},
+    {FormKind::Euler, "euler", 3, true, false, Layout::Euler},
+    {FormKind::AxisAngle, "axisangle", 4, true, true, Layout::AxisAngle},
+    {FormKind::RotationVector, "rotvec", 3, true, true, Layout::Array},
+    {FormKind::Matrix, "matrix", 9, false, false, Layout::Matrix},
+    {FormKind::Matrix4, "matrix4", 16, false, false, Layout::Matrix},
+};
+
+}  // namespace
+
+const FormInfo& info(FormKind kind) {
+  static_assert(sizeof kForms / sizeof kForms[0] == static_cast<std::size_t>(FormKind::Matrix4) + 1);
+  return kForms[static_cast<std::size_t>(kind)];
 }
 
-bool Form::has_angles() const {
-  return kind == FormKind::Euler || kind == FormKind::AxisAngle || kind == FormKind::RotationVector;
+int Form::size() const { return info(kind).size; }
+
+bool Form::has_angles() const { return info(kind).angles; }
+
+std::string Form::euler_key() const {
+  if (alias == EulerAlias::Rpy) return "rpy";
+  if (alias == EulerAlias::Ypr) return "ypr";
+  return sequence.name();
+}
+
+std::vector<std::string> Form::column_names() const {
+  switch (kind) {
+    case FormKind::Quaternion:
+      if (scalar_last) return {"qx", "qy", "qz", "qw"};
+      return {"qw", "qx", "qy", "qz"};
+    case FormKind::Euler:
+      if (alias == EulerAlias::Rpy) return {"roll", "pitch", "yaw"};
+      if (alias == EulerAlias::Ypr) return {"yaw", "pitch", "roll"};
+      return {sequence.name() + "_1", sequence.name() + "_2", sequence.name() + "_3"};
+    case FormKind::AxisAngle: return {"ax", "ay", "az", "angle"};
+    case FormKind::RotationVector: return {"rx", "ry", "rz"};
+    case FormKind::Matrix:
+    case FormKind::Matrix4: {
+      const int n = kind == FormKind::Matrix ? 3 : 4;
+      std::vector<std::string> names;
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+          const int row = column_major ? b : a, col = column_major ? a : b;
+          const char name[] = {'m', static_cast<char>('0' + row), static_cast<char>('0' + col)};
+          names.emplace_back(name, 3);
+        }
+      return names;
+    }
+  }
+  return {};
 }
 
 std::string Form::name() const {
@@ -244,7 +284,7 @@ bool Rotation::finite() const {
 Needs needs(const std::vector<Form>& forms) {
   Needs n;
   for (const Form& f : forms) {
-    const bool q = f.kind == FormKind::Quaternion || f.kind == FormKind::AxisAngle || f.kind == FormKind::RotationVector;
+    const bool q = info(f.kind).from_quaternion;
     n.quaternion = n.quaternion || q;
     n.matrix = n.matrix || !q;
   }

@@ -34,6 +34,25 @@ namespace rotconv::core {
 enum class FormKind { Quaternion, Euler, AxisAngle, RotationVector, Matrix, Matrix4 };
 enum class EulerAlias { None, Rpy, Ypr };
 
+// How a group of output numbers is laid out in JSON and pretty output (io/writer.cpp writes
+// each layout one way, whatever the form or pseudo-form behind it):
+//   Quaternion  {"w","x","y","z"} object          Euler   {"SEQ": [a, b, c]}, sequences merged
+//   AxisAngle   {"axis": [..], "angle": a}         Array   [..] (a vector)
+//   Matrix      rows of rows                       Scalar  one number
+enum class Layout { Quaternion, Euler, AxisAngle, Array, Matrix, Scalar };
+
+// What every form of a kind shares: one row of the table in form.cpp, the one place a form's
+// traits are written. A new form is a row there and its two conversions, not a writer change.
+struct FormInfo {
+  FormKind kind;
+  const char* json_key;    // its member of a JSON record
+  int size;                // how many numbers
+  bool angles;             // whether any of them is an angle (so that units matter)
+  bool from_quaternion;    // written from the rotation's quaternion (else from its matrix)
+  Layout layout;
+};
+const FormInfo& info(FormKind kind);
+
 struct Form {
   FormKind kind = FormKind::Quaternion;
   bool scalar_last = false;   // quat:xyzw
@@ -47,6 +66,11 @@ struct Form {
   bool has_angles() const;
   // The canonical spelling: quat, quat:xyzw, euler:ZYX, rpy, matrix:col, ...
   std::string name() const;
+  // The CSV column names of its numbers, in the order written: qw qx qy qz, m00 m01 ...,
+  // ZYX_1 ZYX_2 ZYX_3, roll pitch yaw, ax ay az angle, rx ry rz.
+  std::vector<std::string> column_names() const;
+  // Its key under "euler" in JSON (ZYX, xyz, rpy, ypr); Euler forms only.
+  std::string euler_key() const;
   friend bool operator==(const Form&, const Form&) = default;
 };
 

@@ -6,7 +6,6 @@
 namespace rotconv::io {
 
 using core::Form;
-using core::FormKind;
 using core::FormNumbers;
 
 namespace {
@@ -15,12 +14,6 @@ namespace {
 constexpr std::size_t kNumberRoom = kNumberBuffer;
 
 const char* unit_name(core::AngleUnit unit) { return unit == core::AngleUnit::Degrees ? "deg" : "rad"; }
-
-std::string euler_key(const Form& f) {
-  if (f.alias == core::EulerAlias::Rpy) return "rpy";
-  if (f.alias == core::EulerAlias::Ypr) return "ypr";
-  return f.sequence.name();
-}
 
 
 // The index (u or t) and every form's numbers, separated by sep, then the line end.
@@ -37,9 +30,9 @@ void write_numbers(const OutRecord& r, const OutputSpec& spec, Output& out, char
     }
     any = true;
   }
-  for (std::size_t f = 0; f < spec.forms.size(); ++f) {
+  for (std::size_t f = 0; f < spec.columns.size(); ++f) {
     const FormNumbers& n = r.numbers[f];
-    if (f > 0) {  // room for the next form (up to 16 numbers)
+    if (f > 0) {  // room for the next column (up to 16 numbers)
       out.commit(p);
       p = out.reserve(kNumberRoom * 17);
     }
@@ -132,8 +125,7 @@ class CsvWriter final : public Writer {
     std::vector<std::string> names = field_names_;
     if (spec_.index == IndexKind::U) names.emplace_back("u");
     if (spec_.index == IndexKind::T) names.emplace_back("t");
-    for (const Form& f : spec_.forms)
-      for (std::string& n : column_names(f)) names.push_back(std::move(n));
+    for (const Column& c : spec_.columns) names.insert(names.end(), c.names.begin(), c.names.end());
     // Unique names: a repeated one gets _2, _3, ...
     std::unordered_set<std::string> used;
     bool first = true;
@@ -181,31 +173,31 @@ void put_json_string(Output& out, std::string_view s) {
   out.put('"');
 }
 
-// One key of a record object: the form it comes from, or for "euler" the list of sequences.
+// One member of a record object: the column it comes from, or for the Euler layout the
+// sequences under it.
 struct JsonEntry {
-  FormKind kind;
-  std::size_t form;                                   // index into spec.forms
-  std::vector<std::pair<std::string, std::size_t>> euler;  // key, form index
+  std::size_t column;                                      // index into spec.columns
+  std::vector<std::pair<std::string, std::size_t>> euler;  // key, column index
 };
 
 class JsonWriter final : public Writer {
  public:
   JsonWriter(const OutputSpec& spec, Output& out, bool lines) : spec_(spec), out_(out), lines_(lines) {
-    // Forms that show the same key (quat and quat:xyzw; matrix and matrix:col) appear once.
-    for (std::size_t f = 0; f < spec_.forms.size(); ++f) {
-      const Form& form = spec_.forms[f];
-      if (form.has_angles()) angles_ = true;
-      auto same = std::find_if(entries_.begin(), entries_.end(), [&](const JsonEntry& e) { return e.kind == form.kind; });
-      if (form.kind == FormKind::Euler) {
-        if (same == entries_.end()) {
-          entries_.push_back({FormKind::Euler, f, {}});
-          same = entries_.end() - 1;
-        }
-        const std::string key = euler_key(form);
+    // Columns of the same key (quat and quat:xyzw; matrix and matrix:col) appear once; Euler
+    // forms share "euler", each sequence once under it.
+    for (std::size_t f = 0; f < spec_.columns.size(); ++f) {
+      const Column& column = spec_.columns[f];
+      if (column.angles) angles_ = true;
+      auto same = std::find_if(entries_.begin(), entries_.end(),
+                               [&](const JsonEntry& e) { return spec_.columns[e.column].key == column.key; });
+      if (same == entries_.end()) {
+        entries_.push_back({f, {}});
+        same = entries_.end() - 1;
+      }
+      if (column.layout == core::Layout::Euler) {
+        const std::string key = column.form.euler_key();
         if (std::none_of(same->euler.begin(), same->euler.end(), [&](const auto& k) { return k.first == key; }))
           same->euler.emplace_back(key, f);
-      } else if (same == entries_.end()) {
-        entries_.push_back({form.kind, f, {}});
       }
     }
   }
@@ -238,13 +230,14 @@ class JsonWriter final : public Writer {
       else out_.put(r.index_text);
     }
     for (const JsonEntry& e : entries_) {
-      const Form& form = spec_.forms[e.form];
-      const double* v = r.numbers[e.form].v.data();
-      switch (e.kind) {
-        case FormKind::Quaternion: {
-          key("quat");
-          const double w = form.scalar_last ? v[3] : v[0];
-          const double* xyz = form.scalar_last ? v : v + 1;
+      const Column& column = spec_.columns[e.column];
+      const double* v = r.numbers[e.column].v.data();
+      key(column.key);
+      switch (column.layout) {
+        case core::Layout::Quaternion: {
+          const bool last = column.form.scalar_last;
+          const double w = last ? v[3] : v[0];
+          const double* xyz = last ? v : v + 1;
           out_.put("{\"w\":");
           number(w);
           out_.put(",\"x\":");
@@ -256,34 +249,32 @@ class JsonWriter final : public Writer {
           out_.put('}');
           break;
         }
-        case FormKind::AxisAngle:
-          key("axisangle");
+        case core::Layout::AxisAngle:
           out_.put("{\"axis\":");
           array(v, 3);
           out_.put(",\"angle\":");
           number(v[3]);
           out_.put('}');
           break;
-        case FormKind::RotationVector:
-          key("rotvec");
-          array(v, 3);
+        case core::Layout::Array:
+          array(v, r.numbers[e.column].n);
           break;
-        case FormKind::Matrix:
-        case FormKind::Matrix4: {
-          const int n = e.kind == FormKind::Matrix ? 3 : 4;
-          key(e.kind == FormKind::Matrix ? "matrix" : "matrix4");
+        case core::Layout::Scalar:
+          number(v[0]);
+          break;
+        case core::Layout::Matrix: {
+          const int n = r.numbers[e.column].n == 9 ? 3 : 4;
           out_.put('[');
           for (int i = 0; i < n; ++i) {
             if (i) out_.put(',');
             double row[4];
-            for (int j = 0; j < n; ++j) row[j] = form.column_major ? v[j * n + i] : v[i * n + j];
+            for (int j = 0; j < n; ++j) row[j] = column.form.column_major ? v[j * n + i] : v[i * n + j];
             array(row, n);
           }
           out_.put(']');
           break;
         }
-        case FormKind::Euler:
-          key("euler");
+        case core::Layout::Euler:
           out_.put('{');
           for (std::size_t k = 0; k < e.euler.size(); ++k) {
             if (k) out_.put(',');
@@ -360,23 +351,25 @@ class PrettyWriter final : public Writer {
     if (spec_.index != IndexKind::None)
       rows.emplace_back(spec_.index == IndexKind::U ? "u" : "t", r.index_text.empty() ? num(r.index) : std::string(r.index_text));
     const std::string deg = std::string(" (") + unit_name(spec_.unit) + ")";
-    const auto& forms = spec_.forms;
-    for (std::size_t f = 0; f < forms.size(); ++f) {
-      const Form& form = forms[f];
+    const auto& columns = spec_.columns;
+    for (std::size_t f = 0; f < columns.size(); ++f) {
+      const Column& column = columns[f];
+      const Form& form = column.form;
       const double* v = r.numbers[f].v.data();
-      switch (form.kind) {
-        case FormKind::Quaternion:
+      const int count = r.numbers[f].n;
+      switch (column.layout) {
+        case core::Layout::Quaternion:
           rows.emplace_back(form.scalar_last ? "quat:xyzw (x y z w)" : "quat (w x y z)", join(v, 4));
           break;
-        case FormKind::AxisAngle:
-          rows.emplace_back("axisangle", "axis " + join(v, 3) + "  angle " + num(v[3]) + " " + unit_name(spec_.unit));
+        case core::Layout::AxisAngle:
+          rows.emplace_back(column.key, "axis " + join(v, 3) + "  angle " + num(v[3]) + " " + unit_name(spec_.unit));
           break;
-        case FormKind::RotationVector:
-          rows.emplace_back("rotvec" + deg, join(v, 3));
+        case core::Layout::Array:
+        case core::Layout::Scalar:
+          rows.emplace_back(column.angles ? column.key + deg : column.key, join(v, count));
           break;
-        case FormKind::Matrix:
-        case FormKind::Matrix4: {
-          const int n = form.kind == FormKind::Matrix ? 3 : 4;
+        case core::Layout::Matrix: {
+          const int n = count == 9 ? 3 : 4;
           std::vector<std::string> cells(static_cast<std::size_t>(n * n));
           std::size_t width = 0;
           for (int i = 0; i < n; ++i)
@@ -392,18 +385,19 @@ class PrettyWriter final : public Writer {
               if (j) line += "  ";
               line += std::string(width - c.size(), ' ') + c;
             }
-            rows.emplace_back(i == 0 ? (n == 3 ? "matrix" : "matrix4") : "", line);
+            rows.emplace_back(i == 0 ? column.key : "", line);
           }
           break;
         }
-        case FormKind::Euler: {
+        case core::Layout::Euler: {
           // An intrinsic sequence followed by the extrinsic one of the same letters shares a
           // row (the all-forms block lists them so).
-          const bool pair = f + 1 < forms.size() && forms[f + 1].kind == FormKind::Euler &&
-                            forms[f + 1].alias == core::EulerAlias::None && form.alias == core::EulerAlias::None &&
-                            form.sequence.intrinsic && !forms[f + 1].sequence.intrinsic &&
-                            forms[f + 1].sequence.axes == form.sequence.axes;
-          std::string label = form.alias == core::EulerAlias::None ? "euler:" + form.sequence.name() : euler_key(form);
+          const Form* next = f + 1 < columns.size() && columns[f + 1].layout == core::Layout::Euler ? &columns[f + 1].form
+                                                                                                     : nullptr;
+          const bool pair = next && next->alias == core::EulerAlias::None && form.alias == core::EulerAlias::None &&
+                            form.sequence.intrinsic && !next->sequence.intrinsic &&
+                            next->sequence.axes == form.sequence.axes;
+          std::string label = form.alias == core::EulerAlias::None ? "euler:" + form.sequence.name() : form.euler_key();
           if (pair) {
             if (pairs.empty() || pairs.back().row + 1 != rows.size())
               rows.emplace_back("euler" + deg, "intrinsic (rotating axes) | extrinsic (fixed axes)");
@@ -418,7 +412,7 @@ class PrettyWriter final : public Writer {
             split = split || r.numbers[f].lock_split || r.numbers[f + 1].lock_split;
             pairs.push_back(p);
             std::string pair_label = "  ";
-            pair_label.append(form.sequence.name()).append(" | ").append(forms[f + 1].sequence.name());
+            pair_label.append(form.sequence.name()).append(" | ").append(next->sequence.name());
             rows.emplace_back(std::move(pair_label), "");
             ++f;
           } else {
@@ -498,32 +492,24 @@ std::unique_ptr<Writer> make_writer(Format format, const OutputSpec& spec, Outpu
   return nullptr;
 }
 
-std::vector<std::string> column_names(const Form& f) {
-  switch (f.kind) {
-    case FormKind::Quaternion:
-      if (f.scalar_last) return {"qx", "qy", "qz", "qw"};
-      return {"qw", "qx", "qy", "qz"};
-    case FormKind::Euler:
-      if (f.alias == core::EulerAlias::Rpy) return {"roll", "pitch", "yaw"};
-      if (f.alias == core::EulerAlias::Ypr) return {"yaw", "pitch", "roll"};
-      return {f.sequence.name() + "_1", f.sequence.name() + "_2", f.sequence.name() + "_3"};
-    case FormKind::AxisAngle: return {"ax", "ay", "az", "angle"};
-    case FormKind::RotationVector: return {"rx", "ry", "rz"};
-    case FormKind::Matrix:
-    case FormKind::Matrix4: {
-      const int n = f.kind == FormKind::Matrix ? 3 : 4;
-      std::vector<std::string> names;
-      for (int a = 0; a < n; ++a)
-        for (int b = 0; b < n; ++b) {
-          const int row = f.column_major ? b : a, col = f.column_major ? a : b;
-          const char name[] = {'m', static_cast<char>('0' + row), static_cast<char>('0' + col)};
-          names.emplace_back(name, 3);
-        }
-      return names;
-    }
-  }
-  return {};
+Column Column::of(const core::Form& form) {
+  const core::FormInfo& info = core::info(form.kind);
+  Column c;
+  c.layout = info.layout;
+  c.key = info.json_key;
+  c.names = form.column_names();
+  c.angles = info.angles;
+  c.form = form;
+  return c;
 }
 
+Column Column::value(core::Layout layout, std::string key, std::vector<std::string> names, bool angles) {
+  Column c;
+  c.layout = layout;
+  c.key = std::move(key);
+  c.names = std::move(names);
+  c.angles = angles;
+  return c;
+}
 
 }  // namespace rotconv::io

@@ -17,8 +17,24 @@ enum class Format { Text, Pretty, Csv, Json, Jsonl };
 // The leading number of a sequence record: none (convert), u (interp) or t (resample).
 enum class IndexKind { None, U, T };
 
+// One group of output numbers, typed: a form's numbers, a vector or a scalar. The writers lay
+// out each by its layout, key, names and angle flag alone, so a new output (a form, or a
+// pseudo-form such as an angle or a vector) needs no writer change.
+struct Column {
+  core::Layout layout = core::Layout::Array;
+  std::string key;                 // JSON member, and the label of a pretty row
+  std::vector<std::string> names;  // CSV names, one per number
+  bool angles = false;             // its numbers are angles: units apply (pretty "(deg)", JSON "units")
+  core::Form form;                 // the form behind Quaternion, Euler and Matrix layouts (storage order)
+
+  // A form's numbers.
+  static Column of(const core::Form& form);
+  // A pseudo-form: numbers that are not a rotation (a vector: Array; one number: Scalar).
+  static Column value(core::Layout layout, std::string key, std::vector<std::string> names, bool angles);
+};
+
 struct OutputSpec {
-  std::vector<core::Form> forms;
+  std::vector<Column> columns;
   core::AngleUnit unit = core::AngleUnit::Degrees;
   NumberFormat number;
   IndexKind index = IndexKind::None;
@@ -29,7 +45,7 @@ struct OutRecord {
   std::span<const std::string_view> fields;  // passed through unchanged
   double index = 0;                           // u or t
   std::string_view index_text;                // if not empty, written instead of index (resample's t)
-  const core::FormNumbers* numbers = nullptr; // one per form of the spec
+  const core::FormNumbers* numbers = nullptr; // one per column of the spec
   std::string_view label;                     // heading of a pretty block ("line 3"); may be empty
 };
 
@@ -48,10 +64,6 @@ class Writer {
 };
 
 std::unique_ptr<Writer> make_writer(Format format, const OutputSpec& spec, Output& out);
-
-// The CSV column names of a form's numbers, in the order written: qw qx qy qz, m00 m01 ...,
-// ZYX_1 ZYX_2 ZYX_3, roll pitch yaw, ax ay az angle, rx ry rz.
-std::vector<std::string> column_names(const core::Form& form);
 
 
 }  // namespace rotconv::io

@@ -21,14 +21,16 @@ std::string write_one(io::Format format, const std::vector<std::string>& form_na
   std::string text;
   io::Output out(&text);
   io::OutputSpec spec;
-  for (const auto& n : form_names) spec.forms.push_back(*core::parse_form(n));
+  std::vector<core::Form> forms;
+  for (const auto& n : form_names) forms.push_back(*core::parse_form(n));
+  for (const auto& f : forms) spec.columns.push_back(io::Column::of(f));
   spec.index = index;
   auto writer = io::make_writer(format, spec, out);
   std::vector<std::string> names;
   for (std::size_t i = 0; i < fields.size(); ++i) names.push_back(std::string("f").append(std::to_string(i)));
   writer->set_field_names(names);
-  core::FormMaker maker(spec.forms, core::AngleUnit::Degrees, false);
-  std::vector<core::FormNumbers> numbers(spec.forms.size());
+  core::FormMaker maker(forms, core::AngleUnit::Degrees, false);
+  std::vector<core::FormNumbers> numbers(spec.columns.size());
   const core::Quaternion q = *core::normalized({0.5, 0.5, 0.5, 0.5});
   maker.make(core::Rotation{q, core::to_matrix(q), {1, 2, 3}}, numbers.data());
   io::OutRecord r;
@@ -115,5 +117,39 @@ TEST_SUITE("writer") {
     REQUIRE(io::tokenize(std::string_view(text).substr(0, text.size() - 1), got, scratch).ok);
     REQUIRE(got.size() == fields.size() + 3);
     for (std::size_t i = 0; i < fields.size(); ++i) CHECK(got[i].text == fields[i]);
+  }
+
+  TEST_CASE("typed columns: a vector and a scalar beside a form, in every format, with no writer of their own") {
+    std::string text;
+    auto write = [&](io::Format format) {
+      text.clear();
+      io::Output out(&text);
+      io::OutputSpec spec;
+      spec.columns.push_back(io::Column::of(*core::parse_form("quat")));
+      spec.columns.push_back(io::Column::value(core::Layout::Array, "vector", {"vx", "vy", "vz"}, false));
+      spec.columns.push_back(io::Column::value(core::Layout::Scalar, "angle", {"rotation_angle"}, true));
+      auto writer = io::make_writer(format, spec, out);
+      core::FormNumbers n[3];
+      n[0].n = 4;
+      n[0].v = {1, 0, 0, 0};
+      n[1].n = 3;
+      n[1].v = {0.5, -2, 3e-20};
+      n[2].n = 1;
+      n[2].v = {120};
+      io::OutRecord r;
+      r.numbers = n;
+      writer->write(r);
+      writer->finish();
+      out.flush();
+    };
+    write(io::Format::Csv);
+    CHECK(text == "qw,qx,qy,qz,vx,vy,vz,rotation_angle\n1,0,0,0,0.5,-2,3e-20,120\n");
+    write(io::Format::Text);
+    CHECK(text == "1 0 0 0 0.5 -2 3e-20 120\n");
+    write(io::Format::Jsonl);
+    CHECK(text == "{\"quat\":{\"w\":1,\"x\":0,\"y\":0,\"z\":0},\"vector\":[0.5,-2,3e-20],\"angle\":120,"
+                  "\"units\":\"deg\"}\n");
+    write(io::Format::Pretty);
+    CHECK(text == "quat (w x y z)  1  0  0  0\nvector          0.5  -2  3e-20\nangle (deg)     120\n");
   }
 }
