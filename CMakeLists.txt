@@ -26,6 +26,7 @@ add_library(rotconv_core STATIC
   src/core/decimal.cpp
   src/core/sampling.cpp
   src/core/frame.cpp
+  src/core/rodrigues.cpp
 )
 target_include_directories(rotconv_core PUBLIC src)
 target_compile_features(rotconv_core PUBLIC cxx_std_20)

@@ -12,6 +12,7 @@ add_executable(rotconv_tests
   core/test_interpolation.cpp
   core/test_decimal.cpp
   core/test_frame.cpp
+  core/test_rodrigues.cpp
   io/test_number.cpp
   io/test_tokenizer.cpp
   io/test_writer.cpp
@@ -23,7 +24,7 @@ target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURR
 target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
 
 # One ctest entry per doctest test suite, so the summary names what failed.
-foreach(suite angles quaternion_matrix euler roundtrip reference interpolation decimal frame number tokenizer writer records)
+foreach(suite angles quaternion_matrix euler roundtrip reference interpolation decimal frame rodrigues number tokenizer writer records)
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 

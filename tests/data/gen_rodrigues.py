@@ -1,0 +1,144 @@
+#!/usr/bin/python3
+"""Generate the MRP reference data (mrp.txt) from scipy.spatial.transform.
+
+Run from the repo root:  /usr/bin/python3 tests/data/gen_rodrigues.py
+The file is written next to this script; fixed seeds make the output the same bytes for the
+same scipy and numpy versions. Each line carries scipy's value and, computed here with exact
+rational arithmetic (fractions.Fraction) from the same input doubles, the correctly rounded
+value of the formula: scipy is only accurate to about 1e-16 absolute where 1 - |p|^2 cancels
+(near the half turn), and the exact column shows what a double can hold there.
+
+scipy has no Gibbs vectors; tests/core/test_rodrigues.cpp checks those from known angles.
+"""
+
+import math
+import os
+import platform
+from fractions import Fraction
+
+import numpy as np
+import scipy
+from scipy.spatial.transform import Rotation
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = "tests/data/gen_rodrigues.py"
+
+
+def num(x):
+    """Shortest round-trip text of a float; -0.0 is written as 0.0."""
+    return repr(float(x) + 0.0)
+
+
+def unit(v):
+    v = np.asarray(v, dtype=float)
+    return v / np.linalg.norm(v)
+
+
+def wxyz(rot):
+    x, y, z, w = (float(c) for c in rot.as_quat())
+    return [w, x, y, z]
+
+
+def exact_as_mrp(q):
+    """p = +-v / (1 + |w|) exactly, the sign that of w (w == 0: first non-zero of v positive)."""
+    w, v = q[0], q[1:]
+    if w != 0:
+        sign = -1 if w < 0 else 1
+    else:
+        first = next((c for c in v if c != 0), 0.0)
+        sign = -1 if first < 0 else 1
+    d = 1 + abs(Fraction(w))
+    return [float(sign * Fraction(c) / d) for c in v]
+
+
+def exact_from_mrp(p):
+    """q = (1 - |p|^2, 2 p) / (1 + |p|^2) exactly, then rounded."""
+    s = sum(Fraction(c) ** 2 for c in p)
+    return [float((1 - s) / (1 + s))] + [float(2 * Fraction(c) / (1 + s)) for c in p]
+
+
+def as_mrp_cases(rng):
+    """(label, scalar-first quaternion) pairs; quaternions keep the sign scipy gives them."""
+    cases = []
+    axes = [unit(rng.normal(size=3)) for _ in range(4)] + [unit([1, 0, 0]), unit([1, 1, 1])]
+    for angle in (1e-300, 1e-200, 1e-15, 1e-12, 1e-9, 1e-6, 1e-3):
+        for a in axes:
+            cases.append(("tiny", wxyz(Rotation.from_rotvec(a * angle))))
+    # Either side of the half turn: past pi, from_rotvec gives w < 0 (the shadow switch).
+    for off in (1e-15, 1e-12, 1e-9, 1e-6, 1e-3):
+        for a in axes:
+            cases.append(("below_pi", wxyz(Rotation.from_rotvec(a * (math.pi - off)))))
+            cases.append(("above_pi", wxyz(Rotation.from_rotvec(a * (math.pi + off)))))
+    for a in axes:
+        cases.append(("pi", wxyz(Rotation.from_rotvec(a * math.pi))))
+    # Exactly w = 0, canonical sign (scipy takes p = v when w >= 0).
+    for a in axes:
+        v = a if next(c for c in a if c != 0) > 0 else -a
+        cases.append(("half_turn", [0.0] + [float(c) for c in v]))
+    for _ in range(150):
+        q = unit(rng.normal(size=4))
+        cases.append(("random", [float(c) for c in q]))
+    # Angles in (pi, 2 pi): w < 0.
+    for _ in range(50):
+        angle = rng.uniform(math.pi, 2 * math.pi)
+        cases.append(("past_pi", wxyz(Rotation.from_rotvec(unit(rng.normal(size=3)) * angle))))
+    return cases
+
+
+def from_mrp_cases(rng):
+    cases = []
+    for _ in range(100):
+        d = unit(rng.normal(size=3))
+        cases.append(("ball", d * rng.uniform(0, 1)))
+    for _ in range(50):
+        d = unit(rng.normal(size=3))
+        cases.append(("shadow", d * math.exp(rng.uniform(0, math.log(100)))))
+    for off in (1e-15, 1e-12, 1e-9, 1e-6):
+        for _ in range(3):
+            d = unit(rng.normal(size=3))
+            cases.append(("near_one", d * (1 - off)))
+            cases.append(("near_one", d * (1 + off)))
+    cases.append(("one", np.array([1.0, 0.0, 0.0])))
+    cases.append(("one", np.array([0.0, -1.0, 0.0])))
+    cases.append(("one", np.array([0.6, 0.0, -0.8])))
+    for size in (1e-300, 1e-200, 1e-15, 1e-10, 1e-8):
+        cases.append(("tiny", unit(rng.normal(size=3)) * size))
+    for size in (1e8, 1e50, 1e100):
+        cases.append(("huge", unit(rng.normal(size=3)) * size))
+    return [(label, [float(c) for c in p]) for label, p in cases]
+
+
+def main():
+    rng = np.random.default_rng(2001)
+    lines = []
+    for label, q in as_mrp_cases(rng):
+        p = Rotation.from_quat([q[1], q[2], q[3], q[0]]).as_mrp()
+        lines.append(" ".join(["as_mrp", label] + [num(c) for c in q] + [num(c) for c in p] +
+                              [num(c) for c in exact_as_mrp(q)]))
+    for label, p in from_mrp_cases(rng):
+        q = wxyz(Rotation.from_mrp(p))
+        assert all(math.isfinite(c) for c in q), p
+        lines.append(" ".join(["from_mrp", label] + [num(c) for c in p] + [num(c) for c in q] +
+                              [num(c) for c in exact_from_mrp(p)]))
+    header = [
+        "# rotconv reference data: mrp.txt",
+        "# generated by %s with scipy %s, numpy %s, python %s"
+        % (SCRIPT, scipy.__version__, np.__version__, platform.python_version()),
+        "# as_mrp lines: Rotation.from_quat(q).as_mrp() for q scalar first (kept with the sign",
+        "#   from_rotvec gives, so w < 0 past pi); then the exact p = +-v / (1 + |w|), rounded.",
+        "#   Tiny angles (1e-300 .. 1e-3 rad), pi -+ 1e-15 .. 1e-3, pi, w = 0 exactly (canonical",
+        "#   sign), 150 random unit quaternions, 50 angles in (pi, 2 pi).",
+        "# from_mrp lines: Rotation.from_mrp(p).as_quat() (scalar first, not canonicalised: w < 0",
+        "#   for |p| > 1), then the exact (1 - |p|^2, 2p) / (1 + |p|^2), rounded. |p| < 1 random,",
+        "#   shadows with |p| in (1, 100), |p| = 1 -+ 1e-15 .. 1e-6, |p| = 1, tiny and huge p.",
+        "# columns: as_mrp label qw qx qy qz p1 p2 p3 exact_p1 exact_p2 exact_p3",
+        "# columns: from_mrp label p1 p2 p3 qw qx qy qz exact_qw exact_qx exact_qy exact_qz",
+    ]
+    path = os.path.join(HERE, "mrp.txt")
+    with open(path, "w", encoding="ascii", newline="\n") as f:
+        f.write("\n".join(header + lines) + "\n")
+    print("  mrp.txt: %d lines" % (len(header) + len(lines)))
+
+
+if __name__ == "__main__":
+    main()
