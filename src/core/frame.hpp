@@ -68,7 +68,8 @@
 
 namespace rotconv::core {
 
-// Where one axis of a frame points.
+// Where one axis of a frame points. The order matters (core/frame.cpp): the pairs F/B, L/R, U/D,
+// the positive direction of the reference frame FLU first in each.
 enum class Direction { Forward, Back, Left, Right, Up, Down };
 
 struct Frame {

@@ -352,30 +352,24 @@ TEST_SUITE("frame") {
       CHECK(m.find("E/W/N/S for R/L/F/B") != std::string::npos);
       CHECK(m.find("ros, flu, enu, ned, frd, opencv, opengl, gltf, unity, unreal") != std::string::npos);
     };
-    std::string m = error_of("opencv2");
-    CHECK(m.rfind("unknown frame 'opencv2'", 0) == 0);
-    explains(m);
-    m = error_of("FFU");
-    CHECK(m.rfind("'FFU' is not a frame: 'F' is repeated", 0) == 0);
-    explains(m);
-    m = error_of("fbu");
-    CHECK(m.rfind("'fbu' is not a frame: 'f' and 'b' are on the same axis", 0) == 0);
-    explains(m);
-    m = error_of("NSU");  // north and south: the same pair as F/B
-    CHECK(m.rfind("'NSU' is not a frame: 'N' and 'S' are on the same axis", 0) == 0);
-    m = error_of("ENE");
-    CHECK(m.rfind("'ENE' is not a frame: 'E' is repeated", 0) == 0);
-    m = error_of("FXU");
-    CHECK(m.rfind("'FXU' is not a frame: 'X' is not one of F B L R U D (or E W N S)", 0) == 0);
-    explains(m);
-    m = error_of("FL");
-    CHECK(m.rfind("'FL' is not a frame: 2 letters, not 3", 0) == 0);
-    explains(m);
-    m = error_of("FLUB");
-    CHECK(m.rfind("'FLUB' is not a frame: 4 letters, not 3", 0) == 0);
-    m = error_of("");
-    CHECK(m.rfind("an empty frame", 0) == 0);
-    explains(m);
+    // Each error of a frame: what is wrong first, then how a frame is written.
+    const std::pair<const char*, const char*> frame_errors[] = {
+        {"opencv2", "unknown frame 'opencv2'"},
+        {"FFU", "'FFU' is not a frame: 'F' is repeated"},
+        {"fbu", "'fbu' is not a frame: 'f' and 'b' are on the same axis"},
+        {"NSU", "'NSU' is not a frame: 'N' and 'S' are on the same axis"},  // north, south: F/B
+        {"ENE", "'ENE' is not a frame: 'E' is repeated"},
+        {"FXU", "'FXU' is not a frame: 'X' is not one of F B L R U D (or E W N S)"},
+        {"FL", "'FL' is not a frame: 2 letters, not 3"},
+        {"FLUB", "'FLUB' is not a frame: 4 letters, not 3"},
+        {"", "an empty frame"},
+    };
+    for (const auto& [text, start] : frame_errors) {
+      INFO(text);
+      const std::string m = error_of(text);
+      CHECK(m.rfind(start, 0) == 0);
+      explains(m);
+    }
     CHECK(error_of("enu/").rfind("'enu/' lacks the body frame: expected FRAME or FRAME/BODY", 0) == 0);
     CHECK(error_of("/flu").rfind("'/flu' lacks the world frame", 0) == 0);
     CHECK(error_of("enu/flu/x").rfind("'enu/flu/x' has more than one '/'", 0) == 0);
