@@ -1,5 +1,6 @@
 #include "io/reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <unistd.h>
@@ -75,6 +76,51 @@ bool LineReader::next(std::string_view& line) {
     ++line_number_;
     return true;
   }
+}
+
+std::optional<Chunk> ChunkReader::next() {
+  if (eof_) return std::nullopt;
+  constexpr std::size_t kChunk = 1 << 19;
+  Chunk chunk;
+  chunk.first_line = line_;
+  std::string& t = chunk.text;
+  std::size_t want = kChunk;
+  for (;;) {
+    const std::size_t had = t.size();
+    t.resize(want);
+    std::size_t got = had;
+    while (got < want) {
+      const ssize_t n = ::pread(fd_, t.data() + got, want - got, static_cast<off_t>(offset_ + got));
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        error_ = errno;
+        eof_ = true;
+        return std::nullopt;
+      }
+      if (n == 0) break;
+      got += static_cast<std::size_t>(n);
+    }
+    t.resize(got);
+    if (got < want) {  // the end of the file: the last line may lack its newline
+      eof_ = true;
+      break;
+    }
+    const std::size_t nl = t.rfind('\n');
+    if (nl != std::string::npos) {
+      t.resize(nl + 1);
+      break;
+    }
+    if (want >= LineReader::kMaxLine) {
+      too_long_ = true;
+      eof_ = true;
+      return std::nullopt;
+    }
+    want *= 2;  // a line longer than the chunk
+  }
+  if (t.empty()) return std::nullopt;
+  offset_ += t.size();
+  line_ += static_cast<long>(std::count(t.begin(), t.end(), '\n'));
+  return chunk;
 }
 
 }  // namespace rotconv::io

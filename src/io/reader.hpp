@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 #include <string_view>
 
 namespace rotconv::io {
@@ -50,6 +52,35 @@ class LineReader {
   int error_ = 0;
   RefillHook hook_ = nullptr;
   void* hook_context_ = nullptr;
+};
+
+// Lines of a regular file cut into chunks that end at a line end, read at any offset (pread):
+// the input of convert's worker threads, which take the lines after the first record.
+struct Chunk {
+  std::string text;     // whole lines, each with its newline (the file's last may lack it)
+  long first_line = 0;  // the number of its first line
+};
+
+class ChunkReader {
+ public:
+  ChunkReader(int fd, std::uint64_t offset, long first_line) : fd_(fd), offset_(offset), line_(first_line) {}
+
+  // The next chunk, or nothing at the end (or on an error: then error() or too_long()).
+  std::optional<Chunk> next();
+
+  int error() const { return error_; }
+  // A line longer than LineReader::kMaxLine ended the input.
+  bool too_long() const { return too_long_; }
+  // The number of the line after the last chunk.
+  long line() const { return line_; }
+
+ private:
+  int fd_;
+  std::uint64_t offset_;
+  long line_;
+  bool eof_ = false;
+  int error_ = 0;
+  bool too_long_ = false;
 };
 
 }  // namespace rotconv::io

@@ -1,0 +1,259 @@
+// The generic runner of per-record commands: a command supplies a Job (its per-record map) and
+// gets from here every record source (the positional NUMBERs, the lines of a file or standard
+// input), the fast path, --threads on a regular file, --keep-going and the diagnostics, with no
+// code of its own.
+//
+// What a Job offers, besides LineLoop's fields() and fast() (cli/records.hpp):
+//   Job(const Config&, io::Output&, Diagnostics&, RecordReader)  a worker thread's own copy
+//   RecordReader& reader();
+//   long emitted() const;               records written so far
+//   bool independent() const;           whether a record's output depends on no other record
+//                                       (then the lines may be cut into chunks for threads)
+//   void continue_after_records();      a worker's output follows the first record's
+//   void finish();                      after the last record
+//
+// With --threads N on a regular file, the lines after the first record are cut into chunks at
+// line ends, mapped by N worker threads into memory, and written in their order with their
+// messages where they belong: the output is the same to the byte.
+#pragma once
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/config.hpp"
+#include "cli/diagnostics.hpp"
+#include "cli/records.hpp"
+#include "io/output.hpp"
+#include "io/reader.hpp"
+
+namespace rotconv::cli {
+
+namespace runner_detail {
+
+// What a worker made of one chunk.
+struct ChunkResult {
+  std::string output;
+  std::vector<Diagnostics::Message> messages;
+  bool stop = false;  // a bad record under fail-fast: nothing after this chunk is written
+  std::string failure;  // the worker could not do it (out of memory): the run ends with this
+};
+
+// A worker thread's own Job, writing to memory.
+template <class Job>
+class ChunkWorker {
+ public:
+  ChunkWorker(const Config& c, const RecordReader& reader)
+      : out_(&bytes_), diag_(out_, c.quiet, &messages_, &bytes_), job_(c, out_, diag_, reader.with(diag_)),
+        loop_(c, diag_, job_.reader(), job_) {
+    job_.continue_after_records();
+    loop_.set_started();
+  }
+
+  ChunkResult run(const io::Chunk& chunk) {
+    ChunkResult r;
+    bytes_.reserve(chunk.text.size() * 2);  // about what the output takes: grow once at most
+    std::string_view text = chunk.text;
+    long number = chunk.first_line;
+    while (!text.empty()) {
+      const std::size_t nl = text.find('\n');
+      std::string_view line = text.substr(0, nl);
+      text.remove_prefix(nl == std::string_view::npos ? text.size() : nl + 1);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      if (!loop_.line(line, number++)) {
+        r.stop = true;
+        break;
+      }
+    }
+    out_.flush();
+    r.output = std::move(bytes_);
+    r.messages = std::move(messages_);
+    bytes_.clear();
+    messages_.clear();
+    return r;
+  }
+
+ private:
+  std::string bytes_;
+  std::vector<Diagnostics::Message> messages_;
+  io::Output out_;
+  Diagnostics diag_;
+  Job job_;
+  LineLoop<Job> loop_;
+};
+
+inline int threads_wanted(const Config& c) {
+  if (c.threads > 0) return c.threads;
+  const unsigned n = std::thread::hardware_concurrency();
+  return n > 0 ? static_cast<int>(n) : 1;
+}
+
+// The parallel run: the first record (and the header before it) the ordinary way, then the
+// rest in chunks.
+template <class Job>
+int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, Diagnostics& diag, Job& job,
+                 int threads) {
+  io::LineReader lines(fd, 1 << 16);
+  LineLoop<Job> loop(c, diag, job.reader(), job);
+  std::string_view line;
+  bool more = true, stopped = false;
+  while (job.emitted() == 0) {
+    if (!lines.next(line)) {
+      more = false;
+      break;
+    }
+    if (!loop.line(line, lines.line_number())) {
+      stopped = true;
+      break;
+    }
+  }
+  if (!more || stopped || lines.error() != 0 || lines.line_too_long()) {
+    report_input_end(c, diag, lines.error(), lines.line_too_long(), lines.line_number() + 1);
+    if (!loop.started()) job.reader().set_columns(nullptr);
+    if (!stopped) loop.finish();
+    job.finish();
+    return conclude(out, diag, 0);
+  }
+
+  io::ChunkReader reader(fd, start + lines.consumed(), lines.line_number() + 1);
+  std::mutex mutex;
+  std::condition_variable task_ready, result_ready;
+  std::deque<std::pair<std::size_t, io::Chunk>> tasks;
+  std::map<std::size_t, ChunkResult> results;
+  bool done = false;
+  int alive = threads;  // workers that could start
+  std::vector<std::thread> pool;
+  auto work = [&] {
+    std::optional<ChunkWorker<Job>> made;
+    try {
+      made.emplace(c, job.reader());
+    } catch (const std::exception&) {
+      std::lock_guard lock(mutex);
+      --alive;  // the others carry on; with none left, the main thread gives up
+      result_ready.notify_all();
+      return;
+    }
+    ChunkWorker<Job>& worker = *made;
+    for (;;) {
+      std::pair<std::size_t, io::Chunk> task;
+      {
+        std::unique_lock lock(mutex);
+        task_ready.wait(lock, [&] { return done || !tasks.empty(); });
+        if (tasks.empty()) return;
+        task = std::move(tasks.front());
+        tasks.pop_front();
+      }
+      ChunkResult r;
+      try {
+        r = worker.run(task.second);
+      } catch (const std::exception& e) {
+        r = ChunkResult{};
+        r.stop = true;
+        r.failure = e.what();
+      }
+      {
+        std::lock_guard lock(mutex);
+        results.emplace(task.first, std::move(r));
+      }
+      result_ready.notify_all();
+    }
+  };
+  for (int t = 0; t < threads; ++t) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::exception&) {  // no more threads: go on with those there are
+      std::lock_guard lock(mutex);
+      alive -= threads - t;
+      break;
+    }
+  }
+
+  // Chunks in flight: enough to keep every worker busy while the main thread writes one out.
+  const std::size_t window = static_cast<std::size_t>(threads) + 2;
+  std::size_t queued = 0, written = 0;
+  bool input_done = false, stop = false;
+  while (!stop) {
+    while (!input_done && queued - written < window) {
+      auto chunk = reader.next();
+      if (!chunk) {
+        input_done = true;
+        break;
+      }
+      {
+        std::lock_guard lock(mutex);
+        tasks.emplace_back(queued++, std::move(*chunk));
+      }
+      task_ready.notify_one();
+    }
+    if (written == queued) break;
+    ChunkResult r;
+    {
+      std::unique_lock lock(mutex);
+      result_ready.wait(lock, [&] { return results.count(written) > 0 || alive == 0; });
+      if (results.count(written) > 0) {
+        r = std::move(results[written]);
+        results.erase(written);
+      } else {
+        r.stop = true;
+        r.failure = "no worker thread could start";
+      }
+    }
+    ++written;
+    // The chunk's output, with its messages where they were made.
+    std::size_t at = 0;
+    for (const auto& m : r.messages) {
+      out.put(std::string_view(r.output).substr(at, m.output_offset - at));
+      at = m.output_offset;
+      diag.replay(m);
+    }
+    out.put(std::string_view(r.output).substr(at));
+    out.maybe_flush();
+    if (!r.failure.empty()) diag.error(fmt::format("line {}", reader.line()), "cannot convert: " + r.failure);
+    stop = r.stop || out.failed();
+  }
+  {
+    std::lock_guard lock(mutex);
+    done = true;
+    tasks.clear();
+  }
+  task_ready.notify_all();
+  for (auto& t : pool) t.join();
+  if (!stop) report_input_end(c, diag, reader.error(), reader.too_long(), reader.line());
+  job.finish();
+  return conclude(out, diag, 0);
+}
+
+}  // namespace runner_detail
+
+// Every record of the run through `job`, then job.finish(). Returns the exit status.
+template <class Job>
+int run_each_record(const Config& c, int in_fd, io::Output& out, Diagnostics& diag, Job& job) {
+  int status = 0;
+  if (!c.positional.empty()) {
+    status = read_positional(c, diag, job.reader(), job);
+  } else {
+    const auto input = open_input(c, in_fd, diag);  // opened once: a FIFO cannot be read twice
+    if (!input) return 1;
+    // Chunks need a file that can be read at any offset, and records that do not depend on
+    // the ones before.
+    const int threads = runner_detail::threads_wanted(c);
+    struct stat st {};
+    const off_t start = ::lseek(input->fd(), 0, SEEK_CUR);
+    if (threads > 1 && job.independent() && ::fstat(input->fd(), &st) == 0 && S_ISREG(st.st_mode) && start >= 0)
+      return runner_detail::run_parallel(c, input->fd(), static_cast<std::uint64_t>(start), out, diag, job, threads);
+    status = read_lines(c, input->fd(), out, diag, job.reader(), job);
+  }
+  if (status != 0) return status;
+  job.finish();
+  return conclude(out, diag, 0);
+}
+
+}  // namespace rotconv::cli
