@@ -17,6 +17,7 @@ add_executable(rotconv_tests
   io/test_tokenizer.cpp
   io/test_writer.cpp
   cli/test_records.cpp
+  cli/test_runner.cpp
 )
 target_link_libraries(rotconv_tests PRIVATE rotconv_cli doctest::doctest nlohmann_json::nlohmann_json)
 target_include_directories(rotconv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -24,7 +25,7 @@ target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURR
 target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
 
 # One ctest entry per doctest test suite, so the summary names what failed.
-foreach(suite angles quaternion_matrix euler roundtrip reference interpolation decimal frame rodrigues number tokenizer writer records)
+foreach(suite angles quaternion_matrix euler roundtrip reference interpolation decimal frame rodrigues number tokenizer writer records runner)
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 

@@ -7,6 +7,7 @@
 #include "core/form.hpp"
 #include "core/interpolation.hpp"
 #include "io/tokenizer.hpp"
+#include "cli/transform.hpp"
 #include "io/writer.hpp"
 
 namespace rotconv::cli {
@@ -18,6 +19,7 @@ struct Config {
   core::Form from;
   std::vector<core::Form> to;  // empty: every form (convert) or the input's form (interp, resample)
   core::InputPolicy policy;
+  Transform transform;  // applied to every rotation read (cli/transform.hpp)
   core::AngleUnit out_unit = core::AngleUnit::Degrees;
   io::Format format = io::Format::Text;
   io::NumberFormat number;

@@ -44,11 +44,17 @@ void Emitter::continue_after_records() {
   writer_->continue_after_records();
 }
 
-bool Emitter::emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
-                   std::string_view label, const double* as_read, std::string_view index_text) {
+Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
+                               std::string_view label, const double* as_read, std::string_view index_text) {
   continued_ = maker_.has_previous();
   maker_.make(rotation, numbers_.data());
-  if (as_read)
+  refusal_ = nullptr;
+  for (const core::FormNumbers& n : numbers_)
+    if (n.failure) {
+      refusal_ = n.failure;
+      return Emitted::Refused;
+    }
+  if (as_read && c_.transform.identity())  // the numbers read say the rotation before the transform
     for (std::size_t f = 0; f < maker_.forms().size(); ++f)
       if (maker_.forms()[f] == c_.from) keep_as_read(maker_.forms()[f], numbers_[f], as_read);
   io::OutRecord r;
@@ -59,7 +65,8 @@ bool Emitter::emit(const core::Rotation& rotation, std::span<const std::string_v
   r.label = label;
   writer_->write(r);
   out_.maybe_flush();
-  return !c_.quiet && std::any_of(numbers_.begin(), numbers_.end(), [](const auto& n) { return n.gimbal_lock; });
+  const bool locked = std::any_of(numbers_.begin(), numbers_.end(), [](const auto& n) { return n.gimbal_lock; });
+  return locked && !c_.quiet ? Emitted::GimbalLock : Emitted::Written;
 }
 
 void Emitter::keep_as_read(const core::Form& form, core::FormNumbers& n, const double* as_read) const {
@@ -85,7 +92,9 @@ void Emitter::warn(const std::string& where) {
     if (!numbers_[f].gimbal_lock) continue;
     ++locked;
     if (all_forms_) continue;
-    const std::string middle = io::number_string(numbers_[f].v[1], c_.number);
+    const core::Form& form = maker_.forms()[f];
+    const std::string middle =
+        io::number_string(numbers_[f].v[static_cast<std::size_t>(form.angle_number(1))], c_.number);
     if (continued_ && c_.unwrap)
       diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): first and third angles split to "
                                        "follow the previous record",

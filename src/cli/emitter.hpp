@@ -32,12 +32,18 @@ class Emitter {
   // record is not the output's first).
   void continue_after_records();
 
-  // Writes one record; true if it is at gimbal lock in some form (then call warn()). With
+  // What emit() did: wrote the record; wrote it, at gimbal lock in some form (then call warn());
+  // or wrote nothing, as the rotation has no numbers in some form asked for (a half turn's Gibbs
+  // vector: refusal() says why, for an error naming the record).
+  enum class Emitted { Written, GimbalLock, Refused };
+
+  // Writes one record. With
   // `as_read` (the input form's numbers of a key), an output in the input's own form that says
   // the same (up to whole turns of Euler angles) is written as those numbers, exactly.
   // `index_text`, if not empty, is written for the index (resample's times, written exactly).
-  bool emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
+  Emitted emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
             std::string_view label, const double* as_read = nullptr, std::string_view index_text = {});
+  const char* refusal() const { return refusal_; }
   // The gimbal-lock warnings of the record just written.
   void warn(const std::string& where);
 
@@ -56,6 +62,7 @@ class Emitter {
   std::vector<core::FormNumbers> numbers_;
   bool names_sent_ = false;
   bool continued_ = false;
+  const char* refusal_ = nullptr;
 };
 
 }  // namespace rotconv::cli

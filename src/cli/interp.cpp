@@ -116,8 +116,15 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
       }
     }
     ++sample;
-    if (emitter.emit(rotation, {}, t, {}, key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data() : nullptr))
-      emitter.warn(fmt::format("sample {} (u {})", sample, io::number_string(t, c.number)));
+    const auto e = emitter.emit(rotation, {}, t, {}, key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data() : nullptr);
+    if (e != Emitter::Emitted::Written) {
+      const std::string where = fmt::format("sample {} (u {})", sample, io::number_string(t, c.number));
+      if (e == Emitter::Emitted::GimbalLock) emitter.warn(where);
+      if (e == Emitter::Emitted::Refused) {
+        diag.error(where, emitter.refusal());
+        if (!c.keep_going) return false;
+      }
+    }
     return !out.failed();
   };
   if (c.sampling == Config::Sampling::At) {

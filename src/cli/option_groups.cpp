@@ -16,15 +16,54 @@ namespace {
 const char* const kFooter = "\nForms, formats, conventions and examples: man rotconv";
 
 
-std::optional<core::AngleUnit> parse_unit(const std::string& s) {
-  if (s == "deg" || s == "degrees") return core::AngleUnit::Degrees;
-  if (s == "rad" || s == "radians") return core::AngleUnit::Radians;
-  return std::nullopt;
+// The words an option takes, each with its value: one table per option, from which both the
+// parsing and the message that lists the choices come. (CLI11's CheckedTransformer does the same
+// but words its message its own way, prefixed "--format: ", and the messages are part of the
+// contract.) Synonyms are not listed in the message.
+template <class T>
+struct Choice {
+  const char* word;
+  T value;
+  bool listed = true;
+};
+
+constexpr Choice<io::Format> kFormats[] = {{"text", io::Format::Text},
+                                           {"pretty", io::Format::Pretty},
+                                           {"csv", io::Format::Csv},
+                                           {"json", io::Format::Json},
+                                           {"jsonl", io::Format::Jsonl}};
+constexpr Choice<core::AngleUnit> kUnits[] = {{"deg", core::AngleUnit::Degrees},
+                                              {"rad", core::AngleUnit::Radians},
+                                              {"degrees", core::AngleUnit::Degrees, false},
+                                              {"radians", core::AngleUnit::Radians, false}};
+constexpr Choice<io::Delimiter> kDelimiters[] = {{"auto", io::Delimiter::Auto},   {"comma", io::Delimiter::Comma},
+                                                 {"semicolon", io::Delimiter::Semicolon}, {"tab", io::Delimiter::Tab},
+                                                 {"space", io::Delimiter::Space}, {"any", io::Delimiter::Any}};
+constexpr Choice<core::Method> kMethods[] = {{"slerp", core::Method::Slerp},
+                                             {"nlerp", core::Method::Nlerp},
+                                             {"squad", core::Method::Squad},
+                                             {"bezier", core::Method::Bezier},
+                                             {"cubic", core::Method::Cubic},
+                                             {"cubic:symmetric", core::Method::CubicSymmetric}};
+
+// The value of `text` in the table, or the message "NAME TEXT: expected a, b or c" (TEXT
+// quoted where it needs to be, given `quote`).
+template <class T, std::size_t N>
+std::optional<std::string> choose(const char* name, const std::string& text, const Choice<T> (&table)[N], T& out,
+                                  bool quote = false) {
+  for (const Choice<T>& c : table)
+    if (text == c.word) {
+      out = c.value;
+      return std::nullopt;
+    }
+  std::vector<const char*> listed;
+  for (const Choice<T>& c : table)
+    if (c.listed) listed.push_back(c.word);
+  std::string words;
+  for (std::size_t i = 0; i < listed.size(); ++i)
+    words.append(i == 0 ? "" : i + 1 == listed.size() ? " or " : ", ").append(listed[i]);
+  return fmt::format("{} {}: expected {}", name, quote ? quote_value(text) : text, words);
 }
-
-
-
-
 
 // The largest --steps or --count: far more samples than anyone waits for, well inside a long.
 constexpr long kMost = 1'000'000'000'000L;
@@ -97,6 +136,13 @@ void add_common(CLI::App* app, Options& raw, bool sequence) {
          "UNIT");
   option(app, "--in-units", raw.in_units, "Angle unit of the input alone", "UNIT");
   option(app, "--out-units", raw.out_units, "Angle unit of the output alone", "UNIT");
+  option(app, "--in-frame", raw.in_frame,
+         "Frames the input is written in, world/body (a plain FRAME is both): three letters for +x +y +z "
+         "from F/B L/R U/D (E/W/N/S for world frames), e.g. FLU, NED, or ros, enu, ned, frd, opencv, opengl, "
+         "gltf, unity, unreal; with --out-frame",
+         "FRAME[/BODY]");
+  option(app, "--out-frame", raw.out_frame, "Frames to re-express every rotation in (R_out = M_w R M_b^T); with --in-frame",
+         "FRAME[/BODY]");
   option(app, "--precision", raw.precision, "Significant digits of output numbers, 1 to 17 (default 15)", "N");
   app->add_flag("--lossless", raw.lossless, "Write the shortest text that reads back to the same double");
   if (sequence) {
@@ -147,6 +193,31 @@ std::optional<std::string> whole(const char* name, const std::string& text, long
   return std::nullopt;
 }
 
+namespace {
+
+// --in-frame and --out-frame: both or neither, each a FRAME[/BODY], world and body changing
+// hand alike.
+std::optional<std::string> build_frames(const Options& raw, Config& c) {
+  if (raw.in_frame.empty() && raw.out_frame.empty()) return std::nullopt;
+  if (raw.in_frame.empty() || raw.out_frame.empty())
+    return fmt::format("{} needs {} too: the frames the input is written in and those to write it in (a plain FRAME "
+                       "is world and body; --in-frame F --out-frame F changes nothing)",
+                       raw.in_frame.empty() ? "--out-frame" : "--in-frame",
+                       raw.in_frame.empty() ? "--in-frame" : "--out-frame");
+  const auto in = core::parse_frame_spec(raw.in_frame);
+  if (!in) return "--in-frame " + quote_value(raw.in_frame) + ": " + in.error().message;
+  const auto out = core::parse_frame_spec(raw.out_frame);
+  if (!out) return "--out-frame " + quote_value(raw.out_frame) + ": " + out.error().message;
+  const auto change = core::frame_change(*in, *out);
+  if (!change)
+    return "--in-frame " + quote_value(raw.in_frame) + " --out-frame " + quote_value(raw.out_frame) + ": " +
+           change.error().message;
+  c.transform = Transform(*change);
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<std::string> build_common(const Options& raw, Config& c) {
   const bool sequence = c.command != Command::Convert;
   if (raw.from.empty()) return "-f/--from is missing: name the input's form, e.g. -f quat or -f euler:ZYX";
@@ -164,11 +235,8 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
   const std::string& f = raw.format;
   if (f.empty()) {
     c.format = (c.to.empty() && !sequence) ? io::Format::Pretty : io::Format::Text;
-  } else if (f == "text" || f == "pretty" || f == "csv" || f == "json" || f == "jsonl") {
-    c.format = f == "text" ? io::Format::Text : f == "pretty" ? io::Format::Pretty : f == "csv" ? io::Format::Csv
-             : f == "json" ? io::Format::Json : io::Format::Jsonl;
-  } else {
-    return "--format " + f + ": expected text, pretty, csv, json or jsonl";
+  } else if (auto err = choose("--format", f, kFormats, c.format)) {
+    return err;
   }
   core::AngleUnit in = core::AngleUnit::Degrees, out = core::AngleUnit::Degrees;
   struct UnitOption {
@@ -180,13 +248,14 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
                {"--out-units", &raw.out_units, nullptr, &out}};
   for (const auto& u : units) {
     if (u.value->empty()) continue;
-    const auto unit = parse_unit(*u.value);
-    if (!unit) return std::string(u.name) + " " + *u.value + ": expected deg or rad";
-    if (u.in) *u.in = *unit;
-    if (u.out) *u.out = *unit;
+    core::AngleUnit unit = core::AngleUnit::Degrees;
+    if (auto err = choose(u.name, *u.value, kUnits, unit)) return err;
+    if (u.in) *u.in = unit;
+    if (u.out) *u.out = unit;
   }
   c.policy.unit = in;
   c.out_unit = out;
+  if (auto err = build_frames(raw, c)) return err;
   c.policy.strict = raw.strict;
   c.policy.orthonormalize = raw.orthonormalize;
   if (!raw.tolerance.empty())
@@ -202,14 +271,9 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
   c.unwrap = sequence ? !raw.no_unwrap : raw.unwrap;
   c.quiet = raw.quiet;
   c.keep_going = raw.keep_going;
-  const std::string& d = raw.delimiter;
-  if (d.empty() || d == "auto") c.delimiter = io::Delimiter::Auto;
-  else if (d == "comma") c.delimiter = io::Delimiter::Comma;
-  else if (d == "semicolon") c.delimiter = io::Delimiter::Semicolon;
-  else if (d == "tab") c.delimiter = io::Delimiter::Tab;
-  else if (d == "space") c.delimiter = io::Delimiter::Space;
-  else if (d == "any") c.delimiter = io::Delimiter::Any;
-  else return "--delimiter " + quote_value(d) + ": expected auto, comma, semicolon, tab, space or any";
+  c.delimiter = io::Delimiter::Auto;
+  if (!raw.delimiter.empty())
+    if (auto err = choose("--delimiter", raw.delimiter, kDelimiters, c.delimiter, true)) return err;
   c.input = raw.input;
   c.cols = raw.cols;
   c.time_col = raw.time_col;
@@ -217,15 +281,9 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
 }
 
 std::optional<std::string> build_sequence(const Options& raw, Config& c) {
-
-  const std::string& m = raw.method;
-  if (m.empty() || m == "slerp") c.method = core::Method::Slerp;
-  else if (m == "nlerp") c.method = core::Method::Nlerp;
-  else if (m == "squad") c.method = core::Method::Squad;
-  else if (m == "bezier") c.method = core::Method::Bezier;
-  else if (m == "cubic") c.method = core::Method::Cubic;
-  else if (m == "cubic:symmetric") c.method = core::Method::CubicSymmetric;
-  else return "--method " + m + ": expected slerp, nlerp, squad, bezier, cubic or cubic:symmetric";
+  c.method = core::Method::Slerp;
+  if (!raw.method.empty())
+    if (auto err = choose("--method", raw.method, kMethods, c.method)) return err;
   c.long_way = raw.long_way;
   c.clamp = raw.clamp;
   // Exactly one way of choosing the samples.

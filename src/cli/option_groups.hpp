@@ -17,7 +17,7 @@ namespace rotconv::cli {
 // messages and spellings are those of the data.
 struct Options {
   std::string from, to, input, cols, time_col, delimiter, format, units, in_units, out_units;
-  std::string precision, tolerance, threads;
+  std::string precision, tolerance, threads, in_frame, out_frame;
   bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
   bool keep_going = false, strict = false, orthonormalize = false;
   // interp and resample

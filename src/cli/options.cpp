@@ -58,6 +58,85 @@ bool looks_numeric(std::string_view s) {
 }
 
 
+// Prepares the arguments after the command for CLI11, which would read some NUMBERs as
+// options: -inf, -nan and the like are NUMBERs (bad ones, said so later), not the option -i with
+// the value "nf", so they are wrapped in parentheses (which the tokenizer treats as space) and
+// CLI11 sees a positional argument; everything after "--" is a NUMBER whatever it looks like,
+// moved to `after_dashes` and cut off. A command name after options means it was not put first:
+// the message says so. `wrapped` holds the texts args now points into.
+std::optional<std::string> protect_numbers(std::vector<const char*>& args, const CLI::App* target, bool defaulted,
+                                           std::vector<std::string>& wrapped, std::vector<std::string>& after_dashes) {
+  // Whether an argument is the value of the option before it (as a word of its own).
+  auto is_value = [&](std::size_t i) {
+    const std::string_view before = args[i - 1];
+    if (!before.starts_with('-') || before.find('=') != std::string_view::npos) return false;
+    const CLI::Option* o = target->get_option_no_throw(std::string(before));
+    return o != nullptr && o->get_items_expected_min() > 0;
+  };
+  wrapped.reserve(args.size());  // no reallocation: args points into it
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    if (a == "--") break;
+    if (is_value(i)) continue;
+    if (defaulted && find_command(a))
+      return fmt::format("'{}' is a command: put it first ('rotconv {} -f FORM ...')", a, a);
+    std::string lower(a);
+    for (char& ch : lower) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+    if (lower == "-inf" || lower == "-infinity" || lower == "-nan") {
+      wrapped.push_back("(" + std::string(a) + ")");
+      args[i] = wrapped.back().c_str();
+    }
+  }
+  for (std::size_t i = 2; i < args.size(); ++i)
+    if (std::string_view(args[i]) == "--") {
+      after_dashes.assign(args.begin() + static_cast<long>(i) + 1, args.end());
+      args.resize(i);
+      break;
+    }
+  return std::nullopt;
+}
+
+// The answers to a first argument that is not a command: the top-level help, the version and
+// the lists. Nothing for anything else.
+std::optional<std::string> top_level_answer(std::string_view first) {
+  if (first == "-h" || first == "--help" || first == "help") return top_help();
+  if (first == "--version" || first == "-V") return fmt::format("rotconv {}\n", ROTCONV_VERSION);
+  std::string out;
+  if (first == "--list-forms") {
+    for (const std::string& f : core::form_spellings()) out += f + "\n";
+    return out;
+  }
+  if (first == "--list-commands") {
+    for (const CommandSpec* c : commands()) out += std::string(c->name) + "\n";
+    return out;
+  }
+  return std::nullopt;
+}
+
+// The checks between options and the record source: NUMBERs on the command line exclude -i,
+// --delimiter, --cols and --time-col. A message on error.
+std::optional<std::string> check_record_source(const Options& raw, const Config& c) {
+  if (c.positional.empty()) return std::nullopt;
+  if (!c.input.empty()) return "both NUMBERs and -i " + c.input + " given: records come from one or the other";
+  if (!raw.delimiter.empty())
+    return "--delimiter says how input lines split; NUMBERs on the command line always split at white space, "
+           "commas and semicolons";
+  if (!c.cols.empty() || !c.time_col.empty())
+    return std::string(c.cols.empty() ? "--time-col" : "--cols") +
+           " picks fields of input lines; with NUMBERs on the command line there are none to pick";
+  return std::nullopt;
+}
+
+// The usage message of CLI11's help with our Usage: line (CLI11's knows nothing of NUMBERs or
+// the required choices).
+std::string command_help(CLI::App* target, const CommandSpec& spec) {
+  std::string text = target->help("rotconv");
+  const std::size_t at = text.find("Usage:");
+  const std::size_t line_end = text.find('\n', at);
+  if (at != std::string::npos && line_end != std::string::npos) text.replace(at, line_end - at, spec.help_usage);
+  return text;
+}
+
 }  // namespace
 
 ParseOutcome parse_command_line(int argc, const char* const* argv) {
@@ -71,20 +150,8 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     return outcome;
   }
   const std::string_view first = args[1];
-  if (first == "-h" || first == "--help" || first == "help") {
-    outcome.out = top_help();
-    return outcome;
-  }
-  if (first == "--version" || first == "-V") {
-    outcome.out = fmt::format("rotconv {}\n", ROTCONV_VERSION);
-    return outcome;
-  }
-  if (first == "--list-forms") {
-    for (const std::string& f : core::form_spellings()) outcome.out += f + "\n";
-    return outcome;
-  }
-  if (first == "--list-commands") {
-    for (const CommandSpec* c : commands()) outcome.out += std::string(c->name) + "\n";
+  if (auto answer = top_level_answer(first)) {
+    outcome.out = std::move(*answer);
     return outcome;
   }
   // `convert` is the default command: insert it unless a command comes first.
@@ -108,52 +175,17 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   CLI::App* target = app.add_subcommand(std::string(spec.name), spec.description);
   spec.add_options(target, raw);
   target->allow_extras();
-  // Whether an argument is the value of the option before it (as a word of its own).
-  auto is_value = [&](std::size_t i) {
-    const std::string_view before = args[i - 1];
-    if (!before.starts_with('-') || before.find('=') != std::string_view::npos) return false;
-    const CLI::Option* o = target->get_option_no_throw(std::string(before));
-    return o != nullptr && o->get_items_expected_min() > 0;
-  };
-  // -inf, -nan and the like are NUMBERs (bad ones, said so later), not the option -i with the
-  // value "nf": wrapped in parentheses (which the tokenizer treats as space), CLI11 sees a
-  // positional argument. And a command name after options means it was not put first.
-  std::vector<std::string> wrapped;
-  wrapped.reserve(args.size());
-  for (std::size_t i = 2; i < args.size(); ++i) {
-    const std::string_view a = args[i];
-    if (a == "--") break;
-    if (is_value(i)) continue;
-    if (defaulted && find_command(a)) {
-      outcome.status = 2;
-      outcome.err = fmt::format("'{}' is a command: put it first ('rotconv {} -f FORM ...')", a, a);
-      return outcome;
-    }
-    std::string lower(a);
-    for (char& ch : lower) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
-    if (lower == "-inf" || lower == "-infinity" || lower == "-nan") {
-      wrapped.push_back("(" + std::string(a) + ")");
-      args[i] = wrapped.back().c_str();
-    }
+  std::vector<std::string> wrapped, after_dashes;
+  if (auto err = protect_numbers(args, target, defaulted, wrapped, after_dashes)) {
+    outcome.status = 2;
+    outcome.err = *err;
+    return outcome;
   }
-  // Everything after "--" is a NUMBER, whatever it looks like; CLI11 does not see it.
-  std::vector<std::string> after_dashes;
-  for (std::size_t i = 2; i < args.size(); ++i)
-    if (std::string_view(args[i]) == "--") {
-      after_dashes.assign(args.begin() + static_cast<long>(i) + 1, args.end());
-      args.resize(i);
-      break;
-    }
 
   try {
     app.parse(static_cast<int>(args.size()), args.data());
   } catch (const CLI::CallForHelp&) {
-    // CLI11's usage line knows nothing of NUMBERs or the required choices: ours replaces it.
-    std::string text = target->help("rotconv");
-    const std::size_t at = text.find("Usage:");
-    const std::size_t line_end = text.find('\n', at);
-    if (at != std::string::npos && line_end != std::string::npos) text.replace(at, line_end - at, spec.help_usage);
-    outcome.out = text;
+    outcome.out = command_help(target, spec);
     return outcome;
   } catch (const CLI::ParseError& e) {
     outcome.status = 2;
@@ -176,26 +208,10 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   c.positional.insert(c.positional.end(), after_dashes.begin(), after_dashes.end());
   auto err = build_common(raw, c);
   if (!err) err = spec.configure(raw, c);
+  if (!err) err = check_record_source(raw, c);
   if (err) {
     outcome.status = 2;
     outcome.err = *err;
-    return outcome;
-  }
-  if (!c.positional.empty() && !c.input.empty()) {
-    outcome.status = 2;
-    outcome.err = "both NUMBERs and -i " + c.input + " given: records come from one or the other";
-    return outcome;
-  }
-  if (!c.positional.empty() && !raw.delimiter.empty()) {
-    outcome.status = 2;
-    outcome.err = "--delimiter says how input lines split; NUMBERs on the command line always split at white space, "
-                  "commas and semicolons";
-    return outcome;
-  }
-  if (!c.positional.empty() && (!c.cols.empty() || !c.time_col.empty())) {
-    outcome.status = 2;
-    outcome.err = std::string(c.cols.empty() ? "--time-col" : "--cols") +
-                  " picks fields of input lines; with NUMBERs on the command line there are none to pick";
     return outcome;
   }
   outcome.run = true;

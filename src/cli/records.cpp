@@ -281,9 +281,15 @@ bool RecordReader::number(const io::Field* fields, std::size_t f, const Location
   return false;
 }
 
+core::Result<core::Rotation> decode_rotation(const Config& c, const double* numbers, const core::InputPolicy& policy) {
+  auto rotation = core::rotation_from_numbers(c.from, numbers, policy);
+  if (rotation) c.transform.apply(*rotation);
+  return rotation;
+}
+
 std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPolicy& policy, const Record& r,
                                           const RecordReader& reader, const Location& where, Diagnostics& diag) {
-  auto rotation = core::rotation_from_numbers(c.from, r.numbers, policy);
+  auto rotation = decode_rotation(c, r.numbers, policy);
   if (rotation) return *rotation;
   const core::Error& e = rotation.error();
   diag.error(e.number >= 0 ? where.field(reader.field_of_number(e.number)) : where.record(), e.message);

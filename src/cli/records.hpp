@@ -106,7 +106,12 @@ class RecordReader {
   long first_record_ = 0;   // the line of the first record
 };
 
-// A rotation from a parsed record, or a reported error (naming the field when it can).
+// The decoder's last step: the rotation of c.from written by `numbers`, through the transform
+// stage (c.transform). Every path that reads a rotation goes through it.
+core::Result<core::Rotation> decode_rotation(const Config& c, const double* numbers, const core::InputPolicy& policy);
+
+// A rotation from a parsed record (decode_rotation), or a reported error (naming the field
+// when it can).
 std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPolicy& policy, const Record& r,
                                           const RecordReader& reader, const Location& where, Diagnostics& diag);
 

@@ -171,8 +171,8 @@ struct Held {
 // The samples: made and written in time order from the keys as they come.
 class Sampler {
  public:
-  Sampler(const Config& c, Emitter& emitter, io::Output& out, const CubicData* cubic)
-      : c_(c), emitter_(emitter), out_(out), cubic_(cubic) {
+  Sampler(const Config& c, Emitter& emitter, io::Output& out, Diagnostics& diag, const CubicData* cubic)
+      : c_(c), emitter_(emitter), out_(out), diag_(diag), cubic_(cubic) {
     grid_ = c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt ||
             c.sampling == Config::Sampling::Count;
     lookahead_ = (c.method == core::Method::Squad || c.method == core::Method::Bezier) ? 2 : 1;
@@ -412,13 +412,22 @@ class Sampler {
       return;
     }
     ++written_;
-    if (emitter_.emit(rotation, {}, 0, {}, as_read, text)) emitter_.warn(fmt::format("sample {} (t {})", written_, text));
+    const auto e = emitter_.emit(rotation, {}, 0, {}, as_read, text);
+    if (e != Emitter::Emitted::Written) {
+      const std::string where = fmt::format("sample {} (t {})", written_, text);
+      if (e == Emitter::Emitted::GimbalLock) emitter_.warn(where);
+      if (e == Emitter::Emitted::Refused) {
+        diag_.error(where, emitter_.refusal());
+        if (!c_.keep_going) stopped_ = true;
+      }
+    }
     if (out_.failed()) stopped_ = true;
   }
 
   const Config& c_;
   Emitter& emitter_;
   io::Output& out_;
+  Diagnostics& diag_;
   const CubicData* cubic_;
   bool grid_ = false;
   std::size_t lookahead_ = 1;
@@ -540,7 +549,7 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   CubicData cubic_data;
   std::optional<KeyStore> store;
   if (stored) store.emplace(c.from.size());
-  Sampler sampler(c, emitter, out, cubic ? &cubic_data : nullptr);
+  Sampler sampler(c, emitter, out, diag, cubic ? &cubic_data : nullptr);
   ResampleJob job(c, diag, stored ? nullptr : &sampler, store ? &*store : nullptr);
   const int status = read_records(c, in_fd, out, diag, job.reader(), job);
   if (status != 0) return status;
@@ -576,7 +585,7 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     auto key_at = [&](std::size_t k) {
       Key key;
       store->numbers(k, numbers);
-      key.rotation = *core::rotation_from_numbers(c.from, numbers, c.policy);
+      key.rotation = *decode_rotation(c, numbers, c.policy);
       std::copy(numbers, numbers + c.from.size(), key.numbers.begin());
       key.q = key.rotation.q();
       if (k > 0) {

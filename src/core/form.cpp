@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/rodrigues.hpp"
+
 namespace rotconv::core {
 
 namespace {
@@ -16,12 +18,14 @@ constexpr FormInfo kForms[] = {
     {FormKind::RotationVector, "rotvec", 3, true, true, Layout::Array},
     {FormKind::Matrix, "matrix", 9, false, false, Layout::Matrix},
     {FormKind::Matrix4, "matrix4", 16, false, false, Layout::Matrix},
+    {FormKind::Mrp, "mrp", 3, false, true, Layout::Array},
+    {FormKind::Gibbs, "gibbs", 3, false, true, Layout::Array},
 };
 
 }  // namespace
 
 const FormInfo& info(FormKind kind) {
-  static_assert(sizeof kForms / sizeof kForms[0] == static_cast<std::size_t>(FormKind::Matrix4) + 1);
+  static_assert(sizeof kForms / sizeof kForms[0] == static_cast<std::size_t>(FormKind::Gibbs) + 1);
   return kForms[static_cast<std::size_t>(kind)];
 }
 
@@ -32,6 +36,7 @@ bool Form::has_angles() const { return info(kind).angles; }
 std::string Form::euler_key() const {
   if (alias == EulerAlias::Rpy) return "rpy";
   if (alias == EulerAlias::Ypr) return "ypr";
+  if (alias == EulerAlias::Unity) return "unity";
   return sequence.name();
 }
 
@@ -43,9 +48,12 @@ std::vector<std::string> Form::column_names() const {
     case FormKind::Euler:
       if (alias == EulerAlias::Rpy) return {"roll", "pitch", "yaw"};
       if (alias == EulerAlias::Ypr) return {"yaw", "pitch", "roll"};
+      if (alias == EulerAlias::Unity) return {"x", "y", "z"};
       return {sequence.name() + "_1", sequence.name() + "_2", sequence.name() + "_3"};
     case FormKind::AxisAngle: return {"ax", "ay", "az", "angle"};
     case FormKind::RotationVector: return {"rx", "ry", "rz"};
+    case FormKind::Mrp: return {"p1", "p2", "p3"};
+    case FormKind::Gibbs: return {"g1", "g2", "g3"};
     case FormKind::Matrix:
     case FormKind::Matrix4: {
       const int n = kind == FormKind::Matrix ? 3 : 4;
@@ -68,9 +76,12 @@ std::string Form::name() const {
     case FormKind::Euler:
       if (alias == EulerAlias::Rpy) return "rpy";
       if (alias == EulerAlias::Ypr) return "ypr";
+      if (alias == EulerAlias::Unity) return "euler:unity";
       return "euler:" + sequence.name();
     case FormKind::AxisAngle: return "axisangle";
     case FormKind::RotationVector: return "rotvec";
+    case FormKind::Mrp: return "mrp";
+    case FormKind::Gibbs: return "gibbs";
     case FormKind::Matrix: return column_major ? "matrix:col" : "matrix";
     case FormKind::Matrix4: return column_major ? "matrix4:col" : "matrix4";
   }
@@ -80,7 +91,8 @@ std::string Form::name() const {
 namespace {
 
 const char* const kFormList =
-    "quat, quat:xyzw, euler:SEQ, rpy, ypr, axisangle, rotvec, matrix, matrix:col, matrix4, matrix4:col";
+    "quat, quat:xyzw, euler:SEQ, euler:unity, rpy, ypr, axisangle, rotvec, mrp, gibbs, matrix, matrix:col, matrix4, "
+    "matrix4:col";
 
 // A number in a message with as few digits as tell the truth about it: at least 6, and more
 // until the text read back is still on the same side of the tolerance as the number itself
@@ -123,6 +135,10 @@ Result<Form> parse_form(std::string_view text) {
     f.kind = FormKind::RotationVector;
     return f;
   }
+  if (text == "mrp" || text == "gibbs") {
+    f.kind = text == "mrp" ? FormKind::Mrp : FormKind::Gibbs;
+    return f;
+  }
   if (text == "matrix" || text == "matrix:row" || text == "matrix:col") {
     f.kind = FormKind::Matrix;
     f.column_major = text == "matrix:col";
@@ -139,6 +155,12 @@ Result<Form> parse_form(std::string_view text) {
     f.sequence = text == "rpy" ? EulerSequence{{0, 1, 2}, false} : EulerSequence{{2, 1, 0}, true};
     return f;
   }
+  if (text == "euler:unity") {
+    f.kind = FormKind::Euler;
+    f.alias = EulerAlias::Unity;
+    f.sequence = EulerSequence{{2, 0, 1}, false};
+    return f;
+  }
   if (text == "euler") return Error{"'euler' needs an axis sequence, like euler:ZYX (intrinsic) or euler:xyz (extrinsic)"};
   if (text.starts_with("euler:")) {
     auto seq = parse_euler_sequence(text.substr(6));
@@ -151,7 +173,7 @@ Result<Form> parse_form(std::string_view text) {
 }
 
 std::vector<std::string> form_spellings() {
-  std::vector<std::string> v = {"quat", "quat:wxyz", "quat:xyzw", "rpy", "ypr", "axisangle", "rotvec",
+  std::vector<std::string> v = {"quat", "quat:wxyz", "quat:xyzw", "rpy", "ypr", "euler:unity", "axisangle", "rotvec", "mrp", "gibbs",
                                 "matrix", "matrix:row", "matrix:col", "matrix4", "matrix4:row", "matrix4:col"};
 
   for (const char* s : kAxisSequences) {
@@ -222,7 +244,7 @@ Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const 
       r = from_quaternion(v, form.scalar_last, policy);
       break;
     case FormKind::Euler: {
-      const Angles3 a = {v[0], v[1], v[2]};
+      const Angles3 a = {v[form.angle_number(0)], v[form.angle_number(1)], v[form.angle_number(2)]};
       if (!policy.need_matrix)
         r = Rotation::from_quaternion(quaternion_from_euler(form.sequence, a, unit));
       else if (!policy.need_quaternion)
@@ -248,6 +270,12 @@ Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const 
       r = Rotation::from_quaternion(quaternion_from_rotation_vector(rv, unit));
       break;
     }
+    case FormKind::Mrp:
+      r = Rotation::from_quaternion(quaternion_from_mrp({v[0], v[1], v[2]}));
+      break;
+    case FormKind::Gibbs:
+      r = Rotation::from_quaternion(quaternion_from_gibbs({v[0], v[1], v[2]}));
+      break;
     case FormKind::Matrix:
     case FormKind::Matrix4: {
       const int n = form.kind == FormKind::Matrix ? 3 : 4;
@@ -304,6 +332,7 @@ void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
     o.n = form.size();
     o.gimbal_lock = false;
     o.lock_split = false;
+    o.failure = nullptr;
     double* v = o.v.data();
     switch (form.kind) {
       case FormKind::Quaternion:
@@ -320,7 +349,7 @@ void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
         const bool unwrap = continuity_ && has_previous_;
         if (unwrap) a = unwrap_euler(form.sequence, a, e, previous_euler_[f], unit_);
         previous_euler_[f] = a;
-        v[0] = a[0]; v[1] = a[1]; v[2] = a[2];
+        for (int k = 0; k < 3; ++k) v[form.angle_number(k)] = a[static_cast<std::size_t>(k)];
         o.gimbal_lock = e.gimbal_lock;
         o.lock_split = e.gimbal_lock && unwrap;
         break;
@@ -334,6 +363,22 @@ void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
       case FormKind::RotationVector: {
         const Vec3 r = to_rotation_vector(q);
         v[0] = r[0] * angle_scale; v[1] = r[1] * angle_scale; v[2] = r[2] * angle_scale;
+        break;
+      }
+      case FormKind::Mrp: {
+        const Vec3 p = to_mrp(q);
+        v[0] = p[0]; v[1] = p[1]; v[2] = p[2];
+        break;
+      }
+      case FormKind::Gibbs: {
+        const auto g = to_gibbs(q);
+        if (!g) {
+          o.failure = q.w == 0 ? "a half turn (180 degrees) has no Gibbs vector: g = n tan(angle/2) is infinite"
+                               : "so near a half turn that its Gibbs vector g = n tan(angle/2) is beyond the doubles";
+          v[0] = v[1] = v[2] = 0;
+          break;
+        }
+        v[0] = (*g)[0]; v[1] = (*g)[1]; v[2] = (*g)[2];
         break;
       }
       case FormKind::Matrix:

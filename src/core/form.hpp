@@ -6,15 +6,20 @@
 //   euler:SEQ         3   three angles in the order of SEQ (core/euler.hpp)
 //   rpy               3   roll pitch yaw about fixed X, Y, Z (ROS REP 103) = euler:xyz
 //   ypr               3   yaw pitch roll, intrinsic Z-Y'-X'' (aerospace) = euler:ZYX
+//   euler:unity       3   x y z of Unity's Transform.eulerAngles and Quaternion.Euler(x, y, z):
+//                         z about z, then x about x, then y about y, about the fixed axes,
+//                         R = R_y(y) R_x(x) R_z(z) = euler:zxy with its angles listed x y z
 //   axisangle         4   axis x y z, then the angle
 //   rotvec            3   rotation vector: unit axis times angle
 //   matrix, :row      9   3x3 rotation matrix, row-major
 //   matrix:col        9   3x3, column-major (OpenGL, GLM, Eigen storage)
 //   matrix4, :row    16   4x4 homogeneous matrix [R t; 0 0 0 1], row-major
 //   matrix4:col      16   4x4, column-major
+//   mrp               3   modified Rodrigues parameters p = n tan(t/4), written with |p| <= 1
+//   gibbs             3   Gibbs vector g = n tan(t/2); a half turn has none (core/rodrigues.hpp)
 //
 // Angles (Euler angles, the axis-angle angle, the rotation vector's length) are in degrees or
-// radians as the AngleUnit says.
+// radians as the AngleUnit says; mrp and gibbs hold no angle.
 #pragma once
 
 #include <array>
@@ -31,8 +36,8 @@
 
 namespace rotconv::core {
 
-enum class FormKind { Quaternion, Euler, AxisAngle, RotationVector, Matrix, Matrix4 };
-enum class EulerAlias { None, Rpy, Ypr };
+enum class FormKind { Quaternion, Euler, AxisAngle, RotationVector, Matrix, Matrix4, Mrp, Gibbs };
+enum class EulerAlias { None, Rpy, Ypr, Unity };
 
 // How a group of output numbers is laid out in JSON and pretty output (io/writer.cpp writes
 // each layout one way, whatever the form or pseudo-form behind it):
@@ -69,8 +74,14 @@ struct Form {
   // The CSV column names of its numbers, in the order written: qw qx qy qz, m00 m01 ...,
   // ZYX_1 ZYX_2 ZYX_3, roll pitch yaw, ax ay az angle, rx ry rz.
   std::vector<std::string> column_names() const;
-  // Its key under "euler" in JSON (ZYX, xyz, rpy, ypr); Euler forms only.
+  // Its key under "euler" in JSON (ZYX, xyz, rpy, ypr, unity); Euler forms only.
   std::string euler_key() const;
+  // Euler forms: the position among the form's numbers of the sequence's k-th angle (k = 0, 1,
+  // 2: first, middle, last). k itself, but for euler:unity (x y z for the sequence z x y).
+  int angle_number(int k) const {
+    constexpr int unity[3] = {2, 0, 1};
+    return alias == EulerAlias::Unity ? unity[k] : k;
+  }
   friend bool operator==(const Form&, const Form&) = default;
 };
 
@@ -116,6 +127,10 @@ class Rotation {
     return m_;
   }
 
+  // Which parts are made (a transform maps those alone, each exactly).
+  bool has_quaternion() const { return has_q_; }
+  bool has_matrix() const { return has_m_; }
+
   // Whether the parts made so far are finite (a part made from a finite one is finite too).
   bool finite() const;
 
@@ -156,6 +171,8 @@ struct FormNumbers {
   int n = 0;
   bool gimbal_lock = false;  // Euler angles at gimbal lock: third angle set to 0 ...
   bool lock_split = false;   // ... or, with continuity, the first and third split to follow the last
+  const char* failure = nullptr;  // the rotation has no numbers in this form (a half turn's Gibbs
+                                  // vector): why, and the numbers are not to be written
 };
 
 // Writes rotations in a list of forms, optionally with continuity from one record to the next:

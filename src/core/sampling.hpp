@@ -2,7 +2,7 @@
 // --dt S (s = S) and --count N (s = (t_last - t0) / (N - 1)) as rationals, and the text each
 // time is written as.
 //
-// The text of a time (shared/CLI.md, resample; the man page says it for users):
+// The text of a time (the man page, resample, says it for users):
 //   - a time that is a finite decimal (every key time, every --times time, every grid time when
 //     s is a finite decimal) is written exactly, in fixed notation, trailing zeros after the
 //     point dropped: 1.50 -> 1.5, +1 -> 1, .5 -> 0.5, 1e3 -> 1000;
