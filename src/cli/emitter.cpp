@@ -95,14 +95,16 @@ void Emitter::warn(const std::string& where) {
     const core::Form& form = maker_.forms()[f];
     const std::string middle =
         io::number_string(numbers_[f].v[static_cast<std::size_t>(form.angle_number(1))], c_.number);
+    // euler:unity names its angles (x is the middle one, y the third).
+    const bool unity = form.alias == core::EulerAlias::Unity;
+    const std::string lock = unity ? fmt::format("x {}", middle) : fmt::format("middle angle {}", middle);
     if (continued_ && c_.unwrap)
-      diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): first and third angles split to "
-                                       "follow the previous record",
-                                       maker_.forms()[f].name(), middle),
+      diag_.warning(where, fmt::format("{} is at gimbal lock ({}): {} split to follow the previous record", form.name(),
+                                       lock, unity ? "z and y" : "first and third angles"),
                     "gimbal-lock");
     else
-      diag_.warning(where, fmt::format("{} is at gimbal lock (middle angle {}): third angle set to 0",
-                                       maker_.forms()[f].name(), middle),
+      diag_.warning(where, fmt::format("{} is at gimbal lock ({}): {} set to 0", form.name(), lock,
+                                       unity ? "y" : "third angle"),
                     "gimbal-lock");
   }
   if (all_forms_ && locked > 0)

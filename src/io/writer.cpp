@@ -397,7 +397,7 @@ class PrettyWriter final : public Writer {
           const bool pair = next && next->alias == core::EulerAlias::None && form.alias == core::EulerAlias::None &&
                             form.sequence.intrinsic && !next->sequence.intrinsic &&
                             next->sequence.axes == form.sequence.axes;
-          std::string label = form.alias == core::EulerAlias::None ? "euler:" + form.sequence.name() : form.euler_key();
+          const std::string label = form.name();
           if (pair) {
             if (pairs.empty() || pairs.back().row + 1 != rows.size())
               rows.emplace_back("euler" + deg, "intrinsic (rotating axes) | extrinsic (fixed axes)");
@@ -416,9 +416,12 @@ class PrettyWriter final : public Writer {
             rows.emplace_back(std::move(pair_label), "");
             ++f;
           } else {
+            const bool unity = form.alias == core::EulerAlias::Unity;
             const char* lock = !r.numbers[f].gimbal_lock ? ""
-                               : r.numbers[f].lock_split ? "  (gimbal lock: first and third split to follow the last)"
-                                                         : "  (gimbal lock: third angle 0)";
+                               : r.numbers[f].lock_split ? (unity ? "  (gimbal lock: z and y split to follow the last)"
+                                                                  : "  (gimbal lock: first and third split to follow the last)")
+                               : unity ? "  (gimbal lock: y 0)"
+                                       : "  (gimbal lock: third angle 0)";
             rows.emplace_back(label + deg, join(v, 3) + lock);
           }
           break;

@@ -76,6 +76,11 @@ Result<Rotation> through(const Form& f, const Rotation& r, AngleUnit unit) {
   FormMaker maker({f}, unit, false);
   FormNumbers n;
   maker.make(r, &n);
+  if (n.failure) {  // a half turn's Gibbs vector, and nothing else
+    CHECK(f.kind == FormKind::Gibbs);
+    CHECK(r.q().w == 0);
+    return Error{n.failure};
+  }
   InputPolicy policy;
   policy.unit = unit;
   return rotation_from_numbers(f, n.v.data(), policy);
@@ -95,19 +100,22 @@ void check_canonical(const Form& f, const Rotation& r, AngleUnit unit) {
       if (w == 0) CHECK((v[0] > 0 || (v[0] == 0 && (v[1] > 0 || (v[1] == 0 && v[2] > 0)))));
       break;
     }
-    case FormKind::Euler:
-      CHECK(n.v[0] > -half);
-      CHECK(n.v[0] <= half);
-      CHECK(n.v[2] > -half);
-      CHECK(n.v[2] <= half);
+    case FormKind::Euler: {
+      // The sequence's first, middle and last angles (euler:unity lists them x y z: middle first).
+      const double first = n.v[f.angle_number(0)], middle = n.v[f.angle_number(1)], last = n.v[f.angle_number(2)];
+      CHECK(first > -half);
+      CHECK(first <= half);
+      CHECK(last > -half);
+      CHECK(last <= half);
       if (f.sequence.proper()) {
-        CHECK(n.v[1] >= 0);
-        CHECK(n.v[1] <= half);
+        CHECK(middle >= 0);
+        CHECK(middle <= half);
       } else {
-        CHECK(n.v[1] >= -half / 2);
-        CHECK(n.v[1] <= half / 2);
+        CHECK(middle >= -half / 2);
+        CHECK(middle <= half / 2);
       }
       break;
+    }
     case FormKind::AxisAngle:
       CHECK(n.v[3] >= 0);
       CHECK(n.v[3] <= half);
@@ -124,7 +132,8 @@ TEST_SUITE("roundtrip") {
     std::mt19937_64 rng(12);
     for (int n = 0; n < 200; ++n) cases.push_back({"random", rotconv::test::random_quaternion(rng)});
     const std::vector<Form> forms = every_form();
-    REQUIRE(forms.size() == 34);  // quat x2, axisangle, rotvec, matrix x2, matrix4 x2, rpy, ypr, 24 euler
+    // quat x2, axisangle, rotvec, mrp, gibbs, matrix x2, matrix4 x2, rpy, ypr, euler:unity, 24 euler
+    REQUIRE(forms.size() == 37);
     std::map<std::string, double> worst;  // per form pair
     double worst_all = 0;
     std::string worst_where;
@@ -134,9 +143,11 @@ TEST_SUITE("roundtrip") {
         for (const Form& a : forms) {
           check_canonical(a, r0, unit);
           const auto r1 = through(a, r0, unit);
+          if (!r1 && a.kind == FormKind::Gibbs) continue;  // a half turn (checked in through)
           REQUIRE(r1);
           for (const Form& b : forms) {
             const auto r2 = through(b, *r1, unit);
+            if (!r2 && b.kind == FormKind::Gibbs) continue;
             REQUIRE(r2);
             const double err = std::max(rotation_distance(r2->q(), c.q),
                                         rotconv::test::max_abs_diff(r2->m(), to_matrix(c.q)));
