@@ -52,6 +52,10 @@ add_library(rotconv_cli STATIC
   src/cli/convert.cpp
   src/cli/interp.cpp
   src/cli/resample.cpp
+  src/cli/compose.cpp
+  src/cli/inverse.cpp
+  src/cli/apply.cpp
+  src/cli/diff.cpp
   src/cli/pipeline.cpp
 )
 find_package(Threads REQUIRED)

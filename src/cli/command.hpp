@@ -43,6 +43,10 @@ const CommandSpec& command_spec(Command id);
 extern const CommandSpec kConvertCommand;
 extern const CommandSpec kInterpCommand;
 extern const CommandSpec kResampleCommand;
+extern const CommandSpec kComposeCommand;
+extern const CommandSpec kInverseCommand;
+extern const CommandSpec kApplyCommand;
+extern const CommandSpec kDiffCommand;
 
 // What interp and resample say when the cubic spline's key rates do not settle.
 extern const char* const kCubicUnsolved;

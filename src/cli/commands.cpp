@@ -9,6 +9,10 @@ const CommandSpec* const kCommands[] = {
     &kConvertCommand,
     &kInterpCommand,
     &kResampleCommand,
+    &kComposeCommand,
+    &kInverseCommand,
+    &kApplyCommand,
+    &kDiffCommand,
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The validated configuration of one run: what the command line asked for.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,12 +13,60 @@
 
 namespace rotconv::cli {
 
-enum class Command { Convert, Interp, Resample };
+enum class Command { Convert, Interp, Resample, Compose, Inverse, Apply, Diff, Mean, Align, Random };
+
+// The record schema: what a record's numbers are, slot after slot, read in order from the fields
+// that hold numbers (all but a time or weight column, or those --cols names). Most commands
+// read one rotation in the input form; compose and diff read several, apply a rotation and a
+// vector, align two vectors.
+struct Slot {
+  enum class Kind { Rotation, Vector } kind = Kind::Rotation;
+  core::Form form;  // of a rotation
+
+  int size() const { return kind == Kind::Vector ? 3 : form.size(); }
+  // "quat", "euler:ZYX", "a vector"
+  std::string name() const { return kind == Kind::Vector ? "a vector" : form.name(); }
+};
+
+// The most numbers a record holds (four matrix4s).
+inline constexpr int kMaxRecordNumbers = 64;
+
+struct RecordSchema {
+  std::vector<Slot> slots;
+
+  // The numbers of a record.
+  int size() const {
+    int n = 0;
+    for (const Slot& s : slots) n += s.size();
+    return n;
+  }
+  // One rotation: the messages name its form alone.
+  bool single() const { return slots.size() == 1 && slots[0].kind == Slot::Kind::Rotation; }
+  // For messages: "quat", "quat then quat", "quat then a vector".
+  std::string describe() const {
+    std::string s;
+    for (const Slot& slot : slots) s += (s.empty() ? "" : " then ") + slot.name();
+    return s;
+  }
+  // The first of the numbers of slot i.
+  int offset(std::size_t i) const {
+    int n = 0;
+    for (std::size_t k = 0; k < i; ++k) n += slots[k].size();
+    return n;
+  }
+};
+
+// An output of -t: a form, or a pseudo-form: the rotation's angle, or apply's rotated vector.
+struct OutputItem {
+  enum class Kind { Form, Angle, Vector } kind = Kind::Form;
+  core::Form form;
+};
 
 struct Config {
   Command command = Command::Convert;
-  core::Form from;
-  std::vector<core::Form> to;  // empty: every form (convert) or the input's form (interp, resample)
+  core::Form from;         // the input form (of the first rotation, if a record holds several)
+  RecordSchema schema;     // a record's numbers: one rotation in `from` unless the command says otherwise
+  std::vector<OutputItem> to;  // empty: every form (convert) or the command's default (its input's form)
   core::InputPolicy policy;
   Transform transform;  // applied to every rotation read (cli/transform.hpp)
   core::AngleUnit out_unit = core::AngleUnit::Degrees;
@@ -36,6 +85,7 @@ struct Config {
   io::Delimiter delimiter = io::Delimiter::Auto;  // how input lines split into fields
   std::string cols;      // --cols, as written
   std::string time_col;  // --time-col, as written (resample)
+  std::string weight_col;  // --weight-col, as written (mean, align)
 
   // interp and resample
   core::Method method = core::Method::Slerp;
@@ -47,6 +97,13 @@ struct Config {
   std::vector<double> at;      // --at, --times
   std::vector<std::string> at_text;  // --times as written, item by item
   bool clamp = false;
+
+  // compose, apply, diff
+  std::optional<core::Rotation> left, right;  // compose --left, --right
+  bool running = false;                       // compose --running
+  std::optional<core::Vec3> vector;           // apply --vector
+  bool direction = false;                     // apply --direction
+  bool consecutive = false;                   // diff --consecutive
 
   // Not an option: the most samples interp and resample write (negative: no limit). The fuzz
   // targets set it, so that an input asking for 10^12 samples does not look like a hang.

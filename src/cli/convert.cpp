@@ -111,6 +111,7 @@ void add_convert_options(CLI::App* app, Options& raw) {
 }
 
 std::optional<std::string> configure_convert(const Options& raw, Config& c) {
+  if (auto err = one_form(raw, c, "convert")) return err;
   if (!raw.threads.empty()) {
     long n = 1;
     if (auto err = whole("--threads", raw.threads, 0, 64, n)) return err;

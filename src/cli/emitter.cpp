@@ -21,17 +21,55 @@ std::vector<core::Form> every_form() {
   return forms;
 }
 
-Emitter::Emitter(const Config& c, io::Output& out, Diagnostics& diag, std::vector<core::Form> forms,
+namespace {
+
+// The rotation's angle in [0, pi], accurate for tiny angles and near the half turn (atan2 of
+// the vector part's length and |w|, never acos of w).
+double rotation_angle(const core::Quaternion& q) {
+  return 2 * std::atan2(core::norm(core::Vec3{q.x, q.y, q.z}), std::fabs(q.w));
+}
+
+std::vector<core::Form> forms_of(const std::vector<OutputItem>& items) {
+  std::vector<core::Form> forms;
+  for (const OutputItem& i : items)
+    if (i.kind == OutputItem::Kind::Form) forms.push_back(i.form);
+  return forms;
+}
+
+}  // namespace
+
+Emitter::Emitter(const Config& c, io::Output& out, Diagnostics& diag, const std::vector<OutputItem>& items,
                  io::IndexKind index)
-    : c_(c), out_(out), diag_(diag), all_forms_(forms.empty()),
-      maker_(all_forms_ ? every_form() : std::move(forms), c.out_unit, c.unwrap) {
-  for (const core::Form& f : maker_.forms()) spec_.columns.push_back(io::Column::of(f));
+    : c_(c), out_(out), diag_(diag), all_forms_(items.empty()),
+      maker_(all_forms_ ? every_form() : forms_of(items), c.out_unit, c.unwrap), items_(items) {
+  if (all_forms_)
+    for (const core::Form& f : maker_.forms()) items_.push_back({OutputItem::Kind::Form, f});
+  int form = 0;
+  for (const OutputItem& item : items_) {
+    switch (item.kind) {
+      case OutputItem::Kind::Form:
+        spec_.columns.push_back(io::Column::of(item.form));
+        form_of_item_.push_back(form++);
+        break;
+      case OutputItem::Kind::Angle:
+        spec_.columns.push_back(io::Column::value(core::Layout::Scalar, "angle", {"rotation_angle"}, true));
+        form_of_item_.push_back(-1);
+        pseudo_ = true;
+        break;
+      case OutputItem::Kind::Vector:
+        spec_.columns.push_back(io::Column::value(core::Layout::Array, "vector", {"vx", "vy", "vz"}, false));
+        form_of_item_.push_back(-1);
+        pseudo_ = true;
+        break;
+    }
+  }
   spec_.unit = c.out_unit;
   spec_.number = c.number;
   spec_.index = index;
   spec_.csv_header = c.csv_header;
   writer_ = io::make_writer(c.format, spec_, out_);
-  numbers_.resize(spec_.columns.size());
+  numbers_.resize(maker_.forms().size());
+  item_numbers_.resize(items_.size());
 }
 
 void Emitter::set_field_names(std::vector<std::string> names) {
@@ -45,7 +83,8 @@ void Emitter::continue_after_records() {
 }
 
 Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
-                               std::string_view label, const double* as_read, std::string_view index_text) {
+                               std::string_view label, const double* as_read, std::string_view index_text,
+                               const core::Vec3* vector) {
   continued_ = maker_.has_previous();
   maker_.make(rotation, numbers_.data());
   refusal_ = nullptr;
@@ -62,6 +101,22 @@ Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const s
   r.index = index;
   r.index_text = index_text;
   r.numbers = numbers_.data();
+  if (pseudo_) {
+    for (std::size_t i = 0; i < items_.size(); ++i) {
+      core::FormNumbers& n = item_numbers_[i];
+      if (form_of_item_[i] >= 0) {
+        n = numbers_[static_cast<std::size_t>(form_of_item_[i])];
+      } else if (items_[i].kind == OutputItem::Kind::Angle) {
+        n.n = 1;
+        n.v[0] = core::from_radians(rotation_angle(rotation.q()), c_.out_unit);
+      } else {
+        n.n = 3;
+        const core::Vec3 v = vector ? *vector : core::Vec3{0, 0, 0};
+        std::copy(v.begin(), v.end(), n.v.begin());
+      }
+    }
+    r.numbers = item_numbers_.data();
+  }
   r.label = label;
   writer_->write(r);
   out_.maybe_flush();

@@ -21,9 +21,11 @@ std::vector<core::Form> every_form();
 
 class Emitter {
  public:
-  // forms empty: every form.
-  Emitter(const Config& c, io::Output& out, Diagnostics& diag, std::vector<core::Form> forms, io::IndexKind index);
+  // items empty: every form.
+  Emitter(const Config& c, io::Output& out, Diagnostics& diag, const std::vector<OutputItem>& items,
+          io::IndexKind index);
 
+  // The forms among the outputs (not the pseudo-forms).
   const std::vector<core::Form>& forms() const { return maker_.forms(); }
 
   void set_field_names(std::vector<std::string> names);
@@ -37,12 +39,13 @@ class Emitter {
   // vector: refusal() says why, for an error naming the record).
   enum class Emitted { Written, GimbalLock, Refused };
 
-  // Writes one record. With
+  // Writes one record (`vector`: apply's rotated vector, for -t vector). With
   // `as_read` (the input form's numbers of a key), an output in the input's own form that says
   // the same (up to whole turns of Euler angles) is written as those numbers, exactly.
   // `index_text`, if not empty, is written for the index (resample's times, written exactly).
   Emitted emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
-            std::string_view label, const double* as_read = nullptr, std::string_view index_text = {});
+            std::string_view label, const double* as_read = nullptr, std::string_view index_text = {},
+            const core::Vec3* vector = nullptr);
   const char* refusal() const { return refusal_; }
   // The gimbal-lock warnings of the record just written.
   void warn(const std::string& where);
@@ -59,7 +62,13 @@ class Emitter {
   core::FormMaker maker_;
   io::OutputSpec spec_;
   std::unique_ptr<io::Writer> writer_;
-  std::vector<core::FormNumbers> numbers_;
+  std::vector<core::FormNumbers> numbers_;  // the forms', as maker_ makes them
+  // With pseudo-forms among the outputs: each output's maker_ form (-1: a pseudo-form), and the
+  // numbers in the outputs' order.
+  std::vector<OutputItem> items_;
+  std::vector<int> form_of_item_;
+  std::vector<core::FormNumbers> item_numbers_;
+  bool pseudo_ = false;
   bool names_sent_ = false;
   bool continued_ = false;
   const char* refusal_ = nullptr;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cli/diagnostics.hpp"
+#include "cli/records.hpp"
 #include "core/form.hpp"
 #include "io/number.hpp"
 #include "io/tokenizer.hpp"
@@ -219,22 +220,43 @@ std::optional<std::string> build_frames(const Options& raw, Config& c) {
 }  // namespace
 
 std::optional<std::string> build_common(const Options& raw, Config& c) {
-  const bool sequence = c.command != Command::Convert;
-  if (raw.from.empty()) return "-f/--from is missing: name the input's form, e.g. -f quat or -f euler:ZYX";
-  auto from = core::parse_form(raw.from);
-  if (!from) return "-f " + raw.from + ": " + from.error().message;
-  c.from = *from;
+  const bool sequence = c.command == Command::Interp || c.command == Command::Resample;
+  // random makes its rotations and align reads vectors: no input form (-f is not theirs).
+  const bool reads_rotations = c.command != Command::Random && c.command != Command::Align;
+  if (reads_rotations) {
+    if (raw.from.empty()) return "-f/--from is missing: name the input's form, e.g. -f quat or -f euler:ZYX";
+    // -f FORM, or -f FORM,FORM,... for the commands that take several rotations a record (each
+    // command's configure says how many it takes).
+    for (const std::string_view name : raw.from.find(',') == std::string::npos ? std::vector<std::string_view>{raw.from}
+                                                                             : list_items(raw.from)) {
+      if (name.empty()) return "-f " + quote_value(raw.from) + ": an empty form name";
+      auto from = core::parse_form(name);
+      if (!from) return "-f " + raw.from + ": " + from.error().message;
+      c.schema.slots.push_back({Slot::Kind::Rotation, *from});
+    }
+    c.from = c.schema.slots[0].form;
+  }
   if (!raw.to.empty()) {
     for (const std::string_view name : list_items(raw.to)) {
       if (name.empty()) return "-t " + quote_value(raw.to) + ": an empty form name";
+      if (name == "angle") {
+        c.to.push_back({OutputItem::Kind::Angle, {}});
+        continue;
+      }
+      if (name == "vector") {
+        if (c.command != Command::Apply)
+          return "-t " + quote_value(raw.to) + ": only apply writes a vector (-t vector: the rotated vector)";
+        c.to.push_back({OutputItem::Kind::Vector, {}});
+        continue;
+      }
       auto f = core::parse_form(name);
       if (!f) return "-t " + quote_value(raw.to) + ": " + f.error().message;
-      c.to.push_back(*f);
+      c.to.push_back({OutputItem::Kind::Form, *f});
     }
   }
   const std::string& f = raw.format;
   if (f.empty()) {
-    c.format = (c.to.empty() && !sequence) ? io::Format::Pretty : io::Format::Text;
+    c.format = (c.to.empty() && c.command == Command::Convert) ? io::Format::Pretty : io::Format::Text;
   } else if (auto err = choose("--format", f, kFormats, c.format)) {
     return err;
   }
@@ -277,10 +299,54 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
   c.input = raw.input;
   c.cols = raw.cols;
   c.time_col = raw.time_col;
+  c.weight_col = raw.weight_col;
   return std::nullopt;
 }
 
+std::optional<std::string> fixed_rotation(const char* name, const std::string& text, const Config& c,
+                                          std::optional<core::Rotation>& out) {
+  const std::string_view t = io::trim_blanks(text);
+  const std::size_t space = t.find_first_of(" \t");
+  const std::string example = fmt::format("expected 'FORM NUMBER...', e.g. {} 'euler:ZYX 90 0 0'", name);
+  if (t.empty()) return fmt::format("{} {}: {}", name, quote_value(text), example);
+  const std::string_view form_text = t.substr(0, space);
+  const auto form = core::parse_form(form_text);
+  if (!form) return fmt::format("{} {}: {} ({})", name, quote_value(text), form.error().message, example);
+  std::vector<io::Field> fields;
+  std::string scratch;
+  io::tokenize(space == std::string_view::npos ? std::string_view{} : t.substr(space), fields, scratch, false);
+  if (fields.size() != static_cast<std::size_t>(form->size()))
+    return fmt::format("{} {}: {} takes {} numbers, found {} ({})", name, quote_value(text), form->name(), form->size(),
+                       fields.size(), example);
+  double numbers[16];
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const io::NumberError e = io::parse_number(fields[i].text, numbers[i]);
+    if (e != io::NumberError::None)
+      return fmt::format("{} {}: {}", name, quote_value(text), io::describe(e, fields[i].text));
+  }
+  auto r = decode_rotation(c, *form, numbers, c.policy);
+  if (!r) return fmt::format("{} {}: {}", name, quote_value(text), r.error().message);
+  out = *r;
+  return std::nullopt;
+}
+
+std::optional<std::string> vector_option(const char* name, const std::string& text, core::Vec3& out) {
+  std::vector<double> v;
+  if (auto err = number_list(name, text, v)) return err;
+  if (v.size() != 3) return fmt::format("{} {}: expected three numbers X,Y,Z, found {}", name, quote_value(text), v.size());
+  for (double x : v)
+    if (!std::isfinite(x)) return fmt::format("{} {}: expected finite numbers", name, quote_value(text));
+  out = {v[0], v[1], v[2]};
+  return std::nullopt;
+}
+
+std::optional<std::string> one_form(const Options& raw, const Config& c, std::string_view command) {
+  if (c.schema.slots.size() <= 1) return std::nullopt;
+  return fmt::format("-f {}: {} reads one rotation a record: give one form", quote_value(raw.from), command);
+}
+
 std::optional<std::string> build_sequence(const Options& raw, Config& c) {
+  if (auto err = one_form(raw, c, c.command == Command::Resample ? "resample" : "interp")) return err;
   c.method = core::Method::Slerp;
   if (!raw.method.empty())
     if (auto err = choose("--method", raw.method, kMethods, c.method)) return err;

@@ -17,12 +17,15 @@ namespace rotconv::cli {
 // messages and spellings are those of the data.
 struct Options {
   std::string from, to, input, cols, time_col, delimiter, format, units, in_units, out_units;
-  std::string precision, tolerance, threads, in_frame, out_frame;
+  std::string precision, tolerance, threads, in_frame, out_frame, weight_col;
   bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
   bool keep_going = false, strict = false, orthonormalize = false;
   // interp and resample
   std::string method, at, times, steps, count, fps, dt;
   bool long_way = false, clamp = false;
+  // the algebra commands
+  std::string left, right, vector, count_n, seed;
+  bool running = false, direction = false, consecutive = false;
 };
 
 // An option with a value, taken as written (the last one wins when given twice).
@@ -38,6 +41,16 @@ void add_sequence(CLI::App* app, Options& raw, bool timed);
 std::optional<std::string> build_common(const Options& raw, Config& c);
 // The validated values of add_sequence's options.
 std::optional<std::string> build_sequence(const Options& raw, Config& c);
+
+// The error of a -f list (-f quat,quat) given to a command that reads one rotation a record.
+std::optional<std::string> one_form(const Options& raw, const Config& c, std::string_view command);
+
+// A fixed rotation given as 'FORM N N ...' (compose --left/--right), in the input's units and
+// frames. A message on error.
+std::optional<std::string> fixed_rotation(const char* name, const std::string& text, const Config& c,
+                                          std::optional<core::Rotation>& out);
+// A list of exactly three numbers (apply --vector X,Y,Z).
+std::optional<std::string> vector_option(const char* name, const std::string& text, core::Vec3& out);
 
 // A whole number option in [lo, hi].
 std::optional<std::string> whole(const char* name, const std::string& text, long lo, long hi, long& n);

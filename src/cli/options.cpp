@@ -114,15 +114,15 @@ std::optional<std::string> top_level_answer(std::string_view first) {
 }
 
 // The checks between options and the record source: NUMBERs on the command line exclude -i,
-// --delimiter, --cols and --time-col. A message on error.
+// --delimiter, --cols, --time-col and --weight-col. A message on error.
 std::optional<std::string> check_record_source(const Options& raw, const Config& c) {
   if (c.positional.empty()) return std::nullopt;
   if (!c.input.empty()) return "both NUMBERs and -i " + c.input + " given: records come from one or the other";
   if (!raw.delimiter.empty())
     return "--delimiter says how input lines split; NUMBERs on the command line always split at white space, "
            "commas and semicolons";
-  if (!c.cols.empty() || !c.time_col.empty())
-    return std::string(c.cols.empty() ? "--time-col" : "--cols") +
+  if (!c.cols.empty() || !c.time_col.empty() || !c.weight_col.empty())
+    return std::string(!c.cols.empty() ? "--cols" : !c.time_col.empty() ? "--time-col" : "--weight-col") +
            " picks fields of input lines; with NUMBERs on the command line there are none to pick";
   return std::nullopt;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 
 #include "io/number.hpp"
 
@@ -103,23 +104,25 @@ void RecordReader::set_columns(const std::vector<std::string>* header, long line
     expected_line_ = line;
   }
   const Config& c = *c_;
-  const int need = c.from.size();
+  const int need = schema_.size();
   if (!c.cols.empty()) {
     if (auto err = resolve_columns("--cols", c.cols, header, true, delimiter_, cols_)) throw UsageError{*err};
     if (static_cast<int>(cols_.size()) != need)
-      throw UsageError{fmt::format("--cols {}: {} needs {} fields, the list names {}", quote_value(c.cols), c.from.name(), need,
-                                   cols_.size())};
+      throw UsageError{fmt::format("--cols {}: {} needs {} fields, the list names {}", quote_value(c.cols),
+                                   schema_.describe(), need, cols_.size())};
   }
-  if (timed_) {
+  if (extra_) {
+    // The time is the first field unless --time-col says; a weight column is only where
+    // --weight-col names it.
     time_col_ = 0;
-    if (!c.time_col.empty()) {
+    if (!extra_text().empty()) {
       std::vector<int> t;
-      if (auto err = resolve_columns("--time-col", c.time_col, header, false, delimiter_, t)) throw UsageError{*err};
+      if (auto err = resolve_columns(extra_option(), extra_text(), header, false, delimiter_, t)) throw UsageError{*err};
       time_col_ = t[0];
     }
     if (std::find(cols_.begin(), cols_.end(), time_col_) != cols_.end())
-      throw UsageError{fmt::format("--time-col {}: field {} is also one of --cols", c.time_col.empty() ? "1" : quote_value(c.time_col),
-                                   time_col_ + 1)};
+      throw UsageError{fmt::format("{} {}: field {} is also one of --cols", extra_option(),
+                                   extra_text().empty() ? "1" : quote_value(extra_text()), time_col_ + 1)};
   }
   selected_.clear();
   auto select = [&](int col) {
@@ -127,7 +130,7 @@ void RecordReader::set_columns(const std::vector<std::string>* header, long line
     selected_[static_cast<std::size_t>(col)] = true;
   };
   for (int col : cols_) select(col);
-  if (timed_) select(time_col_);
+  if (extra_) select(time_col_);
 }
 
 std::vector<std::string> RecordReader::field_names(const Record& r) const {
@@ -146,8 +149,7 @@ std::vector<std::string> RecordReader::header_passthrough_names() const {
 }
 
 bool RecordReader::parse(const io::Field* fields, std::size_t count, const Location& where, Record& r) {
-  const Config& c = *c_;
-  const int need = c.from.size();
+  const int need = schema_.size();
   r.passthrough.clear();
   r.passthrough_index.clear();
   // Every line has the header's number of fields (or the first record's): a row with one more
@@ -165,7 +167,7 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
   }
   if (!cols_.empty()) {
     const int top = *std::max_element(cols_.begin(), cols_.end());
-    for (const auto& [option, field] : {std::pair{"--cols", top}, std::pair{"--time-col", timed_ ? time_col_ : -1}})
+    for (const auto& [option, field] : {std::pair{"--cols", top}, std::pair{extra_option(), extra_ ? time_col_ : -1}})
       if (field >= 0 && static_cast<std::size_t>(field) >= count) {
         diag_->error(where.record(), fmt::format("{} names field {}, but the line has {} field{}{}", option, field + 1,
                                                  count, count == 1 ? "" : "s", separator_hint(fields, count)));
@@ -179,21 +181,31 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
         r.passthrough_index.push_back(f);
       }
   } else {
-    if (count != static_cast<std::size_t>(need) + (timed_ ? 1 : 0)) {
+    if (count != static_cast<std::size_t>(need) + (extra_ ? 1 : 0)) {
       report_count(count, where, fields);
       return false;
     }
-    if (timed_ && static_cast<std::size_t>(time_col_) >= count) {
-      diag_->error(where.record(), fmt::format("--time-col names field {}, but the line has {} fields", time_col_ + 1, count));
+    if (extra_ && static_cast<std::size_t>(time_col_) >= count) {
+      diag_->error(where.record(), fmt::format("{} names field {}, but the line has {} fields", extra_option(),
+                                               time_col_ + 1, count));
       return false;
     }
     for (std::size_t f = 0, n = 0; f < count; ++f) {
-      if (timed_ && f == static_cast<std::size_t>(time_col_)) continue;
+      if (extra_ && f == static_cast<std::size_t>(time_col_)) continue;
       if (!number(fields, f, where, r.numbers[n++])) return false;
     }
   }
-  if (timed_ && !number(fields, static_cast<std::size_t>(time_col_), where, r.time)) return false;
-  if (timed_) r.time_text = fields[time_col_].text;
+  if (timed_) {
+    if (!number(fields, static_cast<std::size_t>(time_col_), where, r.time)) return false;
+    r.time_text = fields[time_col_].text;
+  } else if (extra_) {
+    const std::size_t f = static_cast<std::size_t>(time_col_);
+    if (!number(fields, f, where, r.weight)) return false;
+    if (!(r.weight >= 0) || !std::isfinite(r.weight)) {
+      diag_->error(where.field(f), fmt::format("a weight must be a finite number, at least 0, found {}", fields[f].text));
+      return false;
+    }
+  }
   return true;
 }
 
@@ -218,7 +230,7 @@ std::string RecordReader::separator_hint(const io::Field* fields, std::size_t co
     spaced = spaced || (!fields[f].quoted && w > 1);
     words += std::max<std::size_t>(w, 1);
   }
-  const std::size_t size = static_cast<std::size_t>(c_->from.size()) + (timed_ ? 1 : 0);
+  const std::size_t size = static_cast<std::size_t>(schema_.size()) + (extra_ ? 1 : 0);
   if (spaced && (words == size || (expected_ != 0 && words == expected_)))
       return fmt::format("; only {} separates fields in this input{}, so white space does not "
                          "(--delimiter any splits at both)",
@@ -228,20 +240,38 @@ std::string RecordReader::separator_hint(const io::Field* fields, std::size_t co
 
 void RecordReader::report_count(std::size_t count, const Location& where, const io::Field* fields) {
   const Config& c = *c_;
-  const int need = c.from.size();
-  const std::size_t size = static_cast<std::size_t>(need) + (timed_ ? 1 : 0);
+  const int need = schema_.size();
+  const std::size_t size = static_cast<std::size_t>(need) + (extra_ ? 1 : 0);
   // A log with more columns than the rotation: --cols picks them (said at its first record,
   // where a run on such a log stops).
   std::string hint;
   if (!where.positional && count > size && where.line == first_record_)
-    hint = timed_ ? fmt::format(" (--cols and --time-col pick the fields that hold them)")
+    hint = extra_ ? fmt::format(" (--cols and {} pick the fields that hold them)", extra_option())
                   : fmt::format(" (--cols picks the {} fields that hold them)", need);
+  // Several operands: which one the record runs short in.
+  if (!schema_.single() && count < size) {
+    const std::size_t numbers = count - (extra_ ? std::min<std::size_t>(count, 1) : 0);
+    for (std::size_t i = 0; i < schema_.slots.size(); ++i) {
+      const std::size_t end = static_cast<std::size_t>(schema_.offset(i) + schema_.slots[i].size());
+      if (numbers < end) {
+        static const char* const kOrdinals[] = {"first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth"};
+        const std::string which = i < 8 ? kOrdinals[i] : fmt::format("number {}", i + 1);
+        const std::size_t has = numbers > static_cast<std::size_t>(schema_.offset(i)) ? numbers - schema_.offset(i) : 0;
+        hint = fmt::format(": the {} operand ({}) is short, with {} of its {}", which, schema_.slots[i].name(), has,
+                           schema_.slots[i].size()) + hint;
+        break;
+      }
+    }
+  }
   hint += separator_hint(fields, count);
   if (timed_)
     diag_->error(where.record(), fmt::format("a time and {}'s {} numbers make {} fields, found {}{}", c.from.name(), need,
                                              need + 1, count, hint));
+  else if (extra_)
+    diag_->error(where.record(), fmt::format("{}'s {} numbers and a weight make {} fields, found {}{}",
+                                             schema_.describe(), need, need + 1, count, hint));
   else
-    diag_->error(where.record(), fmt::format("{} needs {} numbers, found {}{}", c.from.name(), need, count, hint));
+    diag_->error(where.record(), fmt::format("{} needs {} numbers, found {}{}", schema_.describe(), need, count, hint));
 }
 
 void RecordReader::report_mismatch(std::size_t count, const Location& where, const io::Field* fields) {
@@ -265,7 +295,7 @@ void RecordReader::too_many_fields(std::size_t count, long line) {
 
 std::size_t RecordReader::field_of_number(int n) const {
   if (!cols_.empty()) return static_cast<std::size_t>(cols_[static_cast<std::size_t>(n)]);
-  if (timed_ && n >= time_col_) return static_cast<std::size_t>(n) + 1;
+  if (extra_ && n >= time_col_) return static_cast<std::size_t>(n) + 1;
   return static_cast<std::size_t>(n);
 }
 
@@ -281,19 +311,37 @@ bool RecordReader::number(const io::Field* fields, std::size_t f, const Location
   return false;
 }
 
-core::Result<core::Rotation> decode_rotation(const Config& c, const double* numbers, const core::InputPolicy& policy) {
-  auto rotation = core::rotation_from_numbers(c.from, numbers, policy);
+core::Result<core::Rotation> decode_rotation(const Config& c, const core::Form& form, const double* numbers,
+                                             const core::InputPolicy& policy) {
+  auto rotation = core::rotation_from_numbers(form, numbers, policy);
   if (rotation) c.transform.apply(*rotation);
   return rotation;
 }
 
 std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPolicy& policy, const Record& r,
-                                          const RecordReader& reader, const Location& where, Diagnostics& diag) {
-  auto rotation = decode_rotation(c, r.numbers, policy);
+                                          const RecordReader& reader, const Location& where, Diagnostics& diag,
+                                          std::size_t slot) {
+  const int offset = slot == 0 ? 0 : c.schema.offset(slot);
+  const core::Form& form = slot == 0 ? c.from : c.schema.slots[slot].form;
+  auto rotation = decode_rotation(c, form, r.numbers + offset, policy);
   if (rotation) return *rotation;
   const core::Error& e = rotation.error();
-  diag.error(e.number >= 0 ? where.field(reader.field_of_number(e.number)) : where.record(), e.message);
+  diag.error(e.number >= 0 ? where.field(reader.field_of_number(offset + e.number)) : where.record(), e.message);
   return std::nullopt;
+}
+
+std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const RecordReader& reader,
+                                    const Location& where, Diagnostics& diag, std::size_t slot) {
+  const int offset = c.schema.offset(slot);
+  core::Vec3 v;
+  for (int k = 0; k < 3; ++k) {
+    v[static_cast<std::size_t>(k)] = r.numbers[offset + k];
+    if (!std::isfinite(v[static_cast<std::size_t>(k)])) {
+      diag.error(where.field(reader.field_of_number(offset + k)), "expected a finite number");
+      return std::nullopt;
+    }
+  }
+  return c.transform.apply_to_vector(v);
 }
 
 std::optional<Input> open_input(const Config& c, int in_fd, Diagnostics& diag) {

@@ -22,14 +22,25 @@
 
 namespace rotconv::cli {
 
-// A parsed input record: the form's numbers, the time (resample), the passed-through fields.
+// A parsed input record: the numbers of the record schema's slots, the time (resample) or the
+// weight (--weight-col), the passed-through fields.
 struct Record {
-  double numbers[16];
+  double numbers[kMaxRecordNumbers];  // the schema's slots, in order
   double time = 0;
+  double weight = 1;                  // --weight-col (mean, align), else 1
   std::string_view time_text;  // the time field as read (resample), valid while the line is
   std::vector<std::string_view> passthrough;
   std::vector<std::size_t> passthrough_index;  // the field number of each
 };
+
+// The record schema of the run: the command's, or one rotation in c.from (a Config made
+// without a command line, as tests make them, has no schema of its own).
+inline RecordSchema schema_of(const Config& c) {
+  if (!c.schema.slots.empty()) return c.schema;
+  RecordSchema s;
+  s.slots.push_back({Slot::Kind::Rotation, c.from});
+  return s;
+}
 
 // Where a record or one of its fields is: "line 3", "line 3, field 2", "argument 4".
 struct Location {
@@ -47,7 +58,10 @@ struct Location {
 // through. Reports bad records to its Diagnostics.
 class RecordReader {
  public:
-  RecordReader(const Config& c, Diagnostics& diag, bool timed) : c_(&c), diag_(&diag), timed_(timed) {}
+  // timed: resample's keys, with a time column. Without it, --weight-col (if given) names a
+  // weight column: the record's other column of its own.
+  RecordReader(const Config& c, Diagnostics& diag, bool timed)
+      : c_(&c), diag_(&diag), timed_(timed), extra_(timed || !c.weight_col.empty()), schema_(schema_of(c)) {}
 
   // The same layout, reporting to another Diagnostics (for a worker thread).
   RecordReader with(Diagnostics& diag) const {
@@ -92,11 +106,17 @@ class RecordReader {
   std::string separator_hint(const io::Field* fields, std::size_t count) const;
   bool number(const io::Field* fields, std::size_t f, const Location& where, double& v);
 
+  // The extra column's option, and its value as written.
+  const char* extra_option() const { return timed_ ? "--time-col" : "--weight-col"; }
+  const std::string& extra_text() const { return timed_ ? c_->time_col : c_->weight_col; }
+
   const Config* c_;
   Diagnostics* diag_;
   bool timed_;
+  bool extra_;       // a time or weight column besides the numbers
+  RecordSchema schema_;
   std::vector<int> cols_;
-  int time_col_ = 0;
+  int time_col_ = 0;  // the extra column (time or weight)
   std::vector<bool> selected_;
   std::vector<std::string> header_;
   bool has_header_ = false;
@@ -106,14 +126,24 @@ class RecordReader {
   long first_record_ = 0;   // the line of the first record
 };
 
-// The decoder's last step: the rotation of c.from written by `numbers`, through the transform
+// The decoder's last step: the rotation of `form` written by `numbers`, through the transform
 // stage (c.transform). Every path that reads a rotation goes through it.
-core::Result<core::Rotation> decode_rotation(const Config& c, const double* numbers, const core::InputPolicy& policy);
+core::Result<core::Rotation> decode_rotation(const Config& c, const core::Form& form, const double* numbers,
+                                             const core::InputPolicy& policy);
+inline core::Result<core::Rotation> decode_rotation(const Config& c, const double* numbers,
+                                                    const core::InputPolicy& policy) {
+  return decode_rotation(c, c.from, numbers, policy);
+}
 
-// A rotation from a parsed record (decode_rotation), or a reported error (naming the field
-// when it can).
+// The rotation of slot `slot` of the record schema (the first: c.from) from a parsed record
+// (decode_rotation), or a reported error (naming the field when it can).
 std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPolicy& policy, const Record& r,
-                                          const RecordReader& reader, const Location& where, Diagnostics& diag);
+                                          const RecordReader& reader, const Location& where, Diagnostics& diag,
+                                          std::size_t slot = 0);
+// A vector slot's numbers, through the transform stage (into the output's body frame), or a
+// reported error (a number that is not finite).
+std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const RecordReader& reader,
+                                    const Location& where, Diagnostics& diag, std::size_t slot);
 
 // What a Job offers the loops below:
 //   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view label)
@@ -220,7 +250,9 @@ int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, Jo
     }
   }
   const bool timed = c.command == Command::Resample;
-  const std::size_t size = static_cast<std::size_t>(c.from.size()) + (timed ? 1 : 0);
+  const bool weighted = !c.weight_col.empty();
+  const RecordSchema schema = schema_of(c);
+  const std::size_t size = static_cast<std::size_t>(schema.size()) + (timed || weighted ? 1 : 0);
   if (fields.size() % size != 0) {
     // "1,,2,3": the empty field is what is wrong, not the count.
     std::size_t empty = 0, first_empty = fields.size();
@@ -230,10 +262,12 @@ int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, Jo
       diag.error(fmt::format("argument {}", arg_of[first_empty] + 1), "two commas in a row, with no number between them");
       return 1;
     }
-    const std::string per = timed ? fmt::format("a time and {} numbers", size - 1) : fmt::format("{} numbers", size);
+    const std::string per = timed      ? fmt::format("a time and {} numbers", size - 1)
+                            : weighted ? fmt::format("{} numbers and a weight", size - 1)
+                                       : fmt::format("{} numbers", size);
     diag.error(fmt::format("argument {}", c.positional.size()),
                fmt::format("{} takes {} per record, found {} number{} in all (the last record is incomplete)",
-                           c.from.name(), per, fields.size(), fields.size() == 1 ? "" : "s"));
+                           schema.describe(), per, fields.size(), fields.size() == 1 ? "" : "s"));
     return 2;
   }
   reader.set_columns(nullptr);

@@ -537,7 +537,7 @@ class ResampleJob {
 int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   // Made before the keys are read (it writes nothing until a sample or finish()), so that bad
   // keys still leave a well-formed output: a CSV header, or [] for json.
-  Emitter emitter(c, out, diag, c.to.empty() ? std::vector<core::Form>{c.from} : c.to, io::IndexKind::T);
+  Emitter emitter(c, out, diag, c.to.empty() ? std::vector<OutputItem>{{OutputItem::Kind::Form, c.from}} : c.to, io::IndexKind::T);
   emitter.set_field_names({});
   auto fail = [&](int status) {
     emitter.finish();

@@ -26,6 +26,11 @@ class Transform {
   bool identity() const { return identity_; }
   const core::FrameChange& frame_change() const { return change_; }
 
+  // A vector in body coordinates (what a rotation turns: apply's and align's a), into the output's
+  // body frame: M_b v. (M_w v for one in world coordinates: a matrix4's translation.)
+  core::Vec3 apply_to_vector(const core::Vec3& v) const { return identity_ ? v : change_.body() * v; }
+  core::Vec3 apply_to_world_vector(const core::Vec3& v) const { return identity_ ? v : change_.world() * v; }
+
   // Maps the parts of the rotation that are made, each exactly (the quaternion to 1 ulp where
   // world and body frames differ by a quarter or third turn: core/frame.hpp).
   void apply(core::Rotation& rotation) const {

@@ -172,7 +172,7 @@ TEST_SUITE("runner") {
     TempFile in(lines), out(""), err("");
     Config c;
     c.from = *core::parse_form("matrix");
-    c.to = {c.from};
+    c.to = {{OutputItem::Kind::Form, c.from}};
     c.number.lossless = true;
     c.input = in.path;
     const int out_fd = ::open(out.path.c_str(), O_WRONLY | O_TRUNC);

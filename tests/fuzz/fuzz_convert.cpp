@@ -14,8 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::vector<std::string> spellings = core::form_spellings();
   cli::Config c;
   c.from = *core::parse_form(spellings[data[0] % spellings.size()]);
-  if (data[1] & 1) c.to.push_back(*core::parse_form(spellings[(data[1] >> 1) % spellings.size()]));
-  if (data[1] & 0x80) c.to.push_back(*core::parse_form("euler:ZYX"));
+  if (data[1] & 1) c.to.push_back({cli::OutputItem::Kind::Form, *core::parse_form(spellings[(data[1] >> 1) % spellings.size()])});
+  if (data[1] & 0x80) c.to.push_back({cli::OutputItem::Kind::Form, *core::parse_form("euler:ZYX")});
   const io::Format formats[] = {io::Format::Text, io::Format::Pretty, io::Format::Csv, io::Format::Json, io::Format::Jsonl};
   c.format = formats[data[2] % 5];
   c.unwrap = data[2] & 0x08;

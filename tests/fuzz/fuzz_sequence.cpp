@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   c.keep_going = data[1] & 0x20;
   c.clamp = data[1] & 0x40;
   c.format = data[1] & 0x80 ? io::Format::Json : io::Format::Text;
-  if (data[2] & 1) c.to.push_back(*core::parse_form(spellings[(data[2] >> 1) % spellings.size()]));
+  if (data[2] & 1) c.to.push_back({cli::OutputItem::Kind::Form, *core::parse_form(spellings[(data[2] >> 1) % spellings.size()])});
   c.sample_limit = 2000;
   const double value = 0.25 + data[3];
   if (c.command == cli::Command::Interp) {

@@ -1,0 +1,83 @@
+// apply: each record's rotation applied to a vector, R v: the vector is in the record after the
+// rotation (x y z), or --vector X,Y,Z for every record. A matrix4 also adds its translation
+// (R v + t: the vector is a point) unless --direction. Written as three numbers (-t vector, the
+// default; CSV vx,vy,vz, JSON "vector"), or beside the rotation's forms.
+#include "cli/command.hpp"
+#include "cli/map_job.hpp"
+#include "cli/runner.hpp"
+
+namespace rotconv::cli {
+
+namespace {
+
+using core::operator*;  // matrix products (std::array operands: no argument-dependent lookup)
+
+class ApplyMapper {
+ public:
+  explicit ApplyMapper(const Config& c) : c_(c) {
+    if (c.vector) vector_ = c.transform.apply_to_vector(*c.vector);
+  }
+  bool independent() const { return true; }
+
+  bool map(const Record& r, const RecordReader& reader, const Location& where, Diagnostics& diag, Mapped& out) {
+    auto rotation = rotation_of(c_, c_.policy, r, reader, where, diag);
+    if (!rotation) return false;
+    core::Vec3 v = vector_;
+    if (!c_.vector) {
+      auto read = vector_of(c_, r, reader, where, diag, 1);
+      if (!read) return false;
+      v = *read;
+    }
+    out.vector = rotation->m() * v;
+    if (!c_.direction)
+      for (int k = 0; k < 3; ++k) out.vector[static_cast<std::size_t>(k)] += rotation->translation[static_cast<std::size_t>(k)];
+    out.rotation = *rotation;
+    return true;
+  }
+
+ private:
+  const Config& c_;
+  core::Vec3 vector_{0, 0, 0};
+};
+
+int run_apply(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
+  MapJob<ApplyMapper> job(c, out, diag, RecordReader(c, diag, false));
+  return run_each_record(c, in_fd, out, diag, job);
+}
+
+void add_apply_options(CLI::App* app, Options& raw) {
+  add_common(app, raw, false);
+  option(app, "--vector", raw.vector, "The vector for every record (else each record holds x y z after the rotation)",
+         "X,Y,Z");
+  app->add_flag("--direction", raw.direction, "A matrix4 turns the vector without adding its translation");
+}
+
+std::optional<std::string> configure_apply(const Options& raw, Config& c) {
+  if (auto err = one_form(raw, c, "apply")) return err;
+  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Vector, {}});
+  c.direction = raw.direction;
+  if (!raw.vector.empty()) {
+    core::Vec3 v;
+    if (auto err = vector_option("--vector", raw.vector, v)) return err;
+    c.vector = v;
+  } else {
+    c.schema.slots.push_back({Slot::Kind::Vector, {}});
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+const CommandSpec kApplyCommand = {
+    "apply",
+    Command::Apply,
+    "each record's rotation applied to a vector: R v",
+    "Rotate a vector by each record's rotation: R v (a matrix4 adds its translation)",
+    "apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options] [NUMBER...]",
+    "Usage: rotconv apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options] [NUMBER...]",
+    add_apply_options,
+    configure_apply,
+    run_apply,
+};
+
+}  // namespace rotconv::cli

@@ -1,0 +1,105 @@
+// compose: the product R = R1 R2 ... Rn of each record's rotations (-f A,B,...), as matrices act
+// on column vectors (Rn turns a vector first; scipy's r1 * r2), with --left L and --right R fixed
+// on either side of every product, or with --running the product of the records so far.
+//
+// The product is taken in quaternions (Hamilton's product, then normalised: a product of unit
+// quaternions is a unit quaternion but for rounding, so normalising each step keeps --running
+// from drifting off the unit sphere, the error of R_1 ... R_k growing only as the rounding of k
+// products). Where every operand was read as a matrix the matrix product is taken too, so that
+// exact matrices (cube rotations) compose exactly. A matrix4's translation composes as a
+// transform: T1 T2 = [R1 R2, R1 t2 + t1].
+#include "cli/command.hpp"
+#include "cli/map_job.hpp"
+#include "cli/runner.hpp"
+
+namespace rotconv::cli {
+
+namespace {
+
+using core::operator*;  // matrix products (std::array operands: no argument-dependent lookup)
+
+bool is_matrix(const core::Form& f) {
+  return f.kind == core::FormKind::Matrix || f.kind == core::FormKind::Matrix4;
+}
+
+// a b, as transforms.
+core::Rotation product(const core::Rotation& a, const core::Rotation& b, bool matrices) {
+  const core::Quaternion q = *core::normalized(a.q() * b.q());
+  const core::Vec3 rt = a.m() * b.translation;
+  const core::Vec3 t = {rt[0] + a.translation[0], rt[1] + a.translation[1], rt[2] + a.translation[2]};
+  if (matrices) return core::Rotation(q, a.m() * b.m(), t);
+  return core::Rotation::from_quaternion(q, t);
+}
+
+class ComposeMapper {
+ public:
+  explicit ComposeMapper(const Config& c) : c_(c) {
+    matrices_ = !c.running;
+    for (const Slot& s : c.schema.slots) matrices_ = matrices_ && is_matrix(s.form);
+  }
+  bool independent() const { return !c_.running; }
+
+  bool map(const Record& r, const RecordReader& reader, const Location& where, Diagnostics& diag, Mapped& out) {
+    std::optional<core::Rotation> p;
+    for (std::size_t s = 0; s < c_.schema.slots.size(); ++s) {
+      auto rotation = rotation_of(c_, c_.policy, r, reader, where, diag, s);
+      if (!rotation) return false;
+      p = p ? product(*p, *rotation, matrices_) : *rotation;
+    }
+    if (c_.running) {
+      total_ = total_ ? product(*total_, *p, false) : *p;
+      p = total_;
+    }
+    if (c_.left) p = product(*c_.left, *p, matrices_ && c_.left->has_matrix());
+    if (c_.right) p = product(*p, *c_.right, matrices_ && c_.right->has_matrix());
+    out.rotation = *p;
+    return true;
+  }
+
+ private:
+  const Config& c_;
+  bool matrices_ = false;
+  std::optional<core::Rotation> total_;  // --running: the product so far
+};
+
+int run_compose(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
+  MapJob<ComposeMapper> job(c, out, diag, RecordReader(c, diag, false));
+  return run_each_record(c, in_fd, out, diag, job);
+}
+
+void add_compose_options(CLI::App* app, Options& raw) {
+  add_common(app, raw, false);
+  option(app, "--left", raw.left, "A fixed rotation multiplied on the left of every product: 'FORM N N ...'",
+         "'FORM N...'");
+  option(app, "--right", raw.right, "A fixed rotation multiplied on the right of every product: 'FORM N N ...'",
+         "'FORM N...'");
+  app->add_flag("--running", raw.running, "Write the cumulative product R_1 R_2 ... R_k of the records so far");
+}
+
+std::optional<std::string> configure_compose(const Options& raw, Config& c) {
+  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
+  c.running = raw.running;
+  if (!raw.left.empty())
+    if (auto err = fixed_rotation("--left", raw.left, c, c.left)) return err;
+  if (!raw.right.empty())
+    if (auto err = fixed_rotation("--right", raw.right, c, c.right)) return err;
+  return std::nullopt;
+}
+
+}  // namespace
+
+const CommandSpec kComposeCommand = {
+    "compose",
+    Command::Compose,
+    "the product of each record's rotations (-f A,B,...)",
+    "Compose rotations: the product R1 R2 ... Rn of each record's, as matrices on column vectors",
+    "compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...'] [--running] [options] "
+    "[NUMBER...]",
+    "Usage: rotconv compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
+    "                       [--running] [options] [NUMBER...]",
+    add_compose_options,
+    configure_compose,
+    run_compose,
+};
+
+}  // namespace rotconv::cli

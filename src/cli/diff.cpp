@@ -1,0 +1,89 @@
+// diff: d = a^-1 b for each record's two rotations (-f FORM for both, or -f FORM,FORM), so that
+// a d = b (scipy's a.inv() * b); with --consecutive one rotation a record and the difference
+// from the previous record to this one, from the second record on. -t angle gives the angle
+// between them.
+#include "cli/command.hpp"
+#include "cli/map_job.hpp"
+#include "cli/runner.hpp"
+
+namespace rotconv::cli {
+
+namespace {
+
+using core::operator*;  // matrix products (std::array operands: no argument-dependent lookup)
+
+// a^-1 b, in quaternions (normalised against rounding), the matrices too where both have one
+// from the input (exact matrices give an exact difference).
+core::Rotation difference(const core::Rotation& a, const core::Rotation& b) {
+  const core::Quaternion q = *core::normalized(core::conjugate(a.q()) * b.q());
+  if (a.has_matrix() && b.has_matrix() && !(a.has_quaternion() && b.has_quaternion()))
+    return core::Rotation(q, core::transpose(a.m()) * b.m());
+  return core::Rotation::from_quaternion(q);
+}
+
+class DiffMapper {
+ public:
+  explicit DiffMapper(const Config& c) : c_(c) {}
+  bool independent() const { return !c_.consecutive; }
+
+  bool map(const Record& r, const RecordReader& reader, const Location& where, Diagnostics& diag, Mapped& out) {
+    auto a = rotation_of(c_, c_.policy, r, reader, where, diag, 0);
+    if (!a) return false;
+    if (c_.consecutive) {
+      const std::optional<core::Rotation> before = previous_;
+      previous_ = *a;
+      if (!before) {
+        out.skip = true;  // the first record has no difference
+        return true;
+      }
+      out.rotation = difference(*before, *a);
+      return true;
+    }
+    auto b = rotation_of(c_, c_.policy, r, reader, where, diag, 1);
+    if (!b) return false;
+    out.rotation = difference(*a, *b);
+    return true;
+  }
+
+ private:
+  const Config& c_;
+  std::optional<core::Rotation> previous_;
+};
+
+int run_diff(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
+  MapJob<DiffMapper> job(c, out, diag, RecordReader(c, diag, false));
+  return run_each_record(c, in_fd, out, diag, job);
+}
+
+void add_diff_options(CLI::App* app, Options& raw) {
+  add_common(app, raw, false);
+  app->add_flag("--consecutive", raw.consecutive,
+                "One rotation a record: write the difference from the previous record to this one");
+}
+
+std::optional<std::string> configure_diff(const Options& raw, Config& c) {
+  c.consecutive = raw.consecutive;
+  if (c.schema.slots.size() > 2 || (c.consecutive && c.schema.slots.size() > 1))
+    return fmt::format("-f {}: diff takes {} (-f FORM{})", quote_value(raw.from),
+                       c.consecutive ? "one rotation a record with --consecutive" : "two rotations a record",
+                       c.consecutive ? "" : " for both, or -f FORM,FORM");
+  if (!c.consecutive && c.schema.slots.size() == 1) c.schema.slots.push_back(c.schema.slots[0]);
+  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
+  return std::nullopt;
+}
+
+}  // namespace
+
+const CommandSpec kDiffCommand = {
+    "diff",
+    Command::Diff,
+    "the rotation from a to b of each record's two: a^-1 b (or --consecutive)",
+    "The difference d = a^-1 b of each record's two rotations (a d = b), or of consecutive records",
+    "diff -f FORM[,FORM] [-t FORM|angle[,...]] [--consecutive] [options] [NUMBER...]",
+    "Usage: rotconv diff -f FORM[,FORM] [-t FORM|angle[,...]] [--consecutive] [options] [NUMBER...]",
+    add_diff_options,
+    configure_diff,
+    run_diff,
+};
+
+}  // namespace rotconv::cli
