@@ -71,7 +71,7 @@ void Emitter::keep_as_read(const core::Form& form, core::FormNumbers& n, const d
   for (int i = 0; i < n.n; ++i) {
     const double wraps = angles ? std::nearbyint((n.v[i] - as_read[i]) / turn) : 0;
     const double candidate = as_read[i] + wraps * turn;
-    if (!(std::fabs(candidate - n.v[i]) <= 1e-9 * std::max(1.0, std::fabs(n.v[i])))) return;
+    if (!(std::fabs(candidate - n.v[i]) <= core::kSameAsRead * std::max(1.0, std::fabs(n.v[i])))) return;
     out[i] = candidate;
   }
   std::copy(out, out + n.n, n.v.begin());

@@ -127,7 +127,7 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     for (long k = 0; k < c.steps; ++k) {
       const double step = (t1 - t0) / static_cast<double>(c.steps - 1);
       const double t = k == c.steps - 1 ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(c.steps - 1);
-      if (!write(snap(t, 1e-9 * step))) break;
+      if (!write(snap(t, core::kInterpSnap * step))) break;
     }
   }
   emitter.finish();

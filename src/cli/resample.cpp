@@ -322,13 +322,13 @@ class Sampler {
       // Most samples are far from every key: told by their offsets from t0 (doubles, within
       // an ulp or two of the exact ones) before the exact test.
       const double gap = std::fabs(s.offset - key.offset);
-      const double margin = 1e-15 * std::max(std::fabs(s.offset), std::fabs(key.offset));
+      const double margin = core::kOffsetRounding * std::max(std::fabs(s.offset), std::fabs(key.offset));
       if (gap > 2 * step_ / static_cast<double>(core::kSampleSnapParts) + margin) return false;
       return core::snaps(s.time.r, t.r, *step_exact_);
     }
     const double step = count_ >= 0 ? (last_.approx() - t0_.approx()) / static_cast<double>(count_ - 1) : step_;
     const double slack = std::max(step / static_cast<double>(core::kSampleSnapParts),
-                                  8e-16 * std::max(std::fabs(t0_.approx()), std::fabs(t.approx())));
+                                  core::kTimeRounding * std::max(std::fabs(t0_.approx()), std::fabs(t.approx())));
     return std::fabs(s.time.approx() - t.approx()) <= slack;
   }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/tolerances.hpp"
+
 namespace rotconv::core {
 
 namespace {
@@ -21,11 +23,12 @@ Quaternion quaternion_about(const Vec3& n, double angle, AngleUnit unit) {
 }
 
 // Rodrigues: R = cos t I + sin t [n]x + (1 - cos t) n n^T. 1 - cos t is taken as
-// 2 sin^2(t/2) when cos t > 0.5, where the subtraction would lose the small versine's digits.
+// 2 sin^2(t/2) when cos t > kVersineHalfAngle, where the subtraction would lose the small
+// versine's digits.
 Matrix3 matrix_about(const Vec3& n, double angle, AngleUnit unit) {
   const SinCos f = sincos(angle, unit);
   double vers;
-  if (f.cos > 0.5) {
+  if (f.cos > kVersineHalfAngle) {
     const double h = sincos(angle / 2, unit).sin;
     vers = 2 * h * h;
   } else {

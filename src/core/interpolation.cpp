@@ -152,8 +152,8 @@ namespace {
 // constants of the right Jacobian J(p) = I - j1 [p]x + j2 [p]x^2 (the body rate of R exp(p(t))
 // is J(p) p'), of its inverse A(p) = I + [p]x / 2 + a [p]x^2, and of the non-linear term
 // n(p, p') of the angular acceleration J(p) p'' + n(p, p') (scipy's
-// _angular_acceleration_nonlinear_term), applied by cross products. Series below 1e-2 rad,
-// where the closed forms cancel.
+// _angular_acceleration_nonlinear_term), applied by cross products. Series below
+// kArcSeriesBelow, where the closed forms cancel.
 struct ArcTerms {
   Vec3 p;
   double j1, j2, a, n1, n2, n3;
@@ -167,7 +167,7 @@ ArcTerms arc_terms(const Vec3& r, double s) {
   e.p = scaled(r, s);
   // |p| <= 2 pi: no overflow for the plain formula.
   const double t = std::sqrt(dot(e.p, e.p)), t2 = t * t;
-  if (t < 1e-2) {
+  if (t < kArcSeriesBelow) {
     e.j1 = 0.5 - t2 / 24 + t2 * t2 / 720;
     e.j2 = 1.0 / 6 - t2 / 120 + t2 * t2 / 5040;
     e.a = 1.0 / 12 + t2 / 720 + t2 * t2 / 30240;

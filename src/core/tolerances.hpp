@@ -1,4 +1,4 @@
-// Every numerical threshold of the core, each with the reason for its value.
+// Every numerical threshold of rotconv, each with the reason for its value.
 #pragma once
 
 #include <cstddef>
@@ -28,6 +28,12 @@ inline constexpr double kDefaultTolerance = 1e-6;
 // A matrix whose |R^T R - I| is below this is already orthonormal to double precision;
 // --orthonormalize leaves it exactly as given (so exact zeros and ones stay exact).
 inline constexpr double kOrthonormalEnough = 4e-16;
+
+// Rodrigues' formula (core/axis_angle.cpp) takes the versine 1 - cos t as 2 sin^2(t/2) where
+// cos t is above this: there the subtraction cancels (near t = 0 what is left is mostly cos t's
+// rounding error), while at or below it 1 - cos t is at least 1/2 and loses nothing to the
+// subtraction. The half-angle form costs a second sine, so it is kept to where it helps.
+inline constexpr double kVersineHalfAngle = 0.5;
 
 // Polar decomposition by Newton's iteration stops when an update changes no entry by more
 // than this; convergence is quadratic, so the last step is far smaller still.
@@ -71,6 +77,15 @@ inline constexpr double kCubicNewtonContraction = 0.5;
 inline constexpr std::size_t kCubicNewtonBlock = 4096;
 inline constexpr std::size_t kCubicNewtonOverlap = 64;
 
+// The cubic spline's arc terms (core/interpolation.cpp: the Jacobian's j1, j2, its inverse's a,
+// the acceleration's n1, n2, n3 of the rotation vector's length t) are taken from their Taylor
+// series (to t^4) below this many radians, from the closed forms above. Below it the series are
+// exact to double precision (measured against 50-digit arithmetic: within 1e-16 relative at
+// 1e-2; the first term left out grows as t^6, to 3e-15 at 2e-2 and 5e-11 at 0.1). The closed
+// forms cancel as t shrinks: at 1e-2 they are off by 3e-13 (j1) to 2e-6 (n2) relative, at 0.1
+// by 1e-14 to 9e-11. So the cut-off is about as high as the series stay exact.
+inline constexpr double kArcSeriesBelow = 1e-2;
+
 // resample: a sample time of the --fps/--dt/--count grid within a billionth of a step of a
 // key's time is that key (the key is written, as read). The grid itself is exact; this absorbs
 // key times printed from doubles with 17 digits (0.029999999999999999 for 0.03, as many
@@ -78,5 +93,38 @@ inline constexpr std::size_t kCubicNewtonOverlap = 64;
 // it. Taking the key for a sample a billionth of a step away changes the rotation by a
 // billionth of the motion over a step: below the 15 digits written.
 inline constexpr long kSampleSnapParts = 1'000'000'000;
+
+// resample's pre-filter of grid samples against a key (cli/resample.cpp): their offsets from t0
+// in doubles are within an ulp or two of the exact ones, so a margin of 1e-15 of the larger
+// offset (about 4.5 ulps) lets through every sample the exact test could take, and only the
+// samples right next to the key go on to that test.
+inline constexpr double kOffsetRounding = 1e-15;
+
+// resample on inexact times (doubles, cli/resample.cpp): a sample is a key's within a
+// kSampleSnapParts-th of a step, or within 8e-16 (about 3.6 ulps) of the larger of t0 and the
+// key's time, whichever is more: t0 + k step and the key's time as read are each rounded once
+// or twice, so for a step tiny against the times they can miss each other by that much.
+inline constexpr double kTimeRounding = 8e-16;
+
+// interp: a generated u = k / (N - 1) within a billionth of a step of a key's u is that key's
+// (the key is written, as read). The division may miss a key's u by an ulp; a billionth of a
+// step is far above that and, as for resample's kSampleSnapParts, far below what 15 digits
+// could show of the motion over a step.
+inline constexpr double kInterpSnap = 1e-9;
+
+// A sample that falls on a key writes the key's own numbers in the input's form, as read, if the
+// numbers computed back from its rotation are the same numbers (Euler angles up to whole turns)
+// within this, relative to max(1, |number|). A round trip through the rotation lands within a few
+// 1e-15 of the numbers read (but for Euler angles very near gimbal lock, which lose digits);
+// numbers that only name the same rotation (the other Euler triple, the angles split otherwise at
+// gimbal lock, a quaternion of norm 2) differ by far more, and are not the same numbers. 1e-9
+// stands well clear of both.
+inline constexpr double kSameAsRead = 1e-9;
+
+// The fast formatter (io/number.cpp) rounds a double-double product whose error is about 2^-100
+// of it; a fraction within 1e-6 of a half is handed to std::to_chars instead, a margin far wider
+// than that error (about 1e-15 of a unit in the last digit kept, for 15 digits) yet rare enough,
+// about two numbers in a million, to cost nothing.
+inline constexpr double kFormatTieMargin = 1e-6;
 
 }  // namespace rotconv::core

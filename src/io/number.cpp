@@ -8,6 +8,8 @@
 #include <cstring>
 #include <locale.h>
 
+#include "core/tolerances.hpp"
+
 namespace rotconv::io {
 
 namespace {
@@ -325,7 +327,7 @@ char* format_general_fast(char* out, double v, int precision) {
     // taking away 2^52 rounds it to the nearest integer (no libm call).
     r = (ph + 0x1p52) - 0x1p52;
     const double frac = (ph - r) + pl;
-    if (std::fabs(std::fabs(frac) - 0.5) < 1e-6) return nullptr;  // too near a tie to tell
+    if (std::fabs(std::fabs(frac) - 0.5) < core::kFormatTieMargin) return nullptr;  // too near a tie to tell
     if (frac > 0.5) r += 1;
     if (frac < -0.5) r -= 1;
     if (r >= high) {
