@@ -8,15 +8,6 @@ namespace rotconv::core {
 
 namespace {
 
-std::optional<Vec3> unit(const Vec3& v) {
-  // Scale by the largest component first so tiny and huge axes normalise without trouble.
-  const double m = std::fmax(std::fabs(v[0]), std::fmax(std::fabs(v[1]), std::fabs(v[2])));
-  if (m == 0 || !std::isfinite(m)) return std::nullopt;
-  const Vec3 s = divided(v, m);
-  const double n = std::sqrt(dot(s, s));
-  return Vec3{s[0] / n, s[1] / n, s[2] / n};
-}
-
 Quaternion quaternion_about(const Vec3& n, double angle, AngleUnit unit) {
   const SinCos h = sincos(angle / 2, unit);
   return {h.cos, h.sin * n[0], h.sin * n[1], h.sin * n[2]};

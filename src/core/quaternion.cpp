@@ -1,6 +1,5 @@
 #include "core/quaternion.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace rotconv::core {
@@ -12,21 +11,12 @@ Quaternion operator*(const Quaternion& a, const Quaternion& b) {
           a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
-double norm(const Quaternion& q) {
-  const double m = std::max({std::fabs(q.w), std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
-  if (m == 0 || !std::isfinite(m)) return m;
-  const double w = q.w / m, x = q.x / m, y = q.y / m, z = q.z / m;
-  return m * std::sqrt(w * w + x * x + y * y + z * z);
-}
+double norm(const Quaternion& q) { return norm(std::array<double, 4>{q.w, q.x, q.y, q.z}); }
 
 std::optional<Quaternion> normalized(const Quaternion& q) {
-  // Scale by the largest component first: then the sum of squares is in [1, 4] and nothing
-  // underflows, even for 1e-300 or subnormal input.
-  const double m = std::max({std::fabs(q.w), std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
-  if (m == 0 || !std::isfinite(m)) return std::nullopt;
-  const double w = q.w / m, x = q.x / m, y = q.y / m, z = q.z / m;
-  const double n = std::sqrt(w * w + x * x + y * y + z * z);
-  return Quaternion{w / n, x / n, y / n, z / n};
+  const auto u = unit(std::array<double, 4>{q.w, q.x, q.y, q.z});
+  if (!u) return std::nullopt;
+  return Quaternion{(*u)[0], (*u)[1], (*u)[2], (*u)[3]};
 }
 
 Quaternion inverse(const Quaternion& q) {

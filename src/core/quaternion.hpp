@@ -32,7 +32,7 @@ inline double dot(const Quaternion& a, const Quaternion& b) {
 // Norm without overflow or underflow (components from 1e-320 to 1e300 are fine).
 double norm(const Quaternion& q);
 
-// q / |q|, or nothing for the zero quaternion (and for non-finite components).
+// q / |q|, or nothing for the zero quaternion (and where a component is infinite).
 std::optional<Quaternion> normalized(const Quaternion& q);
 
 // Inverse of a non-zero quaternion: conj(q) / |q|^2.
