@@ -39,9 +39,13 @@ foreach(dir ${case_dirs})
   endif()
 endforeach()
 
-# Benchmark tools (tests/bench/run.sh): the floor program and the input generator.
+# Benchmark tools (tests/bench/run.sh): the floor program, the input generator, and the
+# micro-benchmark of number parsing and formatting (tests/bench/README.md).
 add_executable(rotconv_bench_floor bench/floor.cpp)
 target_compile_features(rotconv_bench_floor PRIVATE cxx_std_20)
 add_executable(rotconv_bench_generate bench/generate.cpp)
 target_link_libraries(rotconv_bench_generate PRIVATE rotconv_core)
+add_executable(rotconv_bench_numbers bench/numbers.cpp)
+target_link_libraries(rotconv_bench_numbers PRIVATE rotconv_io)
+target_compile_options(rotconv_bench_numbers PRIVATE -Wall -Wextra)
 add_subdirectory(docs)
