@@ -32,8 +32,8 @@ foreach(dir ${case_dirs})
   if(IS_DIRECTORY ${dir})
     get_filename_component(name ${dir} NAME)
     add_test(NAME cli/${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE_DIR:rotconv> ${dir})
-    # The same case with the fast parsing and formatting routes turned off: the expected
-    # output must not change by a byte.
+    # The same case with the fast routes turned off (convert's for lines of plain numbers, and
+    # the number formatter's): the expected output must not change by a byte.
     add_test(NAME cli-reference/${name}
              COMMAND env ROTCONV_REFERENCE=1 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE_DIR:rotconv> ${dir})
   endif()

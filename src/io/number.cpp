@@ -35,103 +35,13 @@ bool overflows(std::string_view text) {
   return std::isinf(v);
 }
 
-// Powers of ten in long double: exact up to 10^27 where long double has a 64-bit significand.
-struct LongPowers {
-  long double p[28];
-  constexpr LongPowers() : p{} {
-    long double x = 1;
-    for (int i = 0; i < 28; ++i) {
-      p[i] = x;
-      x *= 10;
-    }
-  }
-};
-constexpr LongPowers kLongPowers;
-
-// The fast path of parse_number, for decimals of at most 19 significant digits and a decimal
-// exponent within 27 (nearly all real input): the digits as an integer, times or divided by an
-// exact power of ten in x87 extended precision (one rounding, to 64 bits), then rounded to a
-// double. Two roundings give the correctly rounded result unless the first lands exactly on a
-// midpoint between doubles, which is checked. Returns false where it does not apply (then
-// std::from_chars decides); true only for text that is wholly a number of parse_number's form.
-bool parse_fast(std::string_view text, double& value) {
-#if defined(__x86_64__) && __LDBL_MANT_DIG__ == 64
-  const char* s = text.data();
-  const char* const end = s + text.size();
-  bool negative = false;
-  if (s < end && (*s == '+' || *s == '-')) negative = *s++ == '-';
-  const char* const int_begin = s;
-  while (s < end && is_digit(*s)) ++s;
-  const char* const int_end = s;
-  const char* frac_begin = s;
-  const char* frac_end = s;
-  if (s < end && *s == '.') {
-    frac_begin = ++s;
-    while (s < end && is_digit(*s)) ++s;
-    frac_end = s;
-  }
-  if (int_begin == int_end && frac_begin == frac_end) return false;
-  int exponent = 0;
-  if (s < end && (*s == 'e' || *s == 'E')) {
-    ++s;
-    bool eneg = false;
-    if (s < end && (*s == '+' || *s == '-')) eneg = *s++ == '-';
-    if (s == end || !is_digit(*s)) return false;
-    int e = 0;
-    while (s < end && is_digit(*s)) {
-      if (e > 100000) return false;
-      e = e * 10 + (*s++ - '0');
-    }
-    exponent = eneg ? -e : e;
-  }
-  if (s != end) return false;
-  // The significant digits, at most 19 of them (so they fit a 64-bit integer exactly).
-  const char* q = int_begin;
-  while (q < int_end && *q == '0') ++q;
-  std::uint64_t mantissa = 0;
-  if (q == int_end) {  // no integer part: skip the fraction's leading zeros
-    const char* r = frac_begin;
-    while (r < frac_end && *r == '0') ++r;
-    if (frac_end - r > 19) return false;
-    exponent -= static_cast<int>(frac_end - frac_begin);
-    for (; r < frac_end; ++r) mantissa = mantissa * 10 + static_cast<unsigned>(*r - '0');
-  } else {
-    if ((int_end - q) + (frac_end - frac_begin) > 19) return false;
-    for (; q < int_end; ++q) mantissa = mantissa * 10 + static_cast<unsigned>(*q - '0');
-    for (const char* r = frac_begin; r < frac_end; ++r) mantissa = mantissa * 10 + static_cast<unsigned>(*r - '0');
-    exponent -= static_cast<int>(frac_end - frac_begin);
-  }
-  if (mantissa == 0) {
-    value = 0;
-    return true;
-  }
-  if (exponent < -27 || exponent > 27) return false;
-  const long double x = exponent >= 0 ? static_cast<long double>(mantissa) * kLongPowers.p[exponent]
-                                      : static_cast<long double>(mantissa) / kLongPowers.p[-exponent];
-  std::uint64_t significand;
-  std::memcpy(&significand, &x, sizeof significand);  // the low 8 bytes of the 80-bit format
-  if ((significand & 0x7ff) == 0x400) return false;     // on a midpoint: let from_chars decide
-  const double d = static_cast<double>(x);
-  value = negative ? -d : d;
-  return true;
-#else
-  (void)text;
-  (void)value;
-  return false;
-#endif
-}
-
 }  // namespace
 
+// std::from_chars, after the checks of the syntax. A hand-written parser in front of it (x87
+// extended precision, up to 19 digits) made no whole run faster and most slower, so it went: 1M
+// records, --format csv, medians of 7 and 9 alternating runs, quat -> quat 738 and 622 ms with
+// it, 717 and 552 without; matrix -> quat 1002 and 988 against 870 and 752 (tests/bench/README.md).
 NumberError parse_number(std::string_view text, double& value) {
-  if (!reference_paths() && parse_fast(text, value)) {
-    value += 0.0;  // no -0 inside
-    return NumberError::None;
-  }
-  return parse_number_reference(text, value);
-}
-
-NumberError parse_number_reference(std::string_view text, double& value) {
   if (text.empty()) return NumberError::Empty;
   std::string_view body = text;
   if (body[0] == '+') {

@@ -17,10 +17,6 @@ enum class NumberError { None, Empty, NotANumber, NotFinite, OutOfRange };
 
 NumberError parse_number(std::string_view text, double& value);
 
-// The same through std::from_chars alone (parse_number takes a faster route for most input);
-// for the tests that compare the two.
-NumberError parse_number_reference(std::string_view text, double& value);
-
 // Whether a field is written as a number, even one that is not finite, out of range, or not a
 // number at all but starts like one (0x10, 1_000, 2deg): a line with such a field is data (with
 // errors), not a header, and brackets around it are not part of it.
@@ -56,8 +52,9 @@ std::string number_string(double v, const NumberFormat& format);
 // The same through std::to_chars alone: the reference the fast route is tested against.
 char* format_number_reference(char* p, double v, const NumberFormat& format);
 
-// Whether the reference routes are forced (the environment variable ROTCONV_REFERENCE=1), so
-// that tests can compare whole outputs of both.
+// Whether the reference routes are forced (the environment variable ROTCONV_REFERENCE=1): the
+// formatting through std::to_chars alone, and convert's line by line route for every line (not
+// its fast route for lines of plain numbers), so that tests can compare whole outputs of both.
 bool reference_paths();
 
 }  // namespace rotconv::io

@@ -1,6 +1,6 @@
 // Per-token cost of rotconv's number parsing and formatting against the standard library's:
-// parsing with io::parse_number (what rotconv runs), io::parse_number_reference and bare
-// std::from_chars; formatting with io::format_number (the fast route) and std::to_chars with a
+// parsing with io::parse_number (std::from_chars and the checks of rotconv's number syntax)
+// and bare std::from_chars; formatting with io::format_number (the fast route) and std::to_chars with a
 // precision of 15 and shortest. The tokens are those of the benchmark inputs
 // (rotconv_bench_generate): quaternion components and angles written with 17 significant
 // digits, and the numbers rotconv writes (15 digits).
@@ -92,14 +92,10 @@ int main(int argc, char** argv) {
     const double from_chars = parse_with([](std::string_view s, double& v) {
       std::from_chars(s.data(), s.data() + s.size(), v);
     });
-    const double reference = parse_with([](std::string_view s, double& v) {
-      if (rotconv::io::parse_number_reference(s, v) != NumberError::None) std::abort();
-    });
     const double parse_number = parse_with([](std::string_view s, double& v) {
       if (rotconv::io::parse_number(s, v) != NumberError::None) std::abort();
     });
-    std::printf("parse, %d digits:  std::from_chars %6.1f   parse_number_reference %6.1f   parse_number %6.1f\n", digits,
-                from_chars, reference, parse_number);
+    std::printf("parse, %d digits:  std::from_chars %6.1f   parse_number %6.1f\n", digits, from_chars, parse_number);
   }
 
   std::vector<char> out(count * rotconv::io::kNumberBuffer);
