@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # rotconv's benchmark: whole-process timings (median of several runs) of the common jobs, each
 # beside the floor (tests/bench/floor.cpp, the simplest program that does the first job) in the
-# same run, peak memory, start-up, and scipy as a peer where it is installed.
+# same run, peak memory, start-up, the cost a token of number parsing and formatting
+# (tests/bench/numbers.cpp), and scipy as a peer where it is installed. tests/bench/README.md
+# has figures from one machine.
 #
 # Usage: tests/bench/run.sh [BUILD_DIR] [LINES]      (defaults: build, 1000000)
 #        RUNS=7 tests/bench/run.sh ...               (runs per timing, default 5)
 #        RESAMPLE_KEYS=500000 tests/bench/run.sh ... (keys for resample_many.sh, default 2000000)
 # The build must include the tests (cmake -DBUILD_TESTING=ON, the default), which builds the
-# floor and the input generator.
+# floor, the input generator and the number micro-benchmark.
 set -euo pipefail
 build=$(cd "${1:-build}" && pwd)
 lines=${2:-1000000}
@@ -93,6 +95,12 @@ fi
 if [ -x /usr/bin/time ]; then
   echo
   "$here/resample_many.sh" "$build" "${RESAMPLE_KEYS:-2000000}"
+fi
+
+# Parsing and formatting a number, against std::from_chars and std::to_chars.
+if [ -x "$build/tests/rotconv_bench_numbers" ]; then
+  echo
+  "$build/tests/rotconv_bench_numbers" 3000000 "$runs"
 fi
 
 # The peer: the fastest scipy script we know (numpy loadtxt, Rotation, one big format).
