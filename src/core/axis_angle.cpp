@@ -2,18 +2,11 @@
 
 #include <cmath>
 
+#include "core/tolerances.hpp"
+
 namespace rotconv::core {
 
 namespace {
-
-std::optional<Vec3> unit(const Vec3& v) {
-  // Scale by the largest component first so tiny and huge axes normalise without trouble.
-  const double m = std::fmax(std::fabs(v[0]), std::fmax(std::fabs(v[1]), std::fabs(v[2])));
-  if (m == 0 || !std::isfinite(m)) return std::nullopt;
-  const Vec3 s = divided(v, m);
-  const double n = std::sqrt(dot(s, s));
-  return Vec3{s[0] / n, s[1] / n, s[2] / n};
-}
 
 Quaternion quaternion_about(const Vec3& n, double angle, AngleUnit unit) {
   const SinCos h = sincos(angle / 2, unit);
@@ -21,11 +14,12 @@ Quaternion quaternion_about(const Vec3& n, double angle, AngleUnit unit) {
 }
 
 // Rodrigues: R = cos t I + sin t [n]x + (1 - cos t) n n^T. 1 - cos t is taken as
-// 2 sin^2(t/2) when cos t > 0.5, where the subtraction would lose the small versine's digits.
+// 2 sin^2(t/2) when cos t > kVersineHalfAngle, where the subtraction would lose the small
+// versine's digits.
 Matrix3 matrix_about(const Vec3& n, double angle, AngleUnit unit) {
   const SinCos f = sincos(angle, unit);
   double vers;
-  if (f.cos > 0.5) {
+  if (f.cos > kVersineHalfAngle) {
     const double h = sincos(angle / 2, unit).sin;
     vers = 2 * h * h;
   } else {
