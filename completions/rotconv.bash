@@ -7,8 +7,8 @@
 # tests/docs checks that the options here are those of `rotconv ... --help` and that the forms
 # are those of core::form_spellings() (src/core/form.cpp).
 
-_rotconv_forms="quat quat:wxyz quat:xyzw rpy ypr axisangle rotvec matrix matrix:row matrix:col
-matrix4 matrix4:row matrix4:col
+_rotconv_forms="quat quat:wxyz quat:xyzw rpy ypr euler:unity axisangle rotvec mrp gibbs matrix
+matrix:row matrix:col matrix4 matrix4:row matrix4:col
 euler:XYZ euler:xyz euler:XZY euler:xzy euler:YXZ euler:yxz euler:YZX euler:yzx
 euler:ZXY euler:zxy euler:ZYX euler:zyx euler:XYX euler:xyx euler:XZX euler:xzx
 euler:YXY euler:yxy euler:YZY euler:yzy euler:ZXZ euler:zxz euler:ZYZ euler:zyz
@@ -16,9 +16,12 @@ euler:rxyz euler:sxyz euler:rxzy euler:sxzy euler:ryxz euler:syxz euler:ryzx eul
 euler:rzxy euler:szxy euler:rzyx euler:szyx euler:rxyx euler:sxyx euler:rxzx euler:sxzx
 euler:ryxy euler:syxy euler:ryzy euler:syzy euler:rzxz euler:szxz euler:rzyz euler:szyz"
 
+# The named frames of --in-frame and --out-frame (src/core/frame.hpp); three letters work too.
+_rotconv_frames="ros flu enu ned frd opencv opengl gltf unity unreal"
+
 # Options of every command (convert, interp, resample), then those of each.
 _rotconv_common_options="-f --from -t --to -i --input --cols --delimiter --format --no-header --units
---in-units --out-units --precision --lossless --unwrap --no-unwrap -q --quiet --keep-going
+--in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q --quiet --keep-going
 --strict --tolerance --orthonormalize -h --help"
 _rotconv_convert_options="-j --threads"
 _rotconv_interp_options="--method --long-way --steps --at"
@@ -121,6 +124,14 @@ _rotconv()
             ;;
         --method)
             mapfile -t COMPREPLY < <(compgen -W "slerp nlerp squad bezier cubic cubic:symmetric" -P "$value_prefix" -- "$cur")
+            _rotconv_trim_wordbreaks "$word"
+            return
+            ;;
+        --in-frame | --out-frame)
+            # FRAME or FRAME/BODY: complete the part after the slash, keeping the one before it.
+            local world=""
+            [[ $cur == */* ]] && world=${cur%%/*}/
+            mapfile -t COMPREPLY < <(compgen -W "$_rotconv_frames" -P "$value_prefix$world" -- "${cur#*/}")
             _rotconv_trim_wordbreaks "$word"
             return
             ;;

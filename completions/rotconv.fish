@@ -32,8 +32,11 @@ function __rotconv_forms
         'quat:xyzw	unit quaternion, scalar last: x y z w' \
         'rpy	roll pitch yaw about fixed X, Y, Z (= euler:xyz)' \
         "ypr	yaw pitch roll, intrinsic Z-Y'-X'' (= euler:ZYX)" \
+        "euler:unity	x y z as Unity's Transform.eulerAngles (= euler:zxy, listed x y z)" \
         'axisangle	axis x y z, then the angle' \
         'rotvec	rotation vector: unit axis times angle' \
+        'mrp	modified Rodrigues parameters, n tan(angle/4)' \
+        'gibbs	Gibbs vector, n tan(angle/2)' \
         'matrix	3x3 rotation matrix, row-major' \
         'matrix:row	3x3 rotation matrix, row-major' \
         'matrix:col	3x3 rotation matrix, column-major' \
@@ -59,6 +62,26 @@ function __rotconv_form_list
     end
 end
 
+# --in-frame and --out-frame take FRAME or FRAME/BODY: offer the names (src/core/frame.hpp)
+# after the part up to the slash already typed. Three letters such as FLU work too.
+function __rotconv_frames
+    set -l token (string replace -r -- '^--(in|out)-frame=' '' (commandline -ct))
+    set -l before (string match -r -- '^[^/]*/' $token)
+    for frame in \
+        'ros	FLU, right-handed: ROS body frames (base_link)' \
+        'flu	FLU, right-handed: ROS body frames (base_link)' \
+        'enu	ENU, right-handed: ROS world frames (map, odom)' \
+        'ned	NED, right-handed: aerospace and PX4 world frames' \
+        'frd	FRD, right-handed: aerospace and PX4 body frames' \
+        'opencv	RDF, right-handed: OpenCV cameras, ROS _optical frames' \
+        'opengl	RUB, right-handed: OpenGL, three.js and Blender cameras' \
+        'gltf	LUF, right-handed: glTF 2.0' \
+        'unity	RUF, left-handed: Unity' \
+        'unreal	FRU, left-handed: Unreal Engine'
+        echo "$before$frame"
+    end
+end
+
 # The arguments are numbers: no file names unless an option asks for one.
 complete -c rotconv -f
 
@@ -80,6 +103,8 @@ complete -c rotconv -l no-header -d 'Omit the CSV header row'
 complete -c rotconv -l units -x -a 'deg rad' -d 'Angle unit of input and output'
 complete -c rotconv -l in-units -x -a 'deg rad' -d 'Angle unit of the input alone'
 complete -c rotconv -l out-units -x -a 'deg rad' -d 'Angle unit of the output alone'
+complete -c rotconv -l in-frame -x -a '(__rotconv_frames)' -d 'Frames the input is written in, FRAME[/BODY] (with --out-frame)'
+complete -c rotconv -l out-frame -x -a '(__rotconv_frames)' -d 'Frames to re-express every rotation in, FRAME[/BODY] (with --in-frame)'
 complete -c rotconv -l precision -x -d 'Significant digits of output numbers, 1 to 17'
 complete -c rotconv -l lossless -d 'Write the shortest text that reads back to the same double'
 complete -c rotconv -l unwrap -d 'Continuous Euler angles and quaternion signs'
