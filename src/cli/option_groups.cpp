@@ -141,9 +141,11 @@ void add_common(CLI::App* app, Options& raw, bool sequence) {
          "Frames the input is written in, world/body (a plain FRAME is both): three letters for +x +y +z "
          "from F/B L/R U/D (E/W/N/S for world frames), e.g. FLU, NED, or ros, enu, ned, frd, opencv, opengl, "
          "gltf, unity, unreal; with --out-frame",
-         "FRAME[/BODY]");
+         "FRAME[/BODY]")
+      ->each([&raw](const std::string&) { raw.in_frame_given = true; });
   option(app, "--out-frame", raw.out_frame, "Frames to re-express every rotation in (R_out = M_w R M_b^T); with --in-frame",
-         "FRAME[/BODY]");
+         "FRAME[/BODY]")
+      ->each([&raw](const std::string&) { raw.out_frame_given = true; });
   option(app, "--precision", raw.precision, "Significant digits of output numbers, 1 to 17 (default 15)", "N");
   app->add_flag("--lossless", raw.lossless, "Write the shortest text that reads back to the same double");
   if (sequence) {
@@ -199,7 +201,12 @@ namespace {
 // --in-frame and --out-frame: both or neither, each a FRAME[/BODY], world and body changing
 // hand alike.
 std::optional<std::string> build_frames(const Options& raw, Config& c) {
-  if (raw.in_frame.empty() && raw.out_frame.empty()) return std::nullopt;
+  if (!raw.in_frame_given && !raw.out_frame_given) return std::nullopt;
+  for (const auto& [name, given, value] : {std::tuple{"--in-frame", raw.in_frame_given, &raw.in_frame},
+                                           std::tuple{"--out-frame", raw.out_frame_given, &raw.out_frame}})
+    if (given && io::trim_blanks(*value).empty())
+      return fmt::format("{} {}: an empty frame (an unset shell variable?): name one, like FLU or enu", name,
+                         quote_value(*value));
   if (raw.in_frame.empty() || raw.out_frame.empty())
     return fmt::format("{} needs {} too: the frames the input is written in and those to write it in (a plain FRAME "
                        "is world and body; --in-frame F --out-frame F changes nothing)",

@@ -27,9 +27,10 @@ std::string top_help() {
   text +=
       "\n"
       "Forms: quat (w x y z), quat:xyzw, euler:SEQ (SEQ of x y z; upper case intrinsic, lower case\n"
-      "extrinsic; e.g. euler:ZYX), rpy, ypr, axisangle, rotvec, matrix, matrix:col, matrix4,\n"
-      "matrix4:col ('rotconv --list-forms' lists every spelling). Angles are in degrees unless\n"
-      "--units rad.\n"
+      "extrinsic; e.g. euler:ZYX), euler:unity, rpy, ypr, axisangle, rotvec, mrp, gibbs, matrix,\n"
+      "matrix:col, matrix4, matrix4:col ('rotconv --list-forms' lists every spelling). Angles are in\n"
+      "degrees unless --units rad. --in-frame and --out-frame re-express rotations in other axes\n"
+      "(ros, enu, ned, frd, opencv, opengl, gltf, unity, unreal, or letters such as FLU).\n"
       "\n"
       "Records come from the NUMBERs, or else one per line from -i FILE or standard input.\n"
       "\n"
