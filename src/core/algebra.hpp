@@ -1,0 +1,153 @@
+// The numerics of the algebra commands: the mean of rotations, the rotation that best aligns
+// two sets of vectors (Wahba's problem), a rotation's angle and the shortest rotation between
+// two directions. Random rotations are in core/random.hpp.
+//
+// Conventions (as everywhere in core): quaternions q = (w, x, y, z), scalar first, acting as
+// v' = q v q^-1; matrices act on column vectors, v' = R v. Every quaternion returned here is
+// a unit quaternion with the canonical sign of core::canonical() (w >= 0, ...). Weights are
+// finite and >= 0; an empty weight list means every weight is 1.
+#pragma once
+
+#include <array>
+#include <span>
+
+#include "core/matrix.hpp"
+#include "core/quaternion.hpp"
+#include "core/result.hpp"
+#include "core/vector.hpp"
+
+namespace rotconv::core {
+
+// ---------------------------------------------------------------- thresholds
+// (to move into tolerances.hpp)
+
+// The mean is reported as not unique when the gap between the two largest eigenvalues of
+// K = sum w q q^T is at most this fraction of the largest. K is summed with compensation, so
+// its entries are good to a few ulps of the largest; the eigenvalues then carry an error of
+// about 1e-16 of it, and the eigenvector moves by about that error / gap. Below 1e-12 the
+// mean's direction is set by rounding to 1e-4 rad or worse (two rotations a half turn apart
+// with equal weights give a gap of about 1e-16): it is not defined by the data.
+inline constexpr double kMeanNotUnique = 1e-12;
+
+// align: B = sum w b a^T is taken as rank 1 (all the a's, or all the b's, on one line) when its
+// second singular value is at most this fraction of the first. Parallel vectors rounded to
+// doubles, or printed with 15 to 17 digits, give 1e-16 .. 1e-14; above 1e-12 the rotation
+// about the common line is fixed by such data to better than about 1e-3 rad.
+inline constexpr double kAlignRankOne = 1e-12;
+// The same bound on sigma2 + d sigma3 (d = det U det V): at zero the minimum of Wahba's loss is
+// reached along a whole family of rotations (Markley 1988), e.g. a = the axes, b = their negatives.
+inline constexpr double kAlignNotUnique = 1e-12;
+
+// Jacobi rotations (both solvers) skip a pair whose coupling is at most this fraction of the
+// geometric mean of its two diagonal terms (Demmel and Veselic, "Jacobi's method is more
+// accurate than QR", SIAM J. Matrix Anal. Appl. 13(4), 1992): zeroing it then changes the
+// eigen- or singular values by less than an ulp, and vectors by less than an ulp of the gap.
+// Convergence is quadratic, so a sweep more than the last useful one finds nothing to do.
+inline constexpr double kJacobiNegligible = 1e-17;
+// Only a bound on the work: 3x3 and 4x4 problems converge in 3 to 6 sweeps.
+inline constexpr int kJacobiMaxSweeps = 60;
+
+// ---------------------------------------------------------------- small pieces
+
+// The rotation's angle in [0, pi] radians, 2 atan2(|v|, |w|): exact to an ulp at 0 and at pi
+// alike (acos(w) loses half the digits near 0, asin(|v|) near pi). q need not be unit (any
+// non-zero length gives the same angle).
+double rotation_angle(const Quaternion& q);
+
+// The shortest rotation taking a's direction to b's (both non-zero and finite, any lengths):
+// about a x b by the angle atan2(|a x b|, a . b), with the cosine and sine of the half angle
+// taken directly (accurate near 0 and near pi, where 1 + a.b cancels). Antiparallel a and b
+// (a x b == 0, a . b < 0): the half turn about normalize(a x e_k), e_k the coordinate axis of
+// a's smallest |component| (the first of equal ones): for a = (1, 0, 0), about z; for
+// a = (0, 0, 1), about y. Canonical sign.
+Quaternion shortest_rotation(const Vec3& a, const Vec3& b);
+
+// ---------------------------------------------------------------- mean
+
+struct MeanResult {
+  Quaternion mean;   // canonical
+  // False when the largest eigenvalue is not unique (relative gap <= kMeanNotUnique): the data
+  // do not fix the mean, e.g. two rotations a half turn apart with equal weights.
+  bool unique = true;
+  // (lambda1 - lambda2) / lambda1, in [0, 1]: 1 when all rotations are the same.
+  double relative_gap = 1;
+};
+
+// The weighted chordal L2 mean of unit quaternions (Markley, Cheng, Crassidis and Oshman,
+// "Averaging quaternions", J. Guidance Control Dynamics 30(4), 2007; scipy's Rotation.mean):
+// the unit eigenvector of the largest eigenvalue of K = sum w_i q_i q_i^T, which is the
+// rotation M minimizing sum w_i |R_i - M|_F^2. It does not depend on the signs of the q_i.
+// The quaternions should be unit: they are used as given (a longer one weighs more, by its
+// squared norm). Errors: no rotations, weights of another count, a negative or non-finite
+// weight (naming it, counted from 1: "weight 2 is negative: -1"), all weights zero.
+Result<MeanResult> mean(std::span<const Quaternion> q, std::span<const double> weights = {});
+
+// ---------------------------------------------------------------- align (Wahba's problem)
+
+enum class AlignNote {
+  kNone,
+  // More than one pair (with weight > 0), and B = sum w b a^T of rank 1: all the a's, or all
+  // the b's, on one line (sigma2 <= kAlignRankOne sigma1). Every rotation taking B's right
+  // singular direction v to its left one u is optimal; the shortest is given, with v signed as
+  // the first weighted pair's a. For pairs that all lie on one line and point the same way,
+  // that is the first weighted pair's shortest rotation.
+  kAllParallel,
+  // Rank 2 or 3 but sigma2 + d sigma3 <= kAlignNotUnique sigma1, or B = 0: the optimum is not
+  // unique (B = 0: every rotation is, and the identity is given). The SVD's answer is given.
+  kNotUnique,
+};
+
+struct AlignResult {
+  Quaternion rotation;  // canonical; R minimizing sum w |b - R a|^2
+  AlignNote note = AlignNote::kNone;
+  // sqrt(sum w |b - R a|^2): scipy's rssd (align_vectors(b, a, w)[1]), here computed from the
+  // residuals themselves (scipy's sum(w(|a|^2 + |b|^2)) - 2 sum(s) cancels for good fits).
+  double rssd = 0;
+  // sqrt(sum w |b - R a|^2 / sum w): the weighted RMS of |b - R a| that the CLI prints.
+  double rms = 0;
+};
+
+// The rotation R minimizing sum w_i |b_i - R a_i|^2 (Wahba's problem), the vectors used as
+// given (not normalised: a pair's weight in effect grows with |a||b|, as in scipy 1.10's
+// align_vectors, whose argument order is the other way round: align_vectors(b, a, w)).
+// By the SVD B = sum w b a^T = U S V^T, R = U diag(1, 1, det U det V) V^T (Kabsch 1976;
+// Markley, "Attitude determination using vector observations and the SVD", J. Astronautical
+// Sciences 36(3), 1988), formed as u1 v1^T + u2 v2^T + (u1 x u2)(v1 x v2)^T so that a rank-2 B
+// (two pairs) needs no third singular vector. One pair with weight > 0: shortest_rotation(a, b)
+// exactly. Pairs of weight 0 are ignored (but still checked for zero vectors).
+// Errors (pairs and weights counted from 1 in the messages, as records are): no pairs, counts
+// that differ, a zero or non-finite vector ("pair 3: a is the zero vector"), a negative or
+// non-finite weight ("weight 2 is negative: -1"), all weights zero.
+Result<AlignResult> align(std::span<const Vec3> a, std::span<const Vec3> b,
+                          std::span<const double> weights = {});
+
+// sqrt(sum w |b - R a|^2 / sum w) for the rotation q (unit): the weighted RMS of the residuals
+// over the pairs (every weight 1 when the list is empty). 0 for no pairs or zero total weight.
+double weighted_rms(std::span<const Vec3> a, std::span<const Vec3> b, std::span<const double> weights,
+                    const Quaternion& q);
+
+// ---------------------------------------------------------------- the solvers
+
+// Eigen-decomposition of a symmetric 4x4 matrix by cyclic Jacobi rotations, run to convergence
+// (kJacobiNegligible): values in decreasing order, vectors[k] the unit eigenvector of
+// values[k]. Only the upper triangle is read.
+struct SymmetricEigen4 {
+  std::array<double, 4> values;
+  std::array<std::array<double, 4>, 4> vectors;
+};
+SymmetricEigen4 symmetric_eigen4(const std::array<std::array<double, 4>, 4>& m);
+
+// Singular value decomposition m = U diag(s) V^T of a 3x3 matrix by one-sided Jacobi
+// (Hestenes 1958; Demmel and Veselic 1992): orthogonalises m's columns by plane rotations
+// from the right, which gives each singular value to high relative accuracy, however small.
+// s in decreasing order; u[k], v[k] are the k-th left and right singular vectors (the columns
+// of U and V). For s[k] == 0, u[k] completes an orthonormal set (u[2] = u[0] x u[1] when only
+// s[2] is zero). det U and det V are each +1 or -1.
+struct Svd3 {
+  std::array<double, 3> s;
+  std::array<Vec3, 3> u;
+  std::array<Vec3, 3> v;
+};
+Svd3 svd3(const Matrix3& m);
+
+}  // namespace rotconv::core
