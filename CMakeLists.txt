@@ -27,6 +27,8 @@ add_library(rotconv_core STATIC
   src/core/sampling.cpp
   src/core/frame.cpp
   src/core/rodrigues.cpp
+  src/core/algebra.cpp
+  src/core/random.cpp
 )
 target_include_directories(rotconv_core PUBLIC src)
 target_compile_features(rotconv_core PUBLIC cxx_std_20)
