@@ -13,6 +13,7 @@ add_executable(rotconv_tests
   core/test_decimal.cpp
   core/test_frame.cpp
   core/test_rodrigues.cpp
+  core/test_algebra.cpp
   io/test_number.cpp
   io/test_tokenizer.cpp
   io/test_writer.cpp
@@ -25,7 +26,7 @@ target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURR
 target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
 
 # One ctest entry per doctest test suite, so the summary names what failed.
-foreach(suite angles quaternion_matrix euler roundtrip reference interpolation decimal frame rodrigues number tokenizer writer records runner)
+foreach(suite angles quaternion_matrix euler roundtrip reference interpolation decimal frame rodrigues algebra number tokenizer writer records runner)
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 

@@ -39,8 +39,8 @@ double exact_scale(double largest) {
   return std::ldexp(1.0, -std::ilogb(largest));
 }
 
-// Compensated (Neumaier) sums: K's entries stay good to an ulp or two however many rotations
-// go in, so that the eigenvalue gap is not swamped by summation error.
+// Compensated (Neumaier) sums: the entries of mean's K and align's B stay good to an ulp or two
+// however many terms go in, and whatever their sizes.
 struct CompensatedSum {
   double sum = 0, carry = 0;
   void add(double x) {
@@ -82,20 +82,32 @@ Result<double> check_weights(std::span<const double> weights, std::size_t count)
 
 double weight_at(std::span<const double> weights, std::size_t i) { return weights.empty() ? 1.0 : weights[i]; }
 
-// sum w |b - R a|^2 and sum w.
-std::pair<double, double> residual_sums(std::span<const Vec3> a, std::span<const Vec3> b,
+double largest_component(std::span<const Vec3> v) {
+  double m = 0;
+  for (const Vec3& x : v) m = std::max({m, std::fabs(x[0]), std::fabs(x[1]), std::fabs(x[2])});
+  return m;
+}
+
+// sum w |s (b - R a)|^2, sum w, and s.
+struct ResidualSums {
+  double sum, weight, scale;
+};
+ResidualSums residual_sums(std::span<const Vec3> a, std::span<const Vec3> b,
                                         std::span<const double> weights, const Quaternion& q) {
+  // Residuals scaled exactly by a power of two near 1 / the largest component, so that their
+  // squares neither overflow nor underflow; the sum is scaled back under the square root.
   const Matrix3 r = to_matrix(q);
+  const double s = exact_scale(std::max(largest_component(a), largest_component(b)));
   double sum = 0, total = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const double w = weight_at(weights, i);
     if (w == 0) continue;
-    const Vec3 ra = r * a[i];
-    const Vec3 d = {b[i][0] - ra[0], b[i][1] - ra[1], b[i][2] - ra[2]};
+    const Vec3 ra = r * scaled(a[i], s);
+    const Vec3 d = {b[i][0] * s - ra[0], b[i][1] * s - ra[1], b[i][2] * s - ra[2]};
     sum += w * dot(d, d);
     total += w;
   }
-  return {sum, total};
+  return {sum, total, s};
 }
 
 Quaternion from_rotation_matrix(const Matrix3& m) {
@@ -115,13 +127,12 @@ Quaternion shortest_rotation(const Vec3& a, const Vec3& b) {
   const Vec3 c = cross(ua, ub);
   const double s = norm(c);
   const double angle = std::atan2(s, dot(ua, ub));
-  Vec3 axis;
   if (s == 0) {
     if (dot(ua, ub) >= 0) return Quaternion{};
-    axis = perpendicular(ua);
-  } else {
-    axis = divided(c, s);
+    const Vec3 p = perpendicular(ua);  // a half turn: w is 0 exactly, not cos(pi / 2)
+    return canonical({0, p[0], p[1], p[2]});
   }
+  const Vec3 axis = divided(c, s);
   const double h = std::sin(angle / 2);
   return canonical({std::cos(angle / 2), axis[0] * h, axis[1] * h, axis[2] * h});
 }
@@ -221,15 +232,30 @@ Svd3 svd3(const Matrix3& m) {
     const int j = order[k];
     out.s[k] = sv[j] / scale;
     out.v[k] = v[j];
-    out.u[k] = sv[j] > 0 ? divided(col[j], sv[j]) : Vec3{0, 0, 0};
   }
-  // Complete U where m's rank is short.
+  // U from the columns. Where a singular value is at the rounding level of the first, its
+  // column is noise (even subnormal) and its direction means nothing: u1 is re-orthogonalised
+  // against u0 (a change at rounding level for a healthy column) or, where nothing is left,
+  // replaced by a perpendicular; u2 is always u0 x u1, signed as its column, so U is
+  // orthonormal to rounding whatever m's rank.
+  const Vec3& c0 = col[order[0]];
+  const Vec3& c1 = col[order[1]];
+  const Vec3& c2 = col[order[2]];
   if (sv[order[0]] == 0) {
     out.u = {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
-  } else {
-    if (sv[order[1]] == 0) out.u[1] = perpendicular(out.u[0]);
-    if (sv[order[2]] == 0) out.u[2] = cross(out.u[0], out.u[1]);
+    return out;
   }
+  out.u[0] = divided(c0, sv[order[0]]);
+  Vec3 u1{0, 0, 0};
+  if (sv[order[1]] > 0) {
+    const Vec3 d = divided(c1, sv[order[1]]);
+    const double p = dot(d, out.u[0]);
+    u1 = {d[0] - p * out.u[0][0], d[1] - p * out.u[0][1], d[2] - p * out.u[0][2]};
+  }
+  const double n1 = norm(u1);
+  out.u[1] = n1 > 0.5 ? divided(u1, n1) : perpendicular(out.u[0]);
+  out.u[2] = cross(out.u[0], out.u[1]);
+  if (dot(out.u[2], c2) < 0) out.u[2] = scaled(out.u[2], -1);
   return out;
 }
 
@@ -292,14 +318,23 @@ Result<AlignResult> align(std::span<const Vec3> a, std::span<const Vec3> b, std:
   if (active == 1) {
     out.rotation = shortest_rotation(a[first], b[first]);
   } else {
+    // The a's, the b's and the weights each scaled exactly by a power of two (R does not
+    // change), so that B neither overflows nor underflows for lengths from 1e-300 to 1e300.
     const double wmax = weights.empty() ? 1.0 : *std::max_element(weights.begin(), weights.end());
-    Matrix3 bm{};
+    const double sa = exact_scale(largest_component(a)), sb = exact_scale(largest_component(b));
+    // Compensated, as K in mean: short pairs' terms are not lost beside long ones' (they
+    // decide the small singular values, and so the rotation about the long ones).
+    std::array<std::array<CompensatedSum, 3>, 3> sums{};
     for (std::size_t i = 0; i < a.size(); ++i) {
       const double w = weight_at(weights, i) / wmax;
       if (w == 0) continue;
+      const Vec3 ai = scaled(a[i], sa), bi = scaled(b[i], sb);
       for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) bm[r][c] += w * b[i][r] * a[i][c];
+        for (int c = 0; c < 3; ++c) sums[r][c].add(w * bi[r] * ai[c]);
     }
+    Matrix3 bm{};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) bm[r][c] = sums[r][c].value();
     const Svd3 svd = svd3(bm);
     if (svd.s[0] == 0 || !std::isfinite(svd.s[0])) {
       out.rotation = Quaternion{};
@@ -322,16 +357,16 @@ Result<AlignResult> align(std::span<const Vec3> a, std::span<const Vec3> b, std:
       out.rotation = from_rotation_matrix(r);
     }
   }
-  const auto [sum, wsum] = residual_sums(a, b, weights, out.rotation);
-  out.rssd = std::sqrt(sum);
-  out.rms = std::sqrt(sum / wsum);
+  const ResidualSums rs = residual_sums(a, b, weights, out.rotation);
+  out.rssd = std::sqrt(rs.sum) / rs.scale;
+  out.rms = std::sqrt(rs.sum / rs.weight) / rs.scale;
   return out;
 }
 
 double weighted_rms(std::span<const Vec3> a, std::span<const Vec3> b, std::span<const double> weights,
                     const Quaternion& q) {
-  const auto [sum, wsum] = residual_sums(a, b, weights, q);
-  return wsum > 0 ? std::sqrt(sum / wsum) : 0.0;
+  const ResidualSums rs = residual_sums(a, b, weights, q);
+  return rs.weight > 0 ? std::sqrt(rs.sum / rs.weight) / rs.scale : 0.0;
 }
 
 }  // namespace rotconv::core
