@@ -263,6 +263,8 @@ Svd3 svd3(const Matrix3& m) {
 
 Result<MeanResult> mean(std::span<const Quaternion> q, std::span<const double> weights) {
   if (q.empty()) return Error{"there are no rotations to average"};
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (!std::isfinite(norm(q[i]))) return Error{"rotation " + std::to_string(i + 1) + " is not finite"};
   auto total = check_weights(weights, q.size());
   if (!total) return total.error();
   // Weights relative to the largest: K's scale does not matter, and nothing overflows.
@@ -339,7 +341,9 @@ Result<AlignResult> align(std::span<const Vec3> a, std::span<const Vec3> b, std:
     if (svd.s[0] == 0 || !std::isfinite(svd.s[0])) {
       out.rotation = Quaternion{};
       out.note = AlignNote::kNotUnique;
+      out.separation = 0;
     } else if (svd.s[1] <= kAlignRankOne * svd.s[0]) {
+      out.separation = svd.s[1] / svd.s[0];
       // B = s0 u0 v0^T: every R with R v0 = u0 is optimal; the shortest, v0 signed as the first
       // pair's a (u0 flips with it).
       const double sign = dot(svd.v[0], a[first]) < 0 ? -1.0 : 1.0;
@@ -348,7 +352,8 @@ Result<AlignResult> align(std::span<const Vec3> a, std::span<const Vec3> b, std:
     } else {
       const Vec3 u2 = cross(svd.u[0], svd.u[1]), v2 = cross(svd.v[0], svd.v[1]);
       const double d = dot(u2, svd.u[2]) * dot(v2, svd.v[2]) < 0 ? -1.0 : 1.0;
-      if (svd.s[1] + d * svd.s[2] <= kAlignNotUnique * svd.s[0]) out.note = AlignNote::kNotUnique;
+      out.separation = std::max(0.0, (svd.s[1] + d * svd.s[2]) / svd.s[0]);
+      if (out.separation <= kAlignNotUnique) out.note = AlignNote::kNotUnique;
       // R = U diag(1, 1, d) V^T = u0 v0^T + u1 v1^T + (u0 x u1)(v0 x v1)^T.
       Matrix3 r{};
       for (int i = 0; i < 3; ++i)

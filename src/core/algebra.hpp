@@ -78,7 +78,8 @@ struct MeanResult {
 // the unit eigenvector of the largest eigenvalue of K = sum w_i q_i q_i^T, which is the
 // rotation M minimizing sum w_i |R_i - M|_F^2. It does not depend on the signs of the q_i.
 // The quaternions should be unit: they are used as given (a longer one weighs more, by its
-// squared norm). Errors: no rotations, weights of another count, a negative or non-finite
+// squared norm). Errors: no rotations, a non-finite quaternion, weights of another count, a
+// negative or non-finite
 // weight (naming it, counted from 1: "weight 2 is negative: -1"), all weights zero.
 Result<MeanResult> mean(std::span<const Quaternion> q, std::span<const double> weights = {});
 
@@ -105,6 +106,11 @@ struct AlignResult {
   double rssd = 0;
   // sqrt(sum w |b - R a|^2 / sum w): the weighted RMS of |b - R a| that the CLI prints.
   double rms = 0;
+  // (sigma2 + d sigma3) / sigma1 of B, in [0, 1] (1 for one pair): how well the data fix R.
+  // B is formed in double precision, so its entries carry rounding of about 1e-16 of sigma1,
+  // and R is good to about 1e-16 / separation rad (pairs within an angle e of one line give
+  // about e^2): a unique but poorly determined rotation, which a caller may warn about.
+  double separation = 1;
 };
 
 // The rotation R minimizing sum w_i |b_i - R a_i|^2 (Wahba's problem), the vectors used as

@@ -278,6 +278,8 @@ TEST_SUITE("algebra") {
     CHECK(mean(q, nan).error().message == "weight 1 is not finite: nan");
     const double three[] = {1, 2, 3};
     CHECK(mean(q, three).error().message == "there are 3 weights for 2 items");
+    const Quaternion bad[] = {{1, 0, 0, 0}, {0, HUGE_VAL, 0, 0}};
+    CHECK(mean(bad).error().message == "rotation 2 is not finite");
   }
 
   TEST_CASE("align: agrees with scipy 1.10 align_vectors") {
@@ -335,6 +337,35 @@ TEST_SUITE("algebra") {
     MESSAGE("align, exact pairs: worst rotation distance " << worst);
   }
 
+  TEST_CASE("align: nearly parallel pairs are solved as well as B allows, and say how well") {
+    // a's within an angle e of one line: sigma2 / sigma1 ~ e^2, and B's rounding (1e-16 of
+    // sigma1) leaves R good to about 1e-16 / e^2, the bound of every method that forms B
+    // (scipy's too). separation reports it.
+    std::mt19937_64 rng(3006);
+    for (double spread : {1e-3, 1e-5}) {
+      double worst = 0, least = 1;
+      for (int t = 0; t < 50; ++t) {
+        const Quaternion q = canonical(random_quaternion(rng));
+        std::vector<Vec3> a, b;
+        for (int i = 0; i < 4; ++i) {
+          const Vec3 n = random_vector(rng);
+          a.push_back({1 + spread * n[0], 2 + spread * n[1], -1 + spread * n[2]});
+          b.push_back(rotate(q, a.back()));
+        }
+        const auto r = align(a, b);
+        REQUIRE(r);
+        CHECK(r->note == AlignNote::kNone);
+        const double d = rotation_distance(r->rotation, q);
+        CHECK(d < 3e-15 / r->separation);
+        worst = std::max(worst, d);
+        least = std::min(least, r->separation);
+      }
+      CHECK(worst < 2e-15 / (spread * spread));
+      MESSAGE("align, pairs within " << spread << " of one line: worst rotation distance " << worst
+                                     << ", least separation " << least);
+    }
+  }
+
   TEST_CASE("align: one pair is the shortest rotation; all pairs parallel are flagged") {
     const Vec3 a[] = {{1, 2, 3}};
     const Vec3 b[] = {{-3, 0.5, 2}};
@@ -342,6 +373,7 @@ TEST_SUITE("algebra") {
     REQUIRE(one);
     CHECK(one->note == AlignNote::kNone);
     CHECK(one->rotation == shortest_rotation(a[0], b[0]));
+    CHECK(one->separation == 1);
     const Vec3 anti[] = {{-2, -4, -6}};
     CHECK(align(a, anti)->rotation == shortest_rotation(a[0], anti[0]));
 
