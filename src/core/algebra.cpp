@@ -28,9 +28,6 @@ double jacobi_tangent(double p, double q, double g) {
   return zeta < 0 ? -t : t;
 }
 
-bool negligible(double coupling, double p, double q) {
-  return std::fabs(coupling) <= kJacobiNegligible * std::sqrt(std::fabs(p)) * std::sqrt(std::fabs(q));
-}
 
 // A power of two near 1 / max|m|: scaling by it is exact and keeps squares from overflowing or
 // underflowing.
@@ -152,7 +149,7 @@ SymmetricEigen4 symmetric_eigen4(const Matrix4& m) {
       for (int q = p + 1; q < 4; ++q) {
         const double g = a[p][q];
         if (g == 0) continue;
-        if (negligible(g, a[p][p], a[q][q])) {
+        if (std::fabs(g) <= kJacobiNegligible * std::sqrt(std::fabs(a[p][p])) * std::sqrt(std::fabs(a[q][q]))) {
           a[p][q] = a[q][p] = 0;
           continue;
         }
@@ -206,7 +203,7 @@ Svd3 svd3(const Matrix3& m) {
       for (int q = p + 1; q < 3; ++q) {
         // The Jacobi rotation of the 2x2 block of m^T m, never formed as a whole.
         const double alpha = dot(col[p], col[p]), beta = dot(col[q], col[q]), gamma = dot(col[p], col[q]);
-        if (gamma == 0 || negligible(gamma, alpha, beta)) continue;
+        if (std::fabs(gamma) <= kSvdOrthogonal * std::sqrt(alpha) * std::sqrt(beta)) continue;
         rotated = true;
         const double t = jacobi_tangent(alpha, beta, gamma);
         const double c = 1 / std::sqrt(1 + t * t), s = t * c;

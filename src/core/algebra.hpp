@@ -38,13 +38,20 @@ inline constexpr double kAlignRankOne = 1e-12;
 // reached along a whole family of rotations (Markley 1988), e.g. a = the axes, b = their negatives.
 inline constexpr double kAlignNotUnique = 1e-12;
 
-// Jacobi rotations (both solvers) skip a pair whose coupling is at most this fraction of the
-// geometric mean of its two diagonal terms (Demmel and Veselic, "Jacobi's method is more
+// The eigen solver's Jacobi rotations skip a pair whose coupling is at most this fraction of
+// the geometric mean of its two diagonal terms (Demmel and Veselic, "Jacobi's method is more
 // accurate than QR", SIAM J. Matrix Anal. Appl. 13(4), 1992): zeroing it then changes the
-// eigen- or singular values by less than an ulp, and vectors by less than an ulp of the gap.
-// Convergence is quadratic, so a sweep more than the last useful one finds nothing to do.
+// eigenvalues by less than an ulp, and vectors by less than an ulp over the gap. The coupling
+// is an entry that the rotations carry along, set to 0 exactly when rotated away, so it does
+// fall this low: convergence is quadratic (random 4x4: at most 6 sweeps and an empty one).
 inline constexpr double kJacobiNegligible = 1e-17;
-// Only a bound on the work: 3x3 and 4x4 problems converge in 3 to 6 sweeps.
+// The SVD's one-sided rotations instead recompute the coupling as a dot product of two columns,
+// whose rounding is up to 3 ulps of |c_p||c_q|: a pair counts as orthogonal once the cosine of
+// its angle is below this (about 9 ulps), which the rotations do reach: at most 5 sweeps and an
+// empty one for random and nearly rank-deficient 3x3 matrices (with 1e-17 instead, some went on
+// turning by rounding to the sweep limit).
+inline constexpr double kSvdOrthogonal = 1e-15;
+// Only a bound on the work.
 inline constexpr int kJacobiMaxSweeps = 60;
 
 // ---------------------------------------------------------------- small pieces
