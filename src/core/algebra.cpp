@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <numeric>
 #include <string>
 
 namespace rotconv::core {
@@ -27,7 +26,6 @@ double jacobi_tangent(double p, double q, double g) {
   const double t = std::fabs(zeta) > 1e150 ? 0.5 / std::fabs(zeta) : 1 / (std::fabs(zeta) + std::hypot(1.0, zeta));
   return zeta < 0 ? -t : t;
 }
-
 
 // A power of two near 1 / max|m|: scaling by it is exact and keeps squares from overflowing or
 // underflowing.
@@ -89,8 +87,8 @@ double largest_component(std::span<const Vec3> v) {
 struct ResidualSums {
   double sum, weight, scale;
 };
-ResidualSums residual_sums(std::span<const Vec3> a, std::span<const Vec3> b,
-                                        std::span<const double> weights, const Quaternion& q) {
+ResidualSums residual_sums(std::span<const Vec3> a, std::span<const Vec3> b, std::span<const double> weights,
+                           const Quaternion& q) {
   // Residuals scaled exactly by a power of two near 1 / the largest component, so that their
   // squares neither overflow nor underflow; the sum is scaled back under the square root.
   const Matrix3 r = to_matrix(q);
