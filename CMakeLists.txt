@@ -58,6 +58,9 @@ add_library(rotconv_cli STATIC
   src/cli/inverse.cpp
   src/cli/apply.cpp
   src/cli/diff.cpp
+  src/cli/mean.cpp
+  src/cli/align.cpp
+  src/cli/random.cpp
   src/cli/pipeline.cpp
 )
 find_package(Threads REQUIRED)

@@ -47,6 +47,9 @@ extern const CommandSpec kComposeCommand;
 extern const CommandSpec kInverseCommand;
 extern const CommandSpec kApplyCommand;
 extern const CommandSpec kDiffCommand;
+extern const CommandSpec kMeanCommand;
+extern const CommandSpec kAlignCommand;
+extern const CommandSpec kRandomCommand;
 
 // What interp and resample say when the cubic spline's key rates do not settle.
 extern const char* const kCubicUnsolved;

@@ -13,6 +13,9 @@ const CommandSpec* const kCommands[] = {
     &kInverseCommand,
     &kApplyCommand,
     &kDiffCommand,
+    &kMeanCommand,
+    &kAlignCommand,
+    &kRandomCommand,
 };
 
 }  // namespace

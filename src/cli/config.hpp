@@ -1,6 +1,7 @@
 // The validated configuration of one run: what the command line asked for.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,9 +57,10 @@ struct RecordSchema {
   }
 };
 
-// An output of -t: a form, or a pseudo-form: the rotation's angle, or apply's rotated vector.
+// An output of -t: a form, or a pseudo-form: the rotation's angle, or apply's rotated vector
+// (and, not of -t, align's RMS in JSON).
 struct OutputItem {
-  enum class Kind { Form, Angle, Vector } kind = Kind::Form;
+  enum class Kind { Form, Angle, Vector, Rms } kind = Kind::Form;
   core::Form form;
 };
 
@@ -104,6 +106,9 @@ struct Config {
   std::optional<core::Vec3> vector;           // apply --vector
   bool direction = false;                     // apply --direction
   bool consecutive = false;                   // diff --consecutive
+  std::uint64_t count = 1;                    // random -n
+  std::uint64_t seed = 0;                     // random --seed
+  bool seeded = false;
 
   // Not an option: the most samples interp and resample write (negative: no limit). The fuzz
   // targets set it, so that an input asking for 10^12 samples does not look like a hang.

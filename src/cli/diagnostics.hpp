@@ -37,6 +37,11 @@ class Diagnostics {
   // `kind` names a warning that may come once per record ("gimbal-lock"): after kShownPerKind
   // of a kind the rest are only counted.
   void warning(std::string_view where, std::string_view what, std::string_view kind = {});
+  // A line that reports on the result, not a problem ("rotconv: align: 3 pairs, ..."); not
+  // written under -q.
+  void note(std::string_view label, std::string_view what) {
+    if (!quiet_) emit(label, false, "", what);
+  }
   // After the run: one line per kind of warning that was not all shown.
   void summarize();
   // A message captured elsewhere, written now (and counted, if an error).

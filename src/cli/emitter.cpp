@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "cli/records.hpp"
+#include "core/algebra.hpp"
 #include "io/number.hpp"
 
 namespace rotconv::cli {
@@ -22,12 +23,6 @@ std::vector<core::Form> every_form() {
 }
 
 namespace {
-
-// The rotation's angle in [0, pi], accurate for tiny angles and near the half turn (atan2 of
-// the vector part's length and |w|, never acos of w).
-double rotation_angle(const core::Quaternion& q) {
-  return 2 * std::atan2(core::norm(core::Vec3{q.x, q.y, q.z}), std::fabs(q.w));
-}
 
 std::vector<core::Form> forms_of(const std::vector<OutputItem>& items) {
   std::vector<core::Form> forms;
@@ -61,6 +56,11 @@ Emitter::Emitter(const Config& c, io::Output& out, Diagnostics& diag, const std:
         form_of_item_.push_back(-1);
         pseudo_ = true;
         break;
+      case OutputItem::Kind::Rms:
+        spec_.columns.push_back(io::Column::value(core::Layout::Scalar, "rms", {"rms"}, false));
+        form_of_item_.push_back(-1);
+        pseudo_ = true;
+        break;
     }
   }
   spec_.unit = c.out_unit;
@@ -84,7 +84,7 @@ void Emitter::continue_after_records() {
 
 Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
                                std::string_view label, const double* as_read, std::string_view index_text,
-                               const core::Vec3* vector) {
+                               const core::Vec3* vector, double rms) {
   continued_ = maker_.has_previous();
   maker_.make(rotation, numbers_.data());
   refusal_ = nullptr;
@@ -108,7 +108,10 @@ Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const s
         n = numbers_[static_cast<std::size_t>(form_of_item_[i])];
       } else if (items_[i].kind == OutputItem::Kind::Angle) {
         n.n = 1;
-        n.v[0] = core::from_radians(rotation_angle(rotation.q()), c_.out_unit);
+        n.v[0] = core::from_radians(core::rotation_angle(rotation.q()), c_.out_unit);
+      } else if (items_[i].kind == OutputItem::Kind::Rms) {
+        n.n = 1;
+        n.v[0] = rms;
       } else {
         n.n = 3;
         const core::Vec3 v = vector ? *vector : core::Vec3{0, 0, 0};

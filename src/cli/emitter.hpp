@@ -39,13 +39,13 @@ class Emitter {
   // vector: refusal() says why, for an error naming the record).
   enum class Emitted { Written, GimbalLock, Refused };
 
-  // Writes one record (`vector`: apply's rotated vector, for -t vector). With
+  // Writes one record (`vector`: apply's rotated vector, for -t vector; `rms`: align's). With
   // `as_read` (the input form's numbers of a key), an output in the input's own form that says
   // the same (up to whole turns of Euler angles) is written as those numbers, exactly.
   // `index_text`, if not empty, is written for the index (resample's times, written exactly).
   Emitted emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
             std::string_view label, const double* as_read = nullptr, std::string_view index_text = {},
-            const core::Vec3* vector = nullptr);
+            const core::Vec3* vector = nullptr, double rms = 0);
   const char* refusal() const { return refusal_; }
   // The gimbal-lock warnings of the record just written.
   void warn(const std::string& where);

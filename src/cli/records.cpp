@@ -331,7 +331,7 @@ std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPoli
 }
 
 std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const RecordReader& reader,
-                                    const Location& where, Diagnostics& diag, std::size_t slot) {
+                                    const Location& where, Diagnostics& diag, std::size_t slot, bool world) {
   const int offset = c.schema.offset(slot);
   core::Vec3 v;
   for (int k = 0; k < 3; ++k) {
@@ -341,7 +341,7 @@ std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const Reco
       return std::nullopt;
     }
   }
-  return c.transform.apply_to_vector(v);
+  return world ? c.transform.apply_to_world_vector(v) : c.transform.apply_to_vector(v);
 }
 
 std::optional<Input> open_input(const Config& c, int in_fd, Diagnostics& diag) {

@@ -140,10 +140,10 @@ inline core::Result<core::Rotation> decode_rotation(const Config& c, const doubl
 std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPolicy& policy, const Record& r,
                                           const RecordReader& reader, const Location& where, Diagnostics& diag,
                                           std::size_t slot = 0);
-// A vector slot's numbers, through the transform stage (into the output's body frame), or a
-// reported error (a number that is not finite).
+// A vector slot's numbers, through the transform stage (into the output's body frame, or with
+// `world` its world frame), or a reported error (a number that is not finite).
 std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const RecordReader& reader,
-                                    const Location& where, Diagnostics& diag, std::size_t slot);
+                                    const Location& where, Diagnostics& diag, std::size_t slot, bool world = false);
 
 // What a Job offers the loops below:
 //   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view label)

@@ -1,0 +1,98 @@
+// align: one rotation for all the records, each a pair of vectors a (3 numbers) then b (3), with
+// an optional weight (--weight-col): the R minimizing sum w |b - R a|^2 (Wahba's problem, solved
+// by the SVD of B = sum w b a^T with the determinant fixed: Markley 1988; core/algebra.hpp).
+// One pair gives the shortest rotation from a to b (antiparallel ones: a half turn, about the
+// axis core/algebra.hpp documents). A line on standard error gives the pair count and the
+// weighted RMS of |b - R a| (JSON also has "rms"); pairs that do not fix the rotation (all
+// parallel) are warned about, and the shortest rotation is given.
+#include "cli/collect.hpp"
+#include "cli/command.hpp"
+#include "cli/emitter.hpp"
+#include "core/algebra.hpp"
+#include "io/number.hpp"
+
+namespace rotconv::cli {
+
+namespace {
+
+int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
+  CollectJob job(c, diag);
+  std::vector<OutputItem> items = c.to;
+  if (c.format == io::Format::Json || c.format == io::Format::Jsonl) items.push_back({OutputItem::Kind::Rms, {}});
+  Emitter emitter(c, out, diag, items, io::IndexKind::None);
+  emitter.set_field_names({});
+  auto fail = [&] {
+    emitter.finish();
+    return conclude(out, diag, 1);
+  };
+  const int status = read_records(c, in_fd, out, diag, job.reader(), job);
+  if (status != 0) return status;
+  if (diag.errors() > 0 && !c.keep_going) return fail();
+  if (job.a().empty()) {
+    diag.error(records_place(c), "align over no records: it needs at least one pair of vectors a b");
+    return fail();
+  }
+  const auto r = core::align(job.a(), job.b(), job.weights());
+  if (!r) {
+    // "pair 2: ..." names the record by its place among the good ones: say where it came from.
+    std::string where = records_place(c), what = r.error().message;
+    if (what.starts_with("pair ")) {
+      const std::size_t colon = what.find(": ");
+      const long k = std::strtol(what.c_str() + 5, nullptr, 10);
+      if (colon != std::string::npos && k >= 1 && static_cast<std::size_t>(k) <= job.where().size()) {
+        where = job.where()[static_cast<std::size_t>(k) - 1];
+        what = what.substr(colon + 2);
+      }
+    }
+    diag.error(where, what);
+    return fail();
+  }
+  if (r->note == core::AlignNote::kAllParallel)
+    diag.warning("", "every pair is parallel: the turn about their direction is not fixed by them; the shortest "
+                     "rotation is given");
+  else if (r->note == core::AlignNote::kNotUnique)
+    diag.warning("", "the pairs do not fix the rotation uniquely (more than one rotation fits them as well); one is "
+                     "given");
+  const std::size_t pairs = job.a().size();
+  diag.note("align", fmt::format("{} pair{}, RMS |b - R a| {}", pairs, pairs == 1 ? "" : "s",
+                                 io::number_string(r->rms, c.number)));
+  const auto e = emitter.emit(core::Rotation::from_quaternion(r->rotation), {}, 0, {}, nullptr, {}, nullptr, r->rms);
+  if (e == Emitter::Emitted::Refused) {
+    diag.error("the rotation", emitter.refusal());
+    return fail();
+  }
+  if (e == Emitter::Emitted::GimbalLock) emitter.warn("the rotation");
+  emitter.finish();
+  return conclude(out, diag, 0);
+}
+
+void add_align_options(CLI::App* app, Options& raw) {
+  add_common(app, raw, false);
+  option(app, "--weight-col", raw.weight_col, "The field holding each pair's weight, at least 0 (default: all 1)",
+         "N|NAME");
+}
+
+std::optional<std::string> configure_align(const Options& raw, Config& c) {
+  if (!raw.from.empty())
+    return "-f " + quote_value(raw.from) + ": align reads pairs of vectors (a x y z, then b x y z), not rotations";
+  c.schema.slots = {{Slot::Kind::Vector, {}}, {Slot::Kind::Vector, {}}};
+  c.from = *core::parse_form("quat");
+  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
+  return std::nullopt;
+}
+
+}  // namespace
+
+const CommandSpec kAlignCommand = {
+    "align",
+    Command::Align,
+    "one rotation: the best fit of R a to b over pairs of vectors (Wahba)",
+    "The rotation R that best maps each record's vector a onto its b (least squares: Wahba's problem)",
+    "align [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
+    "Usage: rotconv align [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
+    add_align_options,
+    configure_align,
+    run_align,
+};
+
+}  // namespace rotconv::cli

@@ -1,0 +1,73 @@
+// mean: one rotation for all the records, the weighted chordal L2 mean: the eigenvector of the
+// largest eigenvalue of sum w q q^T (Markley, Cheng, Crassidis and Oshman 2007; scipy's
+// Rotation.mean; core/algebra.hpp). --weight-col names a field of weights (at least 0; by
+// default all 1).
+#include "cli/collect.hpp"
+#include "cli/command.hpp"
+#include "cli/emitter.hpp"
+#include "core/algebra.hpp"
+
+namespace rotconv::cli {
+
+namespace {
+
+int run_mean(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
+  CollectJob job(c, diag);
+  Emitter emitter(c, out, diag, c.to, io::IndexKind::None);
+  emitter.set_field_names({});
+  auto fail = [&] {
+    emitter.finish();
+    return conclude(out, diag, 1);
+  };
+  const int status = read_records(c, in_fd, out, diag, job.reader(), job);
+  if (status != 0) return status;
+  if (diag.errors() > 0 && !c.keep_going) return fail();
+  if (job.rotations().empty()) {
+    diag.error(records_place(c), "mean over no records: there is nothing to average");
+    return fail();
+  }
+  const auto m = core::mean(job.rotations(), job.weights());
+  if (!m) {
+    diag.error(records_place(c), m.error().message);
+    return fail();
+  }
+  if (!m->unique)
+    diag.warning("", "the mean is not unique: the largest eigenvalue of sum w q q^T is repeated (the rotations are "
+                     "spread evenly, as two a half turn apart are); one of the means is written");
+  const auto e = emitter.emit(core::Rotation::from_quaternion(m->mean), {}, 0, {});
+  if (e == Emitter::Emitted::Refused) {
+    diag.error("the mean", emitter.refusal());
+    return fail();
+  }
+  if (e == Emitter::Emitted::GimbalLock) emitter.warn("the mean");
+  emitter.finish();
+  return conclude(out, diag, 0);
+}
+
+void add_mean_options(CLI::App* app, Options& raw) {
+  add_common(app, raw, false);
+  option(app, "--weight-col", raw.weight_col, "The field holding each record's weight, at least 0 (default: all 1)",
+         "N|NAME");
+}
+
+std::optional<std::string> configure_mean(const Options& raw, Config& c) {
+  if (auto err = one_form(raw, c, "mean")) return err;
+  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
+  return std::nullopt;
+}
+
+}  // namespace
+
+const CommandSpec kMeanCommand = {
+    "mean",
+    Command::Mean,
+    "one rotation: the weighted mean of all the records' (Markley's)",
+    "The weighted mean of all the records' rotations: the chordal L2 mean (Markley et al. 2007)",
+    "mean -f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
+    "Usage: rotconv mean -f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
+    add_mean_options,
+    configure_mean,
+    run_mean,
+};
+
+}  // namespace rotconv::cli

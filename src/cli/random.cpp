@@ -1,0 +1,99 @@
+// random: -n N rotations drawn uniformly on SO(3) (the Haar measure; Shoemake's method, Graphics
+// Gems III), from xoshiro256** seeded through SplitMix64 (core/random.hpp): --seed S gives the
+// same rotations on every machine and build. Without --seed the seed is drawn from the system
+// (std::random_device and the clock) and said on standard error, so a run can be repeated.
+#include <chrono>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "cli/emitter.hpp"
+#include "core/random.hpp"
+#include "io/tokenizer.hpp"
+
+namespace rotconv::cli {
+
+namespace {
+
+// The most rotations -n asks for: far more than anyone waits for.
+constexpr std::uint64_t kMostRotations = 1'000'000'000'000ULL;
+
+// A whole number in [0, most], written in decimal digits (a seed may be any 64-bit number,
+// beyond the doubles' exact integers, so not through parse_number).
+std::optional<std::string> whole_u64(const char* name, const std::string& text, std::uint64_t most,
+                                     std::uint64_t& out) {
+  const std::string_view t = io::trim_blanks(text);
+  std::uint64_t v = 0;
+  bool ok = !t.empty();
+  for (std::size_t i = t.starts_with('+') ? 1 : 0; ok && i < t.size(); ++i) {
+    const char ch = t[i];
+    ok = ch >= '0' && ch <= '9' && v <= (most - static_cast<std::uint64_t>(ch - '0')) / 10;
+    if (ok) v = v * 10 + static_cast<std::uint64_t>(ch - '0');
+  }
+  ok = ok && t != "+";
+  if (!ok) return fmt::format("{} {}: expected a whole number from 0 to {}", name, quote_value(text), most);
+  out = v;
+  return std::nullopt;
+}
+
+int run_random(const Config& c, int, io::Output& out, Diagnostics& diag) {
+  Emitter emitter(c, out, diag, c.to, io::IndexKind::None);
+  emitter.set_field_names({});
+  std::uint64_t seed = c.seed;
+  if (!c.seeded) {
+    std::random_device device;
+    seed = (static_cast<std::uint64_t>(device()) << 32) ^ device() ^
+           static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+    diag.note("random", fmt::format("--seed {}", seed));
+  }
+  core::Xoshiro256StarStar generator(seed);
+  for (std::uint64_t k = 0; k < c.count && !out.failed(); ++k) {
+    const auto e = emitter.emit(core::Rotation::from_quaternion(core::random_rotation(generator)), {}, 0, {});
+    if (e == Emitter::Emitted::Refused) {
+      diag.error(fmt::format("rotation {}", k + 1), emitter.refusal());
+      if (!c.keep_going) break;
+    }
+    if (e == Emitter::Emitted::GimbalLock) emitter.warn(fmt::format("rotation {}", k + 1));
+  }
+  emitter.finish();
+  return conclude(out, diag, 0);
+}
+
+void add_random_options(CLI::App* app, Options& raw) {
+  add_common(app, raw, false);
+  option(app, "-n,--count", raw.count_n, "How many rotations (default 1)", "N");
+  option(app, "--seed", raw.seed, "The generator's seed, 0 to 2^64-1: the same rotations on every machine", "S");
+}
+
+std::optional<std::string> configure_random(const Options& raw, Config& c) {
+  if (!raw.from.empty()) return "-f " + quote_value(raw.from) + ": random reads nothing: -t names the forms to write";
+  if (!raw.input.empty() || !c.positional.empty())
+    return "random reads no records: -n N says how many rotations to draw";
+  c.from = *core::parse_form("quat");
+  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
+  c.count = 1;
+  if (!raw.count_n.empty())
+    if (auto err = whole_u64("-n", raw.count_n, kMostRotations, c.count)) return err;
+  if (!raw.seed.empty()) {
+    if (auto err = whole_u64("--seed", raw.seed, UINT64_MAX, c.seed)) return err;
+    c.seeded = true;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+const CommandSpec kRandomCommand = {
+    "random",
+    Command::Random,
+    "rotations drawn uniformly (-n N, --seed S)",
+    "Draw rotations uniformly at random (Haar measure; Shoemake's method), reproducibly with --seed",
+    "random [-n N] [--seed S] [-t FORM[,FORM...]] [options]",
+    "Usage: rotconv random [-n N] [--seed S] [-t FORM[,FORM...]] [options]",
+    add_random_options,
+    configure_random,
+    run_random,
+};
+
+}  // namespace rotconv::cli
