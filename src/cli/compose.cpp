@@ -70,18 +70,20 @@ int run_compose(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
 void add_compose_options(CLI::App* app, Options& raw) {
   add_common(app, raw, false);
   option(app, "--left", raw.left, "A fixed rotation multiplied on the left of every product: 'FORM N N ...'",
-         "'FORM N...'");
+         "'FORM N...'")
+      ->each([&raw](const std::string&) { raw.left_given = true; });
   option(app, "--right", raw.right, "A fixed rotation multiplied on the right of every product: 'FORM N N ...'",
-         "'FORM N...'");
+         "'FORM N...'")
+      ->each([&raw](const std::string&) { raw.right_given = true; });
   app->add_flag("--running", raw.running, "Write the cumulative product R_1 R_2 ... R_k of the records so far");
 }
 
 std::optional<std::string> configure_compose(const Options& raw, Config& c) {
   if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   c.running = raw.running;
-  if (!raw.left.empty())
+  if (raw.left_given)
     if (auto err = fixed_rotation("--left", raw.left, c, c.left)) return err;
-  if (!raw.right.empty())
+  if (raw.right_given)
     if (auto err = fixed_rotation("--right", raw.right, c, c.right)) return err;
   return std::nullopt;
 }

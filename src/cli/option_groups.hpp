@@ -19,6 +19,7 @@ struct Options {
   std::string from, to, input, cols, time_col, delimiter, format, units, in_units, out_units;
   std::string precision, tolerance, threads, in_frame, out_frame, weight_col;
   bool in_frame_given = false, out_frame_given = false;  // (an empty value is not no value)
+  bool left_given = false, right_given = false;
   bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
   bool keep_going = false, strict = false, orthonormalize = false;
   // interp and resample

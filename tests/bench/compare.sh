@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Two builds of rotconv side by side on the common jobs: each job run alternately by the two
+# binaries, the median CPU time (user + system) of each, and the ratio. CPU time rather than
+# wall time, so that a busy machine (other builds) blurs the comparison less.
+#
+# Usage: tests/bench/compare.sh OLD_BUILD_DIR NEW_BUILD_DIR [LINES]   (default 1000000)
+#        RUNS=9 tests/bench/compare.sh ...                            (runs per binary, default 7)
+# The new build must include the tests (it makes the inputs with rotconv_bench_generate).
+set -euo pipefail
+old=$(cd "$1" && pwd)/rotconv
+new=$(cd "$2" && pwd)/rotconv
+gen=$(cd "$2" && pwd)/tests/rotconv_bench_generate
+lines=${3:-1000000}
+runs=${RUNS:-7}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$gen" euler "$lines" > "$work/euler.txt"
+"$gen" quat "$lines" > "$work/quat.txt"
+"$gen" matrix "$lines" > "$work/matrix.txt"
+"$gen" quat 10000 timed > "$work/keys10k.txt"
+
+# CPU seconds of one run of a command (its output thrown away).
+cpu() { /usr/bin/time -f '%U %S' bash -c "$1 > /dev/null" 2>&1 >/dev/null | tail -n 1 | awk '{printf "%.3f", $1 + $2}'; }
+median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+
+jobs=(
+  "-f euler:ZYX -t quat -i $work/euler.txt"
+  "-f quat -t euler:ZYX --format csv -i $work/quat.txt"
+  "-f matrix -t quat -i $work/matrix.txt"
+  "-f quat -t quat,rpy,matrix --format json -i $work/quat.txt"
+  "resample -f quat --fps 1000 --method squad -i $work/keys10k.txt"
+)
+printf '%-62s %8s %8s %7s\n' job old new new/old
+for args in "${jobs[@]}"; do
+  a=() b=()
+  for ((i = 0; i < runs; i++)); do
+    a+=("$(cpu "$old $args")")
+    b+=("$(cpu "$new $args")")
+  done
+  ma=$(printf '%s\n' "${a[@]}" | median)
+  mb=$(printf '%s\n' "${b[@]}" | median)
+  printf '%-62s %8s %8s %7s\n' "${args//$work\//}" "$ma" "$mb" "$(awk -v a="$ma" -v b="$mb" 'BEGIN {printf "%.3f", b / a}')"
+done
