@@ -48,7 +48,8 @@ class ConvertJob {
         }
     if (!ok) return c_.keep_going;
     if (!emitter_.names_sent()) emitter_.set_field_names(reader_.field_names(record_));
-    if (!written(emitter_.emit(*rotation, record_.passthrough, 0, label), where.record())) return c_.keep_going;
+    if (!written(emitter_.emit(*rotation, record_.passthrough, 0, label), [&] { return where.record(); }))
+      return c_.keep_going;
     return !out_.failed();
   }
 
@@ -64,7 +65,8 @@ class ConvertJob {
     auto rotation = decode_rotation(c_, record_.numbers, policy_);
     if (!rotation) return 0;
     if (!emitter_.names_sent()) emitter_.set_field_names({});
-    if (!written(emitter_.emit(*rotation, {}, 0, {}), fmt::format("line {}", number))) return c_.keep_going ? 1 : -1;
+    if (!written(emitter_.emit(*rotation, {}, 0, {}), [&] { return fmt::format("line {}", number); }))
+      return c_.keep_going ? 1 : -1;
     return out_.failed() ? -1 : 1;
   }
 
@@ -75,14 +77,16 @@ class ConvertJob {
 
  private:
   // After emit(): the gimbal-lock warnings, or the error of a record that could not be written.
-  // False for the latter.
-  bool written(Emitter::Emitted e, const std::string& where) {
+  // False for the latter. `where` makes the record's place, only when a message needs it (not
+  // once a record: that would cost a tenth of a plain conversion's time).
+  template <class Where>
+  bool written(Emitter::Emitted e, const Where& where) {
     if (e == Emitter::Emitted::Refused) {
-      diag_.error(where, emitter_.refusal());
+      diag_.error(where(), emitter_.refusal());
       return false;
     }
     ++emitted_;
-    if (e == Emitter::Emitted::GimbalLock) emitter_.warn(where);
+    if (e == Emitter::Emitted::GimbalLock) emitter_.warn(where());
     return true;
   }
 

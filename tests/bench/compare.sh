@@ -5,6 +5,9 @@
 #
 # Usage: tests/bench/compare.sh OLD_BUILD_DIR NEW_BUILD_DIR [LINES]   (default 1000000)
 #        RUNS=9 tests/bench/compare.sh ...                            (runs per binary, default 7)
+#        MODE=ir tests/bench/compare.sh OLD NEW 100000                (instructions under valgrind's
+#                                    callgrind instead: exact and the same on a busy machine, one
+#                                    run each; a proxy for time that misses cache and memory effects)
 # The new build must include the tests (it makes the inputs with rotconv_bench_generate).
 set -euo pipefail
 old=$(cd "$1" && pwd)/rotconv
@@ -22,6 +25,10 @@ trap 'rm -rf "$work"' EXIT
 # CPU seconds of one run of a command (its output thrown away).
 cpu() { /usr/bin/time -f '%U %S' bash -c "$1 > /dev/null" 2>&1 >/dev/null | tail -n 1 | awk '{printf "%.3f", $1 + $2}'; }
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+if [ "${MODE:-cpu}" = ir ]; then
+  runs=1
+  cpu() { valgrind --tool=callgrind --callgrind-out-file=/dev/null $1 2>&1 >/dev/null | grep -o 'Collected : [0-9]*' | grep -o '[0-9]*'; }
+fi
 
 jobs=(
   "-f euler:ZYX -t quat -i $work/euler.txt"
@@ -30,7 +37,7 @@ jobs=(
   "-f quat -t quat,rpy,matrix --format json -i $work/quat.txt"
   "resample -f quat --fps 1000 --method squad -i $work/keys10k.txt"
 )
-printf '%-62s %8s %8s %7s\n' job old new new/old
+printf '%-62s %11s %11s %7s\n' job old new new/old
 for args in "${jobs[@]}"; do
   a=() b=()
   for ((i = 0; i < runs; i++)); do
@@ -39,5 +46,5 @@ for args in "${jobs[@]}"; do
   done
   ma=$(printf '%s\n' "${a[@]}" | median)
   mb=$(printf '%s\n' "${b[@]}" | median)
-  printf '%-62s %8s %8s %7s\n' "${args//$work\//}" "$ma" "$mb" "$(awk -v a="$ma" -v b="$mb" 'BEGIN {printf "%.3f", b / a}')"
+  printf '%-62s %11s %11s %7s\n' "${args//$work\//}" "$ma" "$mb" "$(awk -v a="$ma" -v b="$mb" 'BEGIN {printf "%.3f", b / a}')"
 done
