@@ -20,18 +20,9 @@ int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   std::vector<OutputItem> items = c.to;
   if (c.format == io::Format::Json || c.format == io::Format::Jsonl) items.push_back({OutputItem::Kind::Rms, {}});
   Emitter emitter(c, out, diag, items, io::IndexKind::None);
-  emitter.set_field_names({});
-  auto fail = [&] {
-    emitter.finish();
-    return conclude(out, diag, 1);
-  };
-  const int status = read_records(c, in_fd, out, diag, job.reader(), job);
-  if (status != 0) return status;
-  if (diag.errors() > 0 && !c.keep_going) return fail();
-  if (job.a().empty()) {
-    diag.error(records_place(c), "align over no records: it needs at least one pair of vectors a b");
-    return fail();
-  }
+  if (auto status =
+          read_all(c, in_fd, out, diag, job, emitter, "align over no records: it needs at least one pair of vectors a b"))
+    return *status;
   const auto r = core::align(job.a(), job.b(), job.weights());
   if (!r) {
     // "pair 2: ..." names the record by its place among the good ones: say where it came from.
@@ -45,7 +36,7 @@ int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
       }
     }
     diag.error(where, what);
-    return fail();
+    return fail_result(out, diag, emitter);
   }
   if (r->note == core::AlignNote::kAllParallel)
     diag.warning("", "every pair is parallel: the turn about their direction is not fixed by them; the shortest "
@@ -56,20 +47,12 @@ int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   const std::size_t pairs = job.a().size();
   diag.note("align", fmt::format("{} pair{}, RMS |b - R a| {}", pairs, pairs == 1 ? "" : "s",
                                  io::number_string(r->rms, c.number)));
-  const auto e = emitter.emit(core::Rotation::from_quaternion(r->rotation), {}, 0, {}, nullptr, {}, nullptr, r->rms);
-  if (e == Emitter::Emitted::Refused) {
-    diag.error("the rotation", emitter.refusal());
-    return fail();
-  }
-  if (e == Emitter::Emitted::GimbalLock) emitter.warn("the rotation");
-  emitter.finish();
-  return conclude(out, diag, 0);
+  return write_result(out, diag, emitter, r->rotation, "the rotation", r->rms);
 }
 
 void add_align_options(CLI::App* app, Options& raw) {
   add_common(app, raw, false);
-  option(app, "--weight-col", raw.weight_col, "The field holding each pair's weight, at least 0 (default: all 1)",
-         "N|NAME");
+  add_weight_option(app, raw, "pair");
 }
 
 std::optional<std::string> configure_align(const Options& raw, Config& c) {

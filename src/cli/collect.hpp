@@ -3,11 +3,14 @@
 // record reader. The command computes and writes at the end.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/config.hpp"
+#include "cli/option_groups.hpp"
 #include "cli/diagnostics.hpp"
+#include "cli/emitter.hpp"
 #include "cli/records.hpp"
 
 namespace rotconv::cli {
@@ -60,6 +63,42 @@ class CollectJob {
 inline std::string records_place(const Config& c) {
   if (!c.positional.empty()) return fmt::format("argument {}", c.positional.size());
   return input_name(c);
+}
+
+// A run that ends without its result: the output closed, exit status 1.
+inline int fail_result(io::Output& out, Diagnostics& diag, Emitter& emitter) {
+  emitter.finish();
+  return conclude(out, diag, 1);
+}
+
+// Reads every record into `job` (the emitter made before, so that a run that fails still
+// leaves well-formed output). Nothing if the command goes on; else the exit status, after
+// saying `none` when no record was good.
+inline std::optional<int> read_all(const Config& c, int in_fd, io::Output& out, Diagnostics& diag, CollectJob& job,
+                                   Emitter& emitter, const char* none) {
+  emitter.set_field_names({});
+  const int status = read_records(c, in_fd, out, diag, job.reader(), job);
+  if (status != 0) return status;
+  if (job.weights().empty() && (diag.errors() == 0 || c.keep_going)) diag.error(records_place(c), none);
+  if (job.weights().empty() || (diag.errors() > 0 && !c.keep_going)) return fail_result(out, diag, emitter);
+  return std::nullopt;
+}
+
+// The one result of a reducing command written (`what` names it in messages: "the mean"), with
+// its gimbal-lock warnings or its error, and the output ended. The exit status.
+inline int write_result(io::Output& out, Diagnostics& diag, Emitter& emitter, const core::Quaternion& q,
+                        const char* what, double rms = 0) {
+  const auto e = emitter.emit(core::Rotation::from_quaternion(q), {}, 0, {}, nullptr, {}, nullptr, rms);
+  if (e == Emitter::Emitted::Refused) diag.error(what, emitter.refusal());
+  if (e == Emitter::Emitted::GimbalLock) emitter.warn(what);
+  emitter.finish();
+  return conclude(out, diag, e == Emitter::Emitted::Refused ? 1 : 0);
+}
+
+// The weight column's option, as mean and align take it.
+inline void add_weight_option(CLI::App* app, Options& raw, const char* of) {
+  option(app, "--weight-col", raw.weight_col,
+         fmt::format("The field holding each {}'s weight, at least 0 (default: all 1)", of).c_str(), "N|NAME");
 }
 
 }  // namespace rotconv::cli

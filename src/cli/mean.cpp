@@ -14,40 +14,22 @@ namespace {
 int run_mean(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   CollectJob job(c, diag);
   Emitter emitter(c, out, diag, c.to, io::IndexKind::None);
-  emitter.set_field_names({});
-  auto fail = [&] {
-    emitter.finish();
-    return conclude(out, diag, 1);
-  };
-  const int status = read_records(c, in_fd, out, diag, job.reader(), job);
-  if (status != 0) return status;
-  if (diag.errors() > 0 && !c.keep_going) return fail();
-  if (job.rotations().empty()) {
-    diag.error(records_place(c), "mean over no records: there is nothing to average");
-    return fail();
-  }
+  if (auto status = read_all(c, in_fd, out, diag, job, emitter, "mean over no records: there is nothing to average"))
+    return *status;
   const auto m = core::mean(job.rotations(), job.weights());
   if (!m) {
     diag.error(records_place(c), m.error().message);
-    return fail();
+    return fail_result(out, diag, emitter);
   }
   if (!m->unique)
     diag.warning("", "the mean is not unique: the largest eigenvalue of sum w q q^T is repeated (the rotations are "
                      "spread evenly, as two a half turn apart are); one of the means is written");
-  const auto e = emitter.emit(core::Rotation::from_quaternion(m->mean), {}, 0, {});
-  if (e == Emitter::Emitted::Refused) {
-    diag.error("the mean", emitter.refusal());
-    return fail();
-  }
-  if (e == Emitter::Emitted::GimbalLock) emitter.warn("the mean");
-  emitter.finish();
-  return conclude(out, diag, 0);
+  return write_result(out, diag, emitter, m->mean, "the mean");
 }
 
 void add_mean_options(CLI::App* app, Options& raw) {
   add_common(app, raw, false);
-  option(app, "--weight-col", raw.weight_col, "The field holding each record's weight, at least 0 (default: all 1)",
-         "N|NAME");
+  add_weight_option(app, raw, "record");
 }
 
 std::optional<std::string> configure_mean(const Options& raw, Config& c) {

@@ -127,4 +127,39 @@ inline constexpr double kSameAsRead = 1e-9;
 // about two numbers in a million, to cost nothing.
 inline constexpr double kFormatTieMargin = 1e-6;
 
+// ------------------------------------------------------------ the algebra (core/algebra.hpp)
+
+// The mean is reported as not unique when the gap between the two largest eigenvalues of
+// K = sum w q q^T is at most this fraction of the largest. K is summed with compensation, so
+// its entries are good to a few ulps of the largest; the eigenvalues then carry an error of
+// about 1e-16 of it, and the eigenvector moves by about that error / gap. Below 1e-12 the
+// mean's direction is set by rounding to 1e-4 rad or worse (two rotations a half turn apart
+// with equal weights give a gap of about 1e-16): it is not defined by the data.
+inline constexpr double kMeanNotUnique = 1e-12;
+
+// align: B = sum w b a^T is taken as rank 1 (all the a's, or all the b's, on one line) when its
+// second singular value is at most this fraction of the first. Parallel vectors rounded to
+// doubles, or printed with 15 to 17 digits, give 1e-16 .. 1e-14; above 1e-12 the rotation
+// about the common line is fixed by such data to better than about 1e-3 rad.
+inline constexpr double kAlignRankOne = 1e-12;
+// The same bound on sigma2 + d sigma3 (d = det U det V): at zero the minimum of Wahba's loss is
+// reached along a whole family of rotations (Markley 1988), e.g. a = the axes, b = their negatives.
+inline constexpr double kAlignNotUnique = 1e-12;
+
+// The eigen solver's Jacobi rotations skip a pair whose coupling is at most this fraction of
+// the geometric mean of its two diagonal terms (Demmel and Veselic, "Jacobi's method is more
+// accurate than QR", SIAM J. Matrix Anal. Appl. 13(4), 1992): zeroing it then changes the
+// eigenvalues by less than an ulp, and vectors by less than an ulp over the gap. The coupling
+// is an entry that the rotations carry along, set to 0 exactly when rotated away, so it does
+// fall this low: convergence is quadratic (random 4x4: at most 6 sweeps and an empty one).
+inline constexpr double kJacobiNegligible = 1e-17;
+// The SVD's one-sided rotations instead recompute the coupling as a dot product of two columns,
+// whose rounding is up to 3 ulps of |c_p||c_q|: a pair counts as orthogonal once the cosine of
+// its angle is below this (about 9 ulps), which the rotations do reach: at most 5 sweeps and an
+// empty one for random and nearly rank-deficient 3x3 matrices (with 1e-17 instead, some went on
+// turning by rounding to the sweep limit).
+inline constexpr double kSvdOrthogonal = 1e-15;
+// Only a bound on the work.
+inline constexpr int kJacobiMaxSweeps = 60;
+
 }  // namespace rotconv::core
