@@ -64,7 +64,11 @@ help_options() {
     head=${line#  }
     head=${head%%  *}            # the description starts after two spaces
     read -r names rest <<<"$head"
-    meta=${rest%%[: ]*}          # CLI11 appends ":{a,b}" or ":INT in [..]" to the metavar
+    if [[ $rest =~ ^(\'[^\']*\') ]]; then
+      meta=${BASH_REMATCH[1]}    # a quoted metavar, spaces and all: 'FORM N...'
+    else
+      meta=${rest%%[: ]*}        # CLI11 appends ":{a,b}" or ":INT in [..]" to the metavar
+    fi
     printf '%s|%s\n' "$names" "$meta"
     n=$((n + 1))
   done <<<"$text"
