@@ -240,8 +240,10 @@ run_completion_cases() {
   compare_sets "$shell: 'rotconv -f <Tab>' (the forms of form_spellings())" "$forms" "$got"
   accepted "rotconv -f " "$got"
   got=$(complete_line "rotconv interp -t quat,") || fail "$shell: completing 'rotconv interp -t quat,' failed"
-  compare_sets "$shell: 'rotconv interp -t quat,<Tab>'" "$(sed 's/^/quat,/' <<<"$forms")" "$got"
+  # -t takes the forms and the pseudo-form angle (src/cli: every command writes it).
+  compare_sets "$shell: 'rotconv interp -t quat,<Tab>'" "$(printf '%s\nangle\n' "$forms" | sed 's/^/quat,/')" "$got"
   for item in $got; do
+    [[ $item == quat,angle ]] && continue
     form_is_accepted "${item#quat,}" || fail "$shell: 'rotconv interp -t quat,<Tab>' offers $item, which rotconv rejects"
   done
   expect "rotconv -f euler:Z" "$(grep '^euler:Z' <<<"$forms")"
