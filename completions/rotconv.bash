@@ -16,16 +16,30 @@ euler:rxyz euler:sxyz euler:rxzy euler:sxzy euler:ryxz euler:syxz euler:ryzx eul
 euler:rzxy euler:szxy euler:rzyx euler:szyx euler:rxyx euler:sxyx euler:rxzx euler:sxzx
 euler:ryxy euler:syxy euler:ryzy euler:syzy euler:rzxz euler:szxz euler:rzyz euler:szyz"
 
+# The pseudo-forms that -t takes besides the forms: angle (every command), vector (apply).
+_rotconv_to_extra="angle"
+_rotconv_apply_to_extra="vector"
+
+# The commands (rotconv --list-commands).
+_rotconv_commands="convert interp resample compose inverse apply diff mean align random"
+
 # The named frames of --in-frame and --out-frame (src/core/frame.hpp); three letters work too.
 _rotconv_frames="ros flu enu ned frd opencv opengl gltf unity unreal"
 
-# Options of every command (convert, interp, resample), then those of each.
+# Options of every command, then those of each.
 _rotconv_common_options="-f --from -t --to -i --input --cols --delimiter --format --no-header --units
 --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q --quiet --keep-going
 --strict --tolerance --orthonormalize -h --help"
 _rotconv_convert_options="-j --threads"
 _rotconv_interp_options="--method --long-way --steps --at"
 _rotconv_resample_options="--method --long-way --fps --dt --count --times --clamp --time-col"
+_rotconv_compose_options="--left --right --running"
+_rotconv_inverse_options=""
+_rotconv_apply_options="--vector --direction"
+_rotconv_diff_options="--consecutive"
+_rotconv_mean_options="--weight-col"
+_rotconv_align_options="--weight-col"
+_rotconv_random_options="-n --count --seed"
 
 # Removes from each COMPREPLY entry the part of the word that readline treats as a separate
 # word (up to the last character of COMP_WORDBREAKS, such as ':' in euler:ZYX or '=' in
@@ -76,7 +90,8 @@ _rotconv()
     # The command: the first argument if it names one, else convert (the default).
     local command=convert
     case ${words[1]-} in
-        convert | interp | resample) ((cword > 1)) && command=${words[1]} ;;
+        convert | interp | resample | compose | inverse | apply | diff | mean | align | random)
+            ((cword > 1)) && command=${words[1]} ;;
     esac
 
     # --option=value: complete the value, keeping "--option=" in front.
@@ -98,7 +113,9 @@ _rotconv()
             # A comma-separated list: complete the last item, keeping the ones before it.
             local before=""
             [[ $cur == *,* ]] && before=${cur%,*},
-            mapfile -t COMPREPLY < <(compgen -W "$_rotconv_forms" -P "$value_prefix$before" -- "${cur##*,}")
+            local to="$_rotconv_forms $_rotconv_to_extra"
+            [[ $command == apply ]] && to+=" $_rotconv_apply_to_extra"
+            mapfile -t COMPREPLY < <(compgen -W "$to" -P "$value_prefix$before" -- "${cur##*,}")
             _rotconv_trim_wordbreaks "$word"
             return
             ;;
@@ -140,7 +157,8 @@ _rotconv()
             _rotconv_trim_wordbreaks "$word"
             return
             ;;
-        --cols | --precision | --tolerance | --steps | --at | --fps | --dt | --count | --times | --time-col)
+        --cols | --precision | --tolerance | --steps | --at | --fps | --dt | --count | --times | --time-col | \
+            --left | --right | --vector | --weight-col | -n | --seed | -j | --threads)
             # A number or a list: nothing to offer.
             return
             ;;
@@ -148,16 +166,13 @@ _rotconv()
     [[ -n $value_prefix ]] && return
 
     if ((cword == 1)) && [[ $cur != -* ]]; then
-        mapfile -t COMPREPLY < <(compgen -W "convert interp resample" -- "$cur")
+        mapfile -t COMPREPLY < <(compgen -W "$_rotconv_commands" -- "$cur")
         return
     fi
     if [[ $cur == -* ]]; then
         local options=$_rotconv_common_options
-        case $command in
-            convert) options+=" $_rotconv_convert_options" ;;
-            interp) options+=" $_rotconv_interp_options" ;;
-            resample) options+=" $_rotconv_resample_options" ;;
-        esac
+        local own=_rotconv_${command}_options
+        options+=" ${!own}"
         ((cword == 1)) && options+=" --version --list-forms --list-commands"
         mapfile -t COMPREPLY < <(compgen -W "$options" -- "$cur")
     fi
