@@ -7,7 +7,7 @@
 # The command: the first argument if it names one, else convert (the default).
 function __rotconv_command
     set -l tokens (commandline -opc)
-    if set -q tokens[2]; and contains -- $tokens[2] convert interp resample
+    if set -q tokens[2]; and contains -- $tokens[2] convert interp resample compose inverse apply diff mean align random
         echo $tokens[2]
     else
         echo convert
@@ -53,11 +53,14 @@ function __rotconv_forms
     end
 end
 
-# -t takes a comma-separated list: offer each form after the items already typed.
+# -t takes a comma-separated list: offer each form after the items already typed, and the
+# pseudo-forms angle (every command) and vector (apply alone).
 function __rotconv_form_list
     set -l token (string replace -r -- '^--to=' '' (commandline -ct))
     set -l before (string match -r -- '^.*,' $token)
-    for form in (__rotconv_forms)
+    set -l pseudo "angle	the rotation's angle, in [0, 180] degrees"
+    __rotconv_using apply; and set -a pseudo 'vector	the rotated vector R v (the default of apply)'
+    for form in (__rotconv_forms) $pseudo
         echo "$before$form"
     end
 end
@@ -88,6 +91,13 @@ complete -c rotconv -f
 complete -c rotconv -n __rotconv_at_start -a convert -d 'Convert each record (the default command)'
 complete -c rotconv -n __rotconv_at_start -a interp -d 'Interpolate between keys spaced evenly over u = 0..1'
 complete -c rotconv -n __rotconv_at_start -a resample -d 'Resample timed keys (time, then rotation) at new times'
+complete -c rotconv -n __rotconv_at_start -a compose -d "The product of each record's rotations (-f A,B,...)"
+complete -c rotconv -n __rotconv_at_start -a inverse -d "The inverse of each record's rotation"
+complete -c rotconv -n __rotconv_at_start -a apply -d "Each record's rotation applied to a vector: R v"
+complete -c rotconv -n __rotconv_at_start -a diff -d "The rotation from a to b of each record's two: a^-1 b"
+complete -c rotconv -n __rotconv_at_start -a mean -d "One rotation: the weighted mean of all the records' (Markley)"
+complete -c rotconv -n __rotconv_at_start -a align -d 'One rotation: the best fit of R a to b over pairs of vectors (Wahba)'
+complete -c rotconv -n __rotconv_at_start -a random -d 'Rotations drawn uniformly (-n N, --seed S)'
 complete -c rotconv -n __rotconv_at_start -l version -d 'Print the version and exit'
 complete -c rotconv -n __rotconv_at_start -l list-forms -d 'Print every form spelling and exit'
 complete -c rotconv -n __rotconv_at_start -l list-commands -d 'Print every command name and exit'
@@ -140,3 +150,22 @@ complete -c rotconv -n '__rotconv_using resample' -l count -x -d 'N samples even
 complete -c rotconv -n '__rotconv_using resample' -l times -x -d 'Samples at these times, comma-separated'
 complete -c rotconv -n '__rotconv_using resample' -l clamp -d "Times outside the keys' span take the end keys"
 complete -c rotconv -n '__rotconv_using resample' -l time-col -x -d 'The field that holds the time (number or header name)'
+
+# compose alone.
+complete -c rotconv -n '__rotconv_using compose' -l left -x -d "A fixed rotation multiplied on the left of every product: 'FORM N...'"
+complete -c rotconv -n '__rotconv_using compose' -l right -x -d "A fixed rotation multiplied on the right of every product: 'FORM N...'"
+complete -c rotconv -n '__rotconv_using compose' -l running -d 'Write the cumulative product of the records so far'
+
+# apply alone.
+complete -c rotconv -n '__rotconv_using apply' -l vector -x -d 'The vector for every record: X,Y,Z'
+complete -c rotconv -n '__rotconv_using apply' -l direction -d 'A matrix4 turns the vector without adding its translation'
+
+# diff alone.
+complete -c rotconv -n '__rotconv_using diff' -l consecutive -d 'One rotation a record: the difference from the previous record'
+
+# mean and align.
+complete -c rotconv -n '__rotconv_using mean align' -l weight-col -x -d 'The field holding the weights (number or header name)'
+
+# random alone.
+complete -c rotconv -n '__rotconv_using random' -s n -l count -x -d 'How many rotations (default 1)'
+complete -c rotconv -n '__rotconv_using random' -l seed -x -d "The generator's seed, 0 to 2^64-1"
