@@ -52,6 +52,8 @@ int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 
 void add_align_options(CLI::App* app, Options& raw) {
   add_common(app, raw, false);
+  set_to_default(app, "quat");
+  app->get_option("-f")->description("Not taken: align reads pairs of vectors, not rotations");
   add_weight_option(app, raw, "pair");
 }
 

@@ -47,6 +47,9 @@ int run_apply(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 
 void add_apply_options(CLI::App* app, Options& raw) {
   add_common(app, raw, false);
+  app->get_option("-t")->description(
+      "What to write, comma-separated, in that order (default: vector, the rotated vector; also forms of the "
+      "rotation, angle)");
   option(app, "--vector", raw.vector, "The vector for every record (else each record holds x y z after the rotation)",
          "X,Y,Z");
   app->add_flag("--direction", raw.direction, "A matrix4 turns the vector without adding its translation");

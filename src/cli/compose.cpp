@@ -69,6 +69,7 @@ int run_compose(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
 
 void add_compose_options(CLI::App* app, Options& raw) {
   add_common(app, raw, false);
+  set_to_default(app, "the first input form");
   option(app, "--left", raw.left, "A fixed rotation multiplied on the left of every product: 'FORM N N ...'",
          "'FORM N...'")
       ->each([&raw](const std::string&) { raw.left_given = true; });

@@ -13,12 +13,16 @@ namespace {
 using core::operator*;  // matrix products (std::array operands: no argument-dependent lookup)
 
 // a^-1 b, in quaternions (normalised against rounding), the matrices too where both have one
-// from the input (exact matrices give an exact difference).
+// from the input (exact matrices give an exact difference); as transforms (matrix4), the
+// relative pose [Ra^T Rb, Ra^T (tb - ta)].
 core::Rotation difference(const core::Rotation& a, const core::Rotation& b) {
   const core::Quaternion q = *core::normalized(core::conjugate(a.q()) * b.q());
+  const core::Vec3 d = {b.translation[0] - a.translation[0], b.translation[1] - a.translation[1],
+                        b.translation[2] - a.translation[2]};
+  const core::Vec3 t = d == core::Vec3{0, 0, 0} ? d : core::transpose(a.m()) * d;
   if (a.has_matrix() && b.has_matrix() && !(a.has_quaternion() && b.has_quaternion()))
-    return core::Rotation(q, core::transpose(a.m()) * b.m());
-  return core::Rotation::from_quaternion(q);
+    return core::Rotation(q, core::transpose(a.m()) * b.m(), t);
+  return core::Rotation::from_quaternion(q, t);
 }
 
 class DiffMapper {
@@ -57,6 +61,7 @@ int run_diff(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 
 void add_diff_options(CLI::App* app, Options& raw) {
   add_common(app, raw, false);
+  set_to_default(app, "the input form");
   app->add_flag("--consecutive", raw.consecutive,
                 "One rotation a record: write the difference from the previous record to this one");
 }

@@ -43,7 +43,10 @@ int run_inverse(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
   return run_each_record(c, in_fd, out, diag, job);
 }
 
-void add_inverse_options(CLI::App* app, Options& raw) { add_common(app, raw, false); }
+void add_inverse_options(CLI::App* app, Options& raw) {
+  add_common(app, raw, false);
+  set_to_default(app, "the input form");
+}
 
 std::optional<std::string> configure_inverse(const Options& raw, Config& c) {
   if (auto err = one_form(raw, c, "inverse")) return err;

@@ -29,6 +29,7 @@ int run_mean(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 
 void add_mean_options(CLI::App* app, Options& raw) {
   add_common(app, raw, false);
+  set_to_default(app, "the input form");
   add_weight_option(app, raw, "record");
 }
 

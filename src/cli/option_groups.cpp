@@ -112,8 +112,8 @@ CLI::Option* option(CLI::App* app, const char* names, std::string& value, const 
 void add_common(CLI::App* app, Options& raw, bool sequence) {
   app->set_help_flag("-h,--help", "Print this help and exit");
   option(app, "-f,--from", raw.from,
-         "Form of the input (required): quat, quat:xyzw, euler:SEQ, rpy, ypr, axisangle, rotvec, matrix, "
-         "matrix:col, matrix4, matrix4:col",
+         "Form of the input (required): quat, quat:xyzw, euler:SEQ, euler:unity, rpy, ypr, axisangle, rotvec, mrp, "
+         "gibbs, matrix, matrix:col, matrix4, matrix4:col",
          "FORM");
   option(app, "-t,--to", raw.to,
          sequence ? "Forms to write, comma-separated (default: the input's form)"
@@ -164,6 +164,12 @@ void add_common(CLI::App* app, Options& raw, bool sequence) {
   app->add_flag("--orthonormalize", raw.orthonormalize,
                 "Replace each input matrix by the nearest rotation instead of rejecting it");
   app->footer(kFooter);
+}
+
+void set_to_default(CLI::App* app, const char* what) {
+  app->get_option("-t")->description(fmt::format("Forms to write, comma-separated, in that order (default: {}); "
+                                                 "angle: the rotation's angle",
+                                                 what));
 }
 
 void add_sequence(CLI::App* app, Options& raw, bool timed) {

@@ -39,6 +39,9 @@ void add_common(CLI::App* app, Options& raw, bool sequence);
 // interp and resample: the method and where to sample (timed: resample's).
 void add_sequence(CLI::App* app, Options& raw, bool timed);
 
+// Sets the help line of -t: what it writes when not given.
+void set_to_default(CLI::App* app, const char* what);
+
 // The validated values of add_common's options (c.command already set). A message on error.
 std::optional<std::string> build_common(const Options& raw, Config& c);
 // The validated values of add_sequence's options.

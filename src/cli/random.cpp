@@ -62,6 +62,8 @@ int run_random(const Config& c, int, io::Output& out, Diagnostics& diag) {
 
 void add_random_options(CLI::App* app, Options& raw) {
   add_common(app, raw, false);
+  set_to_default(app, "quat");
+  app->get_option("-f")->description("Not taken: random reads nothing");
   option(app, "-n,--count", raw.count_n, "How many rotations (default 1)", "N");
   option(app, "--seed", raw.seed, "The generator's seed, 0 to 2^64-1: the same rotations on every machine", "S");
 }
