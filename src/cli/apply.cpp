@@ -76,7 +76,8 @@ const CommandSpec kApplyCommand = {
     Command::Apply,
     "each record's rotation applied to a vector: R v",
     "Rotate a vector by each record's rotation: R v (a matrix4 adds its translation)",
-    "apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options] [NUMBER...]",
+    "apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options]\n"
+    "                    [NUMBER...]",
     "Usage: rotconv apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options] [NUMBER...]",
     add_apply_options,
     configure_apply,

@@ -96,8 +96,8 @@ const CommandSpec kComposeCommand = {
     Command::Compose,
     "the product of each record's rotations (-f A,B,...)",
     "Compose rotations: the product R1 R2 ... Rn of each record's, as matrices on column vectors",
-    "compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...'] [--running] [options] "
-    "[NUMBER...]",
+    "compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
+    "                    [--running] [options] [NUMBER...]",
     "Usage: rotconv compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
     "                       [--running] [options] [NUMBER...]",
     add_compose_options,

@@ -18,7 +18,13 @@ std::string top_help() {
       "rotconv: convert 3D rotations between forms, and interpolate between them\n"
       "\n"
       "Usage:\n";
-  for (const CommandSpec* c : commands()) text += fmt::format("  rotconv {}\n", c->usage);
+  // The command names in a column (a usage's continuation lines are indented to match).
+  for (const CommandSpec* c : commands()) {
+    const std::string_view usage = c->usage;
+    const std::size_t space = usage.find(' ');
+    const std::string_view rest = usage.substr(space + 1);
+    text += fmt::format("  rotconv {:<9} {}\n", usage.substr(0, space), rest.substr(rest.find_first_not_of(' ')));
+  }
   text +=
       "  rotconv --help | --version | --list-forms | --list-commands\n"
       "\n"
