@@ -29,6 +29,7 @@ add_library(rotconv_core STATIC
   src/core/rodrigues.cpp
   src/core/algebra.cpp
   src/core/random.cpp
+  src/core/identify.cpp
 )
 target_include_directories(rotconv_core PUBLIC src)
 target_compile_features(rotconv_core PUBLIC cxx_std_20)
@@ -61,6 +62,7 @@ add_library(rotconv_cli STATIC
   src/cli/mean.cpp
   src/cli/align.cpp
   src/cli/random.cpp
+  src/cli/identify.cpp
   src/cli/pipeline.cpp
 )
 find_package(Threads REQUIRED)

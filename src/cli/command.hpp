@@ -43,6 +43,7 @@ const CommandSpec& command_spec(Command id);
 extern const CommandSpec kConvertCommand;
 extern const CommandSpec kInterpCommand;
 extern const CommandSpec kResampleCommand;
+extern const CommandSpec kIdentifyCommand;
 extern const CommandSpec kComposeCommand;
 extern const CommandSpec kInverseCommand;
 extern const CommandSpec kApplyCommand;

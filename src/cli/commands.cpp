@@ -9,6 +9,7 @@ const CommandSpec* const kCommands[] = {
     &kConvertCommand,
     &kInterpCommand,
     &kResampleCommand,
+    &kIdentifyCommand,
     &kComposeCommand,
     &kInverseCommand,
     &kApplyCommand,

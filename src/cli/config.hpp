@@ -4,9 +4,11 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/form.hpp"
+#include "core/identify.hpp"
 #include "core/interpolation.hpp"
 #include "io/tokenizer.hpp"
 #include "cli/transform.hpp"
@@ -14,19 +16,26 @@
 
 namespace rotconv::cli {
 
-enum class Command { Convert, Interp, Resample, Compose, Inverse, Apply, Diff, Mean, Align, Random };
+enum class Command { Convert, Interp, Resample, Compose, Inverse, Apply, Diff, Mean, Align, Random, Identify };
 
 // The record schema: what a record's numbers are, slot after slot, read in order from the fields
 // that hold numbers (all but a time or weight column, or those --cols names). Most commands
 // read one rotation in the input form; compose and diff read several, apply a rotation and a
-// vector, align two vectors.
+// vector, align two vectors, identify some numbers (of no known form) and a rotation.
 struct Slot {
-  enum class Kind { Rotation, Vector } kind = Kind::Rotation;
+  enum class Kind { Rotation, Vector, Numbers } kind = Kind::Rotation;
   core::Form form;  // of a rotation
+  int count = 0;      // Numbers: how many
+  std::string label;  // if not empty, what describe() calls it: "euler (3 numbers)", "quat (4)"
 
-  int size() const { return kind == Kind::Vector ? 3 : form.size(); }
+  Slot() = default;
+  Slot(Kind k, core::Form f, int n = 0, std::string l = {}) : kind(k), form(f), count(n), label(std::move(l)) {}
+
+  int size() const { return kind == Kind::Vector ? 3 : kind == Kind::Numbers ? count : form.size(); }
   // "quat", "euler:ZYX", "a vector"
-  std::string name() const { return kind == Kind::Vector ? "a vector" : form.name(); }
+  std::string name() const {
+    return kind == Kind::Vector ? "a vector" : kind == Kind::Numbers ? label : form.name();
+  }
 };
 
 // The most numbers a record holds (four matrix4s).
@@ -46,7 +55,7 @@ struct RecordSchema {
   // For messages: "quat", "quat then quat", "quat then a vector".
   std::string describe() const {
     std::string s;
-    for (const Slot& slot : slots) s += (s.empty() ? "" : " then ") + slot.name();
+    for (const Slot& slot : slots) s += (s.empty() ? "" : " then ") + (slot.label.empty() ? slot.name() : slot.label);
     return s;
   }
   // The first of the numbers of slot i.
@@ -109,6 +118,12 @@ struct Config {
   std::uint64_t count = 1;                    // random -n
   std::uint64_t seed = 0;                     // random --seed
   bool seeded = false;
+
+  // identify: the family of the unknown numbers (the first slot), whether to try the 48 frames,
+  // the largest worst error (radians) of a reading that explains the data.
+  core::Family family = core::Family::Euler;
+  bool frames = false;
+  double fit_tolerance = 1e-3;
 
   // Not an option: the most samples interp and resample write (negative: no limit). The fuzz
   // targets set it, so that an input asking for 10^12 samples does not look like a hang.

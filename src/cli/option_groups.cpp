@@ -228,8 +228,10 @@ std::optional<std::string> build_frames(const Options& raw, Config& c) {
 
 std::optional<std::string> build_common(const Options& raw, Config& c) {
   const bool sequence = c.command == Command::Interp || c.command == Command::Resample;
-  // random makes its rotations and align reads vectors: no input form (-f is not theirs).
-  const bool reads_rotations = c.command != Command::Random && c.command != Command::Align;
+  // random makes its rotations and align reads vectors: no input form (-f is not theirs);
+  // identify's -f is a family, not a form (its configure reads it).
+  const bool reads_rotations =
+      c.command != Command::Random && c.command != Command::Align && c.command != Command::Identify;
   if (reads_rotations) {
     if (raw.from.empty()) return "-f/--from is missing: name the input's form, e.g. -f quat or -f euler:ZYX";
     // -f FORM, or -f FORM,FORM,... for the commands that take several rotations a record (each

@@ -28,6 +28,9 @@ struct Options {
   // the algebra commands
   std::string left, right, vector, count_n, seed;
   bool running = false, direction = false, consecutive = false;
+  // identify
+  std::string known;
+  bool frames = false;
 };
 
 // An option with a value, taken as written (the last one wins when given twice).
