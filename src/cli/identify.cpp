@@ -20,7 +20,8 @@
 // WORST_ERROR in radians (3 significant digits); COMMAND a complete rotconv command line that
 // reads the unknown numbers that way from the same records (convert, or inverse for an inverse
 // reading, with -f, --cols for their order, --in-units for their unit, -t the known form, and
-// --in-frame T --out-frame FLU when a change of axes is part of it), so that what it writes is
+// --in-frame T --out-frame FLU when a change of axes is part of it, and --orthonormalize for
+// matrices further from orthonormal than convert's default --tolerance), so that what it writes is
 // the known rotation; N the size of the group (this spelling included). The spelling shown is
 // the group's best: no inverse, no frame change, degrees, the angles in the order listed,
 // intrinsic (upper case). When more than one group fits, a last line starting with '#' says how
@@ -66,6 +67,22 @@ class IdentifyJob {
 
   RecordReader& reader() { return reader_; }
   const std::vector<Sample>& samples() const { return samples_; }
+  // matrix: the largest |R^T R - I| of the unknown numbers (the command reading them says
+  // --orthonormalize when it is over convert's default --tolerance).
+  double most_off() const { return most_off_; }
+  // Each matrix replaced by its nearest rotation, as convert --orthonormalize reads it (an
+  // orthonormal one to double precision stays as it is), so that the errors are those of the
+  // printed command.
+  void orthonormalize() {
+    for (Sample& s : samples_) {
+      core::Matrix3 m;
+      for (int i = 0; i < 9; ++i) m[i / 3][i % 3] = s.numbers[static_cast<std::size_t>(i)];
+      if (core::orthonormality_error(m) <= core::kOrthonormalEnough) continue;
+      const auto n = core::nearest_rotation(m);
+      if (!n) continue;
+      for (int i = 0; i < 9; ++i) s.numbers[static_cast<std::size_t>(i)] = (*n)[i / 3][i % 3];
+    }
+  }
 
   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view) {
     if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
@@ -82,6 +99,7 @@ class IdentifyJob {
       core::Matrix3 m;
       for (int i = 0; i < 9; ++i) m[i / 3][i % 3] = s.numbers[static_cast<std::size_t>(i)];
       const double off = core::orthonormality_error(m);
+      most_off_ = std::max(most_off_, off);
       if (core::determinant(m) < 0) {
         diag_.error(where.record(), "the 9 unknown numbers are a reflection (determinant < 0), not a rotation, in "
                                     "either order");
@@ -109,6 +127,7 @@ class IdentifyJob {
   RecordReader reader_;
   Record record_;
   std::vector<Sample> samples_;
+  double most_off_ = 0;
 };
 
 // The angle of R_reading R_known^T, radians (infinite when the reading makes no rotation).
@@ -119,7 +138,7 @@ double error_of(const core::Reading& r, const Sample& s) {
 }
 
 // The rotconv command line that reads the unknown numbers as `r` does (see the top).
-std::string command_line(const core::Reading& r, const Config& c, const RecordReader& reader) {
+std::string command_line(const core::Reading& r, const Config& c, const RecordReader& reader, bool orthonormalize) {
   core::Form form;
   std::array<int, 9> cols{0, 1, 2, 3, 4, 5, 6, 7, 8};
   switch (r.family) {
@@ -148,6 +167,7 @@ std::string command_line(const core::Reading& r, const Config& c, const RecordRe
   s += " --cols ";
   for (int k = 0; k < core::family_size(r.family); ++k)
     s += fmt::format("{}{}", k == 0 ? "" : ",", reader.field_of_number(cols[static_cast<std::size_t>(k)]) + 1);
+  if (orthonormalize) s += " --orthonormalize";
   if (core::family_has_angles(r.family)) s += r.unit == core::AngleUnit::Degrees ? " --in-units deg" : " --in-units rad";
   const core::Form& known = c.schema.slots[1].form;
   s += " -t " + known.name();
@@ -173,23 +193,23 @@ void sort_scored(std::vector<Scored>& s, const std::vector<std::vector<core::Rea
 }
 
 void write_text(io::Output& out, const std::vector<Scored>& shown, const std::vector<std::vector<core::Reading>>& groups,
-                const Config& c, const RecordReader& reader) {
+                const Config& c, const RecordReader& reader, bool orthonormalize) {
   for (std::size_t i = 0; i < shown.size() && i < kShownGroups; ++i) {
     const auto& g = groups[shown[i].group];
-    out.put(fmt::format("{:.3g}  {}  # {} equivalent spelling{}\n", shown[i].worst, command_line(g[0], c, reader),
+    out.put(fmt::format("{:.3g}  {}  # {} equivalent spelling{}\n", shown[i].worst, command_line(g[0], c, reader, orthonormalize),
                         g.size(), g.size() == 1 ? "" : "s"));
   }
 }
 
 void write_json(io::Output& out, const std::vector<Scored>& shown, const std::vector<std::vector<core::Reading>>& groups,
-                const Config& c, const RecordReader& reader, std::size_t records, bool fits) {
+                const Config& c, const RecordReader& reader, bool orthonormalize, std::size_t records, bool fits) {
   out.put('[');
   for (std::size_t i = 0; i < shown.size(); ++i) {
     const auto& g = groups[shown[i].group];
     out.put(fmt::format("{}{{\"command\": \"{}\", \"worst_error\": {}, \"records\": {}, \"equivalents\": [", i ? ",\n " : "",
-                        command_line(g[0], c, reader), io::number_string(shown[i].worst, c.number), records));
+                        command_line(g[0], c, reader, orthonormalize), io::number_string(shown[i].worst, c.number), records));
     for (std::size_t k = 1; k < g.size(); ++k)
-      out.put(fmt::format("{}\"{}\"", k == 1 ? "" : ", ", command_line(g[k], c, reader)));
+      out.put(fmt::format("{}\"{}\"", k == 1 ? "" : ", ", command_line(g[k], c, reader, orthonormalize)));
     out.put(fmt::format("], \"fits\": {}}}", fits ? "true" : "false"));
   }
   out.put("]\n");
@@ -200,6 +220,8 @@ int run_identify(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   const int status = read_records(c, in_fd, out, diag, job.reader(), job);
   if (status != 0) return status;
   if (diag.errors() > 0 && !c.keep_going) return conclude(out, diag, 1);
+  const bool orthonormalize = job.most_off() > core::kDefaultTolerance;
+  if (orthonormalize) job.orthonormalize();
   const auto& samples = job.samples();
   if (samples.empty()) {
     diag.error(records_place(c), fmt::format("identify over no records: each record holds the {} numbers, then the "
@@ -235,9 +257,9 @@ int run_identify(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   sort_scored(alive, groups);
   if (!fits) alive.resize(std::min(alive.size(), kClosest));
   if (c.format == io::Format::Json) {
-    write_json(out, alive, groups, c, job.reader(), samples.size(), fits);
+    write_json(out, alive, groups, c, job.reader(), orthonormalize, samples.size(), fits);
   } else {
-    write_text(out, alive, groups, c, job.reader());
+    write_text(out, alive, groups, c, job.reader(), orthonormalize);
     if (fits && alive.size() > kShownGroups)
       out.put(fmt::format("# and {} more (--format json lists them all)\n", alive.size() - kShownGroups));
     if (fits && alive.size() > 1)
