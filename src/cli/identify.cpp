@@ -95,6 +95,11 @@ class IdentifyJob {
       }
       s.numbers[static_cast<std::size_t>(k)] = record_.numbers[k];
     }
+    if (c_.family == core::Family::Quaternion && s.numbers[0] == 0 && s.numbers[1] == 0 && s.numbers[2] == 0 &&
+        s.numbers[3] == 0) {
+      diag_.error(where.record(), "the 4 unknown numbers are all zero: no reading makes a rotation of them");
+      return c_.keep_going;
+    }
     if (c_.family == core::Family::Matrix) {
       core::Matrix3 m;
       for (int i = 0; i < 9; ++i) m[i / 3][i % 3] = s.numbers[static_cast<std::size_t>(i)];
@@ -263,8 +268,8 @@ int run_identify(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     if (fits && alive.size() > kShownGroups)
       out.put(fmt::format("# and {} more (--format json lists them all)\n", alive.size() - kShownGroups));
     if (fits && alive.size() > 1)
-      out.put(fmt::format("# {} readings that are not equivalent explain {} record{}: more (or more varied) records "
-                          "would tell them apart\n",
+      out.put(fmt::format("# {} groups of readings that are not equivalent explain {} record{}: more (or more varied) "
+                          "records would tell them apart\n",
                           alive.size(), samples.size(), samples.size() == 1 ? "" : "s"));
   }
   out.flush();
@@ -288,6 +293,8 @@ void add_identify_options(CLI::App* app, Options& raw) {
          "Largest worst error (radians) of a reading that explains the data (default 1e-3); also bounds how far "
          "from orthonormal a matrix may be",
          "X");
+  app->add_flag("--orthonormalize", raw.orthonormalize,
+                "Replace each known matrix by the nearest rotation instead of rejecting it");
   option(app, "--format", raw.format, "Output format: text (default) or json", "FMT");
   option(app, "--in-units", raw.in_units, "Angle unit of the known side: deg (default) or rad", "UNIT");
   option(app, "-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given",

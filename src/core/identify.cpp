@@ -138,11 +138,20 @@ std::vector<std::array<double, 9>> probes(Family f) {
   return out;
 }
 
+// The place of the sequence's axes among kAxisSequences (xyz first).
+int sequence_index(const EulerSequence& s) {
+  for (int i = 0; i < 12; ++i) {
+    const char* n = kAxisSequences[i];
+    if (n[0] - 'x' == s.axes[0] && n[1] - 'x' == s.axes[1] && n[2] - 'x' == s.axes[2]) return i;
+  }
+  return 12;
+}
+
 auto spelling_key(const Reading& r) {
   const bool framed = r.frame != 0;
   const bool left = !identify_frames()[static_cast<std::size_t>(r.frame)].right_handed();
   return std::tuple(r.inverse, framed, left, r.unit == AngleUnit::Radians, r.order_index, !r.sequence.intrinsic,
-                    r.frame, r.scalar_last, r.angle_first, r.column_major);
+                    r.frame, sequence_index(r.sequence), r.scalar_last, r.angle_first, r.column_major);
 }
 
 }  // namespace
