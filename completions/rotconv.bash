@@ -164,4 +164,57 @@ _rotconv()
 }
 complete -F _rotconv rotconv
 
+# ---- identify (begin) ------------------------------------------------------------------------
+# identify takes a FAMILY (-f), the known FORM (-k) and options of its own: it is completed
+# here, and everything else by _rotconv above (to which identify is added as a command).
+_rotconv_identify_options="-f --from -k --known --frames --tolerance --orthonormalize --format --in-units -i --input
+--cols --delimiter -q --quiet --keep-going -h --help"
+
+_rotconv_with_identify()
+{
+    local line=${COMP_LINE:0:${COMP_POINT:-${#COMP_LINE}}} w
+    read -r -a w <<<"$line"
+    [[ -z $line || $line == *[[:space:]] ]] && w+=("")
+    local n=$((${#w[@]} - 1))
+    if [[ ${w[1]-} != identify ]] || ((n < 2)); then
+        _rotconv "$@"
+        # "rotconv <Tab>": identify is a command too.
+        if ((n == 1)) && [[ ${w[1]-} != -* && identify == "${w[1]-}"* ]]; then COMPREPLY+=(identify); fi
+        return
+    fi
+    local cur=${w[n]} prev=${w[n - 1]} value_prefix="" i
+    for ((i = 2; i < n; i++)); do
+        [[ ${w[i]} == -- ]] && return
+    done
+    if [[ $cur == --*=* ]]; then
+        prev=${cur%%=*}
+        value_prefix=$prev=
+        cur=${cur#*=}
+    fi
+    local word=$value_prefix$cur values=""
+    case $prev in
+        -f | --from) values="euler quat axisangle rotvec matrix" ;;
+        -k | --known) values=$_rotconv_forms ;;
+        --format) values="text json" ;;
+        --in-units) values="deg rad" ;;
+        --delimiter) values="auto comma semicolon tab space any" ;;
+        -i | --input)
+            compopt -o filenames 2>/dev/null
+            mapfile -t COMPREPLY < <(compgen -f -P "$value_prefix" -- "$cur")
+            _rotconv_trim_wordbreaks "$word"
+            return
+            ;;
+        --tolerance | --cols) return ;;
+    esac
+    if [[ -n $values ]]; then
+        mapfile -t COMPREPLY < <(compgen -W "$values" -P "$value_prefix" -- "$cur")
+        _rotconv_trim_wordbreaks "$word"
+        return
+    fi
+    [[ -n $value_prefix ]] && return
+    [[ $cur == -* ]] && mapfile -t COMPREPLY < <(compgen -W "$_rotconv_identify_options" -- "$cur")
+}
+complete -F _rotconv_with_identify rotconv
+# ---- identify (end) --------------------------------------------------------------------------
+
 # ex: filetype=sh

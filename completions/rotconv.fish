@@ -140,3 +140,16 @@ complete -c rotconv -n '__rotconv_using resample' -l count -x -d 'N samples even
 complete -c rotconv -n '__rotconv_using resample' -l times -x -d 'Samples at these times, comma-separated'
 complete -c rotconv -n '__rotconv_using resample' -l clamp -d "Times outside the keys' span take the end keys"
 complete -c rotconv -n '__rotconv_using resample' -l time-col -x -d 'The field that holds the time (number or header name)'
+
+# ---- identify (begin) ------------------------------------------------------------------------
+# identify: a FAMILY for -f, the known FORM for -k, and options of its own. (The options of
+# every command above are offered after identify too; it rejects those it does not take.)
+function __rotconv_identify
+    set -l tokens (commandline -opc)
+    set -q tokens[2]; and test "$tokens[2]" = identify
+end
+complete -c rotconv -n __rotconv_at_start -a identify -d 'Which convention are these numbers in?'
+complete -c rotconv -n __rotconv_identify -s k -l known -x -a '(__rotconv_forms)' -d 'Form of the known rotation that follows them (required)'
+complete -c rotconv -n __rotconv_identify -l frames -d 'Also try each reading under the 48 changes of axes'
+complete -c rotconv -n __rotconv_identify -s f -l from -x -a 'euler quat axisangle rotvec matrix' -d 'Family of the unknown numbers (required)'
+# ---- identify (end) --------------------------------------------------------------------------
