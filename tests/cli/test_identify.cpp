@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cli/options.hpp"
+#include "cli/temp_file.hpp"
 #include "cli/pipeline.hpp"
 #include "core/algebra.hpp"
 #include "core/identify.hpp"
@@ -33,32 +34,9 @@ struct Ran {
   std::string out, err;
 };
 
-std::string read_file(const std::string& path) {
-  std::string s;
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  char buf[1 << 16];
-  for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) s.append(buf, static_cast<std::size_t>(n));
-  ::close(fd);
-  return s;
-}
-
-// A file of the test's, removed at the end.
-struct Temp {
-  std::string path;
-  explicit Temp(const std::string& text = "") {
-    char name[] = "/tmp/rotconv_identify_XXXXXX";
-    const int fd = ::mkstemp(name);
-    REQUIRE(fd >= 0);
-    path = name;
-    REQUIRE(::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()));
-    ::close(fd);
-  }
-  ~Temp() { ::unlink(path.c_str()); }
-};
-
 // rotconv ARGS (without the program name) on the records of `input`, in process.
 Ran run_rotconv(std::vector<std::string> args, const std::string& input) {
-  Temp in(input), out, err;
+  test::TempFile in(input), out(""), err("");
   args.insert(args.begin(), "rotconv");
   args.push_back("-i");
   args.push_back(in.path);
@@ -77,8 +55,8 @@ Ran run_rotconv(std::vector<std::string> args, const std::string& input) {
   r.status = cli::run(p.config, 0, out_fd, err_fd);
   ::close(out_fd);
   ::close(err_fd);
-  r.out = read_file(out.path);
-  r.err = read_file(err.path);
+  r.out = out.read();
+  r.err = err.read();
   return r;
 }
 

@@ -17,39 +17,15 @@
 
 #include "cli/pipeline.hpp"
 #include "cli/runner.hpp"
+#include "cli/temp_file.hpp"
 #include "core/quaternion.hpp"
 
 using namespace rotconv;
 using namespace rotconv::cli;
 
-namespace {
+using rotconv::test::TempFile;
 
-// A file of the test's, removed at the end.
-struct TempFile {
-  std::string path;
-  explicit TempFile(const std::string& text) {
-    char name[] = "/tmp/rotconv_runner_XXXXXX";
-    const int fd = ::mkstemp(name);
-    REQUIRE(fd >= 0);
-    path = name;
-    std::size_t at = 0;
-    while (at < text.size()) {
-      const ssize_t n = ::write(fd, text.data() + at, text.size() - at);
-      REQUIRE(n > 0);
-      at += static_cast<std::size_t>(n);
-    }
-    ::close(fd);
-  }
-  std::string read() const {
-    std::string s;
-    const int fd = ::open(path.c_str(), O_RDONLY);
-    char buf[1 << 16];
-    for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) s.append(buf, static_cast<std::size_t>(n));
-    ::close(fd);
-    return s;
-  }
-  ~TempFile() { ::unlink(path.c_str()); }
-};
+namespace {
 
 // Writes each record's first number times two, and says "odd" of an odd one (an error).
 class DoubleJob {
