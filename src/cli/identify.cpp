@@ -25,8 +25,11 @@
 // the known rotation; N the size of the group (this spelling included). The spelling shown is
 // the group's best: no inverse, no frame change, degrees, the angles in the order listed,
 // intrinsic (upper case). When more than one group fits, a last line starting with '#' says how
-// many and that more (or more varied) records would tell them apart. When none fits: an error on
-// standard error, the kClosest closest groups in the same format on standard output, status 1.
+// many and that more (or more varied) records would tell them apart. When none fits: a line
+// "# no reading explains the data within X rad; the 5 closest:", the kClosest closest groups
+// in the same format, an error on standard error, and status 1. The --cols of a command are
+// those of a file of the same records (NUMBERs on the command line: write them to a file, one
+// record a line).
 //
 // JSON (--format json): an array of objects {"command": "...", "worst_error": x, "records": n,
 // "equivalents": ["...", ...] (the group's other spellings), "fits": true|false} in that order
@@ -264,6 +267,9 @@ int run_identify(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   if (c.format == io::Format::Json) {
     write_json(out, alive, groups, c, job.reader(), orthonormalize, samples.size(), fits);
   } else {
+    if (!fits)
+      out.put(fmt::format("# no reading explains the data within {} rad; the {} closest:\n",
+                          io::number_string(c.fit_tolerance, {}), alive.size()));
     write_text(out, alive, groups, c, job.reader(), orthonormalize);
     if (fits && alive.size() > kShownGroups)
       out.put(fmt::format("# and {} more (--format json lists them all)\n", alive.size() - kShownGroups));
@@ -312,8 +318,10 @@ void add_identify_options(CLI::App* app, Options& raw) {
       "WORST_ERROR is the largest angle of R_reading R_known^T over the records (radians); COMMAND reads the\n"
       "unknown numbers of the same records that way and writes the known form; N counts the spellings of\n"
       "the same function of the numbers. A last '#' line says when several groups fit. When none fits, the\n"
-      "5 closest are listed and the exit status is 1. --format json: [{\"command\", \"worst_error\", \"records\",\n"
-      "\"equivalents\", \"fits\"}, ...].\n\nForms, formats, conventions and examples: man rotconv");
+      "5 closest are listed under a line saying so and the exit status is 1. COMMAND's --cols are those of a\n"
+      "file of the same records (NUMBERs given as arguments: put them in one, a record a line).\n"
+      "--format json: [{\"command\", \"worst_error\", \"records\", \"equivalents\", \"fits\"}, ...].\n\n"
+      "Forms, formats, conventions and examples: man rotconv");
 }
 
 std::optional<std::string> configure_identify(const Options& raw, Config& c) {

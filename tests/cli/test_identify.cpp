@@ -289,7 +289,9 @@ TEST_SUITE("identify") {
         CHECK(id.status == 1);
         CHECK(id.err.find("no reading") != std::string::npos);
         // ... yet the right reading is the closest, at about a degree.
-        const double closest = std::stod(id.out.substr(0, id.out.find(' ')));
+        REQUIRE(id.out.starts_with("# no reading explains the data within 0.001 rad; the "));
+        const std::string first = id.out.substr(id.out.find('\n') + 1);
+        const double closest = std::stod(first.substr(0, first.find(' ')));
         CHECK(closest == doctest::Approx(M_PI / 180).epsilon(0.01));
       }
   }
