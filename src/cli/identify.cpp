@@ -9,8 +9,8 @@
 // Readings are scored group by group: core::group_readings puts the readings that are one and
 // the same function of the numbers together (decided on probe numbers, without the data), and
 // one member stands for its group. Pruning: every group is scored on the first record, and only
-// those within the tolerance go on to the next (with --frames, about 7000 groups of 27648 Euler
-// readings on the first record, a handful after it).
+// those within the tolerance go on to the next (with --frames, the 27648 Euler readings make 864
+// groups, of which a handful at most outlast a random first record).
 //
 // Output, text: one line per group that explains the data, best (smallest worst error) first,
 // at most kShownGroups of them:

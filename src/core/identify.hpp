@@ -21,9 +21,11 @@
 // its opposite. It is decided numerically, once per family, without the data: each reading is
 // evaluated on a fixed set of pseudo-random probe numbers (kIdentifyProbes of them, from a
 // fixed seed; for matrix, random rotation matrices), and readings whose quaternions agree up to
-// sign within kIdentifyEquivalent on every probe are one group. Probes are generic: readings
-// that are different functions differ by far more (order 1e-3 or more: angles of a few degrees
-// and of over a hundred are both among them, so even second-order differences show).
+// sign within kIdentifyEquivalent on every probe are one group. Euler: 288 groups of the 576
+// readings, 864 of the 27648 with frames; the other families: each reading is its own group,
+// and with frames its 48 make 24 groups, a frame with its opposite. Probes are generic:
+// readings that are different functions differ by far more (order 1e-3 or more: angles of a
+// few degrees and of over a hundred are both among them, so even second-order differences show).
 #pragma once
 
 #include <array>

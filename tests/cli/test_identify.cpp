@@ -228,8 +228,12 @@ TEST_SUITE("identify") {
       if (g[0].order_index == g[1].order_index) CHECK(g[0].sequence.intrinsic);
     }
     for (core::Family f : {core::Family::Quaternion, core::Family::AxisAngle, core::Family::RotationVector,
-                           core::Family::Matrix})
+                           core::Family::Matrix}) {
       CHECK(core::group_readings(f, false).size() == core::readings(f, false).size());
+      // With frames: a reading under the 24 rotations of the cube (each frame is one with its opposite).
+      CHECK(core::group_readings(f, true).size() == 24 * core::readings(f, false).size());
+    }
+    CHECK(core::group_readings(core::Family::Euler, true).size() == 864);
     // With frames every member of a group is the same function: check on other numbers than
     // the probes.
     core::Xoshiro256StarStar g(7);
