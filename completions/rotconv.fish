@@ -7,7 +7,7 @@
 # The command: the first argument if it names one, else convert (the default).
 function __rotconv_command
     set -l tokens (commandline -opc)
-    if set -q tokens[2]; and contains -- $tokens[2] convert interp resample compose inverse apply diff mean align random
+    if set -q tokens[2]; and contains -- $tokens[2] convert interp resample compose inverse apply diff mean align random identify
         echo $tokens[2]
     else
         echo convert
@@ -104,24 +104,24 @@ complete -c rotconv -n __rotconv_at_start -l list-commands -d 'Print every comma
 
 # Options of every command.
 complete -c rotconv -s f -l from -x -a '(__rotconv_forms)' -d 'Form of the input (required)'
-complete -c rotconv -s t -l to -x -a '(__rotconv_form_list)' -d 'Forms to write, comma-separated'
+complete -c rotconv -n 'not __rotconv_using identify' -s t -l to -x -a '(__rotconv_form_list)' -d 'Forms to write, comma-separated'
 complete -c rotconv -s i -l input -r -F -d "Read records from FILE ('-': standard input)"
 complete -c rotconv -l cols -x -d 'Fields holding the rotation: numbers, ranges or header names'
 complete -c rotconv -l delimiter -x -a 'auto comma semicolon tab space any' -d 'What separates the fields of input lines'
 complete -c rotconv -l format -x -a 'text pretty csv json jsonl' -d 'Output format'
-complete -c rotconv -l no-header -d 'Omit the CSV header row'
-complete -c rotconv -l units -x -a 'deg rad' -d 'Angle unit of input and output'
+complete -c rotconv -n 'not __rotconv_using identify' -l no-header -d 'Omit the CSV header row'
+complete -c rotconv -n 'not __rotconv_using identify' -l units -x -a 'deg rad' -d 'Angle unit of input and output'
 complete -c rotconv -l in-units -x -a 'deg rad' -d 'Angle unit of the input alone'
-complete -c rotconv -l out-units -x -a 'deg rad' -d 'Angle unit of the output alone'
-complete -c rotconv -l in-frame -x -a '(__rotconv_frames)' -d 'Frames the input is written in, FRAME[/BODY] (with --out-frame)'
-complete -c rotconv -l out-frame -x -a '(__rotconv_frames)' -d 'Frames to re-express every rotation in, FRAME[/BODY] (with --in-frame)'
-complete -c rotconv -l precision -x -d 'Significant digits of output numbers, 1 to 17'
-complete -c rotconv -l lossless -d 'Write the shortest text that reads back to the same double'
-complete -c rotconv -l unwrap -d 'Continuous Euler angles and quaternion signs'
-complete -c rotconv -l no-unwrap -d 'Canonical Euler angles and quaternion signs'
+complete -c rotconv -n 'not __rotconv_using identify' -l out-units -x -a 'deg rad' -d 'Angle unit of the output alone'
+complete -c rotconv -n 'not __rotconv_using identify' -l in-frame -x -a '(__rotconv_frames)' -d 'Frames the input is written in, FRAME[/BODY] (with --out-frame)'
+complete -c rotconv -n 'not __rotconv_using identify' -l out-frame -x -a '(__rotconv_frames)' -d 'Frames to re-express every rotation in, FRAME[/BODY] (with --in-frame)'
+complete -c rotconv -n 'not __rotconv_using identify' -l precision -x -d 'Significant digits of output numbers, 1 to 17'
+complete -c rotconv -n 'not __rotconv_using identify' -l lossless -d 'Write the shortest text that reads back to the same double'
+complete -c rotconv -n 'not __rotconv_using identify' -l unwrap -d 'Continuous Euler angles and quaternion signs'
+complete -c rotconv -n 'not __rotconv_using identify' -l no-unwrap -d 'Canonical Euler angles and quaternion signs'
 complete -c rotconv -s q -l quiet -d 'Do not warn (gimbal lock, a header alone)'
 complete -c rotconv -l keep-going -d 'Report each bad record, skip it and go on'
-complete -c rotconv -l strict -d 'A quaternion or axis whose norm is not 1 is an error'
+complete -c rotconv -n 'not __rotconv_using identify' -l strict -d 'A quaternion or axis whose norm is not 1 is an error'
 complete -c rotconv -l tolerance -x -d 'Largest |R^T R - I| of an input matrix, |norm - 1| under --strict'
 complete -c rotconv -l orthonormalize -d 'Replace each input matrix by the nearest rotation'
 complete -c rotconv -s h -l help -d 'Print the help and exit'
