@@ -123,7 +123,7 @@ struct Config {
   // the largest worst error (radians) of a reading that explains the data.
   core::Family family = core::Family::Euler;
   bool frames = false;
-  double fit_tolerance = 1e-3;
+  double fit_tolerance = core::kIdentifyDefaultTolerance;
 
   // Not an option: the most samples interp and resample write (negative: no limit). The fuzz
   // targets set it, so that an input asking for 10^12 samples does not look like a hang.

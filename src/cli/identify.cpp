@@ -4,7 +4,8 @@
 // rotvec 3, matrix 9), then the same rotation in the known FORM of -k (--in-units is the
 // known side's unit). Every reading of core/identify.hpp is tried; the error of a reading on a
 // record is the angle of R_reading R_known^T (radians), and a reading explains the data when its
-// worst error over all records is at most --tolerance (default 1e-3 rad, see kDefaultFit).
+// worst error over all records is at most --tolerance (default 1e-3 rad: kIdentifyDefaultTolerance,
+// core/tolerances.hpp, says why).
 //
 // Readings are scored group by group: core::group_readings puts the readings that are one and
 // the same function of the numbers together (decided on probe numbers, without the data), and
@@ -50,11 +51,6 @@ namespace rotconv::cli {
 
 namespace {
 
-// The default --tolerance (radians). Numbers good to 1e-6 (six decimals, or float32's 24 bits
-// of degrees: 1e-5 deg) err by 1e-5 rad at most, while a wrong reading that is a degree off errs
-// by 1.7e-2 rad: 1e-3 is well away from both (about their geometric mean), so it accepts data
-// printed with three decimals of degrees and refuses anything a tenth of a degree off or more.
-constexpr double kDefaultFit = 1e-3;
 // The most groups the text output lists (JSON lists them all), and the closest shown when none fits.
 constexpr std::size_t kShownGroups = 20;
 constexpr std::size_t kClosest = 5;
@@ -343,7 +339,7 @@ std::optional<std::string> configure_identify(const Options& raw, Config& c) {
   if (c.format != io::Format::Text && c.format != io::Format::Json)
     return fmt::format("--format {}: identify writes text or json", raw.format);
   c.frames = raw.frames;
-  c.fit_tolerance = raw.tolerance.empty() ? kDefaultFit : c.policy.tolerance;
+  c.fit_tolerance = raw.tolerance.empty() ? core::kIdentifyDefaultTolerance : c.policy.tolerance;
   // The known side's matrices may be as rounded as the unknown numbers.
   c.policy.tolerance = c.fit_tolerance;
   const int n = core::family_size(c.family);

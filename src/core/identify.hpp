@@ -38,6 +38,7 @@
 #include "core/euler.hpp"
 #include "core/frame.hpp"
 #include "core/quaternion.hpp"
+#include "core/tolerances.hpp"
 
 namespace rotconv::core {
 
@@ -49,10 +50,9 @@ const char* family_name(Family f);
 int family_size(Family f);
 bool family_has_angles(Family f);
 
-// Probes per family, and how closely equivalent readings agree on them: the same function
-// computed by other routes (another sequence, a frame change) differs by rounding, a few 1e-16.
+// Probes per family (how closely equivalent readings agree on them: kIdentifyEquivalent, in
+// core/tolerances.hpp).
 inline constexpr int kIdentifyProbes = 4;
-inline constexpr double kIdentifyEquivalent = 1e-12;
 
 // The 48 frames, FLU first, then the other right-handed ones, then the left-handed ones.
 std::span<const Frame> identify_frames();

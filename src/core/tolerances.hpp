@@ -127,4 +127,17 @@ inline constexpr double kSameAsRead = 1e-9;
 // about two numbers in a million, to cost nothing.
 inline constexpr double kFormatTieMargin = 1e-6;
 
+// identify: two readings are one (the same function of the numbers) when their quaternions agree
+// to this, up to sign, on every probe (core/identify.hpp). The same function computed by other
+// routes (another sequence, a change of axes) differs by rounding, a few 1e-16; different
+// functions differ on generic probes by 1e-3 or more.
+inline constexpr double kIdentifyEquivalent = 1e-12;
+
+// identify's default --tolerance (radians): the largest worst error of a reading that explains
+// the data. Numbers good to 1e-6 (six decimals, or float32's 24 bits of degrees: 1e-5 degrees)
+// err by 1e-5 rad at most, while a reading a degree off errs by 1.7e-2 rad: 1e-3 is well clear of
+// both (about their geometric mean), so it takes data printed with three decimals of degrees
+// and refuses a reading a tenth of a degree off or more.
+inline constexpr double kIdentifyDefaultTolerance = 1e-3;
+
 }  // namespace rotconv::core
