@@ -105,8 +105,9 @@ class IdentifyJob {
       const double off = core::orthonormality_error(m);
       most_off_ = std::max(most_off_, off);
       if (core::determinant(m) < 0) {
-        diag_.error(where.record(), "the 9 unknown numbers are a reflection (determinant < 0), not a rotation, in "
-                                    "either order");
+        diag_.error(where.record(),
+                    "the 9 unknown numbers are a reflection (determinant < 0), not a rotation, in "
+                    "either order");
         return c_.keep_going;
       }
       if (off > c_.fit_tolerance) {
@@ -151,16 +152,12 @@ std::string command_line(const core::Reading& r, const Config& c, const RecordRe
       form.sequence = r.sequence;
       for (std::size_t k = 0; k < 3; ++k) cols[k] = r.order[k];
       break;
-    case core::Family::Quaternion:
-      form.scalar_last = r.scalar_last;
-      break;
+    case core::Family::Quaternion: form.scalar_last = r.scalar_last; break;
     case core::Family::AxisAngle:
       form.kind = core::FormKind::AxisAngle;
       if (r.angle_first) cols = {1, 2, 3, 0};
       break;
-    case core::Family::RotationVector:
-      form.kind = core::FormKind::RotationVector;
-      break;
+    case core::Family::RotationVector: form.kind = core::FormKind::RotationVector; break;
     case core::Family::Matrix:
       form.kind = core::FormKind::Matrix;
       form.column_major = r.column_major;
@@ -172,7 +169,8 @@ std::string command_line(const core::Reading& r, const Config& c, const RecordRe
   for (int k = 0; k < core::family_size(r.family); ++k)
     s += fmt::format("{}{}", k == 0 ? "" : ",", reader.field_of_number(cols[static_cast<std::size_t>(k)]) + 1);
   if (orthonormalize) s += " --orthonormalize";
-  if (core::family_has_angles(r.family)) s += r.unit == core::AngleUnit::Degrees ? " --in-units deg" : " --in-units rad";
+  if (core::family_has_angles(r.family))
+    s += r.unit == core::AngleUnit::Degrees ? " --in-units deg" : " --in-units rad";
   const core::Form& known = c.schema.slots[1].form;
   s += " -t " + known.name();
   if (known.has_angles() && c.policy.unit == core::AngleUnit::Radians) s += " --out-units rad";
@@ -196,22 +194,25 @@ void sort_scored(std::vector<Scored>& s, const std::vector<std::vector<core::Rea
   });
 }
 
-void write_text(io::Output& out, const std::vector<Scored>& shown, const std::vector<std::vector<core::Reading>>& groups,
-                const Config& c, const RecordReader& reader, bool orthonormalize) {
+void write_text(io::Output& out, const std::vector<Scored>& shown,
+                const std::vector<std::vector<core::Reading>>& groups, const Config& c, const RecordReader& reader,
+                bool orthonormalize) {
   for (std::size_t i = 0; i < shown.size() && i < kShownGroups; ++i) {
     const auto& g = groups[shown[i].group];
-    out.put(fmt::format("{:.3g}  {}  # {} equivalent spelling{}\n", shown[i].worst, command_line(g[0], c, reader, orthonormalize),
-                        g.size(), g.size() == 1 ? "" : "s"));
+    out.put(fmt::format("{:.3g}  {}  # {} equivalent spelling{}\n", shown[i].worst,
+                        command_line(g[0], c, reader, orthonormalize), g.size(), g.size() == 1 ? "" : "s"));
   }
 }
 
-void write_json(io::Output& out, const std::vector<Scored>& shown, const std::vector<std::vector<core::Reading>>& groups,
-                const Config& c, const RecordReader& reader, bool orthonormalize, std::size_t records, bool fits) {
+void write_json(io::Output& out, const std::vector<Scored>& shown,
+                const std::vector<std::vector<core::Reading>>& groups, const Config& c, const RecordReader& reader,
+                bool orthonormalize, std::size_t records, bool fits) {
   out.put('[');
   for (std::size_t i = 0; i < shown.size(); ++i) {
     const auto& g = groups[shown[i].group];
-    out.put(fmt::format("{}{{\"command\": \"{}\", \"worst_error\": {}, \"records\": {}, \"equivalents\": [", i ? ",\n " : "",
-                        command_line(g[0], c, reader, orthonormalize), io::number_string(shown[i].worst, c.number), records));
+    out.put(fmt::format("{}{{\"command\": \"{}\", \"worst_error\": {}, \"records\": {}, \"equivalents\": [",
+                        i ? ",\n " : "", command_line(g[0], c, reader, orthonormalize),
+                        io::number_string(shown[i].worst, c.number), records));
     for (std::size_t k = 1; k < g.size(); ++k)
       out.put(fmt::format("{}\"{}\"", k == 1 ? "" : ", ", command_line(g[k], c, reader, orthonormalize)));
     out.put(fmt::format("], \"fits\": {}}}", fits ? "true" : "false"));
@@ -270,9 +271,10 @@ int run_identify(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     if (fits && alive.size() > kShownGroups)
       out.put(fmt::format("# and {} more (--format json lists them all)\n", alive.size() - kShownGroups));
     if (fits && alive.size() > 1)
-      out.put(fmt::format("# {} groups of readings that are not equivalent explain {} record{}: more (or more varied) "
-                          "records would tell them apart\n",
-                          alive.size(), samples.size(), samples.size() == 1 ? "" : "s"));
+      out.put(
+          fmt::format("# {} groups of readings that are not equivalent explain {} record{}: more (or more varied) "
+                      "records would tell them apart\n",
+                      alive.size(), samples.size(), samples.size() == 1 ? "" : "s"));
   }
   out.flush();
   if (!fits)
@@ -289,8 +291,10 @@ void add_identify_options(CLI::App* app, Options& raw) {
   option(app, "-f,--from", raw.from,
          "Family of the unknown numbers (required): euler (3), quat (4), axisangle (4), rotvec (3), matrix (9)",
          "FAMILY");
-  option(app, "-k,--known", raw.known, "Form of the known rotation that follows them in each record (required)", "FORM");
-  app->add_flag("--frames", raw.frames, "Also try each reading under the 48 changes of axes (--in-frame T --out-frame FLU)");
+  option(app, "-k,--known", raw.known, "Form of the known rotation that follows them in each record (required)",
+         "FORM");
+  app->add_flag("--frames", raw.frames,
+                "Also try each reading under the 48 changes of axes (--in-frame T --out-frame FLU)");
   option(app, "--tolerance", raw.tolerance,
          "Largest worst error (radians) of a reading that explains the data (default 1e-3); also bounds how far "
          "from orthonormal a matrix may be",
@@ -301,8 +305,9 @@ void add_identify_options(CLI::App* app, Options& raw) {
   option(app, "--in-units", raw.in_units, "Angle unit of the known side: deg (default) or rad", "UNIT");
   option(app, "-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given",
          "FILE");
-  option(app, "--cols", raw.cols, "Fields holding the unknown numbers, then the known ones: 1-based numbers, ranges "
-                                  "(2-5) or header names",
+  option(app, "--cols", raw.cols,
+         "Fields holding the unknown numbers, then the known ones: 1-based numbers, ranges "
+         "(2-5) or header names",
          "LIST");
   option(app, "--delimiter", raw.delimiter,
          "What separates the fields of input lines: auto (default), comma, semicolon, tab, space, any", "D");
@@ -331,9 +336,10 @@ std::optional<std::string> configure_identify(const Options& raw, Config& c) {
   c.family = *family;
   if (raw.known.empty()) return "-k/--known is missing: name the form of the known rotation, e.g. -k quat or -k matrix";
   if (raw.known == "angle" || raw.known == "vector")
-    return fmt::format("-k {}: the known side must be a rotation form (quat, euler:SEQ, axisangle, rotvec, matrix, "
-                       "...); {} is only an output",
-                       raw.known, raw.known);
+    return fmt::format(
+        "-k {}: the known side must be a rotation form (quat, euler:SEQ, axisangle, rotvec, matrix, "
+        "...); {} is only an output",
+        raw.known, raw.known);
   const auto known = core::parse_form(raw.known);
   if (!known) return "-k " + quote_value(raw.known) + ": " + known.error().message;
   if (c.format != io::Format::Text && c.format != io::Format::Json)

@@ -13,7 +13,8 @@ namespace rotconv::core {
 
 namespace {
 
-constexpr std::array<std::array<int, 3>, 6> kOrders = {{{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+constexpr std::array<std::array<int, 3>, 6> kOrders = {
+    {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
 
 std::array<Frame, 48> make_frames() {
   std::array<Frame, 48> all;
@@ -218,9 +219,7 @@ std::optional<Quaternion> evaluate(const Reading& r, const double* x) {
       q = *made;
       break;
     }
-    case Family::RotationVector:
-      q = quaternion_from_rotation_vector({x[0], x[1], x[2]}, r.unit);
-      break;
+    case Family::RotationVector: q = quaternion_from_rotation_vector({x[0], x[1], x[2]}, r.unit); break;
     case Family::Matrix: {
       Matrix3 m;
       for (int i = 0; i < 3; ++i)

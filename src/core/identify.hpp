@@ -59,15 +59,15 @@ std::span<const Frame> identify_frames();
 
 struct Reading {
   Family family = Family::Euler;
-  EulerSequence sequence;              // euler
-  std::array<int, 3> order{0, 1, 2};   // euler: the number (0-based) that holds the sequence's k-th angle
-  int order_index = 0;                 // euler: which of the 6 orders (0: as listed)
-  AngleUnit unit = AngleUnit::Degrees; // euler, axisangle, rotvec
-  bool scalar_last = false;            // quat
-  bool angle_first = false;            // axisangle
-  bool column_major = false;           // matrix (the inverse of row-major)
-  bool inverse = false;                // the rotation's inverse (quat: the conjugate)
-  int frame = 0;                       // index into identify_frames(); 0 is FLU: no change
+  EulerSequence sequence;               // euler
+  std::array<int, 3> order{0, 1, 2};    // euler: the number (0-based) that holds the sequence's k-th angle
+  int order_index = 0;                  // euler: which of the 6 orders (0: as listed)
+  AngleUnit unit = AngleUnit::Degrees;  // euler, axisangle, rotvec
+  bool scalar_last = false;             // quat
+  bool angle_first = false;             // axisangle
+  bool column_major = false;            // matrix (the inverse of row-major)
+  bool inverse = false;                 // the rotation's inverse (quat: the conjugate)
+  int frame = 0;                        // index into identify_frames(); 0 is FLU: no change
 };
 
 // Every reading of the family (with the frames: times 48).

@@ -71,9 +71,12 @@ enum class Noise { None, Float32, SixDecimals };
 
 std::string number(double v, Noise noise) {
   char buf[64];
-  if (noise == Noise::Float32) std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(static_cast<float>(v)));
-  else if (noise == Noise::SixDecimals) std::snprintf(buf, sizeof buf, "%.6f", v);
-  else std::snprintf(buf, sizeof buf, "%.17g", v);
+  if (noise == Noise::Float32)
+    std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(static_cast<float>(v)));
+  else if (noise == Noise::SixDecimals)
+    std::snprintf(buf, sizeof buf, "%.6f", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
 
@@ -97,8 +100,10 @@ std::array<double, 9> draw_numbers(const core::Reading& r, core::Xoshiro256StarS
     }
     case core::Family::AxisAngle: {
       const double angle = uniform(0, turn);
-      if (r.angle_first) x = {angle, n[0], n[1], n[2]};
-      else x = {n[0], n[1], n[2], angle};
+      if (r.angle_first)
+        x = {angle, n[0], n[1], n[2]};
+      else
+        x = {n[0], n[1], n[2], angle};
       break;
     }
     case core::Family::RotationVector: {
@@ -115,11 +120,11 @@ std::array<double, 9> draw_numbers(const core::Reading& r, core::Xoshiro256StarS
   return x;
 }
 
-const char* const kKnownForms[] = {"quat", "quat:xyzw", "matrix", "matrix:col", "euler:ZYX", "euler:zxz", "rotvec",
-                                   "axisangle", "rpy"};
+const char* const kKnownForms[] = {"quat",      "quat:xyzw", "matrix",    "matrix:col", "euler:ZYX",
+                                   "euler:zxz", "rotvec",    "axisangle", "rpy"};
 
 struct Case {
-  std::string records;             // the identify input
+  std::string records;                  // the identify input
   std::vector<core::Quaternion> known;  // each record's known rotation, as written (rounded)
   core::Form known_form;
   core::AngleUnit known_unit;
@@ -157,7 +162,12 @@ Case make_case(const core::Reading& reading, core::Xoshiro256StarStar& g, int re
 }
 
 std::vector<std::string> identify_args(const core::Reading& r, const Case& c, bool frames) {
-  std::vector<std::string> a = {"identify", "-f", core::family_name(r.family), "-k", c.known_form.name(), "--in-units",
+  std::vector<std::string> a = {"identify",
+                                "-f",
+                                core::family_name(r.family),
+                                "-k",
+                                c.known_form.name(),
+                                "--in-units",
                                 c.known_unit == core::AngleUnit::Degrees ? "deg" : "rad"};
   if (frames) a.push_back("--frames");
   return a;
@@ -227,8 +237,8 @@ TEST_SUITE("identify") {
       CHECK(g[0].order_index <= g[1].order_index);
       if (g[0].order_index == g[1].order_index) CHECK(g[0].sequence.intrinsic);
     }
-    for (core::Family f : {core::Family::Quaternion, core::Family::AxisAngle, core::Family::RotationVector,
-                           core::Family::Matrix}) {
+    for (core::Family f :
+         {core::Family::Quaternion, core::Family::AxisAngle, core::Family::RotationVector, core::Family::Matrix}) {
       CHECK(core::group_readings(f, false).size() == core::readings(f, false).size());
       // With frames: a reading under the 24 rotations of the cube (each frame is one with its opposite).
       CHECK(core::group_readings(f, true).size() == 24 * core::readings(f, false).size());
@@ -241,7 +251,8 @@ TEST_SUITE("identify") {
       for (const auto& group : core::group_readings(f, true)) {
         const auto x = draw_numbers(group[0], g);
         const core::Quaternion a = *core::evaluate(group[0], x.data());
-        for (const auto& r : group) CHECK(core::rotation_angle(*core::evaluate(r, x.data()) * core::conjugate(a)) < 1e-12);
+        for (const auto& r : group)
+          CHECK(core::rotation_angle(*core::evaluate(r, x.data()) * core::conjugate(a)) < 1e-12);
         // A frame and its opposite (FLU, BRD) are one change: every framed group is even.
         CHECK(group.size() % 2 == 0);
       }
