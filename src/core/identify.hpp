@@ -38,6 +38,7 @@
 #include "core/euler.hpp"
 #include "core/frame.hpp"
 #include "core/quaternion.hpp"
+#include "core/tolerances.hpp"
 
 namespace rotconv::core {
 
@@ -49,25 +50,24 @@ const char* family_name(Family f);
 int family_size(Family f);
 bool family_has_angles(Family f);
 
-// Probes per family, and how closely equivalent readings agree on them: the same function
-// computed by other routes (another sequence, a frame change) differs by rounding, a few 1e-16.
+// Probes per family (how closely equivalent readings agree on them: kIdentifyEquivalent, in
+// core/tolerances.hpp).
 inline constexpr int kIdentifyProbes = 4;
-inline constexpr double kIdentifyEquivalent = 1e-12;
 
 // The 48 frames, FLU first, then the other right-handed ones, then the left-handed ones.
 std::span<const Frame> identify_frames();
 
 struct Reading {
   Family family = Family::Euler;
-  EulerSequence sequence;              // euler
-  std::array<int, 3> order{0, 1, 2};   // euler: the number (0-based) that holds the sequence's k-th angle
-  int order_index = 0;                 // euler: which of the 6 orders (0: as listed)
-  AngleUnit unit = AngleUnit::Degrees; // euler, axisangle, rotvec
-  bool scalar_last = false;            // quat
-  bool angle_first = false;            // axisangle
-  bool column_major = false;           // matrix (the inverse of row-major)
-  bool inverse = false;                // the rotation's inverse (quat: the conjugate)
-  int frame = 0;                       // index into identify_frames(); 0 is FLU: no change
+  EulerSequence sequence;               // euler
+  std::array<int, 3> order{0, 1, 2};    // euler: the number (0-based) that holds the sequence's k-th angle
+  int order_index = 0;                  // euler: which of the 6 orders (0: as listed)
+  AngleUnit unit = AngleUnit::Degrees;  // euler, axisangle, rotvec
+  bool scalar_last = false;             // quat
+  bool angle_first = false;             // axisangle
+  bool column_major = false;            // matrix (the inverse of row-major)
+  bool inverse = false;                 // the rotation's inverse (quat: the conjugate)
+  int frame = 0;                        // index into identify_frames(); 0 is FLU: no change
 };
 
 // Every reading of the family (with the frames: times 48).
