@@ -77,7 +77,10 @@ int main(int argc, char** argv) {
 
   std::printf("%zu tokens, median of %d rounds, ns of CPU time a token\n", count, rounds);
   for (int digits : {17, 15}) {
-    const auto [text, at] = tokens_of(digits);
+    // Not a structured binding: clang 14 does not let lambdas capture those.
+    const auto made = tokens_of(digits);
+    const std::string& text = made.first;
+    const auto& at = made.second;
     auto parse_with = [&](auto parse) {
       return ns_per_token(count, rounds, [&] {
         double sum = 0;
