@@ -364,7 +364,9 @@ TEST_SUITE("frame") {
         {"FLUB", "'FLUB' is not a frame: 4 letters, not 3"},
         {"", "an empty frame"},
     };
-    for (const auto& [text, start] : frame_errors) {
+    for (const auto& e : frame_errors) {  // (not a structured binding: INFO's lambda captures it)
+      const char* text = e.first;
+      const char* start = e.second;
       INFO(text);
       const std::string m = error_of(text);
       CHECK(m.rfind(start, 0) == 0);
