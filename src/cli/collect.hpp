@@ -25,7 +25,7 @@ class CollectJob {
   const std::vector<core::Vec3>& a() const { return a_; }
   const std::vector<core::Vec3>& b() const { return b_; }
   const std::vector<double>& weights() const { return weights_; }
-  // Where each record came from, for messages about one of them ("line 4").
+  // align: where each pair came from, for messages about one of them ("line 4").
   const std::vector<std::string>& where() const { return where_; }
 
   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view) {
@@ -43,7 +43,9 @@ class CollectJob {
       b_.push_back(*b);
     }
     weights_.push_back(record_.weight);
-    where_.push_back(where.record());
+    // Only align names a record after reading (a zero vector of pair k): mean's records need no
+    // formatted place each.
+    if (c_.schema.slots[0].kind == Slot::Kind::Vector) where_.push_back(where.record());
     return true;
   }
   int fast(std::string_view, long) { return 0; }
