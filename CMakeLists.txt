@@ -13,6 +13,8 @@ endif()
 
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# JSON input (src/io/json_input.cpp): simdjson's On-Demand parser, for its speed (README, tests/bench).
+find_package(simdjson REQUIRED)
 
 # The maths: no I/O, no CLI.
 add_library(rotconv_core STATIC
@@ -41,8 +43,9 @@ add_library(rotconv_io STATIC
   src/io/reader.cpp
   src/io/output.cpp
   src/io/writer.cpp
+  src/io/json_input.cpp
 )
-target_link_libraries(rotconv_io PUBLIC rotconv_core)
+target_link_libraries(rotconv_io PUBLIC rotconv_core PRIVATE simdjson::simdjson)
 
 # Everything but main(), so that tests can link the pipeline too.
 add_library(rotconv_cli STATIC

@@ -94,6 +94,9 @@ struct Config {
   std::vector<std::string> positional;
   std::string input;
   io::Delimiter delimiter = io::Delimiter::Auto;  // how input lines split into fields
+  // --input-format: text lines, JSON values, or (auto) JSON when the input starts with '{' or
+  // with '[' and then '{' (CLI.md's rule).
+  enum class InputFormat { Auto, Text, Json } input_format = InputFormat::Auto;
   std::string cols;      // --cols, as written
   std::string time_col;  // --time-col, as written (resample)
   std::string weight_col;  // --weight-col, as written (mean, align)

@@ -48,6 +48,7 @@ class ConvertJob {
         }
     if (!ok) return c_.keep_going;
     if (!emitter_.names_sent()) emitter_.set_field_names(reader_.field_names(record_));
+    emitter_.carry(record_.members);
     if (!written(emitter_.emit(*rotation, record_.passthrough, 0, label), [&] { return where.record(); }))
       return c_.keep_going;
     return !out_.failed();

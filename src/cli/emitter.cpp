@@ -100,6 +100,8 @@ Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const s
   r.fields = fields;
   r.index = index;
   r.index_text = index_text;
+  r.members = members_;
+  members_ = {};
   r.numbers = numbers_.data();
   if (pseudo_) {
     for (std::size_t i = 0; i < items_.size(); ++i) {

@@ -10,6 +10,7 @@
 #include "cli/config.hpp"
 #include "cli/diagnostics.hpp"
 #include "core/form.hpp"
+#include "io/json_input.hpp"
 #include "io/output.hpp"
 #include "io/writer.hpp"
 
@@ -47,6 +48,9 @@ class Emitter {
             std::string_view label, const double* as_read = nullptr, std::string_view index_text = {},
             const core::Vec3* vector = nullptr, double rms = 0);
   const char* refusal() const { return refusal_; }
+  // JSON input and output: the next record's object carries these members of its input object
+  // (those rotconv writes replaced in place, the others as written).
+  void carry(std::span<const io::JsonMember> members) { members_ = members; }
   // The gimbal-lock warnings of the record just written.
   void warn(const std::string& where);
 
@@ -55,6 +59,7 @@ class Emitter {
  private:
   void keep_as_read(const core::Form& form, core::FormNumbers& n, const double* as_read) const;
 
+  std::span<const io::JsonMember> members_;
   const Config& c_;
   io::Output& out_;
   Diagnostics& diag_;

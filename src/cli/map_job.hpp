@@ -53,6 +53,7 @@ class MapJob {
     if (!mapper_.map(record_, reader_, where, diag_, m)) return c_.keep_going;
     if (m.skip) return true;
     if (!emitter_.names_sent()) emitter_.set_field_names(reader_.field_names(record_));
+    emitter_.carry(record_.members);
     const auto e = emitter_.emit(m.rotation, record_.passthrough, 0, label, nullptr, {}, &m.vector);
     if (e == Emitter::Emitted::Refused) {
       diag_.error(where.record(), emitter_.refusal());

@@ -40,6 +40,8 @@ constexpr Choice<core::AngleUnit> kUnits[] = {{"deg", core::AngleUnit::Degrees},
 constexpr Choice<io::Delimiter> kDelimiters[] = {{"auto", io::Delimiter::Auto},   {"comma", io::Delimiter::Comma},
                                                  {"semicolon", io::Delimiter::Semicolon}, {"tab", io::Delimiter::Tab},
                                                  {"space", io::Delimiter::Space}, {"any", io::Delimiter::Any}};
+constexpr Choice<Config::InputFormat> kInputFormats[] = {
+    {"auto", Config::InputFormat::Auto}, {"text", Config::InputFormat::Text}, {"json", Config::InputFormat::Json}};
 constexpr Choice<core::Method> kMethods[] = {{"slerp", core::Method::Slerp},
                                              {"nlerp", core::Method::Nlerp},
                                              {"squad", core::Method::Squad},
@@ -121,11 +123,14 @@ void add_common(CLI::App* app, Options& raw, bool sequence) {
          "FORM[,FORM...]");
   option(app, "-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given",
          "FILE");
+  option(app, "--input-format", raw.input_format,
+         "How the input is read: auto (default: JSON if it starts with '{', or '[' then '{'), text, json",
+         "FMT");
   option(app, "--cols", raw.cols,
          sequence ? "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; no other field "
-                    "passes through"
+                    "passes through. JSON input: the member PATH (pose.orientation)"
                   : "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; other fields pass "
-                    "through",
+                    "through. JSON input: the member PATH (pose.orientation)",
          "LIST");
   option(app, "--delimiter", raw.delimiter,
          "What separates the fields of input lines: auto (default: the first line's comma or semicolon "
@@ -311,6 +316,9 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
   c.delimiter = io::Delimiter::Auto;
   if (!raw.delimiter.empty())
     if (auto err = choose("--delimiter", raw.delimiter, kDelimiters, c.delimiter, true)) return err;
+  c.input_format = Config::InputFormat::Auto;
+  if (!raw.input_format.empty())
+    if (auto err = choose("--input-format", raw.input_format, kInputFormats, c.input_format, true)) return err;
   c.input = raw.input;
   c.cols = raw.cols;
   c.time_col = raw.time_col;

@@ -16,7 +16,7 @@ namespace rotconv::cli {
 // Option values as written; numbers are parsed by rotconv's own number parser, so their
 // messages and spellings are those of the data.
 struct Options {
-  std::string from, to, input, cols, time_col, delimiter, format, units, in_units, out_units;
+  std::string from, to, input, input_format, cols, time_col, delimiter, format, units, in_units, out_units;
   std::string precision, tolerance, threads, in_frame, out_frame, weight_col;
   bool in_frame_given = false, out_frame_given = false;  // (an empty value is not no value)
   bool left_given = false, right_given = false;

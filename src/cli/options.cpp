@@ -125,6 +125,8 @@ std::optional<std::string> top_level_answer(std::string_view first) {
 std::optional<std::string> check_record_source(const Options& raw, const Config& c) {
   if (c.positional.empty()) return std::nullopt;
   if (!c.input.empty()) return "both NUMBERs and -i " + c.input + " given: records come from one or the other";
+  if (c.input_format == Config::InputFormat::Json)
+    return "--input-format json reads -i FILE or standard input; NUMBERs on the command line are read as text";
   if (!raw.delimiter.empty())
     return "--delimiter says how input lines split; NUMBERs on the command line always split at white space, "
            "commas and semicolons";

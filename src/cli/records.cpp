@@ -11,11 +11,13 @@
 namespace rotconv::cli {
 
 std::string Location::record() const {
+  if (json) return json_place(json->at);
   if (positional) return fmt::format("argument {}", (*args)[first_field] + 1);
   return fmt::format("line {}", line);
 }
 
 std::string Location::field(std::size_t f) const {
+  if (json) return json_place(json->position(f < json->offsets.size() ? json->offsets[f] : 0));
   if (positional) return fmt::format("argument {}", (*args)[first_field + f] + 1);
   return fmt::format("line {}, field {}", line, f + 1);
 }
@@ -96,7 +98,16 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
 
 }  // namespace
 
+void RecordReader::set_json() {
+  json_ = true;
+  has_header_ = false;
+  cols_.clear();
+  time_col_ = 0;
+  selected_.clear();
+}
+
 void RecordReader::set_columns(const std::vector<std::string>* header, long line) {
+  if (json_) return;
   has_header_ = header != nullptr;
   if (header) {
     header_ = *header;
@@ -152,6 +163,8 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
   const int need = schema_.size();
   r.passthrough.clear();
   r.passthrough_index.clear();
+  r.members = {};
+  if (json_) return parse_json(fields, count, where, r);
   // Every line has the header's number of fields (or the first record's): a row with one more
   // or one fewer would put its values under the wrong names. Without a header and --cols the
   // form's own count below is the rule.
@@ -204,6 +217,53 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
     if (!(r.weight >= 0) || !std::isfinite(r.weight)) {
       diag_->error(where.field(f), fmt::format("a weight must be a finite number, at least 0, found {}", fields[f].text));
       return false;
+    }
+  }
+  return true;
+}
+
+bool RecordReader::parse_json(const io::Field* fields, std::size_t count, const Location& where, Record& r) {
+  // The stream gives the extra number first, then the schema's: as the text layout with the
+  // time (or weight) in field 1.
+  const std::size_t base = extra_ ? 1 : 0;
+  if (count != static_cast<std::size_t>(schema_.size()) + base) {  // cannot happen: the stream counts them
+    diag_->error(where.record(), fmt::format("{} numbers where {} were expected", count, schema_.size() + base));
+    return false;
+  }
+  for (std::size_t f = base; f < count; ++f)
+    if (!number(fields, f, where, r.numbers[f - base])) return false;
+  if (timed_) {
+    if (!number(fields, 0, where, r.time)) return false;
+    r.time_text = fields[0].text;
+  } else if (extra_) {
+    if (!number(fields, 0, where, r.weight)) return false;
+    if (!(r.weight >= 0) || !std::isfinite(r.weight)) {
+      diag_->error(where.field(0), fmt::format("a weight must be a finite number, at least 0, found {}", fields[0].text));
+      return false;
+    }
+  }
+  if (json_record_) {
+    r.members = json_record_->members;
+    // "units" other than the run's: the record's angles in the run's unit.
+    if (json_record_->unit && *json_record_->unit != c_->policy.unit) {
+      const double scale = c_->policy.unit == core::AngleUnit::Degrees ? core::kDegreesPerRadian
+                                                                        : core::kRadiansPerDegree;
+      for (std::size_t s = 0; s < schema_.slots.size(); ++s) {
+        const Slot& slot = schema_.slots[s];
+        if (slot.kind != Slot::Kind::Rotation) continue;
+        double* n = r.numbers + schema_.offset(s);
+        switch (slot.form.kind) {
+          case core::FormKind::Euler:
+          case core::FormKind::RotationVector:
+            for (int k = 0; k < 3; ++k) n[k] *= scale;
+            break;
+          case core::FormKind::AxisAngle:
+            n[3] *= scale;
+            break;
+          default:
+            break;
+        }
+      }
     }
   }
   return true;
@@ -342,6 +402,106 @@ std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const Reco
     }
   }
   return world ? c.transform.apply_to_world_vector(v) : c.transform.apply_to_vector(v);
+}
+
+io::JsonQuery json_query(const Config& c) {
+  io::JsonQuery q;
+  const RecordSchema schema = schema_of(c);
+  // Dotted paths, comma-separated: one per slot.
+  std::vector<std::string> paths;
+  if (!c.cols.empty()) {
+    std::string_view rest = c.cols;
+    for (;;) {
+      const std::size_t comma = rest.find(',');
+      paths.emplace_back(io::trim_blanks(rest.substr(0, comma)));
+      if (comma == std::string_view::npos) break;
+      rest.remove_prefix(comma + 1);
+    }
+    if (paths.size() != schema.slots.size())
+      throw UsageError{fmt::format("--cols {}: with JSON input, --cols names the member of each operand, "
+                                   "PATH[,PATH...] (dotted: pose.orientation); {} takes {}, the list names {}",
+                                   quote_value(c.cols), schema.describe(), schema.slots.size(), paths.size())};
+  }
+  auto split = [&](const char* option, const std::string& text) {
+    std::vector<std::string> path;
+    std::string_view rest = text;
+    for (;;) {
+      const std::size_t dot = rest.find('.');
+      const std::string_view step = rest.substr(0, dot);
+      if (step.empty())
+        throw UsageError{fmt::format("{} {}: an empty member name in the path (names are separated by single dots)",
+                                     option, quote_value(text))};
+      path.emplace_back(step);
+      if (dot == std::string_view::npos) break;
+      rest.remove_prefix(dot + 1);
+    }
+    return path;
+  };
+  for (std::size_t s = 0; s < schema.slots.size(); ++s) {
+    const Slot& slot = schema.slots[s];
+    io::JsonSlot j;
+    j.kind = slot.kind == Slot::Kind::Rotation ? io::JsonSlot::Kind::Rotation
+             : slot.kind == Slot::Kind::Vector ? io::JsonSlot::Kind::Vector
+                                               : io::JsonSlot::Kind::Numbers;
+    j.form = slot.form;
+    j.count = slot.size();
+    if (!paths.empty()) {
+      j.path = split("--cols", paths[s]);
+      j.spelled = paths[s];
+    }
+    q.slots.push_back(std::move(j));
+  }
+  if (c.command == Command::Resample) {
+    q.extra_option = "--time-col";
+    q.extra_default = c.time_col.empty();
+    q.extra = c.time_col.empty() ? std::vector<std::string>{"t"} : split("--time-col", c.time_col);
+  } else if (!c.weight_col.empty()) {
+    q.extra_option = "--weight-col";
+    q.extra = split("--weight-col", c.weight_col);
+  }
+  q.carry = c.format == io::Format::Json || c.format == io::Format::Jsonl;
+  try {
+    io::check_query(q);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError{e.what()};
+  }
+  return q;
+}
+
+bool input_is_json(const Config& c, int fd, std::string& prefix) {
+  if (c.input_format != Config::InputFormat::Auto) return c.input_format == Config::InputFormat::Json;
+  // A regular file is read where it stands (pread), leaving its offset; a pipe's bytes are kept.
+  const off_t start = ::lseek(fd, 0, SEEK_CUR);
+  const bool seekable = start >= 0;
+  std::string bytes;
+  auto more = [&] {
+    char block[1 << 12];
+    ssize_t n;
+    do {
+      n = seekable ? ::pread(fd, block, sizeof block, start + static_cast<off_t>(bytes.size()))
+                   : ::read(fd, block, sizeof block);
+    } while (n < 0 && errno == EINTR);
+    if (n <= 0) return false;  // the end (or an error, which the reader meets again and reports)
+    bytes.append(block, static_cast<std::size_t>(n));
+    if (!seekable) prefix = bytes;
+    return true;
+  };
+  while (bytes.size() < 3 && more()) {
+  }
+  std::size_t at = bytes.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+  bool open_bracket = false;
+  for (;;) {
+    for (; at < bytes.size(); ++at) {
+      const char ch = bytes[at];
+      if (ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r') continue;
+      if (ch == '[' && !open_bracket) {
+        open_bracket = true;
+        continue;
+      }
+      return ch == '{';
+    }
+    if (!more()) return false;
+  }
 }
 
 std::optional<Input> open_input(const Config& c, int in_fd, Diagnostics& diag) {

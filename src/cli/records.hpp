@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstring>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "cli/diagnostics.hpp"
 #include "core/form.hpp"
 #include "io/output.hpp"
+#include "io/json_input.hpp"
 #include "io/reader.hpp"
 #include "io/tokenizer.hpp"
 
@@ -31,6 +33,7 @@ struct Record {
   std::string_view time_text;  // the time field as read (resample), valid while the line is
   std::vector<std::string_view> passthrough;
   std::vector<std::size_t> passthrough_index;  // the field number of each
+  std::span<const io::JsonMember> members;     // JSON input: the record object's top-level members
 };
 
 // The record schema of the run: the command's, or one rotation in c.from (a Config made
@@ -48,6 +51,7 @@ struct Location {
   long line = 0;
   const std::vector<int>* args = nullptr;  // positional: the argument of each field
   std::size_t first_field = 0;             // positional: the record's first field
+  const io::JsonRecord* json = nullptr;    // JSON input: the record (a field is one of its numbers)
 
   std::string record() const;
   std::string field(std::size_t f) const;  // f is 0-based within the record's fields
@@ -87,6 +91,12 @@ class RecordReader {
   std::vector<std::string> header_passthrough_names() const;
 
 
+  // JSON input: the fields are the JsonRecord's numbers (the time or weight first), not the
+  // columns of --cols, --time-col or --weight-col (which name members of the objects).
+  void set_json();
+  // The JSON record the next parse() reads (its "units", its members).
+  void set_json_record(const io::JsonRecord* r) { json_record_ = r; }
+
   // Fills `r` from the fields of one record. False if it is bad (already reported).
   bool parse(const io::Field* fields, std::size_t count, const Location& where, Record& r);
 
@@ -105,6 +115,7 @@ class RecordReader {
   // by white space. Empty, or a sentence starting with "; ".
   std::string separator_hint(const io::Field* fields, std::size_t count) const;
   bool number(const io::Field* fields, std::size_t f, const Location& where, double& v);
+  bool parse_json(const io::Field* fields, std::size_t count, const Location& where, Record& r);
 
   // The extra column's option, and its value as written.
   const char* extra_option() const { return timed_ ? "--time-col" : "--weight-col"; }
@@ -124,7 +135,14 @@ class RecordReader {
   std::size_t expected_ = 0;
   long expected_line_ = 0;  // the line that set it
   long first_record_ = 0;   // the line of the first record
+  bool json_ = false;
+  const io::JsonRecord* json_record_ = nullptr;
 };
+
+// The record query of JSON input: the slots of the record schema at the members of --cols
+// (PATH[,PATH...], dotted), the time's member (--time-col, else "t") or the weight's
+// (--weight-col). Throws UsageError.
+io::JsonQuery json_query(const Config& c);
 
 // The decoder's last step: the rotation of `form` written by `numbers`, through the transform
 // stage (c.transform). Every path that reads a rotation goes through it.
@@ -320,8 +338,10 @@ void report_input_end(const Config& c, Diagnostics& diag, int read_error, bool t
 
 // Every line of the open input through a LineLoop. Returns the exit status so far.
 template <class Job>
-int read_lines(const Config& c, int fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job) {
+int read_lines(const Config& c, int fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job,
+               std::string_view prefix = {}) {
   io::LineReader lines(fd);
+  lines.prefill(prefix);
   // Flush before each read that may wait: a terminal or a slow pipe sees each result at once.
   lines.set_refill_hook([](void* o) { static_cast<io::Output*>(o)->flush(); }, &out);
   LineLoop<Job> loop(c, diag, reader, job);
@@ -338,14 +358,68 @@ int read_lines(const Config& c, int fd, io::Output& out, Diagnostics& diag, Reco
   return 0;
 }
 
-// Every record: the positional NUMBERs, or else the lines of the input (-i FILE or in_fd).
-// Returns the exit status so far.
+// Where a JSON problem is: "line N, column M".
+inline std::string json_place(const io::TextPosition& p) { return fmt::format("line {}, column {}", p.line, p.column); }
+
+// Every record of JSON input (the values of fd after `prefix`, the bytes already read from it)
+// through the Job, as LineLoop gives the records of lines: each record's numbers are its
+// fields. Returns the exit status so far.
+template <class Job>
+int read_json(const Config& c, int fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job,
+              std::string prefix) {
+  io::JsonRecordStream stream(fd, std::move(prefix), json_query(c));
+  stream.set_refill_hook([](void* o) { static_cast<io::Output*>(o)->flush(); }, &out);
+  reader.set_json();
+  io::JsonRecord record;
+  io::JsonProblem problem;
+  std::vector<io::Field> fields;
+  std::string label;
+  for (;;) {
+    const auto status = stream.next(record, problem);
+    if (status == io::JsonRecordStream::Status::End) break;
+    if (status != io::JsonRecordStream::Status::Record) {
+      diag.error(json_place(problem.at), problem.what);
+      if (status == io::JsonRecordStream::Status::Stop || !c.keep_going) break;
+      continue;
+    }
+    fields.clear();
+    for (std::string_view n : record.numbers) fields.push_back(io::Field{n, false});
+    reader.set_json_record(&record);
+    Location where;
+    where.line = record.at.line;
+    where.json = &record;
+    if (c.format == io::Format::Pretty) label = fmt::format("line {}", record.at.line);
+    const bool go_on = job.fields(fields.data(), fields.size(), where, std::string_view(label));
+    reader.set_json_record(nullptr);
+    if (!go_on) break;
+  }
+  if (stream.error() != 0) diag.error(input_name(c), std::strerror(stream.error()));
+  return 0;
+}
+
+// Whether the input is JSON (--input-format, or CLI.md's rule for auto: the first non-blank
+// byte is '{', or '[' followed by '{'). Bytes it had to read from a stream that cannot be read
+// again are put in `prefix` (a regular file is read at its offset without moving it).
+bool input_is_json(const Config& c, int fd, std::string& prefix);
+
+// The records of the open input: its lines, or its JSON values. Returns the exit status so far.
+template <class Job>
+int read_input(const Config& c, int fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job,
+               bool json, std::string prefix) {
+  if (json) return read_json(c, fd, out, diag, reader, job, std::move(prefix));
+  return read_lines(c, fd, out, diag, reader, job, prefix);
+}
+
+// Every record: the positional NUMBERs, or else the lines or JSON values of the input (-i FILE
+// or in_fd). Returns the exit status so far.
 template <class Job>
 int read_records(const Config& c, int in_fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job) {
   if (!c.positional.empty()) return read_positional(c, diag, reader, job);
   const auto input = open_input(c, in_fd, diag);
   if (!input) return 1;
-  return read_lines(c, input->fd(), out, diag, reader, job);
+  std::string prefix;
+  const bool json = input_is_json(c, input->fd(), prefix);
+  return read_input(c, input->fd(), out, diag, reader, job, json, std::move(prefix));
 }
 
 }  // namespace rotconv::cli

@@ -244,12 +244,16 @@ int run_each_record(const Config& c, int in_fd, io::Output& out, Diagnostics& di
     if (!input) return 1;
     // Chunks need a file that can be read at any offset, and records that do not depend on
     // the ones before.
+    // JSON input is read on one thread.
+    std::string prefix;
+    const bool json = input_is_json(c, input->fd(), prefix);
     const int threads = runner_detail::threads_wanted(c);
     struct stat st {};
     const off_t start = ::lseek(input->fd(), 0, SEEK_CUR);
-    if (threads > 1 && job.independent() && ::fstat(input->fd(), &st) == 0 && S_ISREG(st.st_mode) && start >= 0)
+    if (!json && prefix.empty() && threads > 1 && job.independent() && ::fstat(input->fd(), &st) == 0 &&
+        S_ISREG(st.st_mode) && start >= 0)
       return runner_detail::run_parallel(c, input->fd(), static_cast<std::uint64_t>(start), out, diag, job, threads);
-    status = read_lines(c, input->fd(), out, diag, job.reader(), job);
+    status = read_input(c, input->fd(), out, diag, job.reader(), job, json, std::move(prefix));
   }
   if (status != 0) return status;
   job.finish();

@@ -9,6 +9,17 @@ namespace rotconv::io {
 
 LineReader::LineReader(int fd, std::size_t block) : fd_(fd), capacity_(block), buffer_(new char[block]) {}
 
+void LineReader::prefill(std::string_view bytes) {
+  if (bytes.empty()) return;
+  if (capacity_ < bytes.size()) {
+    capacity_ = bytes.size();
+    buffer_.reset(new char[capacity_]);
+  }
+  std::memcpy(buffer_.get(), bytes.data(), bytes.size());
+  begin_ = 0;
+  end_ = bytes.size();
+}
+
 bool LineReader::fill() {
   // Move the partial line to the front, growing the buffer if the line fills it.
   if (begin_ > 0) {

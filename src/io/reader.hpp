@@ -23,6 +23,9 @@ class LineReader {
     hook_context_ = context;
   }
 
+  // Bytes already read from the descriptor (to decide what the input is), read first.
+  void prefill(std::string_view bytes);
+
   // The next line without its line end ("\n" or "\r\n"), and without a UTF-8 byte order mark
   // at the start of the input. False at the end of the input or on a read error (then
   // error() is the errno). A last line without a final newline is still a line.

@@ -208,31 +208,94 @@ class JsonWriter final : public Writer {
     if (!lines_) out_.put(count_ > 0 ? ",\n" : "[\n");
     ++count_;
     out_.put('{');
-    bool first = true;
-    auto key = [&](std::string_view k) {
-      if (!first) out_.put(',');
-      first = false;
-      put_json_string(out_, k);
-      out_.put(':');
-    };
-    if (!r.fields.empty()) {
-      key("fields");
-      out_.put('[');
-      for (std::size_t i = 0; i < r.fields.size(); ++i) {
-        if (i) out_.put(',');
-        put_json_string(out_, r.fields[i]);
+    first_ = true;
+    // rotconv's members, in their order: "fields", the index, each entry, "units".
+    members_.clear();
+    if (!r.fields.empty()) members_.push_back({Member::Fields, 0, "fields"});
+    if (spec_.index != IndexKind::None) members_.push_back({Member::Index, 0, spec_.index == IndexKind::U ? "u" : "t"});
+    for (std::size_t e = 0; e < entries_.size(); ++e)
+      members_.push_back({Member::Entry, e, spec_.columns[entries_[e].column].key});
+    if (angles_) members_.push_back({Member::Units, 0, "units"});
+    if (r.members.empty()) {
+      for (const Member& m : members_) member(r, m);
+    } else {
+      // The input object's members in their places, those rotconv writes replaced (like jq's
+      // `. + {...}`), then rotconv's others.
+      written_.assign(members_.size(), false);
+      for (const JsonMember& carried : r.members) {
+        std::size_t k = 0;
+        while (k < members_.size() && members_[k].key != carried.key) ++k;
+        if (k < members_.size()) {
+          if (!written_[k]) member(r, members_[k]);
+          written_[k] = true;
+          continue;
+        }
+        if (!first_) out_.put(',');
+        first_ = false;
+        if (!lines_) {
+          out_.put(carried.text);
+          continue;
+        }
+        // One record a line: the line ends of a member written over several lines (outside
+        // its strings, which cannot hold them) become spaces.
+        std::string_view text = carried.text;
+        for (std::size_t nl; (nl = text.find_first_of("\r\n")) != std::string_view::npos;) {
+          out_.put(text.substr(0, nl));
+          out_.put(' ');
+          text.remove_prefix(nl + 1);
+        }
+        out_.put(text);
       }
-      out_.put(']');
+      for (std::size_t k = 0; k < members_.size(); ++k)
+        if (!written_[k]) member(r, members_[k]);
     }
-    if (spec_.index != IndexKind::None) {
-      key(spec_.index == IndexKind::U ? "u" : "t");
-      if (r.index_text.empty()) number(r.index);
-      else out_.put(r.index_text);
+    out_.put('}');
+    if (lines_) out_.put('\n');
+  }
+
+  void finish() override {
+    if (!lines_) out_.put(count_ > 0 ? "\n]\n" : "[]\n");
+  }
+  void continue_after_records() override { count_ = 1; }
+
+ private:
+  struct Member {
+    enum Kind { Fields, Index, Entry, Units } kind;
+    std::size_t entry;
+    std::string_view key;
+  };
+
+  void key(std::string_view k) {
+    if (!first_) out_.put(',');
+    first_ = false;
+    put_json_string(out_, k);
+    out_.put(':');
+  }
+
+  void member(const OutRecord& r, const Member& m) {
+    key(m.key);
+    switch (m.kind) {
+      case Member::Fields:
+        out_.put('[');
+        for (std::size_t i = 0; i < r.fields.size(); ++i) {
+          if (i) out_.put(',');
+          put_json_string(out_, r.fields[i]);
+        }
+        out_.put(']');
+        return;
+      case Member::Index:
+        if (r.index_text.empty()) number(r.index);
+        else out_.put(r.index_text);
+        return;
+      case Member::Units:
+        put_json_string(out_, unit_name(spec_.unit));
+        return;
+      case Member::Entry:
+        break;
     }
-    for (const JsonEntry& e : entries_) {
+    const JsonEntry& e = entries_[m.entry];
       const Column& column = spec_.columns[e.column];
       const double* v = r.numbers[e.column].v.data();
-      key(column.key);
       switch (column.layout) {
         case core::Layout::Quaternion: {
           const bool last = column.form.scalar_last;
@@ -285,21 +348,8 @@ class JsonWriter final : public Writer {
           out_.put('}');
           break;
       }
-    }
-    if (angles_) {
-      key("units");
-      put_json_string(out_, unit_name(spec_.unit));
-    }
-    out_.put('}');
-    if (lines_) out_.put('\n');
   }
 
-  void finish() override {
-    if (!lines_) out_.put(count_ > 0 ? "\n]\n" : "[]\n");
-  }
-  void continue_after_records() override { count_ = 1; }
-
- private:
   void number(double v) {
     char* p = out_.reserve(kNumberRoom);
     out_.commit(format_number(p, v, spec_.number));
@@ -316,6 +366,9 @@ class JsonWriter final : public Writer {
   const OutputSpec& spec_;
   Output& out_;
   bool lines_;
+  bool first_ = true;
+  std::vector<Member> members_;
+  std::vector<bool> written_;
   bool angles_ = false;
   long count_ = 0;
   std::vector<JsonEntry> entries_;

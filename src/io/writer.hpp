@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/form.hpp"
+#include "io/json_input.hpp"
 #include "io/number.hpp"
 #include "io/output.hpp"
 
@@ -47,6 +48,7 @@ struct OutRecord {
   std::string_view index_text;                // if not empty, written instead of index (resample's t)
   const core::FormNumbers* numbers = nullptr; // one per column of the spec
   std::string_view label;                     // heading of a pretty block ("line 3"); may be empty
+  std::span<const JsonMember> members;        // JSON output: the input object's members, carried
 };
 
 class Writer {

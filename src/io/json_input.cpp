@@ -1,0 +1,1049 @@
+#include "io/json_input.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <simdjson.h>
+
+namespace rotconv::io {
+
+namespace od = simdjson::ondemand;
+
+namespace {
+
+constexpr std::size_t kBlock = 1 << 18;
+constexpr std::size_t kPadding = simdjson::SIMDJSON_PADDING;
+
+bool blank(char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r'; }
+
+// The bytes the scan of a record stops at.
+constexpr auto kSpecial = [] {
+  std::array<bool, 256> t{};
+  for (unsigned char ch : std::string_view("\"\\{}[]:,\n")) t[ch] = true;
+  return t;
+}();
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+std::string dq(std::string_view s) { return fmt::format("\"{}\"", s); }
+
+// "w x y z", "pose.orientation"
+template <class Names>
+std::string joined(const Names& names, const char* between) {
+  std::string out;
+  for (const auto& n : names) {
+    if (!out.empty()) out += between;
+    out += n;
+  }
+  return out;
+}
+
+const char* type_name(od::json_type t) {
+  switch (t) {
+    case od::json_type::array: return "an array";
+    case od::json_type::object: return "an object";
+    case od::json_type::number: return "a number";
+    case od::json_type::string: return "a string";
+    case od::json_type::boolean: return "true or false";
+    case od::json_type::null: return "null";
+  }
+  return "a value";
+}
+
+// What simdjson's error means, in the words of rotconv's messages.
+std::string describe(simdjson::error_code e) {
+  switch (e) {
+    case simdjson::NUMBER_ERROR: return "not a valid JSON number";
+    case simdjson::STRING_ERROR: return "not a valid JSON string (a bad escape or control character)";
+    case simdjson::UNCLOSED_STRING: return "a string has no closing quote";
+    case simdjson::UTF8_ERROR: return "not valid UTF-8";
+    case simdjson::T_ATOM_ERROR: case simdjson::F_ATOM_ERROR: case simdjson::N_ATOM_ERROR:
+      return "not a JSON value (true, false and null are the only words JSON has)";
+    case simdjson::INCORRECT_TYPE: return "not a JSON value";
+    case simdjson::TAPE_ERROR:
+      return "not valid JSON: a ',' or ':' is missing or out of place, or a bracket does not match";
+    case simdjson::DEPTH_ERROR: return "nested more deeply than rotconv reads (1024 levels)";
+    default: return fmt::format("not valid JSON ({})", simdjson::error_message(e));
+  }
+}
+
+}  // namespace
+
+bool is_json_number(std::string_view t) {
+  const char* p = t.data();
+  const char* const end = p + t.size();
+  const auto digit = [&] { return p < end && static_cast<unsigned char>(*p - '0') < 10; };
+  if (p < end && *p == '-') ++p;
+  if (!digit()) return false;
+  if (*p++ == '0') {
+    if (digit()) return false;  // no leading zeros
+  } else {
+    while (digit()) ++p;
+  }
+  if (p < end && *p == '.') {
+    ++p;
+    if (!digit()) return false;
+    while (digit()) ++p;
+  }
+  if (p < end && (*p == 'e' || *p == 'E')) {
+    ++p;
+    if (p < end && (*p == '+' || *p == '-')) ++p;
+    if (!digit()) return false;
+    while (digit()) ++p;
+  }
+  return p == end;
+}
+
+TextPosition JsonRecord::position(std::size_t offset) const {
+  TextPosition p = at;
+  offset = std::min(offset, text.size());
+  const std::string_view before = text.substr(0, offset);
+  const std::size_t lines = static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+  if (lines == 0) {
+    p.column += static_cast<long>(offset);
+  } else {
+    p.line += static_cast<long>(lines);
+    p.column = static_cast<long>(offset - before.rfind('\n'));
+  }
+  return p;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The plan of a record's walk, made once from the query: a tree of the members of interest.
+
+namespace {
+
+// A bare member of a slot's object: a number, or an array of `count` numbers, going to the
+// form's numbers from `first` on.
+struct BareMember {
+  std::string name;
+  int count = 1;
+  bool array = false;
+  int first = 0;
+  std::string shown = {};  // the name in quotes, for messages
+};
+
+// One way of writing a slot with bare members (w x y z; roll pitch yaw; "SEQ": [..]; ...).
+struct Alternative {
+  std::vector<BareMember> members;
+  bool at_root = true;  // also at the record's root (not only at a path given)
+  std::string names() const {
+    std::vector<std::string> n;
+    for (const auto& m : members) n.push_back(m.name);
+    return joined(n, " ");
+  }
+};
+
+struct SlotPlan {
+  JsonSlot slot;
+  std::string key;  // the form's own member ("quat", "euler", ...; "vector"); empty: none
+  std::string shown_key;  // in quotes
+  std::vector<Alternative> alternatives;
+  int size = 0;
+  bool matrix = false;  // rows of n (n * n numbers)
+  int rows = 0;
+  bool flatten = false;  // Numbers: nested arrays read in order
+};
+
+struct Capture {
+  enum class Kind { None, Target, FormValue, Bare, Extra, Units } kind = Kind::None;
+  int slot = 0;
+  int alternative = 0;
+  int member = 0;
+};
+
+struct Node {
+  std::string key;
+  std::vector<Node> children;
+  Capture capture;
+  Node* child(std::string_view k) {
+    for (auto& c : children)
+      if (c.key == k) return &c;
+    return nullptr;
+  }
+};
+
+SlotPlan plan_slot(const JsonSlot& s) {
+  SlotPlan p;
+  p.slot = s;
+  auto number = [](std::string name, int first) { return BareMember{std::move(name), 1, false, first}; };
+  switch (s.kind) {
+    case JsonSlot::Kind::Vector:
+      p.key = "vector";
+      p.size = 3;
+      p.alternatives.push_back({{number("x", 0), number("y", 1), number("z", 2)}, false});
+      break;
+    case JsonSlot::Kind::Numbers:
+      p.size = s.count;
+      p.flatten = true;
+      break;
+    case JsonSlot::Kind::Rotation: {
+      const core::Form& f = s.form;
+      p.key = core::info(f.kind).json_key;
+      p.size = f.size();
+      switch (f.kind) {
+        case core::FormKind::Quaternion: {
+          const int w = f.scalar_last ? 3 : 0, x = f.scalar_last ? 0 : 1;
+          p.alternatives.push_back({{number("w", w), number("x", x), number("y", x + 1), number("z", x + 2)}, true});
+          break;
+        }
+        case core::FormKind::Euler:
+          p.alternatives.push_back({{BareMember{f.euler_key(), 3, true, 0}}, true});
+          if (f.alias == core::EulerAlias::Rpy)
+            p.alternatives.push_back({{number("roll", 0), number("pitch", 1), number("yaw", 2)}, true});
+          if (f.alias == core::EulerAlias::Ypr)
+            p.alternatives.push_back({{number("yaw", 0), number("pitch", 1), number("roll", 2)}, true});
+          break;
+        case core::FormKind::AxisAngle:
+          p.alternatives.push_back({{BareMember{"axis", 3, true, 0}, number("angle", 3)}, true});
+          break;
+        case core::FormKind::Matrix:
+        case core::FormKind::Matrix4:
+          p.matrix = true;
+          p.rows = f.kind == core::FormKind::Matrix ? 3 : 4;
+          break;
+        default:
+          break;
+      }
+      break;
+    }
+  }
+  for (auto& a : p.alternatives)
+    for (auto& m : a.members) m.shown = dq(m.name);
+  p.shown_key = dq(p.key);
+  return p;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// The walk of one record.
+
+struct JsonRecordStream::Parser {
+  od::parser parser;
+  std::vector<SlotPlan> slots;
+  Node root;
+  bool carry = false;
+  std::string extra_option;
+  std::string extra_spelled;
+  bool extra_default = false;
+
+  // Per record.
+  struct SlotState {
+    std::vector<std::string_view> numbers;
+    std::vector<std::size_t> offsets;
+    bool from_key = false;       // read from the form's own member (then bare members beside it are not)
+    bool reading_key = false;    // reading that member now
+    std::size_t key_offset = 0;
+    std::vector<std::vector<bool>> seen;  // [alternative][member]
+    bool target = false;         // the path given was found
+    std::size_t target_offset = 0;
+    std::vector<std::string_view> target_members;  // the members the target has (for messages)
+  };
+  std::vector<SlotState> state;
+  std::string_view extra_text;
+  std::size_t extra_offset = 0;
+  bool extra_seen = false;
+  std::optional<core::AngleUnit> unit;
+  const char* base = nullptr;   // the record's first byte
+  std::size_t last = 0;         // the offset of the value last looked at (for simdjson's errors)
+  std::string what;             // the problem, if the walk failed
+  std::size_t where = 0;
+  // Keys as simdjson unescaped them (valid until the next record).
+  std::vector<std::string_view> root_members;  // what the record has (for messages, and the carry)
+  std::vector<std::string_view> key_members;   // what the form's own member has (for messages)
+
+  std::size_t offset(std::string_view token) const { return static_cast<std::size_t>(token.data() - base); }
+
+  bool fail(std::size_t at, std::string message) {
+    if (what.empty()) {
+      what = std::move(message);
+      where = at;
+    }
+    return false;
+  }
+  bool fail(simdjson::error_code e) { return fail(last, describe(e)); }
+
+  // A number: its text as written (a JSON number), or a message naming `name`.
+  // What a number is called in messages ("w", "quat" element 2, "matrix" row 1 element 3),
+  // made only for a message.
+  struct Name {
+    const std::string& base;
+    int element = 0, row = 0;
+    std::string str() const {
+      if (row > 0) return fmt::format("{} row {} element {}", base, row, element);
+      if (element > 0) return fmt::format("{} element {}", base, element);
+      return base;
+    }
+  };
+
+  bool number(od::value& v, const Name& name, std::string_view& text, std::size_t& at) {
+    const std::string_view token = v.raw_json_token();
+    at = offset(token);
+    last = at;
+    od::json_type t;
+    if (auto e = v.type().get(t)) return fail(e);
+    if (t != od::json_type::number)
+      return fail(at, fmt::format("{} must be a number, found {}", name.str(), type_name(t)));
+    text = trim(token);
+    if (!is_json_number(text)) return fail(at, fmt::format("{}: '{}' is not a valid JSON number", name.str(), text));
+    return true;
+  }
+
+  // Every value below v, for its validity alone.
+  bool validate(od::value& v) {
+    last = offset(v.raw_json_token());
+    od::json_type t;
+    if (auto e = v.type().get(t)) return fail(e);
+    switch (t) {
+      case od::json_type::object: {
+        od::object o;
+        if (auto e = v.get_object().get(o)) return fail(e);
+        for (auto field : o) {
+          std::string_view key;
+          if (auto e = field.unescaped_key().get(key)) return fail(e);
+          od::value x;
+          if (auto e = field.value().get(x)) return fail(e);
+          if (!validate(x)) return false;
+        }
+        return true;
+      }
+      case od::json_type::array: {
+        od::array a;
+        if (auto e = v.get_array().get(a)) return fail(e);
+        for (auto element : a) {
+          od::value x;
+          if (auto e = element.get(x)) return fail(e);
+          if (!validate(x)) return false;
+        }
+        return true;
+      }
+      case od::json_type::number: {
+        const std::string_view text = trim(v.raw_json_token());
+        if (!is_json_number(text)) return fail(last, fmt::format("'{}' is not a valid JSON number", text));
+        return true;
+      }
+      case od::json_type::string: {
+        std::string_view s;
+        if (auto e = v.get_string().get(s)) return fail(e);
+        return true;
+      }
+      case od::json_type::boolean: {
+        bool b;
+        if (auto e = v.get_bool().get(b)) return fail(e);
+        return true;
+      }
+      case od::json_type::null: {
+        bool b = false;
+        if (auto e = v.is_null().get(b); e || !b) return fail(last, describe(simdjson::N_ATOM_ERROR));
+        return true;
+      }
+    }
+    return true;
+  }
+
+  // An array of numbers into slot s's numbers from `first` on: exactly `count` of them (any
+  // count with `flatten`, nested arrays read in order: the count is checked by the caller).
+  bool numbers_array(od::value& v, const std::string& name, int s, int first, int count, int& filled,
+                     bool flatten) {
+    const std::size_t at = offset(v.raw_json_token());
+    od::array a;
+    if (auto e = v.get_array().get(a)) return fail(e);
+    int n = 0;
+    for (auto element : a) {
+      od::value x;
+      if (auto e = element.get(x)) return fail(e);
+      od::json_type t;
+      if (auto e = x.type().get(t)) return fail(e);
+      if (flatten && t == od::json_type::array) {
+        int inner = 0;
+        if (!numbers_array(x, name, s, first + n, count - n, inner, true)) return false;
+        n += inner;
+        continue;
+      }
+      std::string_view text;
+      std::size_t number_at = 0;
+      if (!number(x, Name{name, n + 1}, text, number_at)) return false;
+      if (n < count) {
+        state[s].numbers[first + n] = text;
+        state[s].offsets[first + n] = number_at;
+      }
+      ++n;
+    }
+    filled = n;
+    if (!flatten && n != count)
+      return fail(at, fmt::format("{} needs {} number{}, found {}", name, count, count == 1 ? "" : "s", n));
+    return true;
+  }
+
+  // The form's numbers as one array: flat in the form's order (its storage order for
+  // matrices), or a matrix's rows.
+  bool form_array(od::value& v, const std::string& name, int s) {
+    const SlotPlan& p = slots[s];
+    const std::size_t at = offset(v.raw_json_token());
+    if (p.matrix) {
+      // Rows if the first element is an array.
+      od::array a;
+      if (auto e = v.get_array().get(a)) return fail(e);
+      int row = 0;
+      bool rows = false, flat = false;
+      int n = 0;
+      for (auto element : a) {
+        od::value x;
+        if (auto e = element.get(x)) return fail(e);
+        od::json_type t;
+        if (auto e = x.type().get(t)) return fail(e);
+        if (t == od::json_type::array) {
+          if (flat) return fail(offset(x.raw_json_token()), fmt::format("{} mixes numbers and rows", name));
+          rows = true;
+          if (row >= p.rows)
+            return fail(at, fmt::format("{} needs {} rows of {} numbers, found more rows", name, p.rows, p.rows));
+          od::array r;
+          if (auto e = x.get_array().get(r)) return fail(e);
+          const std::size_t row_at = offset(x.raw_json_token());
+          int col = 0;
+          for (auto cell : r) {
+            od::value y;
+            if (auto e = cell.get(y)) return fail(e);
+            std::string_view text;
+            std::size_t number_at = 0;
+            if (!number(y, Name{name, col + 1, row + 1}, text, number_at)) return false;
+            if (col < p.rows) {
+              const int index = p.slot.form.column_major ? col * p.rows + row : row * p.rows + col;
+              state[s].numbers[index] = text;
+              state[s].offsets[index] = number_at;
+            }
+            ++col;
+          }
+          if (col != p.rows)
+            return fail(row_at, fmt::format("{} row {} needs {} numbers, found {}", name, row + 1, p.rows, col));
+          ++row;
+        } else {
+          if (rows) return fail(offset(x.raw_json_token()), fmt::format("{} mixes rows and numbers", name));
+          flat = true;
+          std::string_view text;
+          std::size_t number_at = 0;
+          if (!number(x, Name{name, n + 1}, text, number_at)) return false;
+          if (n < p.size) {
+            state[s].numbers[n] = text;
+            state[s].offsets[n] = number_at;
+          }
+          ++n;
+        }
+      }
+      if (rows && row != p.rows)
+        return fail(at, fmt::format("{} needs {} rows of {} numbers, found {} row{}", name, p.rows, p.rows, row,
+                                    row == 1 ? "" : "s"));
+      if (!rows && n != p.size)
+        return fail(at, fmt::format("{} needs {} numbers (or {} rows of {}), found {}", name, p.size, p.rows, p.rows, n));
+      return true;
+    }
+    int filled = 0;
+    if (!numbers_array(v, name, s, 0, p.size, filled, p.flatten)) return false;
+    if (p.flatten && filled != p.size)
+      return fail(at, fmt::format("{} needs {} number{}, found {}", name, p.size, p.size == 1 ? "" : "s", filled));
+    return true;
+  }
+
+  // A bare member of slot s.
+  bool bare(od::value& v, int s, int alternative, int member, std::size_t key_at) {
+    const BareMember& m = slots[s].alternatives[alternative].members[member];
+    SlotState& st = state[s];
+    if (st.from_key && !st.reading_key) return validate(v);  // the form's own member was read
+    std::vector<bool>::reference seen = st.seen[alternative][member];
+    if (seen) return fail(key_at, fmt::format("member {} appears twice", dq(m.name)));
+    seen = true;
+    if (m.array) {
+      int filled = 0;
+      return numbers_array(v, m.shown, s, m.first, m.count, filled, false);
+    }
+    return number(v, Name{m.shown}, state[s].numbers[m.first], state[s].offsets[m.first]);
+  }
+
+  // The members of an object (the record, or an object on a path), those of interest by `node`.
+  bool object(od::value& v, Node& node, std::vector<std::string_view>* members) {
+    od::object o;
+    if (auto e = v.get_object().get(o)) return fail(e);
+    return object(o, node, members);
+  }
+  bool object(od::object& o, Node& node, std::vector<std::string_view>* members) {
+    std::uint64_t seen = 0;  // of the node's children (a few: the members of a form, a path's step)
+    for (auto field : o) {
+      std::string_view key;
+      if (auto e = field.unescaped_key().get(key)) return fail(e);
+      od::value x;
+      if (auto e = field.value().get(x)) return fail(e);
+      if (members) members->emplace_back(key);
+      Node* child = nullptr;
+      for (std::size_t k = 0; k < node.children.size(); ++k)
+        if (node.children[k].key == key) {
+          // The key's place: back from the value over blanks, ':' and the key's text.
+          const std::size_t value_at = offset(x.raw_json_token());
+          std::size_t key_at = value_at;
+          while (key_at > 0 && base[key_at - 1] != '"') --key_at;
+          if (key_at > 0) --key_at;
+          while (key_at > 0 && base[key_at - 1] != '"') --key_at;
+          if (key_at > 0) --key_at;
+          const std::uint64_t bit = std::uint64_t{1} << (k & 63);
+          if ((seen & bit) && node.children[k].capture.kind != Capture::Kind::Bare)
+            return fail(key_at, fmt::format("member {} appears twice", dq(key)));
+          seen |= bit;
+          child = &node.children[k];
+          if (!visit(x, *child, key_at)) return false;
+          break;
+        }
+      if (!child && !validate(x)) return false;
+    }
+    return true;
+  }
+
+  // A value of interest.
+  bool visit(od::value& v, Node& node, std::size_t key_at) {
+    const Capture& c = node.capture;
+    const std::size_t at = offset(v.raw_json_token());
+    last = at;
+    od::json_type t;
+    if (auto e = v.type().get(t)) return fail(e);
+    switch (c.kind) {
+      case Capture::Kind::None:  // on the way along a path
+        if (t != od::json_type::object)
+          return fail(at, fmt::format("{} is {}, where an object is expected (on a path {} gives)", dq(node.key),
+                                      type_name(t), paths_through(node)));
+        return object(v, node, nullptr);
+      case Capture::Kind::Target: {
+        SlotState& st = state[c.slot];
+        st.target = true;
+        st.target_offset = at;
+        const std::string name = dq(slots[c.slot].slot.spelled);
+        if (t == od::json_type::array) {
+          st.from_key = true;
+          return form_array(v, name, c.slot);
+        }
+        if (t != od::json_type::object || slots[c.slot].slot.kind == JsonSlot::Kind::Numbers)
+          return fail(at, fmt::format("{} is {}, where {} is expected", name, type_name(t),
+                                      slots[c.slot].slot.kind == JsonSlot::Kind::Numbers ? "an array of numbers"
+                                                                                        : "an object or an array"));
+        return object(v, target_node(c.slot, true), &st.target_members);
+      }
+      case Capture::Kind::FormValue: {
+        SlotState& st = state[c.slot];
+        if (st.from_key) return fail(key_at, fmt::format("member {} appears twice", dq(slots[c.slot].key)));
+        st.key_offset = at;
+        const std::string& name = slots[c.slot].shown_key;
+        // Bare members before it do not count.
+        for (auto& a : st.seen) std::fill(a.begin(), a.end(), false);
+        if (t == od::json_type::array) {
+          st.from_key = true;
+          return form_array(v, name, c.slot);
+        }
+        if (t == od::json_type::object && !slots[c.slot].alternatives.empty()) {
+          key_members.clear();
+          st.reading_key = true;
+          const bool ok = object(v, target_node(c.slot, false), &key_members);
+          st.reading_key = false;
+          st.from_key = true;
+          return ok && complete(c.slot, name, at, key_members, false, false);
+        }
+        return fail(at, fmt::format("{} is {}, where {} is expected", name, type_name(t),
+                                    slots[c.slot].alternatives.empty() ? "an array" : "an object or an array"));
+      }
+      case Capture::Kind::Bare:
+        return bare(v, c.slot, c.alternative, c.member, key_at);
+      case Capture::Kind::Extra:
+        if (extra_seen) return fail(key_at, fmt::format("member {} appears twice", dq(node.key)));
+        extra_seen = true;
+        {
+          const std::string name = dq(node.key);
+          return number(v, Name{name}, extra_text, extra_offset);
+        }
+      case Capture::Kind::Units: {
+        if (unit) return fail(key_at, "member \"units\" appears twice");
+        std::string_view s;
+        if (t != od::json_type::string || v.get_string().get(s))
+          return fail(at, fmt::format("\"units\" must be \"deg\" or \"rad\", found {}", type_name(t)));
+        if (s == "deg" || s == "degrees") unit = core::AngleUnit::Degrees;
+        else if (s == "rad" || s == "radians") unit = core::AngleUnit::Radians;
+        else return fail(at, fmt::format("\"units\" must be \"deg\" or \"rad\", found \"{}\"", s));
+        return true;
+      }
+    }
+    return true;
+  }
+
+  std::string paths_through(const Node& node) const {
+    std::vector<std::string> names;
+    for (const auto& p : slots)
+      if (!p.slot.spelled.empty() && std::find(p.slot.path.begin(), p.slot.path.end(), node.key) != p.slot.path.end())
+        names.push_back(p.slot.spelled);
+    if (names.empty()) names.push_back(extra_spelled);
+    return joined(names, ", ");
+  }
+
+  // The members a slot's object is read by: its bare members, and (at a path given) its form's
+  // own member.
+  std::vector<std::vector<Node>> targets_with_key, targets_bare;
+  Node& target_node(int s, bool with_key) { return (with_key ? targets_with_key : targets_bare)[s].front(); }
+
+  // After the object of slot s (named `name`, at `at`) was read: one of its ways complete.
+  bool complete(int s, const std::string& name, std::size_t at, const std::vector<std::string_view>& has, bool at_root,
+                bool with_key) {
+    SlotState& st = state[s];
+    const SlotPlan& p = slots[s];
+    int best = -1, best_count = 0;
+    for (std::size_t a = 0; a < p.alternatives.size(); ++a) {
+      if (at_root && !p.alternatives[a].at_root) continue;
+      const auto& seen = st.seen[a];
+      const int count = static_cast<int>(std::count(seen.begin(), seen.end(), true));
+      if (count == static_cast<int>(seen.size())) return true;
+      if (count > best_count) {
+        best = static_cast<int>(a);
+        best_count = count;
+      }
+    }
+    std::vector<std::string> ways;
+    for (const auto& a : p.alternatives)
+      if (!at_root || a.at_root) ways.push_back("members " + a.names());
+    if (best >= 0) {
+      std::vector<std::string> found;
+      for (std::size_t m = 0; m < st.seen[best].size(); ++m)
+        if (st.seen[best][m]) found.push_back(p.alternatives[best].members[m].name);
+      return fail(at, fmt::format("{} needs {}, found {}", name, ways.size() == 1 ? ways[0] : joined(ways, " or "),
+                                  joined(found, " ")));
+    }
+    std::vector<std::string> options;
+    if (!p.key.empty() && with_key) options.push_back(fmt::format("a member {}", dq(p.key)));
+    for (const auto& a : p.alternatives)
+      if (!at_root || a.at_root)
+        options.push_back(a.members.size() == 1 ? fmt::format("a member {}", dq(a.members[0].name))
+                                                : "members " + a.names());
+    return fail(at, fmt::format("{} has {} ({})", name,
+                                options.size() == 1 ? "no " + options[0] : "none of: " + joined(options, "; "),
+                                has.empty() ? std::string("it has no members") : "it has " + joined(has, ", ")));
+  }
+
+  // After the whole record: every slot read.
+  bool finish_record() {
+    for (std::size_t s = 0; s < slots.size(); ++s) {
+      SlotState& st = state[s];
+      const SlotPlan& p = slots[s];
+      if (!p.slot.path.empty()) {
+        if (!st.target) return fail(0, missing_path(p.slot.spelled, "--cols"));
+        if (!st.from_key &&
+            !complete(static_cast<int>(s), dq(p.slot.spelled), st.target_offset, st.target_members, false, true))
+          return false;
+        // A form's own member inside it was read whole by complete() in visit().
+        continue;
+      }
+      if (st.from_key) continue;
+      if (!complete(static_cast<int>(s), "the record", 0, root_members, true, true)) return false;
+    }
+    if (!extra_option.empty() && !extra_seen) {
+      return fail(0, extra_default ? fmt::format("no member \"t\" (the key's time; {} names another member)",
+                                                  extra_option)
+                                   : missing_path(extra_spelled, extra_option.c_str()));
+    }
+    return true;
+  }
+  std::vector<std::string> extra_path;
+
+  std::string missing_path(const std::string& spelled, const char* option) {
+    return fmt::format("{} {}: the record has no member at {} (it has {})", option, spelled, spelled,
+                       root_members.empty() ? std::string("no members") : joined(root_members, ", "));
+  }
+
+  void reset() {
+    for (std::size_t s = 0; s < slots.size(); ++s) {
+      SlotState& st = state[s];
+      std::fill(st.numbers.begin(), st.numbers.end(), std::string_view{});
+      st.from_key = false;
+      st.reading_key = false;
+      st.target = false;
+      st.target_members.clear();
+      for (auto& a : st.seen) std::fill(a.begin(), a.end(), false);
+    }
+    extra_seen = false;
+    unit.reset();
+    what.clear();
+    where = 0;
+    last = 0;
+    root_members.clear();
+  }
+
+  // Reads the record at `text` (with padding readable after it). False: `what` says why.
+  bool read(const char* text, std::size_t length, std::size_t room, JsonRecord& r) {
+    reset();
+    base = text;
+    od::document doc;
+    if (auto e = parser.iterate(text, length, room).get(doc)) return fail(e);
+    od::object o;
+    if (auto e = doc.get_object().get(o)) return fail(e);
+    if (!object(o, root, &root_members)) return false;
+    if (!finish_record()) return false;
+    r.numbers.clear();
+    r.offsets.clear();
+    if (!extra_option.empty()) {
+      r.numbers.push_back(extra_text);
+      r.offsets.push_back(extra_offset);
+    }
+    for (const auto& st : state) {
+      r.numbers.insert(r.numbers.end(), st.numbers.begin(), st.numbers.end());
+      r.offsets.insert(r.offsets.end(), st.offsets.begin(), st.offsets.end());
+    }
+    r.unit = unit;
+    return true;
+  }
+};
+
+void check_query(const JsonQuery& query) {
+  // Each slot's member names at the root must be its own.
+  std::vector<std::pair<std::string, std::size_t>> claimed;  // a root member, and the slot that reads it
+  auto claim = [&](const std::string& name, std::size_t s) {
+    for (const auto& [n, other] : claimed)
+      if (n == name && other != s)
+        throw std::invalid_argument(fmt::format(
+            "with JSON input, operands {} and {} would both read the member \"{}\": --cols PATH,PATH,... says where "
+            "each one is",
+            other + 1, s + 1, name));
+    claimed.emplace_back(name, s);
+  };
+  for (std::size_t s = 0; s < query.slots.size(); ++s) {
+    const JsonSlot& slot = query.slots[s];
+    if (!slot.path.empty()) {
+      claim(slot.path.front(), s);
+      continue;
+    }
+    if (slot.kind == JsonSlot::Kind::Numbers)
+      throw std::invalid_argument("with JSON input, --cols PATH,PATH names the member of each operand "
+                                  "(an array of the unknown numbers, then the known rotation)");
+    const SlotPlan p = plan_slot(slot);
+    if (!p.key.empty()) claim(p.key, s);
+    for (const auto& a : p.alternatives)
+      if (a.at_root)
+        for (const auto& m : a.members) claim(m.name, s);
+  }
+  // A path may not run through another's end.
+  std::vector<std::vector<std::string>> paths;
+  for (const auto& s : query.slots)
+    if (!s.path.empty()) paths.push_back(s.path);
+  if (!query.extra.empty()) paths.push_back(query.extra);
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    for (std::size_t j = 0; j < paths.size(); ++j)
+      if (i != j && paths[i].size() <= paths[j].size() && std::equal(paths[i].begin(), paths[i].end(), paths[j].begin()))
+        throw std::invalid_argument(fmt::format("the member paths {} and {} overlap: one is inside the other",
+                                                joined(paths[i], "."), joined(paths[j], ".")));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The stream.
+
+JsonRecordStream::JsonRecordStream(int fd, std::string prefix, JsonQuery query)
+    : fd_(fd), query_(std::move(query)), parser_(std::make_unique<Parser>()) {
+  capacity_ = std::max(kBlock, prefix.size());
+  buffer_.reset(new char[capacity_ + kPadding]);
+  std::memcpy(buffer_.get(), prefix.data(), prefix.size());
+  end_ = prefix.size();
+  std::memset(buffer_.get() + capacity_, ' ', kPadding);
+
+  Parser& p = *parser_;
+  p.carry = query_.carry;
+  p.extra_option = query_.extra_option;
+  p.extra_default = query_.extra_default;
+  p.extra_path = query_.extra;
+  p.extra_spelled = joined(query_.extra, ".");
+  auto path_node = [&](const std::vector<std::string>& path) -> Node& {
+    Node* n = &p.root;
+    for (const auto& step : path) {
+      Node* c = n->child(step);
+      if (!c) {
+        n->children.push_back(Node{step, {}, {}});
+        c = &n->children.back();
+      }
+      n = c;
+    }
+    return *n;
+  };
+  p.targets_with_key.resize(query_.slots.size());
+  p.targets_bare.resize(query_.slots.size());
+  for (std::size_t s = 0; s < query_.slots.size(); ++s) {
+    const SlotPlan plan = plan_slot(query_.slots[s]);
+    p.slots.push_back(plan);
+    Parser::SlotState st;
+    st.numbers.resize(static_cast<std::size_t>(plan.size));
+    st.offsets.resize(static_cast<std::size_t>(plan.size));
+    for (const auto& a : plan.alternatives) st.seen.emplace_back(a.members.size(), false);
+    p.state.push_back(std::move(st));
+    // The members that read the slot from an object: its own member, its bare members.
+    auto members = [&](Node& into, bool with_key, bool root) {
+      if (with_key && !plan.key.empty()) into.children.push_back(Node{plan.key, {}, {Capture::Kind::FormValue, int(s)}});
+      for (std::size_t a = 0; a < plan.alternatives.size(); ++a) {
+        if (root && !plan.alternatives[a].at_root) continue;
+        for (std::size_t m = 0; m < plan.alternatives[a].members.size(); ++m)
+          into.children.push_back(
+              Node{plan.alternatives[a].members[m].name, {}, {Capture::Kind::Bare, int(s), int(a), int(m)}});
+      }
+    };
+    p.targets_with_key[s].push_back(Node{});
+    members(p.targets_with_key[s].front(), true, false);
+    p.targets_bare[s].push_back(Node{});
+    members(p.targets_bare[s].front(), false, false);
+    if (query_.slots[s].path.empty()) members(p.root, true, true);
+    else path_node(query_.slots[s].path).capture = {Capture::Kind::Target, int(s)};
+  }
+  if (!query_.extra.empty()) path_node(query_.extra).capture = {Capture::Kind::Extra};
+  bool angles = false;
+  for (const auto& s : query_.slots) angles = angles || (s.kind == JsonSlot::Kind::Rotation && s.form.has_angles());
+  if (angles && !p.root.child("units")) p.root.children.push_back(Node{"units", {}, {Capture::Kind::Units}});
+}
+
+JsonRecordStream::~JsonRecordStream() = default;
+
+bool JsonRecordStream::fill() {
+  if (eof_) return false;
+  if (begin_ > 0) {
+    std::memmove(buffer_.get(), buffer_.get() + begin_, end_ - begin_);
+    end_ -= begin_;
+    begin_ = 0;
+  }
+  if (end_ == capacity_) {
+    const std::size_t bigger = capacity_ * 2;
+    std::unique_ptr<char[]> grown(new char[bigger + kPadding]);
+    std::memcpy(grown.get(), buffer_.get(), end_);
+    std::memset(grown.get() + bigger, ' ', kPadding);
+    buffer_ = std::move(grown);
+    capacity_ = bigger;
+  }
+  if (hook_) hook_(hook_context_);
+  for (;;) {
+    const ssize_t n = ::read(fd_, buffer_.get() + end_, capacity_ - end_);
+    if (n > 0) {
+      end_ += static_cast<std::size_t>(n);
+      return true;
+    }
+    if (n == 0) {
+      eof_ = true;
+      return false;
+    }
+    if (errno == EINTR) continue;
+    error_ = errno;
+    eof_ = true;
+    return false;
+  }
+}
+
+void JsonRecordStream::advance(std::size_t n) {
+  const std::string_view bytes(buffer_.get() + begin_, n);
+  const std::size_t last_nl = bytes.rfind('\n');
+  if (last_nl == std::string_view::npos) {
+    position_.column += static_cast<long>(n);
+  } else {
+    position_.line += static_cast<long>(std::count(bytes.begin(), bytes.end(), '\n'));
+    position_.column = static_cast<long>(n - last_nl);
+  }
+  begin_ += n;
+}
+
+bool JsonRecordStream::skip_blanks() {
+  for (;;) {
+    if (begin_ == end_ && !fill()) return false;
+    if (!started_) {
+      if (end_ - begin_ < 3 && !eof_ && fill()) continue;
+      started_ = true;
+      if (end_ - begin_ >= 3 && std::memcmp(buffer_.get() + begin_, "\xEF\xBB\xBF", 3) == 0) begin_ += 3;
+      continue;
+    }
+    while (begin_ < end_ && blank(buffer_[begin_])) advance(1);
+    if (begin_ < end_) return true;
+  }
+}
+
+void JsonRecordStream::skip_line() {
+  for (;;) {
+    const void* nl = std::memchr(buffer_.get() + begin_, '\n', end_ - begin_);
+    if (nl) {
+      advance(static_cast<std::size_t>(static_cast<const char*>(nl) - (buffer_.get() + begin_)) + 1);
+      return;
+    }
+    begin_ = end_;  // the column no longer matters: the line ends further on
+    if (!fill()) return;
+  }
+}
+
+std::string JsonRecordStream::found() const {
+  const unsigned char ch = static_cast<unsigned char>(buffer_[begin_]);
+  if (ch >= 0x21 && ch < 0x7F) return fmt::format("'{}'", static_cast<char>(ch));
+  return fmt::format("the byte 0x{:02X}", ch);
+}
+
+JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProblem& problem) {
+  separators_.clear();
+  const TextPosition start = position_;
+  std::size_t i = 1, string_at = 0;
+  int depth = 1;
+  bool in_string = false, escaped = false;
+  for (;;) {
+    const char* s = buffer_.get() + begin_;
+    const std::size_t n = end_ - begin_;
+    for (; i < n; ++i) {
+      // Most bytes are neither quotes, backslashes, brackets, separators nor line ends.
+      while (i < n && !kSpecial[static_cast<unsigned char>(s[i])]) ++i;
+      if (i == n) break;
+      const char ch = s[i];
+      if (in_string) {
+        if (escaped) escaped = false;
+        else if (ch == '\\') escaped = true;
+        else if (ch == '"') in_string = false;
+        else if (ch == '\n') {
+          // JSON strings hold no raw line ends: the quote is missing.
+          JsonRecord r;
+          r.text = std::string_view(s, i);
+          r.at = start;
+          problem = {r.position(string_at), "a string has no closing quote before the line ends"};
+          length = i;
+          return Status::Bad;
+        }
+        continue;
+      }
+      switch (ch) {
+        case '"':
+          in_string = true;
+          string_at = i;
+          break;
+        case '{':
+        case '[':
+          ++depth;
+          break;
+        case '}':
+        case ']':
+          if (--depth == 0) {
+            length = i + 1;
+            return Status::Record;
+          }
+          break;
+        case ':':
+        case ',':
+          if (depth == 1 && query_.carry) separators_.push_back(i);
+          break;
+        default:
+          break;
+      }
+    }
+    if (n >= kMaxRecord) {
+      problem = {start, "a record longer than 1 GiB; not read"};
+      return Status::Stop;
+    }
+    if (!fill()) {
+      problem = {start, error_ != 0 ? std::string(std::strerror(error_))
+                                    : "this object is not closed: the input ends inside it"};
+      return Status::Stop;
+    }
+  }
+}
+
+JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem& problem) {
+  for (;;) {
+    if (!skip_blanks()) {
+      if (error_ != 0) return Status::End;
+      if (in_array_) {
+        problem = {array_at_, "this array is not closed: the input ends inside it"};
+        in_array_ = false;
+        return Status::Stop;
+      }
+      return Status::End;
+    }
+    const char ch = buffer_[begin_];
+    if (in_array_) {
+      if (after_element_) {
+        if (ch == ',' || ch == ']') {
+          after_element_ = ch == ',';  // a ',' wants another record
+          if (ch == ']') in_array_ = false;
+          advance(1);
+          if (ch == ',') {
+            // After a ',' a record must follow.
+            if (!skip_blanks()) continue;
+            if (buffer_[begin_] != '{') {
+              problem = {position_, fmt::format("expected an object (a record) after ',', found {}", found())};
+              return Status::Stop;
+            }
+            after_element_ = false;
+          }
+          continue;
+        }
+        problem = {position_, fmt::format("expected ',' or ']' after a record of the array, found {}", found())};
+        return Status::Stop;
+      }
+      if (ch == ']') {  // [] or [ ]
+        in_array_ = false;
+        advance(1);
+        continue;
+      }
+      if (ch != '{') {
+        problem = {position_, fmt::format("expected an object (a record) in the array, found {}", found())};
+        return Status::Stop;
+      }
+    } else if (ch == '[') {
+      in_array_ = true;
+      after_element_ = false;
+      array_at_ = position_;
+      advance(1);
+      continue;
+    } else if (ch != '{') {
+      problem = {position_, fmt::format("expected a JSON object (a record) or an array of them, found {}", found())};
+      skip_line();
+      return Status::Bad;
+    }
+
+    std::size_t length = 0;
+    const Status framed = frame(length, problem);
+    if (framed == Status::Stop) return framed;
+    if (framed == Status::Bad) {
+      if (in_array_) return Status::Stop;  // nothing to start again at
+      skip_line();
+      return Status::Bad;
+    }
+    if (in_array_) after_element_ = true;
+    record.text = std::string_view(buffer_.get() + begin_, length);
+    record.at = position_;
+    Parser& p = *parser_;
+    const bool ok = p.read(buffer_.get() + begin_, length, capacity_ + kPadding - begin_, record);
+    if (ok && query_.carry) {
+      // The top-level members' text, between the separators the scan found.
+      record.members.clear();
+      std::size_t from = 1, key = 0;
+      bool value = false;
+      for (std::size_t k = 0; k <= separators_.size(); ++k) {
+        const std::size_t to = k < separators_.size() ? separators_[k] : length - 1;
+        const bool colon = k < separators_.size() && record.text[to] == ':';
+        if (!value && colon) {
+          value = true;
+          continue;
+        }
+        if (value && !colon) {
+          if (key < p.root_members.size())
+            record.members.push_back({p.root_members[key], trim(record.text.substr(from, to - from))});
+          ++key;
+          from = to + 1;
+          value = false;
+        }
+      }
+    }
+    advance(length);
+    if (!ok) {
+      problem = {record.position(p.where), p.what};
+      return Status::Bad;
+    }
+    return Status::Record;
+  }
+}
+
+}  // namespace rotconv::io
