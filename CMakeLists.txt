@@ -45,7 +45,7 @@ add_library(rotconv_io STATIC
   src/io/writer.cpp
   src/io/json_input.cpp
 )
-target_link_libraries(rotconv_io PUBLIC rotconv_core PRIVATE simdjson::simdjson)
+target_link_libraries(rotconv_io PUBLIC rotconv_core PRIVATE fmt::fmt-header-only simdjson::simdjson)
 
 # Everything but main(), so that tests can link the pipeline too.
 add_library(rotconv_cli STATIC
