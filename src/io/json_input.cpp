@@ -895,13 +895,17 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
     const char* s = buffer_.get() + begin_;
     const std::size_t n = end_ - begin_;
     for (; i < n; ++i) {
+      // The byte after a backslash is the escape's, whatever it is.
+      if (escaped) {
+        escaped = false;
+        continue;
+      }
       // Most bytes are neither quotes, backslashes, brackets, separators nor line ends.
       while (i < n && !kSpecial[static_cast<unsigned char>(s[i])]) ++i;
       if (i == n) break;
       const char ch = s[i];
       if (in_string) {
-        if (escaped) escaped = false;
-        else if (ch == '\\') escaped = true;
+        if (ch == '\\') escaped = true;
         else if (ch == '"') in_string = false;
         else if (ch == '\n') {
           // JSON strings hold no raw line ends: the quote is missing.
