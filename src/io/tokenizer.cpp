@@ -1,5 +1,7 @@
 #include "io/tokenizer.hpp"
 
+#include <algorithm>
+
 #include "io/number.hpp"
 
 namespace rotconv::io {
@@ -50,7 +52,53 @@ inline bool blank(char c, char sep) {
   return c != sep && (c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || c == '\n');
 }
 
+inline bool name_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+inline bool name_char(char c) { return name_start(c) || (c >= '0' && c <= '9'); }
+
+// The end of a name at p (p itself if none starts there); dots inside with `dotted`.
+const char* name_end(const char* p, const char* end, bool dotted) {
+  if (p == end || !name_start(*p)) return p;
+  while (p < end && (name_char(*p) || (dotted && *p == '.'))) ++p;
+  return p;
+}
+
 }  // namespace
+
+std::size_t python_call(std::string_view text, bool numbers_too) {
+  const char* const begin = text.data();
+  const char* const end = begin + text.size();
+  const char* p = name_end(begin, end, true);
+  if (p == begin || p == end || *p != '(') return 0;
+  const std::size_t length = static_cast<std::size_t>(p - begin);
+  if (looks_like_number(text.substr(0, length))) return 0;  // nan(1), inf(...): not a call
+  ++p;
+  while (p < end && (*p == ' ' || *p == '\t')) ++p;
+  if (p == end) return 0;
+  if (kind(*p) == Kind::Open) return length;
+  // The first argument: NAME= or NAME( (its own check comes when the tokenizer reaches it), or a
+  // number.
+  const char* q = name_end(p, end, true);
+  if (q > p && q < end && (*q == '(' || (*q == '=' && std::find(p, q, '.') == q))) return length;
+  if (!numbers_too) return 0;
+  q = p;
+  while (q < end && !ends_field(kind(*q))) ++q;
+  return looks_like_number(std::string_view(p, static_cast<std::size_t>(q - p))) ? length : 0;
+}
+
+std::optional<NamedField> named_field(std::string_view text) {
+  const char* const begin = text.data();
+  const char* const end = begin + text.size();
+  const char* p = name_end(begin, end, false);
+  if (p == begin || p == end || *p != '=') return std::nullopt;
+  const std::size_t length = static_cast<std::size_t>(p - begin);
+  return NamedField{text.substr(0, length), text.substr(length + 1)};
+}
+
+bool gives_number(std::string_view text) {
+  if (looks_like_number(text)) return true;
+  const auto named = named_field(text);
+  return named && looks_like_number(named->value);
+}
 
 std::string_view trim_blanks(std::string_view t) {
   while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
@@ -62,7 +110,9 @@ Delimiter detect_delimiter(std::string_view line) {
   // A line that starts with a bracket is a pasted array ("[1, 0, 0, 0]", "(20; 0; 0)"): the
   // mixture, as on the command line. CSV lines do not start so.
   const std::size_t first = line.find_first_not_of(" \t\r\v\f");
-  if (first != std::string_view::npos && kind(line[first]) == Kind::Open) return Delimiter::Any;
+  if (first != std::string_view::npos &&
+      (kind(line[first]) == Kind::Open || python_call(line.substr(first), false) > 0))
+    return Delimiter::Any;
   bool in_quote = false, comma = false, semicolon = false;
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
@@ -277,7 +327,16 @@ TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::
       case Kind::Text: {
         const char* start = p;
         while (p < end && !ends_here(*p)) ++p;
-        add({std::string_view(start, static_cast<std::size_t>(p - start)), false});
+        const std::string_view text(start, static_cast<std::size_t>(p - start));
+        // Python's call names and numpy's dtype=... are ignored like brackets (both start with a
+        // letter or '_', which numbers do not: one test for the commonest fields).
+        if (name_start(*start) &&
+            ((p < end && *p == '(' && python_call(std::string_view(start, static_cast<std::size_t>(end - start))) > 0) ||
+             text.starts_with("dtype="))) {
+          after_space = true;
+          break;
+        }
+        add({text, false});
         need_field = false;
         absorb = false;
         after_space = false;

@@ -11,13 +11,22 @@
 // of a line or after white space starts a comment that runs to the end of the line.
 // Space is the same with ',' and ';' as text.
 //
+// Text that Python prints, in Any and Space: a name directly followed by '(' whose arguments are
+// numbers is ignored like a bracket (python_call below): numpy's "array([1., 0.], dtype=float32)",
+// torch's "tensor([...])", "np.float64(0.5)", "geometry_msgs.msg.Quaternion(x=0.0, ...)"; so is a
+// field "dtype=..." (numpy's). Other names before '(' stay fields ("Rotation(X)" in a header), and
+// so does a name that is itself a number ("nan(1)" is not silently 1). NAME=NUMBER fields ("x=0.0")
+// stay whole: what their names mean is the record decoder's (named_field below).
+//
 // Comma, Semicolon, Tab (one separator, as in CSV): only that character separates, and each
 // field is trimmed of the white space around it, so "joint name,qw" is two fields and a header
 // name may hold spaces. Every separator makes a field ("a,,b" and "a," have an empty one).
 // Brackets around a number are dropped ("[1" and "0]" of "[1, 0, 0, 0]" are 1 and 0), other
-// brackets are text ("Rotation (X)"). Quoting and comments are as above.
+// brackets are text ("Rotation (X)"), and so are Python's call names ("link(2)" passes through
+// as written: a CSV's words are never dropped). Quoting and comments are as above.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,7 +39,8 @@ enum class Delimiter { Auto, Comma, Semicolon, Tab, Space, Any };
 // or Semicolon when the line has that one (outside quotes and comments) and not the other,
 // else Any. A line whose pieces between separators are themselves numbers separated by white
 // space ("1 0 0; 0 1 0; 0 0 1"), or that starts with a bracket (a pasted array, "[1, 0, 0]"),
-// is the mixture too: Any.
+// or with a Python call of an array or of named numbers ("array([1., 0.])", "Quaternion(x=0.0,
+// ...)"; not "link(2),1,0,0,0", whose first field may be a label), is the mixture too: Any.
 Delimiter detect_delimiter(std::string_view line);
 
 struct Field {
@@ -47,6 +57,23 @@ struct TokenizeResult {
 // The most fields tokenize keeps of a line (their count goes on): a line of fifty million empty
 // fields must not take gigabytes to reject.
 inline constexpr std::size_t kMaxFields = std::size_t{1} << 20;
+
+// The length of the name of a Python call at the start of text ("array([1.])" -> 5), or 0: a
+// name (letters, digits, '_' and '.', not starting with a digit or '.', and not itself a number
+// such as "nan" or "inf") directly followed by '(' and then, after any blanks, by a bracket or by
+// the first of its arguments: a number (with numbers_too), "NAME=" or another call "NAME(".
+std::size_t python_call(std::string_view text, bool numbers_too = true);
+
+// A field NAME=VALUE ("x=0.5", "w=1"): NAME is letters, digits and '_', not starting with a digit.
+struct NamedField {
+  std::string_view name;
+  std::string_view value;
+};
+std::optional<NamedField> named_field(std::string_view text);
+
+// Whether a field gives a number (a header has none): it looks like one (looks_like_number), or
+// is NAME=VALUE whose value does.
+bool gives_number(std::string_view text);
 
 // text without the spaces and tabs around it ("qw, qx" items of an option's list).
 std::string_view trim_blanks(std::string_view text);

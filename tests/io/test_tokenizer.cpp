@@ -124,6 +124,60 @@ TEST_SUITE("tokenizer") {
     CHECK(split("[[1, 0],\n [0, 1]]", false) == V{"1", "0", "0", "1"});
   }
 
+  TEST_CASE("text that Python prints: call names and dtype are ignored like brackets") {
+    CHECK(split("array([1., 0., 0., 0.])") == V{"1.", "0.", "0.", "0."});
+    CHECK(split("array([1., 0.], dtype=float32)") == V{"1.", "0."});
+    CHECK(split("tensor([[1., 0.], [0., 1.]], dtype=torch.float64)") == V{"1.", "0.", "0.", "1."});
+    CHECK(split("[np.float64(0.5), np.float64(-0.5)]") == V{"0.5", "-0.5"});
+    CHECK(split("np.float64(nan)") == V{"nan"});
+    CHECK(split("geometry_msgs.msg.Quaternion(x=0.0, y=0.0, z=0.0, w=1.0)") ==
+          V{"x=0.0", "y=0.0", "z=0.0", "w=1.0"});
+    CHECK(split("Pose(orientation=Quaternion(x=0.0))") == V{"orientation=Quaternion", "x=0.0"});
+    CHECK(split("array([1., 0.]) array([0., 1.])", false) == V{"1.", "0.", "0.", "1."});
+    CHECK(split("1, array([])") == V{"1", ""});  // as "1, []"
+    // Not calls: a name that is a number, a name before other text, a space before '('.
+    CHECK(split("nan(1) 0") == V{"nan", "1", "0"});
+    CHECK(split("inf(2)") == V{"inf", "2"});
+    CHECK(split("quat(w) quat(x)") == V{"quat", "w", "quat", "x"});
+    CHECK(split("Rotation (1)") == V{"Rotation", "1"});
+    CHECK(split("2x(1)") == V{"2x", "1"});
+    CHECK(split("f(\"a\")") == V{"f", "a"});
+    CHECK(split("# array([1.])") == V{});
+    CHECK(split("\"array([1.])\" 2") == V{"array([1.])", "2"});
+    // One separator: a CSV's words are kept.
+    CHECK(split("link(2),1,0", true, Delimiter::Comma) == V{"link(2)", "1", "0"});
+    CHECK(split("quat(w),x=1", true, Delimiter::Comma) == V{"quat(w)", "x=1"});
+  }
+
+  TEST_CASE("python_call, named_field, gives_number") {
+    CHECK(python_call("array([1.])") == 5);
+    CHECK(python_call("geometry_msgs.msg.Quaternion(x=0.0)") == 28);
+    CHECK(python_call("np.float64(0.5)") == 10);
+    CHECK(python_call("np.float64(0.5)", false) == 0);
+    CHECK(python_call("Pose(position=Point(x=1))", false) == 4);
+    CHECK(python_call("f( [1])") == 1);
+    CHECK(python_call("nan(1)") == 0);
+    CHECK(python_call("quat(w)") == 0);
+    CHECK(python_call("f(a.b=1)") == 0);
+    CHECK(python_call("f(") == 0);
+    CHECK(python_call("f") == 0);
+    CHECK(python_call("(1)") == 0);
+    CHECK(python_call(".f(1)") == 0);
+    REQUIRE(named_field("x=0.5"));
+    CHECK(named_field("x=0.5")->name == "x");
+    CHECK(named_field("x=0.5")->value == "0.5");
+    CHECK(named_field("roll=")->value.empty());
+    CHECK_FALSE(named_field("=1"));
+    CHECK_FALSE(named_field("1=1"));
+    CHECK_FALSE(named_field("a.b=1"));
+    CHECK_FALSE(named_field("x"));
+    CHECK(gives_number("1e3"));
+    CHECK(gives_number("w=1"));
+    CHECK(gives_number("w=nan"));
+    CHECK_FALSE(gives_number("w=a"));
+    CHECK_FALSE(gives_number("qw"));
+  }
+
   TEST_CASE("the first line chooses the separator") {
     CHECK(detect_delimiter("joint name,qw,qx,qy,qz") == Delimiter::Comma);
     CHECK(detect_delimiter("1,0,0,0") == Delimiter::Comma);
@@ -137,6 +191,11 @@ TEST_SUITE("tokenizer") {
     CHECK(detect_delimiter("  (20; 0; 0)") == Delimiter::Any);
     CHECK(detect_delimiter("1 0 0; 0 1 0; 0 0 1") == Delimiter::Any);  // rows of numbers
     CHECK(detect_delimiter("left arm;1;0") == Delimiter::Semicolon);
+    // Python's prints of arrays and messages are the mixture; a label before numbers is not.
+    CHECK(detect_delimiter("array([1., 0., 0., 0.])") == Delimiter::Any);
+    CHECK(detect_delimiter("geometry_msgs.msg.Quaternion(x=0.0, y=0.0, z=0.0, w=1.0)") == Delimiter::Any);
+    CHECK(detect_delimiter("link(2),1,0,0,0") == Delimiter::Comma);
+    CHECK(detect_delimiter("quat(w),quat(x),quat(y),quat(z)") == Delimiter::Comma);
   }
 
   TEST_CASE("the fast path follows the separator") {
