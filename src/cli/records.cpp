@@ -96,6 +96,19 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
 
 }  // namespace
 
+RecordReader::RecordReader(const Config& c, Diagnostics& diag, bool timed)
+    : c_(&c), diag_(&diag), timed_(timed), extra_(timed || !c.weight_col.empty()), schema_(schema_of(c)) {
+  if (!schema_.single()) return;
+  const core::Form& form = schema_.slots[0].form;
+  if (form.kind == core::FormKind::Quaternion)
+    names_ = form.scalar_last ? std::vector<std::string_view>{"x", "y", "z", "w"}
+                              : std::vector<std::string_view>{"w", "x", "y", "z"};
+  else if (form.kind == core::FormKind::Euler && form.alias == core::EulerAlias::Rpy)
+    names_ = {"roll", "pitch", "yaw"};
+  else if (form.kind == core::FormKind::Euler && form.alias == core::EulerAlias::Ypr)
+    names_ = {"yaw", "pitch", "roll"};
+}
+
 void RecordReader::set_columns(const std::vector<std::string>* header, long line) {
   has_header_ = header != nullptr;
   if (header) {
@@ -173,16 +186,23 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
                                                  count, count == 1 ? "" : "s", separator_hint(fields, count)));
         return false;
       }
-    for (int n = 0; n < need; ++n)
-      if (!number(fields, static_cast<std::size_t>(cols_[static_cast<std::size_t>(n)]), where, r.numbers[n])) return false;
+    std::size_t at[kMaxRecordNumbers];
+    for (int n = 0; n < need; ++n) at[n] = static_cast<std::size_t>(cols_[static_cast<std::size_t>(n)]);
+    if (!read_numbers(fields, at, where, r)) return false;
     for (std::size_t f = 0; f < count; ++f)
       if (f >= selected_.size() || !selected_[f]) {
         r.passthrough.push_back(fields[f].text);
         r.passthrough_index.push_back(f);
       }
   } else {
+    // The fields of the numbers: all but the time's (or weight's).
+    std::size_t at[kMaxRecordNumbers + 1];
+    std::size_t n = 0;
+    for (std::size_t f = 0; f < count && n <= kMaxRecordNumbers; ++f)
+      if (!(extra_ && f == static_cast<std::size_t>(time_col_))) at[n++] = f;
     if (count != static_cast<std::size_t>(need) + (extra_ ? 1 : 0)) {
-      report_count(count, where, fields);
+      // Numbers by name: the names say what is missing or too many.
+      if (n > kMaxRecordNumbers || read_named(fields, at, n, where, r) == 0) report_count(count, where, fields);
       return false;
     }
     if (extra_ && static_cast<std::size_t>(time_col_) >= count) {
@@ -190,10 +210,7 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
                                                time_col_ + 1, count));
       return false;
     }
-    for (std::size_t f = 0, n = 0; f < count; ++f) {
-      if (extra_ && f == static_cast<std::size_t>(time_col_)) continue;
-      if (!number(fields, f, where, r.numbers[n++])) return false;
-    }
+    if (!read_numbers(fields, at, where, r)) return false;
   }
   if (timed_) {
     if (!number(fields, static_cast<std::size_t>(time_col_), where, r.time)) return false;
@@ -207,6 +224,79 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
     }
   }
   return true;
+}
+
+bool RecordReader::read_numbers(const io::Field* fields, const std::size_t* at, const Location& where, Record& r) {
+  const std::size_t need = static_cast<std::size_t>(schema_.size());
+  r.named = false;
+  for (std::size_t n = 0; n < need; ++n) {
+    if (io::parse_number(fields[at[n]].text, r.numbers[n]) == io::NumberError::None) continue;
+    // Not a number: NAME=NUMBER fields (then all must be), or else a bad field.
+    const int named = read_named(fields, at, need, where, r);
+    if (named != 0) return named > 0;
+    return number(fields, at[n], where, r.numbers[n]);  // says what is wrong with it
+  }
+  return true;
+}
+
+int RecordReader::read_named(const io::Field* fields, const std::size_t* at, std::size_t n, const Location& where,
+                             Record& r) {
+  r.named = false;
+  auto name_of = [&](std::size_t k) {
+    const io::Field& f = fields[at[k]];
+    return f.quoted ? std::nullopt : io::named_field(f.text);
+  };
+  std::size_t first = 0;  // the first named field
+  while (first < n && !name_of(first)) ++first;
+  if (first == n) return 0;
+  const std::string form = schema_.describe();
+  if (names_.empty()) {
+    diag_->error(where.field(at[first]),
+                 fmt::format("{} takes no numbers by name, found {} (quat and quat:xyzw take w x y z, rpy and ypr "
+                             "roll pitch yaw)", form, io::quote(fields[at[first]].text)));
+    return -1;
+  }
+  const std::string list = fmt::format("{}", fmt::join(names_, " "));
+  unsigned given = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto named = name_of(k);
+    if (!named) {
+      // All by name or none: the record's first number says which was meant.
+      const std::size_t odd = first == 0 ? k : first;
+      diag_->error(where.field(at[odd]),
+                   fmt::format("{} among numbers {}: give {}'s numbers all by name ({}) or none",
+                               first == 0 ? "a number without a name"
+                                          : fmt::format("a number by name ({})", io::quote(fields[at[odd]].text)),
+                               first == 0 ? "by name" : "without names", form, list));
+      return -1;
+    }
+    const auto i = static_cast<std::size_t>(std::find(names_.begin(), names_.end(), named->name) - names_.begin());
+    if (i == names_.size()) {
+      diag_->error(where.field(at[k]),
+                   fmt::format("{} is not a name of {}'s numbers ({})", io::quote(named->name), form, list));
+      return -1;
+    }
+    if (given & (1u << i)) {
+      diag_->error(where.field(at[k]), fmt::format("{} is given twice in the record", io::quote(named->name)));
+      return -1;
+    }
+    given |= 1u << i;
+    const io::NumberError e = io::parse_number(named->value, r.numbers[i]);
+    if (e != io::NumberError::None) {
+      diag_->error(where.field(at[k]), fmt::format("{} (the value of {})", io::describe(e, named->value), named->name));
+      return -1;
+    }
+    r.named_field[i] = at[k];
+  }
+  std::string missing;
+  for (std::size_t i = 0; i < names_.size(); ++i)
+    if (!(given & (1u << i))) missing += fmt::format("{}{}", missing.empty() ? "" : " ", names_[i]);
+  if (!missing.empty()) {
+    diag_->error(where.record(), fmt::format("{} takes its numbers by name as {}; missing: {}", form, list, missing));
+    return -1;
+  }
+  r.named = true;
+  return 1;
 }
 
 std::string RecordReader::separator_hint(const io::Field* fields, std::size_t count) const {
@@ -326,7 +416,7 @@ std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPoli
   auto rotation = decode_rotation(c, form, r.numbers + offset, policy);
   if (rotation) return *rotation;
   const core::Error& e = rotation.error();
-  diag.error(e.number >= 0 ? where.field(reader.field_of_number(offset + e.number)) : where.record(), e.message);
+  diag.error(e.number >= 0 ? where.field(reader.field_of_number(r, offset + e.number)) : where.record(), e.message);
   return std::nullopt;
 }
 
@@ -337,7 +427,7 @@ std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const Reco
   for (int k = 0; k < 3; ++k) {
     v[static_cast<std::size_t>(k)] = r.numbers[offset + k];
     if (!std::isfinite(v[static_cast<std::size_t>(k)])) {
-      diag.error(where.field(reader.field_of_number(offset + k)), "expected a finite number");
+      diag.error(where.field(reader.field_of_number(r, offset + k)), "expected a finite number");
       return std::nullopt;
     }
   }

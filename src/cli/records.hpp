@@ -29,6 +29,8 @@ struct Record {
   double time = 0;
   double weight = 1;                  // --weight-col (mean, align), else 1
   std::string_view time_text;  // the time field as read (resample), valid while the line is
+  bool named = false;               // the rotation's numbers were given by name (x=0.5 ...)
+  std::size_t named_field[4] = {};  // then the field of each, in the form's order
   std::vector<std::string_view> passthrough;
   std::vector<std::size_t> passthrough_index;  // the field number of each
 };
@@ -60,8 +62,7 @@ class RecordReader {
  public:
   // timed: resample's keys, with a time column. Without it, --weight-col (if given) names a
   // weight column: the record's other column of its own.
-  RecordReader(const Config& c, Diagnostics& diag, bool timed)
-      : c_(&c), diag_(&diag), timed_(timed), extra_(timed || !c.weight_col.empty()), schema_(schema_of(c)) {}
+  RecordReader(const Config& c, Diagnostics& diag, bool timed);
 
   // The same layout, reporting to another Diagnostics (for a worker thread).
   RecordReader with(Diagnostics& diag) const {
@@ -90,8 +91,12 @@ class RecordReader {
   // Fills `r` from the fields of one record. False if it is bad (already reported).
   bool parse(const io::Field* fields, std::size_t count, const Location& where, Record& r);
 
-  // The field an error about number n of the form refers to.
+  // The field an error about number n of the form refers to (of record r: its numbers may have
+  // been given by name, in any order).
   std::size_t field_of_number(int n) const;
+  std::size_t field_of_number(const Record& r, int n) const {
+    return r.named && n < 4 ? r.named_field[n] : field_of_number(n);
+  }
 
   // Reports a line of more fields than tokenize keeps.
   void too_many_fields(std::size_t count, long line);
@@ -105,6 +110,14 @@ class RecordReader {
   // by white space. Empty, or a sentence starting with "; ".
   std::string separator_hint(const io::Field* fields, std::size_t count) const;
   bool number(const io::Field* fields, std::size_t f, const Location& where, double& v);
+  // The schema's numbers from the fields at[0..size): in order, or by name (read_named).
+  // False if bad (reported).
+  bool read_numbers(const io::Field* fields, const std::size_t* at, const Location& where, Record& r);
+  // The rotation's numbers from NAME=NUMBER fields (the fields at[0..n), in any order) into
+  // r.numbers in the form's order: 1 done, 0 if none of the fields is named (nothing done), -1
+  // a bad record (reported: a name the form does not take, twice or missing, or named and
+  // unnamed numbers mixed).
+  int read_named(const io::Field* fields, const std::size_t* at, std::size_t n, const Location& where, Record& r);
 
   // The extra column's option, and its value as written.
   const char* extra_option() const { return timed_ ? "--time-col" : "--weight-col"; }
@@ -115,6 +128,10 @@ class RecordReader {
   bool timed_;
   bool extra_;       // a time or weight column besides the numbers
   RecordSchema schema_;
+  // The names the numbers may be given by, in the form's order: w x y z or x y z w (quat,
+  // quat:xyzw), roll pitch yaw or yaw pitch roll (rpy, ypr); none for other forms, and for
+  // records of more than one rotation.
+  std::vector<std::string_view> names_;
   std::vector<int> cols_;
   int time_col_ = 0;  // the extra column (time or weight)
   std::vector<bool> selected_;
@@ -193,7 +210,7 @@ class LineLoop {
     if (first_) {
       first_ = false;
       bool header = true;
-      for (const auto& f : fields_) header = header && !io::looks_like_number(f.text);
+      for (const auto& f : fields_) header = header && !io::gives_number(f.text);
       if (header) {
         std::vector<std::string> names;
         for (const auto& f : fields_) names.emplace_back(f.text);
