@@ -1,7 +1,8 @@
 # Documentation tests: the man page and the shell completions against the tool (its --help
 # and core::form_spellings()). Included from tests/CMakeLists.txt with add_subdirectory(docs).
-# They need bash, groff-base, mandoc, jq, bash-completion, zsh and fish (Debian packages);
-# a test whose program is missing fails and names the package.
+# They need bash, groff-base, mandoc, jq, bash-completion, zsh, fish and parallel (Debian packages);
+# a test whose program is missing fails and names the package (docs/parallel skips without
+# parallel, unless ROTCONV_REQUIRE_PARALLEL=1).
 
 set(docs_tests
   options             # every option of --help in the man page and the completion files
@@ -13,6 +14,7 @@ set(docs_tests
   completion_bash     # bash, with bash-completion and without
   completion_zsh      # zsh, compinit in a pseudo terminal
   completion_fish     # fish, complete -C
+  parallel            # the README's GNU parallel recipes write what one process writes
 )
 foreach(t ${docs_tests})
   string(REPLACE "_" "-" name ${t})
@@ -20,5 +22,7 @@ foreach(t ${docs_tests})
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_${t}.sh $<TARGET_FILE:rotconv> ${CMAKE_SOURCE_DIR})
   set_tests_properties(docs/${name} PROPERTIES TIMEOUT 300 LABELS docs)
 endforeach()
+# Without GNU parallel (and without ROTCONV_REQUIRE_PARALLEL=1) the parallel test skips.
+set_tests_properties(docs/parallel PROPERTIES SKIP_RETURN_CODE 77)
 # The quick start builds the rotconv target from scratch once (in a copy of the tree).
 set_tests_properties(docs/readme-quickstart PROPERTIES TIMEOUT 900)

@@ -14,19 +14,6 @@ bin_dir=$(cd "$(dirname "$ROTCONV")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# unroff LINE: a line of an .EX block as printed (the escapes that the page uses in them).
-unroff() {
-  local s=$1
-  s=${s//\\-/-}
-  s=${s//\\(aq/\'}
-  s=${s//\\(dq/\"}
-  s=${s//\\&/}
-  s=${s//\\e/$'\x01'}
-  [[ $s == *\\* ]] && return 1
-  s=${s//$'\x01'/\\}
-  printf '%s\n' "$s"
-}
-
 # run_example COMMAND EXPECTED: run one command (or, for "cat FILE", write FILE).
 examples=0
 run_example() {

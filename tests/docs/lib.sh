@@ -277,3 +277,17 @@ run_completion_cases() {
 
   rm -rf "$work"
 }
+
+# unroff LINE: a line of a man page's .EX block as printed (the escapes that the page uses in
+# them); status 1 for a line with another escape.
+unroff() {
+  local s=$1
+  s=${s//\\-/-}
+  s=${s//\\(aq/\'}
+  s=${s//\\(dq/\"}
+  s=${s//\\&/}
+  s=${s//\\e/$'\x01'}
+  [[ $s == *\\* ]] && return 1
+  s=${s//$'\x01'/\\}
+  printf '%s\n' "$s"
+}
