@@ -27,7 +27,7 @@ _rotconv_commands="convert interp resample compose inverse apply diff mean align
 _rotconv_frames="ros flu enu ned frd opencv opengl gltf unity unreal"
 
 # Options of every command, then those of each.
-_rotconv_common_options="-f --from -t --to -i --input --cols --delimiter --format --no-header --units
+_rotconv_common_options="-f --from -t --to -i --input --input-format --cols --delimiter --format --no-header --units
 --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q --quiet --keep-going
 --strict --tolerance --orthonormalize -h --help"
 _rotconv_convert_options="-j --threads"
@@ -131,6 +131,11 @@ _rotconv()
             ;;
         --format)
             mapfile -t COMPREPLY < <(compgen -W "text pretty csv json jsonl" -P "$value_prefix" -- "$cur")
+            _rotconv_trim_wordbreaks "$word"
+            return
+            ;;
+        --input-format)
+            mapfile -t COMPREPLY < <(compgen -W "auto text json" -P "$value_prefix" -- "$cur")
             _rotconv_trim_wordbreaks "$word"
             return
             ;;

@@ -106,7 +106,8 @@ complete -c rotconv -n __rotconv_at_start -l list-commands -d 'Print every comma
 complete -c rotconv -s f -l from -x -a '(__rotconv_forms)' -d 'Form of the input (required)'
 complete -c rotconv -n 'not __rotconv_using identify' -s t -l to -x -a '(__rotconv_form_list)' -d 'Forms to write, comma-separated'
 complete -c rotconv -s i -l input -r -F -d "Read records from FILE ('-': standard input)"
-complete -c rotconv -l cols -x -d 'Fields holding the rotation: numbers, ranges or header names'
+complete -c rotconv -n 'not __rotconv_using identify' -l input-format -x -a 'auto text json' -d 'How the input is read (auto: JSON if it starts with {)'
+complete -c rotconv -l cols -x -d 'Fields holding the rotation: numbers, ranges or header names (JSON: member paths)'
 complete -c rotconv -l delimiter -x -a 'auto comma semicolon tab space any' -d 'What separates the fields of input lines'
 complete -c rotconv -l format -x -a 'text pretty csv json jsonl' -d 'Output format'
 complete -c rotconv -n 'not __rotconv_using identify' -l no-header -d 'Omit the CSV header row'

@@ -254,6 +254,8 @@ run_completion_cases() {
   expect "rotconv --format=j" "$(printf '%s\n' --format=json --format=jsonl)"
   expect "rotconv -f quat --units " "$(printf '%s\n' deg rad)"
   expect "rotconv -f quat --delimiter " "$(printf '%s\n' auto comma semicolon tab space any)"
+  expect "rotconv -f quat --input-format " "$(printf '%s\n' auto text json)"
+  expect "rotconv mean --input-format=j" "--input-format=json"
   expect "rotconv -f quat --in-frame o" "$(printf '%s\n' opencv opengl)"
   expect "rotconv -f quat --in-frame enu --out-frame enu/f" "$(printf '%s\n' enu/flu enu/frd)"
   expect "rotconv -f quat --delimiter=s" "$(printf '%s\n' --delimiter=semicolon --delimiter=space)"
