@@ -12,15 +12,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Matrix3 elementary_matrix(int axis, const SinCos& t) {
-  const double s = t.sin, c = t.cos;
-  switch (axis) {
-    case 0: return {{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
-    case 1: return {{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
-    default: return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
-  }
-}
-
 Quaternion elementary_quaternion(int axis, const SinCos& half) {
   Quaternion q{half.cos, 0, 0, 0};
   (axis == 0 ? q.x : axis == 1 ? q.y : q.z) = half.sin;
@@ -31,6 +22,15 @@ Quaternion elementary_quaternion(int axis, const SinCos& half) {
 double fold_minus_pi(double a) { return a <= -kPi ? a + 2 * kPi : a; }
 
 }  // namespace
+
+Matrix3 elementary_matrix(int axis, const SinCos& t) {
+  const double s = t.sin, c = t.cos;
+  switch (axis) {
+    case 0: return {{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
+    case 1: return {{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
+    default: return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
+  }
+}
 
 std::string EulerSequence::name() const {
   std::string s(3, ' ');

@@ -50,6 +50,9 @@ struct EulerSequence {
 // and an axis repeated next to itself are errors that say so.
 Result<EulerSequence> parse_euler_sequence(std::string_view text);
 
+// R_axis(t), the active right-handed rotation about x (0), y (1) or z (2) by the angle of t.
+Matrix3 elementary_matrix(int axis, const SinCos& t);
+
 Matrix3 matrix_from_euler(const EulerSequence& seq, const Angles3& angles, AngleUnit unit);
 Quaternion quaternion_from_euler(const EulerSequence& seq, const Angles3& angles, AngleUnit unit);
 
