@@ -55,4 +55,8 @@ extern const CommandSpec kRandomCommand;
 // What interp and resample say when the cubic spline's key rates do not settle.
 extern const char* const kCubicUnsolved;
 
+// The warning of interp and resample for a key exactly a half turn from the key before it
+// (core::choose_sign): `where` and `previous` say where each is.
+void warn_half_turn(const Config& c, Diagnostics& diag, const std::string& where, const std::string& previous);
+
 }  // namespace rotconv::cli

@@ -108,6 +108,10 @@ struct Config {
   std::vector<double> at;      // --at, --times
   std::vector<std::string> at_text;  // --times as written, item by item
   bool clamp = false;
+  // resample --key-fps: the keys' times are frame numbers at this rate (0: times in seconds),
+  // as written in key_fps_text.
+  double key_fps = 0;
+  std::string key_fps_text;
 
   // compose, apply, diff
   std::optional<core::Rotation> left, right;  // compose --left, --right

@@ -24,6 +24,12 @@ std::vector<core::Form> every_form() {
 
 namespace {
 
+// Whether two forms write the same Euler angles in the same order (rpy and euler:xyz do).
+bool same_angles(const core::Form& a, const core::Form& b) {
+  return a.kind == core::FormKind::Euler && b.kind == core::FormKind::Euler && a.sequence == b.sequence &&
+         (a.alias == core::EulerAlias::Unity) == (b.alias == core::EulerAlias::Unity);
+}
+
 std::vector<core::Form> forms_of(const std::vector<OutputItem>& items) {
   std::vector<core::Form> forms;
   for (const OutputItem& i : items)
@@ -93,9 +99,14 @@ Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const s
       refusal_ = n.failure;
       return Emitted::Refused;
     }
-  if (as_read && c_.transform.identity())  // the numbers read say the rotation before the transform
-    for (std::size_t f = 0; f < maker_.forms().size(); ++f)
-      if (maker_.forms()[f] == c_.from) keep_as_read(maker_.forms()[f], numbers_[f], as_read);
+  if (as_read && c_.transform.identity()) {  // the numbers read say the rotation before the transform
+    const bool channels = core::channels(c_.method) && c_.from.kind == core::FormKind::Euler;
+    for (std::size_t f = 0; f < maker_.forms().size(); ++f) {
+      const core::Form& form = maker_.forms()[f];
+      if (channels && same_angles(form, c_.from)) write_channels(numbers_[f], as_read);
+      else if (form == c_.from) keep_as_read(form, numbers_[f], as_read);
+    }
+  }
   io::OutRecord r;
   r.fields = fields;
   r.index = index;
@@ -125,6 +136,26 @@ Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const s
   out_.maybe_flush();
   const bool locked = std::any_of(numbers_.begin(), numbers_.end(), [](const auto& n) { return n.gimbal_lock; });
   return locked && !c_.quiet ? Emitted::GimbalLock : Emitted::Written;
+}
+
+void Emitter::write_channels(core::FormNumbers& n, const double* values) const {
+  const bool same_unit = c_.policy.unit == c_.out_unit;
+  for (int i = 0; i < n.n; ++i)
+    n.v[i] = same_unit ? values[i] : core::from_radians(core::to_radians(values[i], c_.policy.unit), c_.out_unit);
+  n.gimbal_lock = n.lock_split = false;  // the channels are written, not angles made from the rotation
+}
+
+void Emitter::set_input_names(const std::string& time, const std::vector<std::string>& rotation) {
+  spec_.index_name = time;
+  if (rotation.empty() || items_.size() != 1 || items_[0].kind != OutputItem::Kind::Form || !(items_[0].form == c_.from))
+    return;
+  // Only names that make a header on their own: none empty, none twice.
+  for (std::size_t i = 0; i < rotation.size(); ++i) {
+    if (rotation[i].empty() || rotation[i] == time) return;
+    for (std::size_t j = 0; j < i; ++j)
+      if (rotation[i] == rotation[j]) return;
+  }
+  if (rotation.size() == spec_.columns[0].names.size()) spec_.columns[0].names = rotation;
 }
 
 void Emitter::keep_as_read(const core::Form& form, core::FormNumbers& n, const double* as_read) const {

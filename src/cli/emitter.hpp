@@ -29,6 +29,10 @@ class Emitter {
   const std::vector<core::Form>& forms() const { return maker_.forms(); }
 
   void set_field_names(std::vector<std::string> names);
+  // The input header's names (before the first record): the time column's (empty: none) names
+  // the CSV index column, and the rotation's numbers' name the columns of the input's form when
+  // that is the only output.
+  void set_input_names(const std::string& time, const std::vector<std::string>& rotation);
   bool names_sent() const { return names_sent_; }
   // Writes as if records had been written before (for the chunks of a parallel run, whose first
   // record is not the output's first).
@@ -41,7 +45,10 @@ class Emitter {
 
   // Writes one record (`vector`: apply's rotated vector, for -t vector; `rms`: align's). With
   // `as_read` (the input form's numbers of a key), an output in the input's own form that says
-  // the same (up to whole turns of Euler angles) is written as those numbers, exactly.
+  // the same (up to whole turns of Euler angles) is written as those numbers, exactly. With a
+  // channel method (--method channels:*), `as_read` is the channels' values at the sample, and
+  // an output of the input's Euler angles is those values, in the output's unit, as they are
+  // (not wrapped, not made continuous), whenever no frame change is asked for.
   // `index_text`, if not empty, is written for the index (resample's times, written exactly).
   Emitted emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
             std::string_view label, const double* as_read = nullptr, std::string_view index_text = {},
@@ -54,6 +61,7 @@ class Emitter {
 
  private:
   void keep_as_read(const core::Form& form, core::FormNumbers& n, const double* as_read) const;
+  void write_channels(core::FormNumbers& n, const double* values) const;
 
   const Config& c_;
   io::Output& out_;

@@ -2,11 +2,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "cli/command.hpp"
 #include "cli/emitter.hpp"
 #include "cli/records.hpp"
 #include "io/number.hpp"
+#include "core/channels.hpp"
 #include "core/interpolation.hpp"
 
 namespace rotconv::cli {
@@ -17,20 +19,29 @@ namespace {
 // Collects the keys (for LineLoop and read_positional).
 class KeyJob {
  public:
-  KeyJob(const Config& c, Diagnostics& diag) : c_(c), diag_(diag), reader_(c, diag, false) {}
+  KeyJob(const Config& c, Diagnostics& diag, Emitter& emitter)
+      : c_(c), diag_(diag), reader_(c, diag, false), emitter_(emitter) {}
 
   RecordReader& reader() { return reader_; }
   std::vector<core::Rotation>& keys() { return keys_; }
   // Each key's numbers as read, to write the key exactly as it came where that fits.
   const std::vector<std::array<double, 16>>& numbers() const { return numbers_; }
+  // Where each key was read ("line 3", "argument 4").
+  const std::vector<std::string>& places() const { return places_; }
 
   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view) {
+    if (!named_) {  // the header (if any) is known now, before any output
+      const auto names = reader_.header_names();
+      emitter_.set_input_names(names.first, names.second);
+      named_ = true;
+    }
     if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
     auto rotation = rotation_of(c_, c_.policy, record_, reader_, where, diag_);
     if (!rotation) return c_.keep_going;
     keys_.push_back(*rotation);
     numbers_.emplace_back();
     std::copy(record_.numbers, record_.numbers + c_.from.size(), numbers_.back().begin());
+    places_.push_back(where.record());
     return true;
   }
   int fast(std::string_view, long) { return 0; }
@@ -39,17 +50,20 @@ class KeyJob {
   const Config& c_;
   Diagnostics& diag_;
   RecordReader reader_;
+  Emitter& emitter_;
   Record record_;
   std::vector<core::Rotation> keys_;
   std::vector<std::array<double, 16>> numbers_;
+  std::vector<std::string> places_;
+  bool named_ = false;
 };
 
 int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
-  KeyJob job(c, diag);
   // Made before the keys are read (it writes nothing until a sample or finish()), so that bad
   // keys still leave a well-formed output: a CSV header, or [] for json.
   Emitter emitter(c, out, diag, c.to.empty() ? std::vector<OutputItem>{{OutputItem::Kind::Form, c.from}} : c.to, io::IndexKind::U);
   emitter.set_field_names({});
+  KeyJob job(c, diag, emitter);
   auto fail = [&] {
     emitter.finish();
     return conclude(out, diag, 1);
@@ -81,13 +95,25 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     }
   }
 
+  // The quaternion methods' curve, or the channels' (the keys' numbers as read).
+  const bool channels = core::channels(c.method);
   std::vector<core::Quaternion> qs;
-  qs.reserve(keys.size());
-  for (const auto& k : keys) qs.push_back(k.q());
-  const core::Interpolator interpolator(std::move(qs), times, c.method, c.long_way);
-  if (!interpolator.solved()) {
-    diag.error(input_name(c), kCubicUnsolved);
-    return fail();
+  std::vector<core::Angles3> values;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (channels) values.push_back({job.numbers()[k][0], job.numbers()[k][1], job.numbers()[k][2]});
+    else qs.push_back(keys[k].q());
+  }
+  std::optional<core::Interpolator> interpolator;
+  std::optional<core::ChannelCurve> curve;
+  if (channels) {
+    curve.emplace(times, std::move(values), c.method == core::Method::ChannelsCubic);
+  } else {
+    interpolator.emplace(std::move(qs), times, c.method, c.long_way);
+    if (!interpolator->solved()) {
+      diag.error(input_name(c), kCubicUnsolved);
+      return fail();
+    }
+    for (std::size_t k : interpolator->half_turns()) warn_half_turn(c, diag, job.places()[k], job.places()[k - 1]);
   }
 
   // A generated u within rounding of a key's u is that key's (k / (N - 1) may miss it by an
@@ -102,11 +128,18 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     if (c.sample_limit >= 0 && sample >= c.sample_limit) return false;
     long key = -1;
     const double at = std::clamp(t, t0, t1);  // --clamp: the end keys
-    const core::Quaternion q = interpolator.at(at, &key);
     core::Rotation rotation;
+    core::Angles3 channel_values{};
+    core::Quaternion q;
+    if (channels) {
+      channel_values = curve->at(at, &key).value;
+      if (key < 0) rotation = *decode_rotation(c, channel_values.data(), c.policy);
+    } else {
+      q = interpolator->at(at, &key);
+    }
     if (key >= 0) {  // the key as it was read
       rotation = keys[static_cast<std::size_t>(key)];
-    } else {
+    } else if (!channels) {
       rotation = {q, core::to_matrix(q), {0, 0, 0}};
       if (translated) {  // a matrix4's translation moves linearly from key to key
         const std::size_t i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), at) - times.begin()) - 1;
@@ -116,7 +149,10 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
       }
     }
     ++sample;
-    const auto e = emitter.emit(rotation, {}, t, {}, key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data() : nullptr);
+    const double* as_read = key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data()
+                            : channels ? channel_values.data()
+                                       : nullptr;
+    const auto e = emitter.emit(rotation, {}, t, {}, as_read);
     if (e != Emitter::Emitted::Written) {
       const std::string where = fmt::format("sample {} (u {})", sample, io::number_string(t, c.number));
       if (e == Emitter::Emitted::GimbalLock) emitter.warn(where);

@@ -45,7 +45,9 @@ constexpr Choice<core::Method> kMethods[] = {{"slerp", core::Method::Slerp},
                                              {"squad", core::Method::Squad},
                                              {"bezier", core::Method::Bezier},
                                              {"cubic", core::Method::Cubic},
-                                             {"cubic:symmetric", core::Method::CubicSymmetric}};
+                                             {"cubic:symmetric", core::Method::CubicSymmetric},
+                                             {"channels:linear", core::Method::ChannelsLinear},
+                                             {"channels:cubic", core::Method::ChannelsCubic}};
 
 // The value of `text` in the table, or the message "NAME TEXT: expected a, b or c" (TEXT
 // quoted where it needs to be, given `quote`).
@@ -173,9 +175,12 @@ void set_to_default(CLI::App* app, const char* what) {
 }
 
 void add_sequence(CLI::App* app, Options& raw, bool timed) {
-  option(app, "--method", raw.method, "Interpolation: slerp (default), nlerp, squad, bezier, cubic, cubic:symmetric",
+  option(app, "--method", raw.method,
+         "Interpolation: slerp (default), nlerp, squad, bezier, cubic, cubic:symmetric; channels:linear, "
+         "channels:cubic (Euler input: each angle as a number, linear or a natural cubic spline)",
          "M");
-  app->add_flag("--long-way", raw.long_way, "Go the long way round between keys (q or -q, whichever is farther)");
+  app->add_flag("--long-way", raw.long_way,
+                "Go the long way round between keys (q or -q, whichever is farther; not for channels:*)");
   if (!timed) {
     option(app, "--steps", raw.steps, "Write N samples evenly over u = 0..1, both ends included (N >= 2)", "N");
     option(app, "--at", raw.at, "Write samples at these u values in [0, 1], comma-separated", "U[,U...]");
@@ -184,6 +189,10 @@ void add_sequence(CLI::App* app, Options& raw, bool timed) {
     option(app, "--dt", raw.dt, "Samples at t0, t0 + S, ... up to the last key", "S");
     option(app, "--count", raw.count, "N samples evenly from the first key to the last, both included (N >= 2)", "N");
     option(app, "--times", raw.times, "Samples at these times, comma-separated", "T[,T...]");
+    option(app, "--key-fps", raw.key_fps,
+           "The keys' times are frame numbers at F per second: --fps, --dt and --times are then in seconds, and "
+           "the output's times are frames at --fps (else seconds)",
+           "F");
     app->add_flag("--clamp", raw.clamp, "Times outside the keys' span take the end keys instead of being an error");
     option(app, "--time-col", raw.time_col, "The field holding the time: a 1-based number or a header name "
                                             "(default: the first)",
@@ -365,8 +374,22 @@ std::optional<std::string> build_sequence(const Options& raw, Config& c) {
   c.method = core::Method::Slerp;
   if (!raw.method.empty())
     if (auto err = choose("--method", raw.method, kMethods, c.method)) return err;
+  if (core::channels(c.method)) {
+    if (c.from.kind != core::FormKind::Euler)
+      return fmt::format("--method {}: interpolates each Euler angle as a number of its own, so it needs an Euler "
+                         "input form (euler:SEQ, rpy, ypr or euler:unity), not -f {}",
+                         raw.method, c.from.name());
+    if (raw.long_way)
+      return fmt::format("--method {} and --long-way: the channels go from key to key as the angles are written, "
+                         "with no choice of q or -q to make (keys 0 and 270 turn three quarters)",
+                         raw.method);
+  }
   c.long_way = raw.long_way;
   c.clamp = raw.clamp;
+  if (!raw.key_fps.empty()) {
+    c.key_fps_text = raw.key_fps;
+    if (auto err = positive("--key-fps", raw.key_fps, c.key_fps)) return err;
+  }
   // Exactly one way of choosing the samples.
   std::vector<std::string> given;
   for (const auto& [name, value] : {std::pair{"--steps", &raw.steps}, std::pair{"--at", &raw.at},

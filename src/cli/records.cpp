@@ -148,6 +148,15 @@ std::vector<std::string> RecordReader::header_passthrough_names() const {
   return names;
 }
 
+std::pair<std::string, std::vector<std::string>> RecordReader::header_names() const {
+  std::pair<std::string, std::vector<std::string>> names;
+  if (!has_header_) return names;
+  auto name = [&](std::size_t f) { return f < header_.size() ? header_[f] : std::string(); };
+  if (timed_) names.first = name(static_cast<std::size_t>(time_col_));
+  for (int n = 0; n < schema_.size(); ++n) names.second.push_back(name(field_of_number(n)));
+  return names;
+}
+
 bool RecordReader::parse(const io::Field* fields, std::size_t count, const Location& where, Record& r) {
   const int need = schema_.size();
   r.passthrough.clear();

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -85,6 +86,9 @@ class RecordReader {
   // Names of the passed-through fields, for a CSV header.
   std::vector<std::string> field_names(const Record& r) const;
   std::vector<std::string> header_passthrough_names() const;
+  // With a header: the time column's name (timed records; else empty) and the names of the
+  // fields that hold the rotation's numbers, in the form's order. Without one: both empty.
+  std::pair<std::string, std::vector<std::string>> header_names() const;
 
 
   // Fills `r` from the fields of one record. False if it is bad (already reported).

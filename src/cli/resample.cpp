@@ -18,6 +18,7 @@
 #include "cli/emitter.hpp"
 #include "cli/records.hpp"
 #include "core/axis_angle.hpp"
+#include "core/channels.hpp"
 #include "core/decimal.hpp"
 #include "core/interpolation.hpp"
 #include "core/sampling.hpp"
@@ -29,6 +30,14 @@ namespace rotconv::cli {
 const char* const kCubicUnsolved =
     "the cubic spline has no solution for these keys (its key rates do not settle: large rotations between keys "
     "whose time steps differ greatly); slerp, squad or bezier interpolate them";
+
+void warn_half_turn(const Config& c, Diagnostics& diag, const std::string& where, const std::string& previous) {
+  diag.warning(where,
+               fmt::format("this key and the one before it ({}) are exactly a half turn apart (q . q_prev = 0): "
+                           "neither way round is {}, and the way taken is that of the keys' own signs",
+                           previous, c.long_way ? "longer" : "shorter"),
+               "half-turn");
+}
 
 namespace {
 
@@ -72,10 +81,53 @@ double offset(const Time& t, const Time& t0) {
 std::string time_text(const Time& t, const io::NumberFormat& number) {
   if (t.exact) {
     char buf[core::kFixedBuffer];
-    if (char* end = core::write_fixed(buf, t.r, t.decimals)) return std::string(buf, end);
+    // A time that is no finite decimal (a frame number in seconds, 1/24) as sampling.hpp says.
+    const std::optional<int> decimals = core::finite_decimals(t.r);
+    char* end = decimals ? core::write_fixed(buf, t.r, *decimals)
+                         : core::write_time(buf, t.r, t.decimals, number.lossless ? 17 : number.precision);
+    if (end) return std::string(buf, end);
   }
   return io::number_string(t.approx(), number);
 }
+
+// --key-fps: key times are frame numbers at F per second, read as seconds (t / F) or, with
+// --fps G, as frames at the output's rate (t G / F). The factor, exactly where it fits.
+struct TimeScale {
+  bool on = false;
+  std::optional<core::Rational> exact;
+  double value = 1;
+
+  explicit TimeScale(const Config& c) {
+    if (c.key_fps <= 0) return;
+    on = true;
+    const bool frames = c.sampling == Config::Sampling::Fps;
+    value = frames ? c.step / c.key_fps : 1 / c.key_fps;
+    const auto key_fps = core::parse_decimal(c.key_fps_text);
+    const auto fps = frames ? core::parse_decimal(c.step_text) : core::parse_decimal("1");
+    if (!key_fps || !fps) return;
+    const core::Rational f = core::to_rational(*key_fps), g = core::to_rational(*fps);
+    if (const auto a = core::multiply(g, f.den)) exact = core::divide(*a, f.num);
+  }
+
+  // A key's time as read, in the unit the samples are taken in.
+  Time apply(const Time& t) const {
+    if (!on) return t;
+    Time out;
+    if (t.exact && exact)
+      if (const auto a = core::multiply(t.r, exact->num))
+        if (const auto b = core::divide(*a, exact->den)) {
+          out.exact = true;
+          out.r = *b;
+          out.decimals = core::finite_decimals(*b).value_or(t.decimals);
+          return out;
+        }
+    out.value = t.approx() * value;
+    return out;
+  }
+};
+
+// --key-fps with --fps: the samples are every output frame, a step of 1 in the scaled times.
+bool frame_grid(const Config& c) { return c.key_fps > 0 && c.sampling == Config::Sampling::Fps; }
 
 // A key in the window.
 struct Key {
@@ -171,8 +223,11 @@ struct Held {
 // The samples: made and written in time order from the keys as they come.
 class Sampler {
  public:
-  Sampler(const Config& c, Emitter& emitter, io::Output& out, Diagnostics& diag, const CubicData* cubic)
-      : c_(c), emitter_(emitter), out_(out), diag_(diag), cubic_(cubic) {
+  // moments: channels:cubic's, per key (channels:linear has none).
+  Sampler(const Config& c, Emitter& emitter, io::Output& out, Diagnostics& diag, const CubicData* cubic,
+          const std::vector<core::Angles3>* moments)
+      : c_(c), emitter_(emitter), out_(out), diag_(diag), cubic_(cubic), moments_(moments),
+        channels_(core::channels(c.method)) {
     grid_ = c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt ||
             c.sampling == Config::Sampling::Count;
     lookahead_ = (c.method == core::Method::Squad || c.method == core::Method::Bezier) ? 2 : 1;
@@ -217,7 +272,7 @@ class Sampler {
     if (count_keys_ >= 2 && next_segment_ < count_keys_) {
       const Key& k = at(next_segment_);
       while (!stopped_ && has_sample() && snaps(current(), k)) {
-        put(current(), k.rotation, &k, k.decimals);
+        put(current(), k.rotation, k.numbers.data(), k.decimals);
         advance();
       }
     }
@@ -235,7 +290,7 @@ class Sampler {
       const int cmp = compare(s.time, last.time);
       if (grid_ && cmp > 0 && !snaps(s, last)) break;
       if (cmp > 0 && !grid_ && !c_.clamp) break;  // outside: reported by the caller
-      put(s, last.rotation, &last, last.decimals);
+      put(s, last.rotation, last.numbers.data(), last.decimals);
       advance();
       if (grid_ && cmp >= 0) break;
     }
@@ -262,7 +317,11 @@ class Sampler {
  private:
   void start(const Key& first) {
     t0_ = first.time;
-    if (c_.sampling == Config::Sampling::Fps || c_.sampling == Config::Sampling::Dt) {
+    if (frame_grid(c_)) {  // --key-fps and --fps: every output frame
+      step_ = 1;
+      if (t0_.exact) exact_ = core::TimeGrid::make(t0_.r, core::Rational{1, 1});
+      if (exact_) step_exact_ = exact_->step();
+    } else if (c_.sampling == Config::Sampling::Fps || c_.sampling == Config::Sampling::Dt) {
       double step = c_.sampling == Config::Sampling::Fps ? 1 / c_.step : c_.step;
       step_ = step;
       if (t0_.exact)
@@ -302,7 +361,7 @@ class Sampler {
       if (count_ >= 0)
         t = k_ == count_ - 1 ? last_.approx() : t0 + (last_.approx() - t0) * kd / static_cast<double>(count_ - 1);
       else
-        t = c_.sampling == Config::Sampling::Fps ? t0 + kd / c_.step : t0 + kd * c_.step;
+        t = frame_grid(c_) ? t0 + kd : c_.sampling == Config::Sampling::Fps ? t0 + kd / c_.step : t0 + kd * c_.step;
       s.time.value = t;
       s.offset = t - t0;
     }
@@ -340,23 +399,30 @@ class Sampler {
     const Key* after = i + 2 < count_keys_ ? &at(i + 2) : nullptr;
     if (i == 0) {  // --times before the first key (--clamp): the first key
       while (!stopped_ && !grid_ && has_sample() && compare(current().time, a.time) < 0) {
-        put(current(), a.rotation, &a, a.decimals);
+        put(current(), a.rotation, a.numbers.data(), a.decimals);
         advance();
       }
     }
     bool made = false;
     core::Segment curve;
     core::CubicSegment cubic;
+    core::ChannelSegment channel;
     const double h = b.offset - a.offset;
     while (!stopped_ && has_sample()) {
       const Sample s = current();
       if (compare(s.time, b.time) >= 0 || (grid_ && snaps(s, b))) break;
       if (snaps(s, a)) {
-        put(s, a.rotation, &a, b.decimals);
+        put(s, a.rotation, a.numbers.data(), b.decimals);
       } else {
         if (!made) {
           made = true;
-          if (cubic_) {
+          if (channels_) {
+            const auto& n0 = a.numbers;
+            const auto& n1 = b.numbers;
+            channel = moments_ ? core::ChannelSegment({n0[0], n0[1], n0[2]}, {n1[0], n1[1], n1[2]}, h, (*moments_)[i],
+                                                      (*moments_)[i + 1])
+                               : core::ChannelSegment({n0[0], n0[1], n0[2]}, {n1[0], n1[1], n1[2]}, h);
+          } else if (cubic_) {
             cubic = core::CubicSegment(a.q, cubic_->r[i], h, cubic_->w[i], cubic_->w[i + 1], cubic_->centre);
           } else {
             curve = core::Segment(c_.method, before ? &before->q : nullptr, a.q, b.q, after ? &after->q : nullptr,
@@ -365,6 +431,12 @@ class Sampler {
         }
         const double tau = std::clamp(s.offset - a.offset, 0.0, h);
         const double u = tau / h;
+        if (channels_) {
+          const core::Angles3 values = channel.at(tau).value;
+          put(s, *decode_rotation(c_, values.data(), c_.policy), values.data(), b.decimals);
+          advance();
+          continue;
+        }
         const core::Quaternion q = cubic_ ? cubic.at(tau) : curve.at(u);
         core::Rotation rotation{q, core::to_matrix(q), {0, 0, 0}};
         if (c_.from.kind == core::FormKind::Matrix4)  // a matrix4's translation moves linearly from key to key
@@ -381,8 +453,9 @@ class Sampler {
     }
   }
 
-  // One sample, with the rotation of a key (as read) or an interpolated one.
-  void put(const Sample& s, const core::Rotation& rotation, const Key* key, int decimals) {
+  // One sample, with the rotation of a key (as_read: its numbers as read) or an interpolated one
+  // (as_read: the channels' values, or none).
+  void put(const Sample& s, const core::Rotation& rotation, const double* as_read, int decimals) {
     std::string text;
     if (grid_ && s.time.exact) {
       char buf[core::kFixedBuffer];
@@ -394,14 +467,14 @@ class Sampler {
       text = time_text(s.time, c_.number);
     }
     if (grid_) {
-      write(rotation, key ? key->numbers.data() : nullptr, text);
+      write(rotation, as_read, text);
       return;
     }
     Held& h = held_[s.order];
     h.ready = true;
     h.rotation = rotation;
-    h.as_read = key != nullptr;
-    if (key) h.numbers = key->numbers;
+    h.as_read = as_read != nullptr;
+    if (as_read) std::copy(as_read, as_read + c_.from.size(), h.numbers.begin());
     h.text = std::move(text);
     if (c_.clamp) release();
   }
@@ -429,6 +502,8 @@ class Sampler {
   io::Output& out_;
   Diagnostics& diag_;
   const CubicData* cubic_;
+  const std::vector<core::Angles3>* moments_;
+  bool channels_;
   bool grid_ = false;
   std::size_t lookahead_ = 1;
   int precision_ = 15;
@@ -455,8 +530,8 @@ class Sampler {
 // (streaming) or the store.
 class ResampleJob {
  public:
-  ResampleJob(const Config& c, Diagnostics& diag, Sampler* sampler, KeyStore* store)
-      : c_(c), diag_(diag), reader_(c, diag, true), sampler_(sampler), store_(store) {}
+  ResampleJob(const Config& c, Diagnostics& diag, Emitter& emitter, Sampler* sampler, KeyStore* store)
+      : c_(c), diag_(diag), reader_(c, diag, true), emitter_(emitter), sampler_(sampler), store_(store), scale_(c) {}
 
   RecordReader& reader() { return reader_; }
   std::size_t keys() const { return keys_; }
@@ -465,33 +540,44 @@ class ResampleJob {
   bool stopped() const { return stopped_; }
 
   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view) {
+    if (!named_) {  // the header (if any) is known now, before any output
+      const auto names = reader_.header_names();
+      emitter_.set_input_names(names.first, names.second);
+      named_ = true;
+    }
     if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
     auto rotation = rotation_of(c_, c_.policy, record_, reader_, where, diag_);
     if (!rotation) return c_.keep_going;
-    const Time t = time_from_text(record_.time_text, record_.time);
-    if (keys_ > 0 && compare(t, last_) <= 0) {
+    const Time read = time_from_text(record_.time_text, record_.time);  // as written (frames with --key-fps)
+    if (keys_ > 0 && compare(read, last_read_) <= 0) {
       diag_.error(where.record(), fmt::format("time {} is not after the previous key's ({}, {}): times must increase",
-                                              time_text(t, c_.number), time_text(last_, c_.number), previous_where_));
+                                              time_text(read, c_.number), time_text(last_read_, c_.number),
+                                              previous_where_));
       return c_.keep_going;
     }
+    const Time t = scale_.apply(read);
     if (keys_ == 0) first_ = t;
     last_ = t;
+    last_read_ = read;
+    // The sign step, here for every path (the stored keys make the same choice again).
+    core::Quaternion q = rotation->q();
+    if (!core::channels(c_.method)) {
+      bool half_turn = false;
+      if (keys_ > 0) q = core::choose_sign(previous_q_, q, c_.long_way, &half_turn);
+      if (half_turn) warn_half_turn(c_, diag_, where.record(), previous_where_);
+    }
+    previous_q_ = q;
     previous_where_ = where.record();
     ++keys_;
     if (store_) {
-      store_->push(record_.numbers, t);
+      store_->push(record_.numbers, read);
       return true;
     }
     if (bound_exceeded(t)) return false;
     Key key;
     key.rotation = *rotation;
     std::copy(record_.numbers, record_.numbers + c_.from.size(), key.numbers.begin());
-    key.q = rotation->q();
-    if (keys_ > 1) {
-      const double d = core::dot(previous_q_, key.q);
-      if (c_.long_way ? d > 0 : d < 0) key.q = -key.q;
-    }
-    previous_q_ = key.q;
+    key.q = q;
     key.time = t;
     if (!sampler_->push(std::move(key))) {
       stopped_ = true;
@@ -504,7 +590,7 @@ class ResampleJob {
   // --fps/--dt: whether the keys so far span more samples than rotconv writes (then said).
   bool bound_exceeded(const Time& t) {
     if (c_.sampling != Config::Sampling::Fps && c_.sampling != Config::Sampling::Dt) return false;
-    const double step = c_.sampling == Config::Sampling::Fps ? 1 / c_.step : c_.step;
+    const double step = frame_grid(c_) ? 1 : c_.sampling == Config::Sampling::Fps ? 1 / c_.step : c_.step;
     const double samples = offset(t, first_) / step + 1;
     constexpr double kMostSamples = 1e12;
     if (!(samples > kMostSamples)) return false;
@@ -516,20 +602,27 @@ class ResampleJob {
     return true;
   }
   bool bound() const { return bound_; }
+  // --key-fps: how key times become the samples' (see TimeScale).
+  const TimeScale& scale() const { return scale_; }
 
  private:
   const Config& c_;
   Diagnostics& diag_;
   RecordReader reader_;
+  Emitter& emitter_;
   Record record_;
   Sampler* sampler_;
   KeyStore* store_;
+  TimeScale scale_;
+  bool named_ = false;
   std::size_t keys_ = 0;
-  Time first_, last_;
+  Time first_, last_;  // in the unit the samples are taken in
+  Time last_read_;     // as written
   core::Quaternion previous_q_;
   std::string previous_where_;
   bool stopped_ = false;
   bool bound_ = false;
+
 };
 
 // resample: the keys streamed through a window (slerp, nlerp, squad, bezier at --fps, --dt or
@@ -544,13 +637,15 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     return conclude(out, diag, status);
   };
   const bool cubic = c.method == core::Method::Cubic || c.method == core::Method::CubicSymmetric;
-  const bool stored = cubic || c.sampling == Config::Sampling::Count;
+  const bool channel_spline = c.method == core::Method::ChannelsCubic;
+  const bool stored = cubic || channel_spline || c.sampling == Config::Sampling::Count;
   const bool listed = c.sampling == Config::Sampling::Times;
   CubicData cubic_data;
+  std::vector<core::Angles3> moments;  // channels:cubic's
   std::optional<KeyStore> store;
   if (stored) store.emplace(c.from.size());
-  Sampler sampler(c, emitter, out, diag, cubic ? &cubic_data : nullptr);
-  ResampleJob job(c, diag, stored ? nullptr : &sampler, store ? &*store : nullptr);
+  Sampler sampler(c, emitter, out, diag, cubic ? &cubic_data : nullptr, channel_spline ? &moments : nullptr);
+  ResampleJob job(c, diag, emitter, stored ? nullptr : &sampler, store ? &*store : nullptr);
   const int status = read_records(c, in_fd, out, diag, job.reader(), job);
   if (status != 0) return status;
   if (job.bound()) return fail(2);
@@ -588,12 +683,9 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
       key.rotation = *decode_rotation(c, numbers, c.policy);
       std::copy(numbers, numbers + c.from.size(), key.numbers.begin());
       key.q = key.rotation.q();
-      if (k > 0) {
-        const double d = core::dot(previous, key.q);
-        if (c.long_way ? d > 0 : d < 0) key.q = -key.q;
-      }
+      if (k > 0) key.q = core::choose_sign(previous, key.q, c.long_way);
       previous = key.q;
-      key.time = store->time(k);
+      key.time = job.scale().apply(store->time(k));
       return key;
     };
     if (cubic) {
@@ -614,6 +706,17 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
         return conclude(out, diag, 1);
       }
       cubic_data.offsets = {};
+    }
+    if (channel_spline) {
+      std::vector<double> offsets(n);
+      std::vector<core::Angles3> values(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        const Key key = key_at(k);
+        offsets[k] = offset(key.time, t0);
+        values[k] = {key.numbers[0], key.numbers[1], key.numbers[2]};
+      }
+      moments.resize(n);
+      core::natural_spline_moments(offsets, values, moments);
     }
     bool going = true;
     for (std::size_t k = 0; k < n && going; ++k) going = sampler.push(key_at(k));

@@ -118,7 +118,9 @@ Segment::Segment(Method method, const Quaternion* before, const Quaternion& from
       break;
     }
     case Method::Cubic:
-    case Method::CubicSymmetric: break;  // CubicSegment
+    case Method::CubicSymmetric:  // CubicSegment
+    case Method::ChannelsLinear:
+    case Method::ChannelsCubic: break;  // ChannelSegment
   }
 }
 
@@ -141,7 +143,9 @@ Quaternion Segment::at(double u) const {
       return slerp_near(slerp_near(p01, p12, u), slerp_near(p12, p23, u), u);
     }
     case Method::Cubic:
-    case Method::CubicSymmetric: break;
+    case Method::CubicSymmetric:
+    case Method::ChannelsLinear:
+    case Method::ChannelsCubic: break;
   }
   return from_;
 }
@@ -477,11 +481,18 @@ Quaternion CubicSegment::at(double tau) const {
   return middle * from_rotvec(m);
 }
 
+Quaternion choose_sign(const Quaternion& previous, const Quaternion& q, bool long_way, bool* half_turn) {
+  const double d = dot(previous, q);
+  if (half_turn) *half_turn = d == 0;
+  return (long_way ? d > 0 : d < 0) ? -q : q;
+}
+
 Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> times, Method method, bool long_way)
     : keys_(std::move(keys)), times_(std::move(times)), method_(method) {
   for (std::size_t i = 1; i < keys_.size(); ++i) {
-    const double d = dot(keys_[i - 1], keys_[i]);
-    if (long_way ? d > 0 : d < 0) keys_[i] = -keys_[i];
+    bool half_turn = false;
+    keys_[i] = choose_sign(keys_[i - 1], keys_[i], long_way, &half_turn);
+    if (half_turn) half_turns_.push_back(i);
   }
   if (method_ == Method::Cubic) prepare_cubic(0);
   if (method_ == Method::CubicSymmetric) prepare_cubic(0.5);

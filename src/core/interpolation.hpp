@@ -48,7 +48,16 @@
 
 namespace rotconv::core {
 
-enum class Method { Slerp, Nlerp, Squad, Bezier, Cubic, CubicSymmetric };
+// ChannelsLinear and ChannelsCubic interpolate the numbers of an Euler form, not quaternions
+// (core/channels.hpp): Segment and Interpolator do not take them.
+enum class Method { Slerp, Nlerp, Squad, Bezier, Cubic, CubicSymmetric, ChannelsLinear, ChannelsCubic };
+
+inline bool channels(Method m) { return m == Method::ChannelsLinear || m == Method::ChannelsCubic; }
+
+// The sign step of the quaternion methods: q or -q, whichever is nearer `previous` (q . previous
+// >= 0), or farther with long_way. Keys exactly a half turn apart (q . previous = 0) have no
+// nearer or farther sign: q is kept as given, and *half_turn (if given) says so.
+Quaternion choose_sign(const Quaternion& previous, const Quaternion& q, bool long_way, bool* half_turn = nullptr);
 
 // log and exp of unit quaternions (half-angle vectors); log of a quaternion with w < 0 has
 // |log| > pi/2 (the rotation the long way round).
@@ -116,6 +125,8 @@ class Interpolator {
   Quaternion at(double t, long* key = nullptr) const;
   // False if the method is cubic and its key rates did not settle (see cubic_rates).
   bool solved() const { return solved_; }
+  // The keys i (> 0) that are exactly a half turn from key i - 1 (see choose_sign).
+  const std::vector<std::size_t>& half_turns() const { return half_turns_; }
 
  private:
   // centre 0: each segment's cubic about its start (scipy's); 1/2: about its midpoint.
@@ -131,6 +142,7 @@ class Interpolator {
   std::vector<double> times_;
   Method method_;
   bool solved_ = true;
+  std::vector<std::size_t> half_turns_;
   std::vector<CubicSegment> cubic_;
 };
 

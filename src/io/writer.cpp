@@ -123,8 +123,8 @@ class CsvWriter final : public Writer {
     header_done_ = true;
     if (!spec_.csv_header) return;
     std::vector<std::string> names = field_names_;
-    if (spec_.index == IndexKind::U) names.emplace_back("u");
-    if (spec_.index == IndexKind::T) names.emplace_back("t");
+    if (spec_.index != IndexKind::None)
+      names.emplace_back(!spec_.index_name.empty() ? spec_.index_name : spec_.index == IndexKind::U ? "u" : "t");
     for (const Column& c : spec_.columns) names.insert(names.end(), c.names.begin(), c.names.end());
     // Unique names: a repeated one gets _2, _3, ...
     std::unordered_set<std::string> used;

@@ -38,6 +38,7 @@ struct OutputSpec {
   core::AngleUnit unit = core::AngleUnit::Degrees;
   NumberFormat number;
   IndexKind index = IndexKind::None;
+  std::string index_name;  // the index's CSV name, if not u or t (resample keeps its input's)
   bool csv_header = true;
 };
 
