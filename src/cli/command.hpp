@@ -54,6 +54,8 @@ extern const CommandSpec kRandomCommand;
 
 // What interp and resample say when the cubic spline's key rates do not settle.
 extern const char* const kCubicUnsolved;
+// What they say when the channels at a sample are beyond the doubles (keys near 1e308).
+extern const char* const kChannelsNotFinite;
 
 // The warning of interp and resample for a key exactly a half turn from the key before it
 // (core::choose_sign): `where` and `previous` say where each is.

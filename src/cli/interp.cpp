@@ -133,7 +133,15 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     core::Quaternion q;
     if (channels) {
       channel_values = curve->at(at, &key).value;
-      if (key < 0) rotation = *decode_rotation(c, channel_values.data(), c.policy);
+      if (key < 0) {
+        auto r = decode_rotation(c, channel_values.data(), c.policy);
+        if (!r) {  // keys near the largest doubles can take the spline beyond them
+          ++sample;
+          diag.error(fmt::format("sample {} (u {})", sample, io::number_string(t, c.number)), kChannelsNotFinite);
+          return c.keep_going;
+        }
+        rotation = *r;
+      }
     } else {
       q = interpolator->at(at, &key);
     }

@@ -31,6 +31,10 @@ const char* const kCubicUnsolved =
     "the cubic spline has no solution for these keys (its key rates do not settle: large rotations between keys "
     "whose time steps differ greatly); slerp, squad or bezier interpolate them";
 
+const char* const kChannelsNotFinite =
+    "the channels' values here are not finite numbers (the spline through these keys goes beyond the largest "
+    "double)";
+
 void warn_half_turn(const Config& c, Diagnostics& diag, const std::string& where, const std::string& previous) {
   diag.warning(where,
                fmt::format("this key and the one before it ({}) are exactly a half turn apart (q . q_prev = 0): "
@@ -218,6 +222,7 @@ struct Held {
   std::array<double, 16> numbers{};
   bool as_read = false;
   std::string text;
+  bool skipped = false;  // reported, not written
 };
 
 // The samples: made and written in time order from the keys as they come.
@@ -309,7 +314,7 @@ class Sampler {
   void release() {
     for (; released_ < held_.size() && held_[released_].ready && !stopped_; ++released_) {
       Held& h = held_[released_];
-      write(h.rotation, h.as_read ? h.numbers.data() : nullptr, h.text);
+      if (!h.skipped) write(h.rotation, h.as_read ? h.numbers.data() : nullptr, h.text);
       h = Held{};
     }
   }
@@ -433,7 +438,14 @@ class Sampler {
         const double u = tau / h;
         if (channels_) {
           const core::Angles3 values = channel.at(tau).value;
-          put(s, *decode_rotation(c_, values.data(), c_.policy), values.data(), b.decimals);
+          auto rotation = decode_rotation(c_, values.data(), c_.policy);
+          if (rotation) {
+            put(s, *rotation, values.data(), b.decimals);
+          } else {  // keys near the largest doubles can take the spline beyond them
+            diag_.error(fmt::format("sample (t {})", time_text(s.time, c_.number)), kChannelsNotFinite);
+            if (!c_.keep_going) stopped_ = true;
+            if (!grid_) held_[s.order] = Held{true, {}, {}, false, {}, true};
+          }
           advance();
           continue;
         }
