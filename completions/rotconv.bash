@@ -32,7 +32,7 @@ _rotconv_common_options="-f --from -t --to -i --input --cols --delimiter --forma
 --strict --tolerance --orthonormalize -h --help"
 _rotconv_convert_options="-j --threads"
 _rotconv_interp_options="--method --long-way --steps --at"
-_rotconv_resample_options="--method --long-way --fps --dt --count --times --clamp --time-col"
+_rotconv_resample_options="--method --long-way --fps --dt --count --times --clamp --time-col --key-fps"
 _rotconv_compose_options="--left --right --running"
 _rotconv_inverse_options=""
 _rotconv_apply_options="--vector --direction"
@@ -140,7 +140,7 @@ _rotconv()
             return
             ;;
         --method)
-            mapfile -t COMPREPLY < <(compgen -W "slerp nlerp squad bezier cubic cubic:symmetric" -P "$value_prefix" -- "$cur")
+            mapfile -t COMPREPLY < <(compgen -W "slerp nlerp squad bezier cubic cubic:symmetric channels:linear channels:cubic" -P "$value_prefix" -- "$cur")
             _rotconv_trim_wordbreaks "$word"
             return
             ;;
@@ -157,7 +157,7 @@ _rotconv()
             _rotconv_trim_wordbreaks "$word"
             return
             ;;
-        --cols | --precision | --tolerance | --steps | --at | --fps | --dt | --count | --times | --time-col | \
+        --cols | --precision | --tolerance | --steps | --at | --fps | --dt | --count | --times | --time-col | --key-fps | \
             --left | --right | --vector | --weight-col | -n | --seed | -j | --threads)
             # A number or a list: nothing to offer.
             return

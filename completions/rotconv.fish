@@ -136,7 +136,9 @@ complete -c rotconv -n '__rotconv_using interp resample' -l method -x -d 'Interp
     squad\t'Shoemake\'s spherical quadrangle'
     bezier\t'Shoemake\'s quaternion Bezier curves'
     cubic\t'C2 rotation spline (scipy\'s RotationSpline)'
-    cubic:symmetric\t'C2 rotation spline, symmetric under reversal'"
+    cubic:symmetric\t'C2 rotation spline, symmetric under reversal'
+    channels:linear\t'Each Euler angle linearly, as a number'
+    channels:cubic\t'Each Euler angle by a natural cubic spline'"
 complete -c rotconv -n '__rotconv_using interp resample' -l long-way -d 'Go the long way round between keys'
 
 # interp alone.
@@ -150,6 +152,7 @@ complete -c rotconv -n '__rotconv_using resample' -l count -x -d 'N samples even
 complete -c rotconv -n '__rotconv_using resample' -l times -x -d 'Samples at these times, comma-separated'
 complete -c rotconv -n '__rotconv_using resample' -l clamp -d "Times outside the keys' span take the end keys"
 complete -c rotconv -n '__rotconv_using resample' -l time-col -x -d 'The field that holds the time (number or header name)'
+complete -c rotconv -n '__rotconv_using resample' -l key-fps -x -d "The keys' times are frame numbers at F per second"
 
 # compose alone.
 complete -c rotconv -n '__rotconv_using compose' -l left -x -d "A fixed rotation multiplied on the left of every product: 'FORM N...'"

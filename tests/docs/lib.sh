@@ -230,7 +230,7 @@ run_completion_cases() {
   expect "rotconv -f eu" "$(grep '^eu' <<<"$forms")"
   expect "rotconv -t quat,eu" "$(grep '^eu' <<<"$forms" | sed 's/^/quat,/')"
   expect "rotconv interp --me" "--method"
-  expect "rotconv resample --method " "$(printf '%s\n' slerp nlerp squad bezier cubic cubic:symmetric)"
+  expect "rotconv resample --method " "$(printf '%s\n' slerp nlerp squad bezier cubic cubic:symmetric channels:linear channels:cubic)"
   expect "rotconv --for" "--format"
   expect "rotconv -f quat --format " "$(printf '%s\n' text pretty csv json jsonl)"
 
@@ -250,7 +250,7 @@ run_completion_cases() {
   expect "rotconv resample -f quat -t euler:zyx,euler:Z" "$(grep '^euler:Z' <<<"$forms" | sed 's/^/euler:zyx,/')"
 
   # Values of options, also as --option=value.
-  expect "rotconv interp -f quat --method " "$(printf '%s\n' slerp nlerp squad bezier cubic cubic:symmetric)"
+  expect "rotconv interp -f quat --method " "$(printf '%s\n' slerp nlerp squad bezier cubic cubic:symmetric channels:linear channels:cubic)"
   expect "rotconv --format=j" "$(printf '%s\n' --format=json --format=jsonl)"
   expect "rotconv -f quat --units " "$(printf '%s\n' deg rad)"
   expect "rotconv -f quat --delimiter " "$(printf '%s\n' auto comma semicolon tab space any)"
