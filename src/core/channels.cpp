@@ -106,4 +106,15 @@ EulerRates euler_rates(const EulerSequence& seq, const Angles3& angles, const An
   return r;
 }
 
+EulerRates channel_rates(const Form& form, const ChannelPoint& channels, AngleUnit unit) {
+  Angles3 angles, rates, accelerations;
+  for (int k = 0; k < 3; ++k) {
+    const int n = form.angle_number(k);
+    angles[k] = to_radians(channels.value[n], unit);
+    rates[k] = to_radians(channels.rate[n], unit);
+    accelerations[k] = to_radians(channels.acceleration[n], unit);
+  }
+  return euler_rates(form.sequence, angles, rates, accelerations);
+}
+
 }  // namespace rotconv::core

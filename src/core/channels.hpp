@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "core/euler.hpp"
+#include "core/form.hpp"
 #include "core/vector.hpp"
 
 namespace rotconv::core {
@@ -83,5 +84,10 @@ struct EulerRates {
 // The rates of R(t) = matrix_from_euler(seq, angles(t)) from the angles (radians, in the order
 // of the sequence) and their first and second derivatives in time (radians per unit of time).
 EulerRates euler_rates(const EulerSequence& seq, const Angles3& angles, const Angles3& rates, const Angles3& accelerations);
+
+// The rates of channels of an Euler form (its numbers in the form's order, in `unit`, per unit of
+// time): euler_rates with the numbers put in the sequence's order (form.angle_number: euler:unity
+// lists x y z for the sequence z x y) and in radians. The results are in radians per unit of time.
+EulerRates channel_rates(const Form& form, const ChannelPoint& channels, AngleUnit unit);
 
 }  // namespace rotconv::core

@@ -178,6 +178,18 @@ TEST_SUITE("channels") {
     MESSAGE("worst relative difference: velocity " << worst_velocity << ", acceleration " << worst_acceleration);
   }
 
+  TEST_CASE("channel_rates: the form's order (euler:unity's x y z) and unit") {
+    const ChannelPoint p{{30, 45, 10}, {90, -20, 5}, {1, 2, 3}};  // x y z of euler:unity, degrees
+    const EulerRates got = channel_rates(*parse_form("euler:unity"), p, AngleUnit::Degrees);
+    const double d = std::numbers::pi / 180;
+    const EulerRates want = euler_rates(*parse_euler_sequence("zxy"), {10 * d, 30 * d, 45 * d}, {5 * d, 90 * d, -20 * d},
+                                        {3 * d, 1 * d, 2 * d});
+    for (int i = 0; i < 3; ++i) {
+      CHECK(got.world_velocity[i] == doctest::Approx(want.world_velocity[i]));
+      CHECK(got.body_acceleration[i] == doctest::Approx(want.body_acceleration[i]));
+    }
+  }
+
   TEST_CASE("Euler kinematics: one channel about a fixed axis, and the body rate is R^T w") {
     const EulerSequence zyx = *parse_euler_sequence("ZYX");
     const EulerRates e = euler_rates(zyx, {0.3, 0, 0}, {2, 0, 0}, {0.5, 0, 0});

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/form.hpp"
+#include "core/interpolation.hpp"
 #include "fuzz_support.hpp"
 
 using namespace rotconv;
@@ -17,10 +18,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   cli::Config c;
   c.command = data[0] & 1 ? cli::Command::Resample : cli::Command::Interp;
   c.from = *core::parse_form(spellings[(data[0] >> 1) % spellings.size()]);
-  const core::Method methods[] = {core::Method::Slerp, core::Method::Nlerp, core::Method::Squad, core::Method::Bezier,
-                                  core::Method::Cubic, core::Method::CubicSymmetric};
-  c.method = methods[data[1] % 6];
-  c.long_way = data[1] & 0x08;
+  const core::Method methods[] = {core::Method::Slerp,  core::Method::Nlerp,          core::Method::Squad,
+                                  core::Method::Bezier, core::Method::Cubic,          core::Method::CubicSymmetric,
+                                  core::Method::ChannelsLinear, core::Method::ChannelsCubic};
+  c.method = methods[data[1] % 8];
+  // As build_sequence validates: the channel methods take an Euler input and no --long-way.
+  if (core::channels(c.method) && c.from.kind != core::FormKind::Euler) c.method = core::Method::Cubic;
+  c.long_way = !core::channels(c.method) && (data[1] & 0x08);
   c.unwrap = !(data[1] & 0x10);
   c.keep_going = data[1] & 0x20;
   c.clamp = data[1] & 0x40;
@@ -41,6 +45,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     c.at = {-1, 0, 0.5, 1e6, 3};
     c.at_text = {"-1", "0", "0.5", "1e6", "3"};
     if (data[3] & 0x80) c.step_text = fmt::format("{}", c.step);  // the exact grid (else doubles)
+    if (data[3] & 0x40) {  // --key-fps 24 (with the exact grid, exactly)
+      c.key_fps = 24;
+      c.key_fps_text = "24";
+    }
   }
   fuzz::run(c, data + 4, size - 4);
   return 0;
