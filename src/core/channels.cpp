@@ -94,15 +94,15 @@ EulerRates euler_rates(const EulerSequence& seq, const Angles3& angles, const An
     const Vec3 u{p[0][axis[k]], p[1][axis[k]], p[2][axis[k]]};  // P_k e_bk: a column of P_k
     const Vec3 turn = cross(w, u);
     for (int i = 0; i < 3; ++i) {
-      r.world_acceleration[i] += dds[k] * u[i] + ds[k] * turn[i];
+      r.acceleration[i] += dds[k] * u[i] + ds[k] * turn[i];
       w[i] += ds[k] * u[i];
     }
     p = p * elementary_matrix(axis[k], SinCos{std::sin(s[k]), std::cos(s[k])});
   }
-  r.world_velocity = w;
+  r.velocity = w;
   const Matrix3 rt = transpose(p);  // p is R now
-  r.body_velocity = rt * r.world_velocity;
-  r.body_acceleration = rt * r.world_acceleration;
+  r.body_velocity = rt * r.velocity;
+  r.body_acceleration = rt * r.acceleration;
   return r;
 }
 

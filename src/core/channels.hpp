@@ -77,8 +77,10 @@ class ChannelCurve {
   std::vector<Angles3> keys_, moments_;
 };
 
+// World velocity w, body velocity W, world acceleration dw/dt, body acceleration dW/dt, in
+// radians per unit of time (and per unit squared); the members of the rates branch's core::Rates.
 struct EulerRates {
-  Vec3 world_velocity{}, body_velocity{}, world_acceleration{}, body_acceleration{};
+  Vec3 velocity{}, body_velocity{}, acceleration{}, body_acceleration{};
 };
 
 // The rates of R(t) = matrix_from_euler(seq, angles(t)) from the angles (radians, in the order

@@ -164,11 +164,11 @@ TEST_SUITE("channels") {
           const Vec3 dw = vee(combine(ddr * rt, 1, cross_squared(w), -1));
           const Vec3 dbody = vee(combine(rt * ddr, 1, cross_squared(body), -1));
           const EulerRates e = euler_rates(seq, a, d1, d2);
-          for (double v : {relative(e.world_velocity, w), relative(e.body_velocity, body)}) {
+          for (double v : {relative(e.velocity, w), relative(e.body_velocity, body)}) {
             worst_velocity = std::max(worst_velocity, v);
             CHECK(v < 1e-6);
           }
-          for (double v : {relative(e.world_acceleration, dw), relative(e.body_acceleration, dbody)}) {
+          for (double v : {relative(e.acceleration, dw), relative(e.body_acceleration, dbody)}) {
             worst_acceleration = std::max(worst_acceleration, v);
             CHECK(v < 1e-3);
           }
@@ -185,7 +185,7 @@ TEST_SUITE("channels") {
     const EulerRates want = euler_rates(*parse_euler_sequence("zxy"), {10 * d, 30 * d, 45 * d}, {5 * d, 90 * d, -20 * d},
                                         {3 * d, 1 * d, 2 * d});
     for (int i = 0; i < 3; ++i) {
-      CHECK(got.world_velocity[i] == doctest::Approx(want.world_velocity[i]));
+      CHECK(got.velocity[i] == doctest::Approx(want.velocity[i]));
       CHECK(got.body_acceleration[i] == doctest::Approx(want.body_acceleration[i]));
     }
   }
@@ -193,9 +193,9 @@ TEST_SUITE("channels") {
   TEST_CASE("Euler kinematics: one channel about a fixed axis, and the body rate is R^T w") {
     const EulerSequence zyx = *parse_euler_sequence("ZYX");
     const EulerRates e = euler_rates(zyx, {0.3, 0, 0}, {2, 0, 0}, {0.5, 0, 0});
-    CHECK(e.world_velocity[2] == doctest::Approx(2));
+    CHECK(e.velocity[2] == doctest::Approx(2));
     CHECK(e.body_velocity[2] == doctest::Approx(2));
-    CHECK(e.world_acceleration[2] == doctest::Approx(0.5));
-    CHECK(std::fabs(e.world_velocity[0]) + std::fabs(e.world_velocity[1]) < 1e-15);
+    CHECK(e.acceleration[2] == doctest::Approx(0.5));
+    CHECK(std::fabs(e.velocity[0]) + std::fabs(e.velocity[1]) < 1e-15);
   }
 }
