@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -90,6 +91,9 @@ class RecordReader {
   // Names of the passed-through fields, for a CSV header.
   std::vector<std::string> field_names(const Record& r) const;
   std::vector<std::string> header_passthrough_names() const;
+  // With a header: the time column's name (timed records; else empty) and the names of the
+  // fields that hold the rotation's numbers, in the form's order. Without one: both empty.
+  std::pair<std::string, std::vector<std::string>> header_names() const;
 
 
   // JSON input: the fields are the JsonRecord's numbers (the time or weight first), not the
