@@ -10,6 +10,7 @@
 #include "core/form.hpp"
 #include "core/identify.hpp"
 #include "core/interpolation.hpp"
+#include "core/rates.hpp"
 #include "io/tokenizer.hpp"
 #include "cli/transform.hpp"
 #include "io/writer.hpp"
@@ -66,12 +67,34 @@ struct RecordSchema {
   }
 };
 
-// An output of -t: a form, or a pseudo-form: the rotation's angle, or apply's rotated vector
+// An output of -t: a form, or a pseudo-form: the rotation's angle, apply's rotated vector, a
+// sequence's rates (interp and resample: angvel, angvel:body, angacc, angacc:body; core/rates.hpp)
 // (and, not of -t, align's RMS in JSON).
 struct OutputItem {
-  enum class Kind { Form, Angle, Vector, Rms } kind = Kind::Form;
+  enum class Kind {
+    Form,
+    Angle,
+    Vector,
+    Rms,
+    Velocity,          // angvel: w, world frame
+    BodyVelocity,      // angvel:body: W
+    Acceleration,      // angacc: dw/dt
+    BodyAcceleration,  // angacc:body: dW/dt
+  } kind = Kind::Form;
   core::Form form;
 };
+
+// The rates the outputs need: none, velocities, or accelerations too.
+inline core::RateOrder rate_order(const std::vector<OutputItem>& items) {
+  core::RateOrder order = core::RateOrder::None;
+  for (const OutputItem& i : items) {
+    if (i.kind == OutputItem::Kind::Acceleration || i.kind == OutputItem::Kind::BodyAcceleration)
+      return core::RateOrder::Acceleration;
+    if (i.kind == OutputItem::Kind::Velocity || i.kind == OutputItem::Kind::BodyVelocity)
+      order = core::RateOrder::Velocity;
+  }
+  return order;
+}
 
 struct Config {
   Command command = Command::Convert;

@@ -1,6 +1,7 @@
 #include "cli/emitter.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -23,6 +24,36 @@ std::vector<core::Form> every_form() {
 }
 
 namespace {
+
+// The rates' columns (shared/CLI.md, "Rates for sequences").
+struct RateColumn {
+  const char* key;
+  std::array<const char*, 3> names;
+  bool squared;  // an acceleration: per time squared
+};
+
+const RateColumn& rate_column(OutputItem::Kind kind) {
+  static const RateColumn kVelocity{"angvel", {"wx", "wy", "wz"}, false};
+  static const RateColumn kBodyVelocity{"angvel:body", {"Wx", "Wy", "Wz"}, false};
+  static const RateColumn kAcceleration{"angacc", {"dwx", "dwy", "dwz"}, true};
+  static const RateColumn kBodyAcceleration{"angacc:body", {"dWx", "dWy", "dWz"}, true};
+  switch (kind) {
+    case OutputItem::Kind::BodyVelocity: return kBodyVelocity;
+    case OutputItem::Kind::Acceleration: return kAcceleration;
+    case OutputItem::Kind::BodyAcceleration: return kBodyAcceleration;
+    default: return kVelocity;
+  }
+}
+
+// The vector of `rates` an output item writes.
+const core::Vec3& rate_of(const core::Rates& rates, OutputItem::Kind kind) {
+  switch (kind) {
+    case OutputItem::Kind::BodyVelocity: return rates.body_velocity;
+    case OutputItem::Kind::Acceleration: return rates.acceleration;
+    case OutputItem::Kind::BodyAcceleration: return rates.body_acceleration;
+    default: return rates.velocity;
+  }
+}
 
 std::vector<core::Form> forms_of(const std::vector<OutputItem>& items) {
   std::vector<core::Form> forms;
@@ -61,8 +92,22 @@ Emitter::Emitter(const Config& c, io::Output& out, Diagnostics& diag, const std:
         form_of_item_.push_back(-1);
         pseudo_ = true;
         break;
+      case OutputItem::Kind::Velocity:
+      case OutputItem::Kind::BodyVelocity:
+      case OutputItem::Kind::Acceleration:
+      case OutputItem::Kind::BodyAcceleration: {
+        const RateColumn& r = rate_column(item.kind);
+        // Per second (resample) or per unit of u (interp).
+        const std::string per = std::string(index == io::IndexKind::U ? "/u" : "/s") + (r.squared ? "^2" : "");
+        spec_.columns.push_back(
+            io::Column::value(core::Layout::Array, r.key, {r.names[0], r.names[1], r.names[2]}, true, per));
+        form_of_item_.push_back(-1);
+        pseudo_ = true;
+        break;
+      }
     }
   }
+  rate_order_ = cli::rate_order(items_);
   spec_.unit = c.out_unit;
   spec_.number = c.number;
   spec_.index = index;
@@ -84,7 +129,7 @@ void Emitter::continue_after_records() {
 
 Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
                                std::string_view label, const double* as_read, std::string_view index_text,
-                               const core::Vec3* vector, double rms) {
+                               const core::Vec3* vector, double rms, const core::Rates* rates) {
   continued_ = maker_.has_previous();
   maker_.make(rotation, numbers_.data());
   refusal_ = nullptr;
@@ -112,10 +157,14 @@ Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const s
       } else if (items_[i].kind == OutputItem::Kind::Rms) {
         n.n = 1;
         n.v[0] = rms;
-      } else {
+      } else if (items_[i].kind == OutputItem::Kind::Vector) {
         n.n = 3;
         const core::Vec3 v = vector ? *vector : core::Vec3{0, 0, 0};
         std::copy(v.begin(), v.end(), n.v.begin());
+      } else {  // a rate, radians per time unit to the output's unit
+        n.n = 3;
+        const core::Vec3 v = rates ? rate_of(*rates, items_[i].kind) : core::Vec3{0, 0, 0};
+        for (std::size_t k = 0; k < 3; ++k) n.v[k] = core::from_radians(v[k], c_.out_unit);
       }
     }
     r.numbers = item_numbers_.data();

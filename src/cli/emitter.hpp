@@ -27,6 +27,8 @@ class Emitter {
 
   // The forms among the outputs (not the pseudo-forms).
   const std::vector<core::Form>& forms() const { return maker_.forms(); }
+  // The rates the outputs need (core/rates.hpp): what emit() is to be given.
+  core::RateOrder rate_order() const { return rate_order_; }
 
   void set_field_names(std::vector<std::string> names);
   bool names_sent() const { return names_sent_; }
@@ -39,13 +41,16 @@ class Emitter {
   // vector: refusal() says why, for an error naming the record).
   enum class Emitted { Written, GimbalLock, Refused };
 
-  // Writes one record (`vector`: apply's rotated vector, for -t vector; `rms`: align's). With
+  // Writes one record (`vector`: apply's rotated vector, for -t vector; `rms`: align's; `rates`:
+  // the rates of the curve the rotation lies on, radians per time unit, in the output's frames as
+  // the rotation is (cli/transform.hpp maps those of a curve made in the input's), for -t angvel
+  // and the like; their absence writes zeros). With
   // `as_read` (the input form's numbers of a key), an output in the input's own form that says
   // the same (up to whole turns of Euler angles) is written as those numbers, exactly.
   // `index_text`, if not empty, is written for the index (resample's times, written exactly).
   Emitted emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
             std::string_view label, const double* as_read = nullptr, std::string_view index_text = {},
-            const core::Vec3* vector = nullptr, double rms = 0);
+            const core::Vec3* vector = nullptr, double rms = 0, const core::Rates* rates = nullptr);
   const char* refusal() const { return refusal_; }
   // The gimbal-lock warnings of the record just written.
   void warn(const std::string& where);
@@ -69,6 +74,7 @@ class Emitter {
   std::vector<int> form_of_item_;
   std::vector<core::FormNumbers> item_numbers_;
   bool pseudo_ = false;
+  core::RateOrder rate_order_ = core::RateOrder::None;
   bool names_sent_ = false;
   bool continued_ = false;
   const char* refusal_ = nullptr;

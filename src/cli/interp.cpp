@@ -97,12 +97,15 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     return it != times.end() && std::fabs(*it - t) <= slack ? *it : t;
   };
   const bool translated = c.from.kind == core::FormKind::Matrix4;
+  const core::RateOrder order = emitter.rate_order();
   long sample = 0;
   auto write = [&](double t) {
     if (c.sample_limit >= 0 && sample >= c.sample_limit) return false;
     long key = -1;
-    const double at = std::clamp(t, t0, t1);  // --clamp: the end keys
-    const core::Quaternion q = interpolator.at(at, &key);
+    const double at = std::clamp(t, t0, t1);  // --clamp: the end keys (and no motion)
+    core::Rates rates;
+    const core::Quaternion q = order == core::RateOrder::None ? interpolator.at(at, &key)
+                                                              : interpolator.at(t, order, rates, &key);
     core::Rotation rotation;
     if (key >= 0) {  // the key as it was read
       rotation = keys[static_cast<std::size_t>(key)];
@@ -116,7 +119,8 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
       }
     }
     ++sample;
-    const auto e = emitter.emit(rotation, {}, t, {}, key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data() : nullptr);
+    const auto e = emitter.emit(rotation, {}, t, {}, key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data() : nullptr,
+                                {}, nullptr, 0, &rates);
     if (e != Emitter::Emitted::Written) {
       const std::string where = fmt::format("sample {} (u {})", sample, io::number_string(t, c.number));
       if (e == Emitter::Emitted::GimbalLock) emitter.warn(where);

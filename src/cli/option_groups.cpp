@@ -66,6 +66,15 @@ std::optional<std::string> choose(const char* name, const std::string& text, con
   return fmt::format("{} {}: expected {}", name, quote ? quote_value(text) : text, words);
 }
 
+// The rates' pseudo-forms of -t (interp and resample).
+std::optional<OutputItem::Kind> rate_kind(std::string_view name) {
+  if (name == "angvel") return OutputItem::Kind::Velocity;
+  if (name == "angvel:body") return OutputItem::Kind::BodyVelocity;
+  if (name == "angacc") return OutputItem::Kind::Acceleration;
+  if (name == "angacc:body") return OutputItem::Kind::BodyAcceleration;
+  return std::nullopt;
+}
+
 // The largest --steps or --count: far more samples than anyone waits for, well inside a long.
 constexpr long kMost = 1'000'000'000'000L;
 
@@ -116,7 +125,8 @@ void add_common(CLI::App* app, Options& raw, bool sequence) {
          "gibbs, matrix, matrix:col, matrix4, matrix4:col",
          "FORM");
   option(app, "-t,--to", raw.to,
-         sequence ? "Forms to write, comma-separated (default: the input's form)"
+         sequence ? "Forms to write, comma-separated (default: the input's form); also angvel, angvel:body, "
+                    "angacc, angacc:body: the curve's angular velocity and acceleration, world or body frame"
                   : "Forms to write, comma-separated, in that order (default: every form, pretty)",
          "FORM[,FORM...]");
   option(app, "-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given",
@@ -256,6 +266,13 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
       if (name.empty()) return "-t " + quote_value(raw.to) + ": an empty form name";
       if (name == "angle") {
         c.to.push_back({OutputItem::Kind::Angle, {}});
+        continue;
+      }
+      if (const auto rate = rate_kind(name)) {
+        if (!sequence)
+          return "-t " + quote_value(raw.to) + ": only interp and resample write rates (" + std::string(name) +
+                 ": the angular velocity or acceleration of the interpolating curve)";
+        c.to.push_back({*rate, {}});
         continue;
       }
       if (name == "vector") {

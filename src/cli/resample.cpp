@@ -166,13 +166,14 @@ struct Held {
   std::array<double, 16> numbers{};
   bool as_read = false;
   std::string text;
+  core::Rates rates;
 };
 
 // The samples: made and written in time order from the keys as they come.
 class Sampler {
  public:
   Sampler(const Config& c, Emitter& emitter, io::Output& out, Diagnostics& diag, const CubicData* cubic)
-      : c_(c), emitter_(emitter), out_(out), diag_(diag), cubic_(cubic) {
+      : c_(c), emitter_(emitter), out_(out), diag_(diag), cubic_(cubic), order_(emitter.rate_order()) {
     grid_ = c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt ||
             c.sampling == Config::Sampling::Count;
     lookahead_ = (c.method == core::Method::Squad || c.method == core::Method::Bezier) ? 2 : 1;
@@ -213,8 +214,8 @@ class Sampler {
     // Segment s needs keys s .. s + lookahead (s - 1 is kept for squad and bezier).
     while (!stopped_ && next_segment_ + lookahead_ < count_keys_) segment(next_segment_++);
     // The samples at the key where the next segment starts need no more keys: written now,
-    // before any bad key after it.
-    if (count_keys_ >= 2 && next_segment_ < count_keys_) {
+    // before any bad key after it. (Not so their rates: those of the segment that starts there.)
+    if (order_ == core::RateOrder::None && count_keys_ >= 2 && next_segment_ < count_keys_) {
       const Key& k = at(next_segment_);
       while (!stopped_ && has_sample() && snaps(current(), k)) {
         put(current(), k.rotation, &k, k.decimals);
@@ -235,7 +236,10 @@ class Sampler {
       const int cmp = compare(s.time, last.time);
       if (grid_ && cmp > 0 && !snaps(s, last)) break;
       if (cmp > 0 && !grid_ && !c_.clamp) break;  // outside: reported by the caller
-      put(s, last.rotation, &last, last.decimals);
+      // At the last key, the rates of the segment that ends there; beyond it (--clamp), none.
+      core::Rates rates;
+      if (order_ != core::RateOrder::None && (cmp <= 0 || snaps(s, last))) rates = last_rates_;
+      put(s, last.rotation, &last, last.decimals, &rates);
       advance();
       if (grid_ && cmp >= 0) break;
     }
@@ -254,7 +258,7 @@ class Sampler {
   void release() {
     for (; released_ < held_.size() && held_[released_].ready && !stopped_; ++released_) {
       Held& h = held_[released_];
-      write(h.rotation, h.as_read ? h.numbers.data() : nullptr, h.text);
+      write(h.rotation, h.as_read ? h.numbers.data() : nullptr, h.text, &h.rates);
       h = Held{};
     }
   }
@@ -348,31 +352,45 @@ class Sampler {
     core::Segment curve;
     core::CubicSegment cubic;
     const double h = b.offset - a.offset;
+    auto make = [&] {
+      if (made) return;
+      made = true;
+      if (cubic_) {
+        cubic = core::CubicSegment(a.q, cubic_->r[i], h, cubic_->w[i], cubic_->w[i + 1], cubic_->centre);
+      } else {
+        curve = core::Segment(c_.method, before ? &before->q : nullptr, a.q, b.q, after ? &after->q : nullptr,
+                              before ? a.offset - before->offset : 0, h, after ? after->offset - b.offset : 0);
+      }
+    };
+    // The rotation at tau in [0, h] and its rates (in `rates`, if any are wanted).
+    core::Rates rates;
+    auto point = [&](double tau) {
+      make();
+      if (cubic_) return cubic.at(tau, order_, rates);
+      return curve.at(tau / h, order_, rates);
+    };
     while (!stopped_ && has_sample()) {
       const Sample s = current();
       if (compare(s.time, b.time) >= 0 || (grid_ && snaps(s, b))) break;
       if (snaps(s, a)) {
-        put(s, a.rotation, &a, b.decimals);
+        if (order_ != core::RateOrder::None) point(0);  // the rates of the segment that starts at the key
+        put(s, a.rotation, &a, b.decimals, &rates);
       } else {
-        if (!made) {
-          made = true;
-          if (cubic_) {
-            cubic = core::CubicSegment(a.q, cubic_->r[i], h, cubic_->w[i], cubic_->w[i + 1], cubic_->centre);
-          } else {
-            curve = core::Segment(c_.method, before ? &before->q : nullptr, a.q, b.q, after ? &after->q : nullptr,
-                                  before ? a.offset - before->offset : 0, h, after ? after->offset - b.offset : 0);
-          }
-        }
         const double tau = std::clamp(s.offset - a.offset, 0.0, h);
         const double u = tau / h;
-        const core::Quaternion q = cubic_ ? cubic.at(tau) : curve.at(u);
+        const core::Quaternion q = point(tau);
         core::Rotation rotation{q, core::to_matrix(q), {0, 0, 0}};
         if (c_.from.kind == core::FormKind::Matrix4)  // a matrix4's translation moves linearly from key to key
           for (int k = 0; k < 3; ++k)
             rotation.translation[k] = (1 - u) * a.rotation.translation[k] + u * b.rotation.translation[k];
-        put(s, rotation, nullptr, b.decimals);
+        put(s, rotation, nullptr, b.decimals, &rates);
       }
       advance();
+    }
+    // The rates at the segment's end, for the last key's samples (the last segment's).
+    if (order_ != core::RateOrder::None && !stopped_) {
+      point(h);
+      last_rates_ = rates;
     }
     // Keep keys i .. i + 2 (the next segment's before, from, to, after).
     while (base_ + 1 < i + 1 && !window_.empty()) {
@@ -382,7 +400,8 @@ class Sampler {
   }
 
   // One sample, with the rotation of a key (as read) or an interpolated one.
-  void put(const Sample& s, const core::Rotation& rotation, const Key* key, int decimals) {
+  void put(const Sample& s, const core::Rotation& rotation, const Key* key, int decimals,
+           const core::Rates* rates = nullptr) {
     std::string text;
     if (grid_ && s.time.exact) {
       char buf[core::kFixedBuffer];
@@ -394,7 +413,7 @@ class Sampler {
       text = time_text(s.time, c_.number);
     }
     if (grid_) {
-      write(rotation, key ? key->numbers.data() : nullptr, text);
+      write(rotation, key ? key->numbers.data() : nullptr, text, rates);
       return;
     }
     Held& h = held_[s.order];
@@ -403,16 +422,18 @@ class Sampler {
     h.as_read = key != nullptr;
     if (key) h.numbers = key->numbers;
     h.text = std::move(text);
+    h.rates = rates ? *rates : core::Rates{};
     if (c_.clamp) release();
   }
 
-  void write(const core::Rotation& rotation, const double* as_read, const std::string& text) {
+  void write(const core::Rotation& rotation, const double* as_read, const std::string& text,
+             const core::Rates* rates) {
     if (c_.sample_limit >= 0 && written_ >= c_.sample_limit) {
       stopped_ = true;
       return;
     }
     ++written_;
-    const auto e = emitter_.emit(rotation, {}, 0, {}, as_read, text);
+    const auto e = emitter_.emit(rotation, {}, 0, {}, as_read, text, nullptr, 0, rates);
     if (e != Emitter::Emitted::Written) {
       const std::string where = fmt::format("sample {} (t {})", written_, text);
       if (e == Emitter::Emitted::GimbalLock) emitter_.warn(where);
@@ -429,6 +450,8 @@ class Sampler {
   io::Output& out_;
   Diagnostics& diag_;
   const CubicData* cubic_;
+  core::RateOrder order_;     // the rates wanted
+  core::Rates last_rates_;    // those at the end of the last segment made
   bool grid_ = false;
   std::size_t lookahead_ = 1;
   int precision_ = 15;

@@ -31,6 +31,12 @@ class Transform {
   core::Vec3 apply_to_vector(const core::Vec3& v) const { return identity_ ? v : change_.body() * v; }
   core::Vec3 apply_to_world_vector(const core::Vec3& v) const { return identity_ ? v : change_.world() * v; }
 
+  // A moving rotation's rates (core/rates.hpp), as pseudovectors: w -> det(M_w) M_w w,
+  // W -> det(M_b) M_b W, likewise the accelerations (core/frame.hpp). The curves of interp and
+  // resample are made from keys already transformed, so their rates need no mapping; a curve
+  // made in the input's frames (of numbers as read) maps its rates with this.
+  core::Rates apply(const core::Rates& rates) const { return identity_ ? rates : change_.apply_to_rates(rates); }
+
   // Maps the parts of the rotation that are made, each exactly (the quaternion to 1 ulp where
   // world and body frames differ by a quarter or third turn: core/frame.hpp).
   void apply(core::Rotation& rotation) const {

@@ -278,4 +278,14 @@ Matrix3 FrameChange::apply(const Matrix3& m) const {
   return r;
 }
 
+Rates FrameChange::apply_to_rates(const Rates& r) const {
+  // det(M) M a, exact: M only permutes and negates.
+  auto pseudo = [](const SignedPermutation& m, const Vec3& a) {
+    const Vec3 v = m * a;
+    return m.determinant() > 0 ? v : Vec3{-v[0], -v[1], -v[2]};
+  };
+  return {pseudo(world_, r.velocity), pseudo(body_, r.body_velocity), pseudo(world_, r.acceleration),
+          pseudo(body_, r.body_acceleration)};
+}
+
 }  // namespace rotconv::core

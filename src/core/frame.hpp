@@ -22,6 +22,16 @@
 // a rotation only when det M_w = det M_b (else its determinant is -1: frame_change refuses).
 // A matrix4's translation, a world vector, maps as t_out = M_w t_in.
 //
+// Rates (core/rates.hpp) are pseudovectors: from R_out = M_w R M_b^T,
+// dR_out/dt R_out^T = M_w [w]x M_w^T and R_out^T dR_out/dt = M_b [W]x M_b^T, and
+// M [a]x M^T = [det(M) M a]x for an orthogonal M, so
+//
+//     w_out = det(M_w) M_w w,     W_out = det(M_b) M_b W,
+//
+// and the accelerations alike (they are the rates' derivatives; M is constant). In a
+// left-handed output frame a turn counter-clockwise by the right-hand rule is read by the left
+// hand's: the axis maps, and the sign flips with the hand.
+//
 // Quaternions, q = (w, v) with v = n sin(theta/2) (core/quaternion.hpp), d = det M_w = det M_b:
 //
 //     M R M^T          ->  (w, d M v)                                   exact
@@ -64,6 +74,7 @@
 
 #include "core/matrix.hpp"
 #include "core/quaternion.hpp"
+#include "core/rates.hpp"
 #include "core/result.hpp"
 
 namespace rotconv::core {
@@ -147,6 +158,8 @@ class FrameChange {
   Matrix3 apply(const Matrix3& m) const;
   // M_w t, exact: a matrix4's translation, or any vector in world coordinates.
   Vec3 apply_to_translation(const Vec3& t) const { return world_ * t; }
+  // A moving rotation's rates, as pseudovectors (the rule above), exact.
+  Rates apply_to_rates(const Rates& r) const;
 
  private:
   SignedPermutation world_, body_;

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
+#include <type_traits>
 
 #include "core/axis_angle.hpp"
+#include "core/jet.hpp"
 #include "core/matrix.hpp"
 #include "core/tolerances.hpp"
 
@@ -17,18 +20,151 @@ Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] 
 
 Quaternion from_rotvec(const Vec3& r) { return quaternion_from_rotation_vector(r, AngleUnit::Radians); }
 
+// Quaternions of any number type T: double, or a Jet (core/jet.hpp), for the curves and their
+// derivatives alike. Each operation is that of core/quaternion.cpp, in the same order, so that
+// the value part of a jet is the double to the bit.
+template <class T>
+struct Quat {
+  T w, x, y, z;
+};
+
+template <class T>
+Quat<T> lift(const Quaternion& q) {
+  return {T(q.w), T(q.x), T(q.y), T(q.z)};
+}
+
+inline Quaternion values(const Quat<double>& q) { return {q.w, q.x, q.y, q.z}; }
+template <int N>
+Quaternion values(const Quat<Jet<N>>& q) {
+  return {q.w.d[0], q.x.d[0], q.y.d[0], q.z.d[0]};
+}
+// The k-th derivative of each component.
+template <int N>
+Quaternion derivatives(const Quat<Jet<N>>& q, int k) {
+  return {q.w.d[k], q.x.d[k], q.y.d[k], q.z.d[k]};
+}
+template <int N>
+void set_values(Quat<Jet<N>>& q, const Quaternion& v) {
+  q.w.d[0] = v.w, q.x.d[0] = v.x, q.y.d[0] = v.y, q.z.d[0] = v.z;
+}
+
+template <class T>
+Quat<T> product(const Quat<T>& a, const Quat<T>& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+template <class T>
+Quat<T> conjugated(const Quat<T>& q) {
+  return {q.w, -q.x, -q.y, -q.z};
+}
+
+template <class T>
+T inner(const Quat<T>& a, const Quat<T>& b) {
+  return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+// a (a^-1 b)^g for unit a and b close together (a^-1 b = (w, v), w > 0, |v| below
+// kSlerpSeriesBelow): the logarithm v atan(|v|/w)/|v| and the exponential (cos t, v sin t / t)
+// by their series in the squared angles, smooth where the closed forms (the square root of a
+// sum of squares at 0) are not. Used for the derivatives only.
+template <int N>
+Quat<Jet<N>> slerp_series(const Quat<Jet<N>>& a, const Quat<Jet<N>>& b, const Jet<N>& g) {
+  using J = Jet<N>;
+  const Quat<J> r = product(conjugated(a), b);
+  const J y = (r.x * r.x + r.y * r.y + r.z * r.z) / (r.w * r.w);
+  // atan(z)/z with z^2 = y, and its first terms left out below: y^5 / 11 < 1e-21.
+  const J atan_ratio = 1.0 + y * (-1.0 / 3 + y * (1.0 / 5 + y * (-1.0 / 7 + y / 9.0)));
+  const J k = g * atan_ratio / r.w;
+  const J gx = k * r.x, gy = k * r.y, gz = k * r.z;  // g log(a^-1 b)
+  const J t2 = gx * gx + gy * gy + gz * gz;
+  const J c = 1.0 + t2 * (-1.0 / 2 + t2 * (1.0 / 24 + t2 * (-1.0 / 720 + t2 / 40320.0)));
+  const J sinc = 1.0 + t2 * (-1.0 / 6 + t2 * (1.0 / 120 + t2 * (-1.0 / 5040 + t2 / 362880.0)));
+  return product(a, Quat<J>{c, sinc * gx, sinc * gy, sinc * gz});
+}
+
+// Whether the derivatives of a slerp from a to b must come from slerp_series: a^-1 b has a
+// small vector part (and w > 0: the short way).
+inline bool series_slerp(const Quaternion& a, const Quaternion& b) {
+  const Quaternion r = conjugate(a) * b;
+  return r.w > 0 && r.x * r.x + r.y * r.y + r.z * r.z < kSlerpSeriesBelow * kSlerpSeriesBelow;
+}
+
 // slerp for two unit quaternions that are close (well under a right angle apart, as the points
 // of de Casteljau's construction on one Bezier segment are), by Shoemake's formula
 // (sin((1-u) t) p + sin(u t) q) / sin t, with sin t = |q - (p.q) p| and t = atan2(sin t, p.q):
 // no quaternion products, and accurate for small t.
-Quaternion slerp_near(const Quaternion& p, const Quaternion& q, double u) {
-  const double c = dot(p, q);
-  const double ex = q.w - c * p.w, ey = q.x - c * p.x, ez = q.y - c * p.y, ew = q.z - c * p.z;
-  const double s = std::sqrt(ex * ex + ey * ey + ez * ez + ew * ew);
-  if (s == 0) return p;
-  const double t = c > 0 ? std::atan(s / c) : std::numbers::pi / 2 - std::atan(c / s);
-  const double a = std::sin((1 - u) * t) / s, b = std::sin(u * t) / s;
-  return {a * p.w + b * q.w, a * p.x + b * q.x, a * p.y + b * q.y, a * p.z + b * q.z};
+template <class T>
+Quat<T> slerp_near(const Quat<T>& p, const Quat<T>& q, const T& u) {
+  const T c = inner(p, q);
+  const T ex = q.w - c * p.w, ey = q.x - c * p.x, ez = q.y - c * p.y, ew = q.z - c * p.z;
+  using std::sqrt, std::atan, std::sin;
+  const T s = sqrt(ex * ex + ey * ey + ez * ez + ew * ew);
+  Quat<T> r = p;
+  if (value(s) != 0) {
+    const T t = value(c) > 0 ? atan(s / c) : std::numbers::pi / 2 - atan(c / s);
+    const T a = sin((1 - u) * t) / s, b = sin(u * t) / s;
+    r = {a * p.w + b * q.w, a * p.x + b * q.x, a * p.y + b * q.y, a * p.z + b * q.z};
+  }
+  if constexpr (!std::is_same_v<T, double>) {
+    if (value(s) < kSlerpSeriesBelow && value(c) > 0) {
+      Quat<T> d = slerp_series(p, q, u);
+      set_values(d, values(r));
+      return d;
+    }
+  }
+  return r;
+}
+
+// A point on an arc: from (cos uh, n sin uh) (Arc::at), for a parameter u of any type.
+template <class T, class U>
+Quat<U> arc_at(const Quat<T>& from, const std::array<T, 3>& axis, const T& half_angle, const U& u) {
+  const U h = u * half_angle;
+  U c, s;
+  sincos(h, s, c);
+  return product(Quat<U>{U(from.w), U(from.x), U(from.y), U(from.z)},
+                 Quat<U>{c, axis[0] * s, axis[1] * s, axis[2] * s});
+}
+
+// The great arc from a to b (Arc's constructor), for quaternions of any type: the half angle
+// and axis of a^-1 b.
+template <class T>
+struct ArcOf {
+  Quat<T> from;
+  std::array<T, 3> axis{T(0), T(0), T(0)};
+  T half_angle = T(0);
+};
+
+template <class T>
+ArcOf<T> arc_of(const Quat<T>& a, const Quat<T>& b) {
+  ArcOf<T> arc{a};
+  const Quat<T> r = product(conjugated(a), b);
+  using std::sqrt, std::atan;
+  const T s = sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
+  if (value(s) > 0) {
+    // atan2(s, w), by way of atan, which costs half as much and is as accurate here: the
+    // quotient's rounding moves atan by at most that rounding times 1/(1 + x^2) <= 1.
+    arc.half_angle = value(r.w) > 0 ? atan(s / r.w) : std::numbers::pi / 2 - atan(r.w / s);
+    const T inv = 1 / s;
+    arc.axis = {r.x * inv, r.y * inv, r.z * inv};
+  }
+  return arc;
+}
+
+// slerp(a, b, g) from a (g = 0) to b (g = 1), both moving: the arc's point, and with jets its
+// derivatives (by the series where a and b are close).
+template <class T>
+Quat<T> slerp_moving(const Quat<T>& a, const Quat<T>& b, const T& g) {
+  const ArcOf<T> arc = arc_of(a, b);
+  Quat<T> r = arc_at(arc.from, arc.axis, arc.half_angle, g);
+  if constexpr (!std::is_same_v<T, double>) {
+    if (series_slerp(values(a), values(b))) {
+      Quat<T> d = slerp_series(a, b, g);
+      set_values(d, values(r));
+      return d;
+    }
+  }
+  return r;
 }
 
 }  // namespace
@@ -38,22 +174,12 @@ Vec3 log(const Quaternion& q) { return scaled(to_rotation_vector(q), 0.5); }
 Quaternion exp(const Vec3& v) { return from_rotvec(scaled(v, 2.0)); }
 
 Arc::Arc(const Quaternion& a, const Quaternion& b) : from(a) {
-  const Quaternion r = conjugate(a) * b;
-  const double s = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
-  if (s > 0) {
-    // atan2(s, w), by way of atan, which costs half as much and is as accurate here: the
-    // quotient's rounding moves atan by at most that rounding times 1/(1 + x^2) <= 1.
-    half_angle = r.w > 0 ? std::atan(s / r.w) : std::numbers::pi / 2 - std::atan(r.w / s);
-    const double inv = 1 / s;
-    axis = {r.x * inv, r.y * inv, r.z * inv};
-  }
+  const ArcOf<double> arc = arc_of(lift<double>(a), lift<double>(b));
+  axis = arc.axis;
+  half_angle = arc.half_angle;
 }
 
-Quaternion Arc::at(double u) const {
-  const double h = u * half_angle;
-  const double c = std::cos(h), s = std::sin(h);
-  return from * Quaternion{c, axis[0] * s, axis[1] * s, axis[2] * s};
-}
+Quaternion Arc::at(double u) const { return values(arc_at(lift<double>(from), axis, half_angle, u)); }
 
 Quaternion slerp(const Quaternion& a, const Quaternion& b, double u) {
   if (u == 0) return a;
@@ -91,7 +217,7 @@ std::pair<Quaternion, Quaternion> bezier_controls(const Quaternion& before, cons
 
 Segment::Segment(Method method, const Quaternion* before, const Quaternion& from, const Quaternion& to,
                  const Quaternion* after, double h_before, double h, double h_after)
-    : method_(method), from_(from), to_(to) {
+    : method_(method), from_(from), to_(to), inv_h_(1 / h) {
   switch (method) {
     case Method::Slerp: arcs_[0] = Arc(from, to); break;
     case Method::Nlerp: break;
@@ -122,6 +248,19 @@ Segment::Segment(Method method, const Quaternion* before, const Quaternion& from
   }
 }
 
+namespace {
+
+// Shoemake's Bezier segment at u from its first level of de Casteljau's construction (whose
+// arcs are fixed per segment; the rest depend on u).
+template <class T>
+Quat<T> bezier_at(const std::array<Arc, 3>& arcs, const T& u) {
+  auto point = [&](const Arc& arc) { return arc_at(lift<double>(arc.from), arc.axis, arc.half_angle, u); };
+  const Quat<T> p01 = point(arcs[0]), p12 = point(arcs[1]), p23 = point(arcs[2]);
+  return slerp_near(slerp_near(p01, p12, u), slerp_near(p12, p23, u), u);
+}
+
+}  // namespace
+
 Quaternion Segment::at(double u) const {
   switch (method_) {
     case Method::Slerp: return arcs_[0].at(u);
@@ -135,15 +274,82 @@ Quaternion Segment::at(double u) const {
       return slerp(a, b, u);
     }
     case Method::Squad: return slerp(arcs_[0].at(u), arcs_[1].at(u), 2 * u * (1 - u));
-    case Method::Bezier: {
-      // de Casteljau: the first level's arcs are fixed per segment; the rest depend on u.
-      const Quaternion p01 = arcs_[0].at(u), p12 = arcs_[1].at(u), p23 = arcs_[2].at(u);
-      return slerp_near(slerp_near(p01, p12, u), slerp_near(p12, p23, u), u);
-    }
+    case Method::Bezier: return values(bezier_at(arcs_, u));
     case Method::Cubic:
     case Method::CubicSymmetric: break;
   }
   return from_;
+}
+
+namespace {
+
+// The rates of a curve q(u) from its jet, u = (t - t_i) / h (inv_h = 1 / h): rates.hpp's
+// formulas, d/dt = (1/h) d/du.
+template <int N>
+Rates rates_of(const Quat<Jet<N>>& q, double inv_h) {
+  const Quaternion q0 = values(q), back = conjugate(q0);
+  Rates r;
+  const Quaternion d1 = derivatives(q, 1);
+  r.velocity = scaled((d1 * back).vec(), 2 * inv_h);
+  r.body_velocity = scaled((back * d1).vec(), 2 * inv_h);
+  if constexpr (N >= 2) {
+    const Quaternion d2 = derivatives(q, 2);
+    r.acceleration = scaled((d2 * back).vec(), 2 * inv_h * inv_h);
+    r.body_acceleration = scaled((back * d2).vec(), 2 * inv_h * inv_h);
+  }
+  return r;
+}
+
+}  // namespace
+
+template <int N>
+Quaternion Segment::motion(double u, Rates& rates) const {
+  using J = Jet<N>;
+  const J uj = J::variable(u);
+  Quat<J> q;
+  switch (method_) {
+    case Method::Slerp: {
+      // q = q_i exp(u h n): the body rate 2 h n / h_i is constant, the acceleration 0.
+      const Quaternion v = arcs_[0].at(u);
+      rates = rates_from_body(v, scaled(arcs_[0].axis, 2 * arcs_[0].half_angle * inv_h_), {0, 0, 0});
+      return v;
+    }
+    case Method::Nlerp: {
+      const Quaternion v = at(u);
+      const Quat<J> a = lift<J>(from_), b = lift<J>(to_);
+      const J one_less = 1.0 - uj;
+      const Quat<J> m{one_less * a.w + uj * b.w, one_less * a.x + uj * b.x, one_less * a.y + uj * b.y,
+                      one_less * a.z + uj * b.z};
+      const J n = sqrt(inner(m, m));
+      if (value(n) > 0) {
+        q = {m.w / n, m.x / n, m.y / n, m.z / n};
+      } else {  // opposite keys with --long-way at u = 1/2 (at() took the slerp)
+        q = slerp_moving(a, b, uj);
+      }
+      set_values(q, v);
+      break;
+    }
+    case Method::Squad: {
+      auto point = [&](const Arc& arc) { return arc_at(lift<double>(arc.from), arc.axis, arc.half_angle, uj); };
+      q = slerp_moving(point(arcs_[0]), point(arcs_[1]), 2 * uj * (1.0 - uj));
+      break;
+    }
+    case Method::Bezier: q = bezier_at(arcs_, uj); break;
+    case Method::Cubic:
+    case Method::CubicSymmetric: return from_;
+  }
+  rates = rates_of(q, inv_h_);
+  return values(q);
+}
+
+Quaternion Segment::at(double u, RateOrder order, Rates& rates) const {
+  rates = Rates{};
+  switch (order) {
+    case RateOrder::None: return at(u);
+    case RateOrder::Velocity: return motion<1>(u, rates);
+    case RateOrder::Acceleration: return motion<2>(u, rates);
+  }
+  return at(u);
 }
 
 namespace {
@@ -477,6 +683,26 @@ Quaternion CubicSegment::at(double tau) const {
   return middle * from_rotvec(m);
 }
 
+Quaternion CubicSegment::at(double tau, RateOrder order, Rates& rates) const {
+  rates = Rates{};
+  const Quaternion q = at(tau);
+  if (order == RateOrder::None) return q;
+  // R = M exp([m]x): the body rate is J(m) m', the body acceleration J(m) m'' + n(m, m')
+  // (scipy's _compute_angular_rate and _compute_angular_acceleration).
+  const auto& c = coeffs;
+  Vec3 m, d1, d2;
+  for (int k = 0; k < 3; ++k) {
+    m[k] = c[0][k] + tau * (c[1][k] + tau * (c[2][k] + tau * c[3][k]));
+    d1[k] = c[1][k] + tau * (2 * c[2][k] + tau * 3 * c[3][k]);
+    d2[k] = 2 * c[2][k] + tau * 6 * c[3][k];
+  }
+  const ArcTerms e = arc_terms(m, 1);
+  const Vec3 body = apply_j(e, d1);
+  const Vec3 body_acceleration = order == RateOrder::Acceleration ? add(apply_j(e, d2), nonlinear(e, d1)) : Vec3{0, 0, 0};
+  rates = rates_from_body(q, body, body_acceleration);
+  return q;
+}
+
 Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> times, Method method, bool long_way)
     : keys_(std::move(keys)), times_(std::move(times)), method_(method) {
   for (std::size_t i = 1; i < keys_.size(); ++i) {
@@ -508,15 +734,9 @@ const Segment& Interpolator::segment(std::size_t i) const {
   return segment_;
 }
 
-Quaternion Interpolator::at(double t, long* key) const {
-  if (key) *key = -1;
-  const std::size_t n = keys_.size();
-  if (t <= times_[0] || t >= times_[n - 1]) {
-    const std::size_t k = t <= times_[0] ? 0 : n - 1;
-    if (key) *key = static_cast<long>(k);
-    return keys_[k];
-  }
+std::size_t Interpolator::find(double t) const {
   // Samples mostly come in order: try the last segment (and the next) before searching.
+  const std::size_t n = keys_.size();
   std::size_t i = last_segment_;
   if (!(i + 1 < n && times_[i] <= t && t < times_[i + 1])) {
     if (i + 2 < n && times_[i + 1] <= t && t < times_[i + 2]) {
@@ -527,6 +747,18 @@ Quaternion Interpolator::at(double t, long* key) const {
     }
     last_segment_ = i;
   }
+  return i;
+}
+
+Quaternion Interpolator::at(double t, long* key) const {
+  if (key) *key = -1;
+  const std::size_t n = keys_.size();
+  if (t <= times_[0] || t >= times_[n - 1]) {
+    const std::size_t k = t <= times_[0] ? 0 : n - 1;
+    if (key) *key = static_cast<long>(k);
+    return keys_[k];
+  }
+  const std::size_t i = find(t);
   if (t == times_[i]) {
     if (key) *key = static_cast<long>(i);
     return keys_[i];
@@ -535,6 +767,25 @@ Quaternion Interpolator::at(double t, long* key) const {
   const double tau = t - times_[i];
   if (method_ == Method::Cubic || method_ == Method::CubicSymmetric) return cubic_[i].at(tau);
   return segment(i).at(tau / h);
+}
+
+Quaternion Interpolator::at(double t, RateOrder order, Rates& rates, long* key) const {
+  rates = Rates{};
+  const std::size_t n = keys_.size();
+  const Quaternion q = at(t, key);
+  // Outside the keys' times the end key is held: no motion.
+  if (order == RateOrder::None || t < times_[0] || t > times_[n - 1]) return q;
+  // At a key: the segment that starts there (at the last key, the one that ends there).
+  const std::size_t i = t >= times_[n - 1] ? n - 2 : t <= times_[0] ? 0 : find(t);
+  const double h = times_[i + 1] - times_[i];
+  const double tau = std::min(t - times_[i], h);
+  Quaternion curve;
+  if (method_ == Method::Cubic || method_ == Method::CubicSymmetric)
+    curve = cubic_[i].at(tau, order, rates);
+  else
+    curve = segment(i).at(tau / h, order, rates);
+  (void)curve;  // the rotation is at()'s: the key itself at a key's time
+  return q;
 }
 
 }  // namespace rotconv::core

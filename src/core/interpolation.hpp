@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "core/quaternion.hpp"
+#include "core/rates.hpp"
 
 namespace rotconv::core {
 
@@ -83,10 +84,18 @@ class Segment {
           double h_before, double h, double h_after);
   // The rotation at u = (t - t_i) / h_i, 0 < u < 1.
   Quaternion at(double u) const;
+  // The same rotation, to the bit, at u in [0, 1], and its rates (core/rates.hpp) up to `order`
+  // (the others 0), in radians per time unit: differentiated analytically (jets, core/jet.hpp,
+  // through the very operations that make the rotation).
+  Quaternion at(double u, RateOrder order, Rates& rates) const;
 
  private:
+  template <int N>
+  Quaternion motion(double u, Rates& rates) const;
+
   Method method_ = Method::Slerp;
   Quaternion from_, to_;
+  double inv_h_ = 1;  // 1 / h_i
   std::array<Arc, 3> arcs_;  // slerp: the key arc; squad: the key arc and the inner one; bezier: de Casteljau's first level
 };
 
@@ -104,6 +113,8 @@ struct CubicSegment {
   CubicSegment() = default;
   CubicSegment(const Quaternion& q, const Vec3& r, double h, const Vec3& w0, const Vec3& w1, double centre);
   Quaternion at(double tau) const;
+  // The same rotation and its rates up to `order` (the others 0), radians per time unit.
+  Quaternion at(double tau, RateOrder order, Rates& rates) const;
 };
 
 class Interpolator {
@@ -114,12 +125,20 @@ class Interpolator {
   // The rotation at time t (clamped to [t_0, t_n]). If t is a key's time exactly, *key is set
   // to that key's index (else to -1) and the key itself is returned.
   Quaternion at(double t, long* key = nullptr) const;
+  // The same, and the curve's rates at t (core/rates.hpp) up to `order` (the others 0), in
+  // radians per time unit. At a key the rates are those of the segment that starts there (at
+  // the last key, of the one that ends there): for slerp and nlerp, which are only C0 there,
+  // that is the key rule of shared/CLI.md; squad's and bezier's accelerations jump there too.
+  // Outside [t_0, t_n] (the end key held) they are 0.
+  Quaternion at(double t, RateOrder order, Rates& rates, long* key = nullptr) const;
   // False if the method is cubic and its key rates did not settle (see cubic_rates).
   bool solved() const { return solved_; }
 
  private:
   // centre 0: each segment's cubic about its start (scipy's); 1/2: about its midpoint.
   void prepare_cubic(double centre);
+  // The segment i with t_i <= t < t_i+1, for t inside (t_0, t_n).
+  std::size_t find(double t) const;
   const Segment& segment(std::size_t i) const;
 
   // Where the last sample fell, to start the next search there, and that segment's curve:

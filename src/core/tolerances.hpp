@@ -86,6 +86,15 @@ inline constexpr std::size_t kCubicNewtonOverlap = 64;
 // by 1e-14 to 9e-11. So the cut-off is about as high as the series stay exact.
 inline constexpr double kArcSeriesBelow = 1e-2;
 
+// The rates of slerps between moving points (squad's outer slerp, Bezier's de Casteljau
+// levels; core/interpolation.cpp) are differentiated through the square root of the sine of the
+// half angle between the points, |v| of a^-1 b, whose derivative is infinite at 0 (points that
+// meet: two keys of squad, keys on one great circle). Below this |v| the derivatives come from
+// the series of log and exp in the squared angle instead, exact there to double precision (the
+// first term left out is (|v|/w)^10 / 11 < 1e-21). Above it the closed forms lose at most about
+// 1e-16 / |v|^2 of the acceleration, 1e-12 at the cut-off.
+inline constexpr double kSlerpSeriesBelow = 1e-2;
+
 // resample: a sample time of the --fps/--dt/--count grid within a billionth of a step of a
 // key's time is that key (the key is written, as read). The grid itself is exact; this absorbs
 // key times printed from doubles with 17 digits (0.029999999999999999 for 0.03, as many

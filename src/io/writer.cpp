@@ -366,7 +366,10 @@ class PrettyWriter final : public Writer {
           break;
         case core::Layout::Array:
         case core::Layout::Scalar:
-          rows.emplace_back(column.angles ? column.key + deg : column.key, join(v, count));
+          rows.emplace_back(!column.angles  ? column.key
+                            : column.per.empty() ? column.key + deg
+                                                 : column.key + " (" + unit_name(spec_.unit) + column.per + ")",
+                            join(v, count));
           break;
         case core::Layout::Matrix: {
           const int n = count == 9 ? 3 : 4;
@@ -506,12 +509,14 @@ Column Column::of(const core::Form& form) {
   return c;
 }
 
-Column Column::value(core::Layout layout, std::string key, std::vector<std::string> names, bool angles) {
+Column Column::value(core::Layout layout, std::string key, std::vector<std::string> names, bool angles,
+                     std::string per) {
   Column c;
   c.layout = layout;
   c.key = std::move(key);
   c.names = std::move(names);
   c.angles = angles;
+  c.per = std::move(per);
   return c;
 }
 

@@ -25,12 +25,14 @@ struct Column {
   std::string key;                 // JSON member, and the label of a pretty row
   std::vector<std::string> names;  // CSV names, one per number
   bool angles = false;             // its numbers are angles: units apply (pretty "(deg)", JSON "units")
+  std::string per;                 // angles per some time: the pretty unit's rest ("/s": "(deg/s)")
   core::Form form;                 // the form behind Quaternion, Euler and Matrix layouts (storage order)
 
   // A form's numbers.
   static Column of(const core::Form& form);
   // A pseudo-form: numbers that are not a rotation (a vector: Array; one number: Scalar).
-  static Column value(core::Layout layout, std::string key, std::vector<std::string> names, bool angles);
+  static Column value(core::Layout layout, std::string key, std::vector<std::string> names, bool angles,
+                      std::string per = {});
 };
 
 struct OutputSpec {
