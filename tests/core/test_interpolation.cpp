@@ -8,6 +8,7 @@
 #include <random>
 
 #include "core/axis_angle.hpp"
+#include "core/frame.hpp"
 #include "core/interpolation.hpp"
 #include "support.hpp"
 
@@ -275,5 +276,198 @@ TEST_SUITE("interpolation") {
     const Interpolator tiny({a, c}, {0, 1}, Method::Slerp, false);
     const Quaternion half = tiny.at(0.5);
     CHECK(std::fabs(half.y - 2.5e-15) < 1e-28);
+  }
+}
+
+// ------------------------------------------------------------------------------------- rates
+
+namespace {
+
+Vec3 sub3(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+
+// World and body rates of the curve by central differences of the curve's own rotations:
+// q' = (q(t+e) - q(t-e)) / 2e and q'' = (q(t+e) - 2 q(t) + q(t-e)) / e^2, then rates.hpp's
+// formulas. Errors O(e^2), and the rounding of q over e (e^2 for q'').
+Rates finite_rates(const Interpolator& f, double t, double e1, double e2) {
+  const Quaternion q = f.at(t), back = conjugate(q);
+  const Quaternion a = f.at(t - e1), b = f.at(t + e1);
+  const Quaternion d1{(b.w - a.w) / (2 * e1), (b.x - a.x) / (2 * e1), (b.y - a.y) / (2 * e1), (b.z - a.z) / (2 * e1)};
+  const Quaternion c = f.at(t - e2), d = f.at(t + e2);
+  const double k = 1 / (e2 * e2);
+  const Quaternion d2{(d.w - 2 * q.w + c.w) * k, (d.x - 2 * q.x + c.x) * k, (d.y - 2 * q.y + c.y) * k,
+                      (d.z - 2 * q.z + c.z) * k};
+  Rates r;
+  r.velocity = scaled((d1 * back).vec(), 2);
+  r.body_velocity = scaled((back * d1).vec(), 2);
+  r.acceleration = scaled((d2 * back).vec(), 2);
+  r.body_acceleration = scaled((back * d2).vec(), 2);
+  return r;
+}
+
+double norm3(const Vec3& v) { return std::hypot(v[0], v[1], v[2]); }
+
+// |a - b| relative to the larger of |b| and 1 rad per time unit (the rates here are about 0.1
+// to 10; slerp's acceleration is 0).
+double relative(const Vec3& a, const Vec3& b) { return norm3(sub3(a, b)) / std::max(1.0, norm3(b)); }
+
+}  // namespace
+
+TEST_SUITE("rates") {
+  TEST_CASE("every method's rates are its curve's: central differences at random times, uneven keys") {
+    std::mt19937_64 rng(31);
+    double worst_v[kMethodCount] = {}, worst_a[kMethodCount] = {};
+    for (int trial = 0; trial < 8; ++trial) {
+      const KeySet s = random_keys(rng, 2 + trial);  // 2 to 9 keys: the end segments too
+      for (int mi = 0; mi < kMethodCount; ++mi) {
+        const Interpolator f(s.keys, s.times, kMethods[mi], false);
+        std::uniform_real_distribution<double> where(0.02, 0.98);
+        for (std::size_t k = 0; k + 1 < s.keys.size(); ++k)
+          for (int j = 0; j < 5; ++j) {
+            const double t = s.times[k] + where(rng) * (s.times[k + 1] - s.times[k]);
+            Rates r;
+            const Quaternion q = f.at(t, RateOrder::Acceleration, r);
+            CHECK(q == f.at(t));  // the same rotation, to the bit
+            const Rates d = finite_rates(f, t, 1e-5, 1e-4);
+            worst_v[mi] = std::max({worst_v[mi], relative(r.velocity, d.velocity), relative(r.body_velocity, d.body_velocity)});
+            worst_a[mi] = std::max({worst_a[mi], relative(r.acceleration, d.acceleration),
+                                    relative(r.body_acceleration, d.body_acceleration)});
+            // Velocity alone: the same numbers, the acceleration left 0.
+            Rates v;
+            CHECK(f.at(t, RateOrder::Velocity, v) == q);
+            CHECK(v.velocity == r.velocity);
+            CHECK(v.acceleration == Vec3{0, 0, 0});
+          }
+      }
+    }
+    for (int mi = 0; mi < kMethodCount; ++mi) {
+      MESSAGE(std::string(kNames[mi]) << ": rates against central differences, worst relative velocity " << worst_v[mi]
+                         << ", acceleration " << worst_a[mi]);
+      CHECK(worst_v[mi] < 1e-6);
+      CHECK(worst_a[mi] < 1e-3);
+    }
+  }
+
+  TEST_CASE("body rates are the world ones turned back: W = R^T w, dW = R^T dw") {
+    std::mt19937_64 rng(32);
+    const KeySet s = random_keys(rng, 6);
+    for (Method m : kMethods) {
+      const Interpolator f(s.keys, s.times, m, false);
+      for (int j = 0; j <= 40; ++j) {
+        const double t = s.times.front() + (s.times.back() - s.times.front()) * j / 40;
+        Rates r;
+        const Quaternion q = f.at(t, RateOrder::Acceleration, r);
+        CHECK(relative(rotate(conjugate(q), r.velocity), r.body_velocity) < 1e-13);
+        CHECK(relative(rotate(conjugate(q), r.acceleration), r.body_acceleration) < 1e-13);
+      }
+    }
+  }
+
+  TEST_CASE("cubic's body rates are scipy's RotationSpline(t, 1) and (t, 2)") {
+    double worst_v = 0, worst_a = 0;
+    for (const char* file : {"rates_spline.txt", "spline.txt"})
+      for (const KeySet& s : read_sets(file)) {
+        const Interpolator f(s.keys, s.times, Method::Cubic, false);
+        for (std::size_t k = 0; k < s.query_times.size(); ++k) {
+          Rates r;
+          f.at(s.query_times[k], RateOrder::Acceleration, r);
+          const auto& e = s.derivatives[k];
+          worst_v = std::max(worst_v, relative(r.body_velocity, {e[0], e[1], e[2]}));
+          worst_a = std::max(worst_a, relative(r.body_acceleration, {e[3], e[4], e[5]}));
+        }
+      }
+    MESSAGE("cubic vs scipy RotationSpline: worst relative body velocity " << worst_v << ", acceleration " << worst_a);
+    CHECK(worst_v < 1e-8);
+    CHECK(worst_a < 1e-6);
+  }
+
+  TEST_CASE("at a key: the segment that starts there, at the last key the one that ends there") {
+    std::mt19937_64 rng(33);
+    const KeySet s = random_keys(rng, 5);
+    for (Method m : kMethods) {
+      INFO(std::string(kNames[static_cast<int>(m)]));
+      const Interpolator f(s.keys, s.times, m, false);
+      for (std::size_t k = 0; k < s.keys.size(); ++k) {
+        Rates at, near;
+        long key = -2;
+        CHECK(f.at(s.times[k], RateOrder::Acceleration, at, &key) == f.at(s.times[k]));
+        CHECK(key == static_cast<long>(k));
+        const double side = k + 1 < s.keys.size() ? 1 : -1;  // just inside that segment
+        f.at(s.times[k] + side * 1e-9, RateOrder::Acceleration, near);
+        CHECK(relative(at.velocity, near.velocity) < 1e-7);
+        CHECK(relative(at.acceleration, near.acceleration) < 1e-5);
+      }
+      // Outside (--clamp holds the end key): no motion.
+      Rates out;
+      f.at(s.times.back() + 1, RateOrder::Acceleration, out);
+      CHECK(out.velocity == Vec3{0, 0, 0});
+    }
+  }
+
+  TEST_CASE("slerp: constant rates on a segment, the keys' arc over its duration") {
+    const Quaternion a{1, 0, 0, 0};
+    const Quaternion b = *quaternion_from_axis_angle({0, 0, 1}, 90, AngleUnit::Degrees);
+    const Interpolator f({a, b}, {1, 3}, Method::Slerp, false);
+    for (double t : {1.0, 1.7, 3.0}) {
+      Rates r;
+      f.at(t, RateOrder::Acceleration, r);
+      CHECK(r.velocity[2] == doctest::Approx(std::numbers::pi / 4));  // 90 degrees in 2 s
+      CHECK(r.body_velocity[2] == doctest::Approx(std::numbers::pi / 4));
+      CHECK(norm3(r.acceleration) == 0);
+    }
+  }
+
+  TEST_CASE("points that meet: squad of two keys, keys on one arc, held keys give finite rates") {
+    const Vec3 axis = {0.48, -0.6, 0.64};
+    std::vector<Quaternion> arc, held;
+    for (double a : {0.0, 30.0, 60.0, 90.0}) arc.push_back(*quaternion_from_axis_angle(axis, a, AngleUnit::Degrees));
+    for (double a : {0.0, 30.0, 30.0, 30.0, 60.0}) held.push_back(*quaternion_from_axis_angle(axis, a, AngleUnit::Degrees));
+    const std::vector<double> even = {0, 1, 2, 3}, times = {0, 1, 2, 3, 4};
+    for (Method m : kMethods) {
+      INFO(std::string(kNames[static_cast<int>(m)]));
+      for (const auto& [keys, ts] : {std::pair{arc, even}, std::pair{held, times}}) {
+        const Interpolator f(keys, ts, m, false);
+        for (int j = 0; j <= 60; ++j) {
+          const double t = ts.back() * j / 60;
+          Rates r;
+          f.at(t, RateOrder::Acceleration, r);
+          for (const Vec3& v : {r.velocity, r.body_velocity, r.acceleration, r.body_acceleration})
+            CHECK((std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])));
+          // About the one axis.
+          CHECK(norm3(cross(r.velocity, axis)) < 1e-12);
+          if (j % 7 == 3 && std::fabs(t - std::round(t)) > 0.01) {  // away from the keys (at whole times)
+            const Rates d = finite_rates(f, t, 1e-5, 1e-4);
+            CHECK(relative(r.velocity, d.velocity) < 1e-6);
+            CHECK(relative(r.acceleration, d.acceleration) < 1e-3);
+          }
+        }
+      }
+    }
+  }
+
+  TEST_CASE("frames map the rates as pseudovectors: w -> det(M_w) M_w w, W -> det(M_b) M_b W") {
+    std::mt19937_64 rng(34);
+    const KeySet s = random_keys(rng, 6);
+    // Right-handed to left-handed (Unity's RUF, Unreal's FRU), world and body apart.
+    for (const auto& [in, out] : {std::pair{"flu", "unity"}, std::pair{"enu/flu", "unity/unreal"},
+                                  std::pair{"enu/flu", "ned/frd"}}) {
+      INFO(in << " -> " << out);
+      const FrameChange change = *frame_change(*parse_frame_spec(in), *parse_frame_spec(out));
+      std::vector<Quaternion> mapped;
+      for (const Quaternion& q : s.keys) mapped.push_back(change.apply(q));
+      for (Method m : kMethods) {
+        const Interpolator f(s.keys, s.times, m, false), g(mapped, s.times, m, false);
+        for (int j = 1; j < 30; ++j) {
+          const double t = s.times.front() + (s.times.back() - s.times.front()) * j / 30;
+          Rates r, expected;
+          f.at(t, RateOrder::Acceleration, r);
+          g.at(t, RateOrder::Acceleration, expected);
+          const Rates mr = change.apply_to_rates(r);
+          CHECK(relative(mr.velocity, expected.velocity) < 1e-12);
+          CHECK(relative(mr.body_velocity, expected.body_velocity) < 1e-12);
+          CHECK(relative(mr.acceleration, expected.acceleration) < 1e-10);
+          CHECK(relative(mr.body_acceleration, expected.body_acceleration) < 1e-10);
+        }
+      }
+    }
   }
 }
