@@ -270,8 +270,8 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
       }
       if (const auto rate = rate_kind(name)) {
         if (!sequence)
-          return "-t " + quote_value(raw.to) + ": only interp and resample write rates (" + std::string(name) +
-                 ": the angular velocity or acceleration of the interpolating curve)";
+          return "-t " + quote_value(raw.to) + ": " + std::string(name) +
+                 " is a rate of a sequence's curve: only interp and resample write rates";
         c.to.push_back({*rate, {}});
         continue;
       }
