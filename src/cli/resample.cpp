@@ -238,7 +238,10 @@ class Sampler {
       if (cmp > 0 && !grid_ && !c_.clamp) break;  // outside: reported by the caller
       // At the last key, the rates of the segment that ends there; beyond it (--clamp), none.
       core::Rates rates;
-      if (order_ != core::RateOrder::None && (cmp <= 0 || snaps(s, last))) rates = last_rates_;
+      if (order_ != core::RateOrder::None && (cmp <= 0 || snaps(s, last))) {
+        if (cubic_) last_cubic_.at(last_h_, order_, rates);
+        else last_curve_.at(1, order_, rates);
+      }
       put(s, last.rotation, &last, last.decimals, &rates);
       advance();
       if (grid_ && cmp >= 0) break;
@@ -387,10 +390,12 @@ class Sampler {
       }
       advance();
     }
-    // The rates at the segment's end, for the last key's samples (the last segment's).
-    if (order_ != core::RateOrder::None && !stopped_) {
-      point(h);
-      last_rates_ = rates;
+    // The curve, for the rates at the last key's samples should this be the last segment.
+    if (order_ != core::RateOrder::None) {
+      make();
+      last_curve_ = curve;
+      last_cubic_ = cubic;
+      last_h_ = h;
     }
     // Keep keys i .. i + 2 (the next segment's before, from, to, after).
     while (base_ + 1 < i + 1 && !window_.empty()) {
@@ -451,7 +456,9 @@ class Sampler {
   Diagnostics& diag_;
   const CubicData* cubic_;
   core::RateOrder order_;     // the rates wanted
-  core::Rates last_rates_;    // those at the end of the last segment made
+  core::Segment last_curve_;  // with rates: the last segment made, for the rates at its end
+  core::CubicSegment last_cubic_;
+  double last_h_ = 1;
   bool grid_ = false;
   std::size_t lookahead_ = 1;
   int precision_ = 15;

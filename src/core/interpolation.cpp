@@ -54,6 +54,14 @@ Quat<T> product(const Quat<T>& a, const Quat<T>& b) {
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
+// The same product with a constant on the left (the fixed end of an arc): the same operations
+// on the values, half the work on the derivatives.
+template <class U>
+Quat<U> product(const Quaternion& a, const Quat<U>& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
 template <class T>
 Quat<T> conjugated(const Quat<T>& q) {
   return {q.w, -q.x, -q.y, -q.z};
@@ -122,8 +130,9 @@ Quat<U> arc_at(const Quat<T>& from, const std::array<T, 3>& axis, const T& half_
   const U h = u * half_angle;
   U c, s;
   sincos(h, s, c);
-  return product(Quat<U>{U(from.w), U(from.x), U(from.y), U(from.z)},
-                 Quat<U>{c, axis[0] * s, axis[1] * s, axis[2] * s});
+  const Quat<U> turn{c, axis[0] * s, axis[1] * s, axis[2] * s};
+  if constexpr (std::is_same_v<T, double>) return product(values(from), turn);
+  else return product(Quat<U>{from.w, from.x, from.y, from.z}, turn);
 }
 
 // The great arc from a to b (Arc's constructor), for quaternions of any type: the half angle
