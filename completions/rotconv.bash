@@ -16,9 +16,11 @@ euler:rxyz euler:sxyz euler:rxzy euler:sxzy euler:ryxz euler:syxz euler:ryzx eul
 euler:rzxy euler:szxy euler:rzyx euler:szyx euler:rxyx euler:sxyx euler:rxzx euler:sxzx
 euler:ryxy euler:syxy euler:ryzy euler:syzy euler:rzxz euler:szxz euler:rzyz euler:szyz"
 
-# The pseudo-forms that -t takes besides the forms: angle (every command), vector (apply).
+# The pseudo-forms that -t takes besides the forms: angle (every command), vector (apply), the
+# rates (interp and resample).
 _rotconv_to_extra="angle"
 _rotconv_apply_to_extra="vector"
+_rotconv_sequence_to_extra="angvel angvel:body angacc angacc:body"
 
 # The commands (rotconv --list-commands).
 _rotconv_commands="convert interp resample compose inverse apply diff mean align random"
@@ -115,6 +117,7 @@ _rotconv()
             [[ $cur == *,* ]] && before=${cur%,*},
             local to="$_rotconv_forms $_rotconv_to_extra"
             [[ $command == apply ]] && to+=" $_rotconv_apply_to_extra"
+            [[ $command == interp || $command == resample ]] && to+=" $_rotconv_sequence_to_extra"
             mapfile -t COMPREPLY < <(compgen -W "$to" -P "$value_prefix$before" -- "${cur##*,}")
             _rotconv_trim_wordbreaks "$word"
             return

@@ -54,12 +54,18 @@ function __rotconv_forms
 end
 
 # -t takes a comma-separated list: offer each form after the items already typed, and the
-# pseudo-forms angle (every command) and vector (apply alone).
+# pseudo-forms angle (every command), vector (apply alone) and the rates (interp and resample).
 function __rotconv_form_list
     set -l token (string replace -r -- '^--to=' '' (commandline -ct))
     set -l before (string match -r -- '^.*,' $token)
     set -l pseudo "angle	the rotation's angle, in [0, 180] degrees"
     __rotconv_using apply; and set -a pseudo 'vector	the rotated vector R v (the default of apply)'
+    if __rotconv_using interp; or __rotconv_using resample
+        set -a pseudo 'angvel	angular velocity w, world frame (dR/dt R^T = [w]x)' \
+            'angvel:body	angular velocity W, body frame (R^T dR/dt = [W]x)' \
+            'angacc	angular acceleration dw/dt, world frame' \
+            'angacc:body	angular acceleration dW/dt, body frame'
+    end
     for form in (__rotconv_forms) $pseudo
         echo "$before$form"
     end

@@ -320,7 +320,8 @@ Quaternion Segment::motion(double u, Rates& rates) const {
     case Method::Slerp: {
       // q = q_i exp(u h n): the body rate 2 h n / h_i is constant, the acceleration 0.
       const Quaternion v = arcs_[0].at(u);
-      rates = rates_from_body(v, scaled(arcs_[0].axis, 2 * arcs_[0].half_angle * inv_h_), {0, 0, 0});
+      rates.body_velocity = scaled(arcs_[0].axis, 2 * arcs_[0].half_angle * inv_h_);
+      rates.velocity = rotate(v, rates.body_velocity);
       return v;
     }
     case Method::Nlerp: {
@@ -781,20 +782,18 @@ Quaternion Interpolator::at(double t, long* key) const {
 Quaternion Interpolator::at(double t, RateOrder order, Rates& rates, long* key) const {
   rates = Rates{};
   const std::size_t n = keys_.size();
-  const Quaternion q = at(t, key);
   // Outside the keys' times the end key is held: no motion.
-  if (order == RateOrder::None || t < times_[0] || t > times_[n - 1]) return q;
-  // At a key: the segment that starts there (at the last key, the one that ends there).
-  const std::size_t i = t >= times_[n - 1] ? n - 2 : t <= times_[0] ? 0 : find(t);
+  if (order == RateOrder::None || t < times_[0] || t > times_[n - 1]) return at(t, key);
+  // At a key: the key itself, and the rates of the segment that starts there (at the last key,
+  // of the one that ends there). Elsewhere the segment's rotation, the same as at()'s.
+  const std::size_t i = t >= times_[n - 1] ? n - 2 : find(t);
+  const bool on_key = t == times_[i] || t >= times_[n - 1];
+  if (key) *key = on_key ? static_cast<long>(t >= times_[n - 1] ? n - 1 : i) : -1;
   const double h = times_[i + 1] - times_[i];
   const double tau = std::min(t - times_[i], h);
-  Quaternion curve;
-  if (method_ == Method::Cubic || method_ == Method::CubicSymmetric)
-    curve = cubic_[i].at(tau, order, rates);
-  else
-    curve = segment(i).at(tau / h, order, rates);
-  (void)curve;  // the rotation is at()'s: the key itself at a key's time
-  return q;
+  const bool cubic = method_ == Method::Cubic || method_ == Method::CubicSymmetric;
+  const Quaternion q = cubic ? cubic_[i].at(tau, order, rates) : segment(i).at(tau / h, order, rates);
+  return on_key ? keys_[t >= times_[n - 1] ? n - 1 : i] : q;
 }
 
 }  // namespace rotconv::core
