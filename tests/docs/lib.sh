@@ -240,12 +240,22 @@ run_completion_cases() {
   compare_sets "$shell: 'rotconv -f <Tab>' (the forms of form_spellings())" "$forms" "$got"
   accepted "rotconv -f " "$got"
   got=$(complete_line "rotconv interp -t quat,") || fail "$shell: completing 'rotconv interp -t quat,' failed"
-  # -t takes the forms and the pseudo-form angle (src/cli: every command writes it).
-  compare_sets "$shell: 'rotconv interp -t quat,<Tab>'" "$(printf '%s\nangle\n' "$forms" | sed 's/^/quat,/')" "$got"
+  # -t takes the forms, the pseudo-form angle (src/cli: every command writes it) and, for interp
+  # and resample alone, the rates.
+  local rates="angvel angvel:body angacc angacc:body"
+  compare_sets "$shell: 'rotconv interp -t quat,<Tab>'" \
+    "$(printf '%s\nangle\n%s\n' "$forms" "${rates// /$'\n'}" | sed 's/^/quat,/')" "$got"
   for item in $got; do
     [[ $item == quat,angle ]] && continue
+    if [[ " $rates " == *" ${item#quat,} "* ]]; then  # a usage error (2) if refused; no keys is 1
+      "$ROTCONV" interp -f quat -t "$item" --steps 2 </dev/null >/dev/null 2>&1
+      [ $? = 2 ] && fail "$shell: 'rotconv interp -t quat,<Tab>' offers $item, which rotconv interp rejects"
+      continue
+    fi
     form_is_accepted "${item#quat,}" || fail "$shell: 'rotconv interp -t quat,<Tab>' offers $item, which rotconv rejects"
   done
+  expect "rotconv resample -t quat,angv" "$(printf '%s\n' quat,angvel quat,angvel:body)"
+  expect "rotconv -t quat,angv" ""
   expect "rotconv -f euler:Z" "$(grep '^euler:Z' <<<"$forms")"
   expect "rotconv resample -f quat -t euler:zyx,euler:Z" "$(grep '^euler:Z' <<<"$forms" | sed 's/^/euler:zyx,/')"
 
