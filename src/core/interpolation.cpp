@@ -311,8 +311,9 @@ Rates rates_of(const Quat<Jet<N>>& q, double inv_h) {
 
 }  // namespace
 
+// Flattened: the jets' small functions inline into one body, their structs kept in registers.
 template <int N>
-Quaternion Segment::motion(double u, Rates& rates) const {
+[[gnu::flatten]] Quaternion Segment::motion(double u, Rates& rates) const {
   using J = Jet<N>;
   const J uj = J::variable(u);
   Quat<J> q;
@@ -325,18 +326,29 @@ Quaternion Segment::motion(double u, Rates& rates) const {
       return v;
     }
     case Method::Nlerp: {
+      // q = m / n, m = (1 - u) a + u b, n = |m|, m' = d = b - a: with n' = q.d,
+      // q' = (d - n' q) / n and q'' = -(2 n' q' + (q'.d) q) / n.
       const Quaternion v = at(u);
-      const Quat<J> a = lift<J>(from_), b = lift<J>(to_);
-      const J one_less = 1.0 - uj;
-      const Quat<J> m{one_less * a.w + uj * b.w, one_less * a.x + uj * b.x, one_less * a.y + uj * b.y,
-                      one_less * a.z + uj * b.z};
-      const J n = sqrt(inner(m, m));
-      if (value(n) > 0) {
-        q = {m.w / n, m.x / n, m.y / n, m.z / n};
-      } else {  // opposite keys with --long-way at u = 1/2 (at() took the slerp)
-        q = slerp_moving(a, b, uj);
+      const Quaternion& a = from_;
+      const Quaternion& b = to_;
+      const Quaternion m{(1 - u) * a.w + u * b.w, (1 - u) * a.x + u * b.x, (1 - u) * a.y + u * b.y,
+                         (1 - u) * a.z + u * b.z};
+      const double n = std::sqrt(dot(m, m));
+      if (!(n > 0)) {  // opposite keys with --long-way at u = 1/2 (at() took the slerp)
+        q = slerp_moving(lift<J>(a), lift<J>(b), uj);
+        set_values(q, v);
+        break;
       }
-      set_values(q, v);
+      const Quaternion d{b.w - a.w, b.x - a.x, b.y - a.y, b.z - a.z};
+      const double inv = 1 / n, n1 = dot(v, d);
+      const Quaternion q1{(d.w - n1 * v.w) * inv, (d.x - n1 * v.x) * inv, (d.y - n1 * v.y) * inv, (d.z - n1 * v.z) * inv};
+      q = {J(v.w), J(v.x), J(v.y), J(v.z)};
+      q.w.d[1] = q1.w, q.x.d[1] = q1.x, q.y.d[1] = q1.y, q.z.d[1] = q1.z;
+      if constexpr (N >= 2) {
+        const double n2 = dot(q1, d);
+        q.w.d[2] = -(2 * n1 * q1.w + n2 * v.w) * inv, q.x.d[2] = -(2 * n1 * q1.x + n2 * v.x) * inv;
+        q.y.d[2] = -(2 * n1 * q1.y + n2 * v.y) * inv, q.z.d[2] = -(2 * n1 * q1.z + n2 * v.z) * inv;
+      }
       break;
     }
     case Method::Squad: {
