@@ -37,6 +37,12 @@
 //           The same, but each cubic is written about the segment's midpoint rotation
 //           M_i = q_i (q_i^-1 q_i+1)^(1/2), m_i(t_i) = -r_i/2, m_i(t_i+1) = r_i/2: reversing the
 //           keys reverses the curve.
+//
+// Rates (core/rates.hpp), from the curve itself: slerp turns at the constant body rate
+// 2 log(q_i^-1 q_i+1) / h_i, with no acceleration; nlerp by the derivatives of m / |m|; squad and
+// bezier by jets (core/jet.hpp) carried through the slerps and de Casteljau's construction that
+// make them; the cubic as scipy's RotationSpline(t, 1) and (t, 2): W = J(m) m' and
+// dW = J(m) m'' + n(m, m'), J the right Jacobian of the rotation vector m.
 #pragma once
 
 #include <array>

@@ -15,20 +15,11 @@ new=$(cd "$2" && pwd)/rotconv
 gen=$(cd "$2" && pwd)/tests/rotconv_bench_generate
 lines=${3:-1000000}
 runs=${RUNS:-7}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/measure.sh"  # cpu, median, $work
 "$gen" euler "$lines" > "$work/euler.txt"
 "$gen" quat "$lines" > "$work/quat.txt"
 "$gen" matrix "$lines" > "$work/matrix.txt"
 "$gen" quat 10000 timed > "$work/keys10k.txt"
-
-# CPU seconds of one run of a command (its output thrown away).
-cpu() { /usr/bin/time -f '%U %S' bash -c "$1 > /dev/null" 2>&1 >/dev/null | tail -n 1 | awk '{printf "%.3f", $1 + $2}'; }
-median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-if [ "${MODE:-cpu}" = ir ]; then
-  runs=1
-  cpu() { valgrind --tool=callgrind --callgrind-out-file=/dev/null $1 2>&1 >/dev/null | grep -o 'Collected : [0-9]*' | grep -o '[0-9]*'; }
-fi
 
 jobs=(
   "-f euler:ZYX -t quat -i $work/euler.txt"

@@ -11,17 +11,9 @@ bin=$(cd "$1" && pwd)/rotconv
 gen=$(cd "$1" && pwd)/tests/rotconv_bench_generate
 keys=${2:-10000}
 runs=${RUNS:-5}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/measure.sh"  # cpu, median, $work
 "$gen" quat "$keys" timed > "$work/keys.txt"
 "$gen" quat "$keys" > "$work/untimed.txt"
-
-cpu() { /usr/bin/time -f '%U %S' bash -c "$1 > /dev/null" 2>&1 >/dev/null | tail -n 1 | awk '{printf "%.3f", $1 + $2}'; }
-median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-if [ "${MODE:-cpu}" = ir ]; then
-  runs=1
-  cpu() { valgrind --tool=callgrind --callgrind-out-file=/dev/null $1 2>&1 >/dev/null | grep -o 'Collected : [0-9]*' | grep -o '[0-9]*'; }
-fi
 
 printf '%-58s %12s %12s %6s\n' job quat quat,angvel ratio
 for m in slerp nlerp squad bezier cubic cubic:symmetric; do
