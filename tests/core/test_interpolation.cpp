@@ -448,9 +448,11 @@ TEST_SUITE("rates") {
     std::mt19937_64 rng(34);
     const KeySet s = random_keys(rng, 6);
     // Right-handed to left-handed (Unity's RUF, Unreal's FRU), world and body apart.
-    for (const auto& [in, out] : {std::pair{"flu", "unity"}, std::pair{"enu/flu", "unity/unreal"},
-                                  std::pair{"enu/flu", "ned/frd"}}) {
-      INFO(in << " -> " << out);
+    for (const auto& frames : {std::pair{"flu", "unity"}, std::pair{"enu/flu", "unity/unreal"},
+                               std::pair{"enu/flu", "ned/frd"}}) {
+      const char* in = frames.first;
+      const char* out = frames.second;
+      INFO(std::string(in) << " -> " << out);
       const FrameChange change = *frame_change(*parse_frame_spec(in), *parse_frame_spec(out));
       std::vector<Quaternion> mapped;
       for (const Quaternion& q : s.keys) mapped.push_back(change.apply(q));
