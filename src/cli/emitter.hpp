@@ -9,7 +9,9 @@
 
 #include "cli/config.hpp"
 #include "cli/diagnostics.hpp"
+#include "core/channels.hpp"
 #include "core/form.hpp"
+#include "core/rates.hpp"
 #include "io/json_input.hpp"
 #include "io/output.hpp"
 #include "io/writer.hpp"
@@ -20,6 +22,13 @@ namespace rotconv::cli {
 // rotation vector, the matrix, and the 24 Euler conventions in intrinsic/extrinsic pairs.
 std::vector<core::Form> every_form();
 
+// The rates of a channel curve's point (the Euler kinematics of c.from's numbers, in its unit),
+// in the output's frames: the channels are the input's numbers, before the transform.
+inline core::Rates channel_rates(const Config& c, const core::ChannelPoint& point) {
+  const core::EulerRates e = core::channel_rates(c.from, point, c.policy.unit);
+  return c.transform.apply(core::Rates{e.velocity, e.body_velocity, e.acceleration, e.body_acceleration});
+}
+
 class Emitter {
  public:
   // items empty: every form.
@@ -28,6 +37,8 @@ class Emitter {
 
   // The forms among the outputs (not the pseudo-forms).
   const std::vector<core::Form>& forms() const { return maker_.forms(); }
+  // The rates the outputs need (core/rates.hpp): what emit() is to be given.
+  core::RateOrder rate_order() const { return rate_order_; }
 
   void set_field_names(std::vector<std::string> names);
   // The input header's names (before the first record): the time column's (empty: none) names
@@ -44,7 +55,10 @@ class Emitter {
   // vector: refusal() says why, for an error naming the record).
   enum class Emitted { Written, GimbalLock, Refused };
 
-  // Writes one record (`vector`: apply's rotated vector, for -t vector; `rms`: align's). With
+  // Writes one record (`vector`: apply's rotated vector, for -t vector; `rms`: align's; `rates`:
+  // the rates of the curve the rotation lies on, radians per time unit, in the output's frames as
+  // the rotation is (cli/transform.hpp maps those of a curve made in the input's), for -t angvel
+  // and the like; their absence writes zeros). With
   // `as_read` (the input form's numbers of a key), an output in the input's own form that says
   // the same (up to whole turns of Euler angles) is written as those numbers, exactly. With a
   // channel method (--method channels:*), `as_read` is the channels' values at the sample, and
@@ -53,7 +67,7 @@ class Emitter {
   // `index_text`, if not empty, is written for the index (resample's times, written exactly).
   Emitted emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
             std::string_view label, const double* as_read = nullptr, std::string_view index_text = {},
-            const core::Vec3* vector = nullptr, double rms = 0);
+            const core::Vec3* vector = nullptr, double rms = 0, const core::Rates* rates = nullptr);
   const char* refusal() const { return refusal_; }
   // JSON input and output: the next record's object carries these members of its input object
   // (those rotconv writes replaced in place, the others as written).
@@ -82,6 +96,7 @@ class Emitter {
   std::vector<int> form_of_item_;
   std::vector<core::FormNumbers> item_numbers_;
   bool pseudo_ = false;
+  core::RateOrder rate_order_ = core::RateOrder::None;
   bool names_sent_ = false;
   bool continued_ = false;
   const char* refusal_ = nullptr;

@@ -123,16 +123,20 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     return it != times.end() && std::fabs(*it - t) <= slack ? *it : t;
   };
   const bool translated = c.from.kind == core::FormKind::Matrix4;
+  const core::RateOrder order = emitter.rate_order();
   long sample = 0;
   auto write = [&](double t) {
     if (c.sample_limit >= 0 && sample >= c.sample_limit) return false;
     long key = -1;
-    const double at = std::clamp(t, t0, t1);  // --clamp: the end keys
+    const double at = std::clamp(t, t0, t1);  // --clamp: the end keys (and no motion)
+    core::Rates rates;
     core::Rotation rotation;
     core::Angles3 channel_values{};
     core::Quaternion q;
     if (channels) {
-      channel_values = curve->at(at, &key).value;
+      const core::ChannelPoint point = curve->at(at, &key);
+      channel_values = point.value;
+      if (order != core::RateOrder::None && at == t) rates = channel_rates(c, point);
       if (key < 0) {
         auto r = decode_rotation(c, channel_values.data(), c.policy);
         if (!r) {  // keys near the largest doubles can take the spline beyond them
@@ -143,7 +147,7 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
         rotation = *r;
       }
     } else {
-      q = interpolator->at(at, &key);
+      q = order == core::RateOrder::None ? interpolator->at(at, &key) : interpolator->at(t, order, rates, &key);
     }
     if (key >= 0) {  // the key as it was read
       rotation = keys[static_cast<std::size_t>(key)];
@@ -160,7 +164,7 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     const double* as_read = key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data()
                             : channels ? channel_values.data()
                                        : nullptr;
-    const auto e = emitter.emit(rotation, {}, t, {}, as_read);
+    const auto e = emitter.emit(rotation, {}, t, {}, as_read, {}, nullptr, 0, &rates);
     if (e != Emitter::Emitted::Written) {
       const std::string where = fmt::format("sample {} (u {})", sample, io::number_string(t, c.number));
       if (e == Emitter::Emitted::GimbalLock) emitter.warn(where);

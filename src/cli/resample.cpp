@@ -223,6 +223,7 @@ struct Held {
   bool as_read = false;
   std::string text;
   bool skipped = false;  // reported, not written
+  core::Rates rates;
 };
 
 // The samples: made and written in time order from the keys as they come.
@@ -232,7 +233,8 @@ class Sampler {
   Sampler(const Config& c, Emitter& emitter, io::Output& out, Diagnostics& diag, const CubicData* cubic,
           const std::vector<core::Angles3>* moments)
       : c_(c), emitter_(emitter), out_(out), diag_(diag), cubic_(cubic), moments_(moments),
-        channels_(core::channels(c.method)) {
+        channels_(core::channels(c.method)), order_(emitter.rate_order()),
+        rate_scale_(frame_grid(c) ? c.step : 1) {
     grid_ = c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt ||
             c.sampling == Config::Sampling::Count;
     lookahead_ = (c.method == core::Method::Squad || c.method == core::Method::Bezier) ? 2 : 1;
@@ -273,8 +275,8 @@ class Sampler {
     // Segment s needs keys s .. s + lookahead (s - 1 is kept for squad and bezier).
     while (!stopped_ && next_segment_ + lookahead_ < count_keys_) segment(next_segment_++);
     // The samples at the key where the next segment starts need no more keys: written now,
-    // before any bad key after it.
-    if (count_keys_ >= 2 && next_segment_ < count_keys_) {
+    // before any bad key after it. (Not so their rates: those of the segment that starts there.)
+    if (order_ == core::RateOrder::None && count_keys_ >= 2 && next_segment_ < count_keys_) {
       const Key& k = at(next_segment_);
       while (!stopped_ && has_sample() && snaps(current(), k)) {
         put(current(), k.rotation, k.numbers.data(), k.decimals);
@@ -295,7 +297,14 @@ class Sampler {
       const int cmp = compare(s.time, last.time);
       if (grid_ && cmp > 0 && !snaps(s, last)) break;
       if (cmp > 0 && !grid_ && !c_.clamp) break;  // outside: reported by the caller
-      put(s, last.rotation, last.numbers.data(), last.decimals);
+      // At the last key, the rates of the segment that ends there; beyond it (--clamp), none.
+      core::Rates rates;
+      if (order_ != core::RateOrder::None && (cmp <= 0 || snaps(s, last))) {
+        if (channels_) rates = channel_rates(c_, last_channel_.at(last_h_));
+        else if (cubic_) last_cubic_.at(last_h_, order_, rates);
+        else last_curve_.at(1, order_, rates);
+      }
+      put(s, last.rotation, last.numbers.data(), last.decimals, &rates);
       advance();
       if (grid_ && cmp >= 0) break;
     }
@@ -314,7 +323,7 @@ class Sampler {
   void release() {
     for (; released_ < held_.size() && held_[released_].ready && !stopped_; ++released_) {
       Held& h = held_[released_];
-      if (!h.skipped) write(h.rotation, h.as_read ? h.numbers.data() : nullptr, h.text);
+      if (!h.skipped) write(h.rotation, h.as_read ? h.numbers.data() : nullptr, h.text, &h.rates);
       h = Held{};
     }
   }
@@ -413,50 +422,77 @@ class Sampler {
     core::CubicSegment cubic;
     core::ChannelSegment channel;
     const double h = b.offset - a.offset;
+    auto make = [&] {
+      if (made) return;
+      made = true;
+      if (channels_) {
+        const auto& n0 = a.numbers;
+        const auto& n1 = b.numbers;
+        channel = moments_ ? core::ChannelSegment({n0[0], n0[1], n0[2]}, {n1[0], n1[1], n1[2]}, h, (*moments_)[i],
+                                                  (*moments_)[i + 1])
+                           : core::ChannelSegment({n0[0], n0[1], n0[2]}, {n1[0], n1[1], n1[2]}, h);
+      } else if (cubic_) {
+        cubic = core::CubicSegment(a.q, cubic_->r[i], h, cubic_->w[i], cubic_->w[i + 1], cubic_->centre);
+      } else {
+        curve = core::Segment(c_.method, before ? &before->q : nullptr, a.q, b.q, after ? &after->q : nullptr,
+                              before ? a.offset - before->offset : 0, h, after ? after->offset - b.offset : 0);
+      }
+    };
+    // The rotation at tau in [0, h] and its rates (in `rates`, if any are wanted).
+    core::Rates rates;
+    auto point = [&](double tau) {
+      make();
+      if (cubic_) return cubic.at(tau, order_, rates);
+      return curve.at(tau / h, order_, rates);
+    };
     while (!stopped_ && has_sample()) {
       const Sample s = current();
       if (compare(s.time, b.time) >= 0 || (grid_ && snaps(s, b))) break;
       if (snaps(s, a)) {
-        put(s, a.rotation, a.numbers.data(), b.decimals);
-      } else {
-        if (!made) {
-          made = true;
+        if (order_ != core::RateOrder::None) {  // the rates of the segment that starts at the key
           if (channels_) {
-            const auto& n0 = a.numbers;
-            const auto& n1 = b.numbers;
-            channel = moments_ ? core::ChannelSegment({n0[0], n0[1], n0[2]}, {n1[0], n1[1], n1[2]}, h, (*moments_)[i],
-                                                      (*moments_)[i + 1])
-                               : core::ChannelSegment({n0[0], n0[1], n0[2]}, {n1[0], n1[1], n1[2]}, h);
-          } else if (cubic_) {
-            cubic = core::CubicSegment(a.q, cubic_->r[i], h, cubic_->w[i], cubic_->w[i + 1], cubic_->centre);
+            make();
+            rates = channel_rates(c_, channel.at(0));
           } else {
-            curve = core::Segment(c_.method, before ? &before->q : nullptr, a.q, b.q, after ? &after->q : nullptr,
-                                  before ? a.offset - before->offset : 0, h, after ? after->offset - b.offset : 0);
+            point(0);
           }
         }
+        put(s, a.rotation, a.numbers.data(), b.decimals, &rates);
+      } else {
         const double tau = std::clamp(s.offset - a.offset, 0.0, h);
         const double u = tau / h;
         if (channels_) {
-          const core::Angles3 values = channel.at(tau).value;
+          make();
+          const core::ChannelPoint p = channel.at(tau);
+          if (order_ != core::RateOrder::None) rates = channel_rates(c_, p);
+          const core::Angles3 values = p.value;
           auto rotation = decode_rotation(c_, values.data(), c_.policy);
           if (rotation) {
-            put(s, *rotation, values.data(), b.decimals);
+            put(s, *rotation, values.data(), b.decimals, &rates);
           } else {  // keys near the largest doubles can take the spline beyond them
             diag_.error(fmt::format("sample (t {})", time_text(s.time, c_.number)), kChannelsNotFinite);
             if (!c_.keep_going) stopped_ = true;
-            if (!grid_) held_[s.order] = Held{true, {}, {}, false, {}, true};
+            if (!grid_) held_[s.order] = Held{true, {}, {}, false, {}, true, {}};
           }
           advance();
           continue;
         }
-        const core::Quaternion q = cubic_ ? cubic.at(tau) : curve.at(u);
+        const core::Quaternion q = point(tau);
         core::Rotation rotation{q, core::to_matrix(q), {0, 0, 0}};
         if (c_.from.kind == core::FormKind::Matrix4)  // a matrix4's translation moves linearly from key to key
           for (int k = 0; k < 3; ++k)
             rotation.translation[k] = (1 - u) * a.rotation.translation[k] + u * b.rotation.translation[k];
-        put(s, rotation, nullptr, b.decimals);
+        put(s, rotation, nullptr, b.decimals, &rates);
       }
       advance();
+    }
+    // The curve, for the rates at the last key's samples should this be the last segment.
+    if (order_ != core::RateOrder::None) {
+      make();
+      last_curve_ = curve;
+      last_cubic_ = cubic;
+      last_channel_ = channel;
+      last_h_ = h;
     }
     // Keep keys i .. i + 2 (the next segment's before, from, to, after).
     while (base_ + 1 < i + 1 && !window_.empty()) {
@@ -466,8 +502,20 @@ class Sampler {
   }
 
   // One sample, with the rotation of a key (as_read: its numbers as read) or an interpolated one
-  // (as_read: the channels' values, or none).
-  void put(const Sample& s, const core::Rotation& rotation, const double* as_read, int decimals) {
+  // (as_read: the channels' values, or none), and its rates (per the keys' unit of time).
+  void put(const Sample& s, const core::Rotation& rotation, const double* as_read, int decimals,
+           const core::Rates* rates = nullptr) {
+    core::Rates scaled;
+    if (rates && rate_scale_ != 1) {  // --key-fps with --fps: per output frame, made per second
+      scaled = *rates;
+      for (int k = 0; k < 3; ++k) {
+        scaled.velocity[k] *= rate_scale_;
+        scaled.body_velocity[k] *= rate_scale_;
+        scaled.acceleration[k] *= rate_scale_ * rate_scale_;
+        scaled.body_acceleration[k] *= rate_scale_ * rate_scale_;
+      }
+      rates = &scaled;
+    }
     std::string text;
     if (grid_ && s.time.exact) {
       char buf[core::kFixedBuffer];
@@ -479,7 +527,7 @@ class Sampler {
       text = time_text(s.time, c_.number);
     }
     if (grid_) {
-      write(rotation, as_read, text);
+      write(rotation, as_read, text, rates);
       return;
     }
     Held& h = held_[s.order];
@@ -488,16 +536,18 @@ class Sampler {
     h.as_read = as_read != nullptr;
     if (as_read) std::copy(as_read, as_read + c_.from.size(), h.numbers.begin());
     h.text = std::move(text);
+    h.rates = rates ? *rates : core::Rates{};
     if (c_.clamp) release();
   }
 
-  void write(const core::Rotation& rotation, const double* as_read, const std::string& text) {
+  void write(const core::Rotation& rotation, const double* as_read, const std::string& text,
+             const core::Rates* rates) {
     if (c_.sample_limit >= 0 && written_ >= c_.sample_limit) {
       stopped_ = true;
       return;
     }
     ++written_;
-    const auto e = emitter_.emit(rotation, {}, 0, {}, as_read, text);
+    const auto e = emitter_.emit(rotation, {}, 0, {}, as_read, text, nullptr, 0, rates);
     if (e != Emitter::Emitted::Written) {
       const std::string where = fmt::format("sample {} (t {})", written_, text);
       if (e == Emitter::Emitted::GimbalLock) emitter_.warn(where);
@@ -516,6 +566,12 @@ class Sampler {
   const CubicData* cubic_;
   const std::vector<core::Angles3>* moments_;
   bool channels_;
+  core::RateOrder order_;     // the rates wanted
+  core::Segment last_curve_;  // with rates: the last segment made, for the rates at its end
+  core::CubicSegment last_cubic_;
+  double last_h_ = 1;
+  core::ChannelSegment last_channel_;
+  double rate_scale_ = 1;  // --key-fps with --fps: output frames per second
   bool grid_ = false;
   std::size_t lookahead_ = 1;
   int precision_ = 15;
