@@ -887,28 +887,37 @@ std::string JsonRecordStream::found() const {
 
 JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProblem& problem) {
   separators_.clear();
+  closers_.assign(1, '}');  // what closes each open bracket, innermost last
   const TextPosition start = position_;
   std::size_t i = 1, string_at = 0;
-  int depth = 1;
   bool in_string = false, escaped = false;
+  // Where the byte at i is, for a message.
+  auto at = [&](std::size_t offset) {
+    JsonRecord r;
+    r.text = std::string_view(buffer_.get() + begin_, offset);
+    r.at = start;
+    return r.position(offset);
+  };
   for (;;) {
     const char* s = buffer_.get() + begin_;
     const std::size_t n = end_ - begin_;
     for (; i < n; ++i) {
-      // Most bytes are neither quotes, backslashes, brackets, separators nor line ends.
-      while (i < n && !kSpecial[static_cast<unsigned char>(s[i])]) ++i;
-      if (i == n) break;
+      if (escaped) {
+        // The byte after a backslash, whatever it is ('"', '\\', 'u'...), but a line end.
+        escaped = false;
+        if (s[i] != '\n') continue;
+      } else {
+        // Most bytes are neither quotes, backslashes, brackets, separators nor line ends.
+        while (i < n && !kSpecial[static_cast<unsigned char>(s[i])]) ++i;
+        if (i == n) break;
+      }
       const char ch = s[i];
       if (in_string) {
-        if (escaped) escaped = false;
-        else if (ch == '\\') escaped = true;
+        if (ch == '\\') escaped = true;
         else if (ch == '"') in_string = false;
         else if (ch == '\n') {
           // JSON strings hold no raw line ends: the quote is missing.
-          JsonRecord r;
-          r.text = std::string_view(s, i);
-          r.at = start;
-          problem = {r.position(string_at), "a string has no closing quote before the line ends"};
+          problem = {at(string_at), "a string has no closing quote before the line ends"};
           length = i;
           return Status::Bad;
         }
@@ -921,18 +930,30 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
           break;
         case '{':
         case '[':
-          ++depth;
+          if (closers_.size() >= kMaxDepth) {
+            problem = {at(i), fmt::format("nested more deeply than rotconv reads ({} levels)", kMaxDepth)};
+            length = i;
+            return Status::Bad;
+          }
+          closers_.push_back(ch == '{' ? '}' : ']');
           break;
         case '}':
         case ']':
-          if (--depth == 0) {
+          if (ch != closers_.back()) {
+            problem = {at(i), fmt::format("expected '{}' to close the {}, found '{}'", closers_.back(),
+                                          closers_.back() == '}' ? "object" : "array", ch)};
+            length = i;
+            return Status::Bad;
+          }
+          closers_.pop_back();
+          if (closers_.empty()) {
             length = i + 1;
             return Status::Record;
           }
           break;
         case ':':
         case ',':
-          if (depth == 1 && query_.carry) separators_.push_back(i);
+          if (closers_.size() == 1 && query_.carry) separators_.push_back(i);
           break;
         default:
           break;
@@ -1008,6 +1029,7 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
     if (framed == Status::Stop) return framed;
     if (framed == Status::Bad) {
       if (in_array_) return Status::Stop;  // nothing to start again at
+      advance(length);  // to the bad byte: the next line is the next record's
       skip_line();
       return Status::Bad;
     }

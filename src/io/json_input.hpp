@@ -112,6 +112,7 @@ class JsonRecordStream {
   int error() const { return error_; }
 
   static constexpr std::size_t kMaxRecord = std::size_t{1} << 30;
+  static constexpr std::size_t kMaxDepth = 1024;  // nesting, as simdjson's parser reads
 
  private:
   struct Parser;  // simdjson's, and what the walk of one record needs
@@ -135,6 +136,7 @@ class JsonRecordStream {
   bool after_element_ = false;  // in an array, after a record (a ',' or ']' is due)
   TextPosition array_at_;
   std::vector<std::size_t> separators_;  // the record's top-level ':' and ',' (offsets)
+  std::string closers_;                  // the scan's open brackets: the byte that closes each
   JsonQuery query_;
   std::unique_ptr<Parser> parser_;
   RefillHook hook_ = nullptr;
