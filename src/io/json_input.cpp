@@ -611,24 +611,30 @@ struct JsonRecordStream::Parser {
         best_count = count;
       }
     }
+    // A way of writing the slot: `a member "rpy"`, `members roll pitch yaw`.
+    auto way = [](const Alternative& a) {
+      if (a.members.size() == 1) return fmt::format("a member {}", a.members[0].shown);
+      return "members " + a.names();
+    };
     std::vector<std::string> ways;
     for (const auto& a : p.alternatives)
-      if (!at_root || a.at_root) ways.push_back("members " + a.names());
+      if (!at_root || a.at_root) ways.push_back(way(a));
     if (best >= 0) {
       std::vector<std::string> found;
       for (std::size_t m = 0; m < st.seen[best].size(); ++m)
         if (st.seen[best][m]) found.push_back(p.alternatives[best].members[m].name);
-      return fail(at, fmt::format("{} needs {}, found {}", name, ways.size() == 1 ? ways[0] : joined(ways, " or "),
-                                  joined(found, " ")));
+      return fail(at, fmt::format("{} needs {}, found {}", name, joined(ways, " or "), joined(found, " ")));
     }
     std::vector<std::string> options;
-    if (!p.key.empty() && with_key) options.push_back(fmt::format("a member {}", dq(p.key)));
-    for (const auto& a : p.alternatives)
-      if (!at_root || a.at_root)
-        options.push_back(a.members.size() == 1 ? fmt::format("a member {}", dq(a.members[0].name))
-                                                : "members " + a.names());
-    return fail(at, fmt::format("{} has {} ({})", name,
-                                options.size() == 1 ? "no " + options[0] : "none of: " + joined(options, "; "),
+    if (!p.key.empty() && with_key) options.push_back(fmt::format("a member {}", p.shown_key));
+    options.insert(options.end(), ways.begin(), ways.end());
+    std::string none;
+    if (options.size() == 1) {
+      none = "no " + (options[0].starts_with("a ") ? options[0].substr(2) : options[0]);
+    } else {
+      none = "none of: " + joined(options, "; ");
+    }
+    return fail(at, fmt::format("{} has {} ({})", name, none,
                                 has.empty() ? std::string("it has no members") : "it has " + joined(has, ", ")));
   }
 
