@@ -712,42 +712,57 @@ struct JsonRecordStream::Parser {
 };
 
 void check_query(const JsonQuery& query) {
-  // Each slot's member names at the root must be its own.
+  // The members each slot without a path reads at the root are its own: no other slot's, and
+  // not the first step of a path given.
   std::vector<std::pair<std::string, std::size_t>> claimed;  // a root member, and the slot that reads it
-  auto claim = [&](const std::string& name, std::size_t s) {
-    for (const auto& [n, other] : claimed)
-      if (n == name && other != s)
-        throw std::invalid_argument(fmt::format(
-            "with JSON input, operands {} and {} would both read the member \"{}\": --cols PATH,PATH,... says where "
-            "each one is",
-            other + 1, s + 1, name));
-    claimed.emplace_back(name, s);
-  };
   for (std::size_t s = 0; s < query.slots.size(); ++s) {
     const JsonSlot& slot = query.slots[s];
-    if (!slot.path.empty()) {
-      claim(slot.path.front(), s);
-      continue;
-    }
+    if (!slot.path.empty()) continue;
     if (slot.kind == JsonSlot::Kind::Numbers)
       throw std::invalid_argument("with JSON input, --cols PATH,PATH names the member of each operand "
                                   "(an array of the unknown numbers, then the known rotation)");
     const SlotPlan p = plan_slot(slot);
-    if (!p.key.empty()) claim(p.key, s);
+    std::vector<std::string> names;
+    if (!p.key.empty()) names.push_back(p.key);
     for (const auto& a : p.alternatives)
       if (a.at_root)
-        for (const auto& m : a.members) claim(m.name, s);
+        for (const auto& m : a.members) names.push_back(m.name);
+    for (const auto& name : names) {
+      for (const auto& [n, other] : claimed)
+        if (n == name && other != s)
+          throw std::invalid_argument(fmt::format("with JSON input, operands {} and {} would both read the member "
+                                                  "\"{}\": --cols PATH,PATH,... says where each one is",
+                                                  other + 1, s + 1, name));
+      claimed.emplace_back(name, s);
+    }
   }
-  // A path may not run through another's end.
-  std::vector<std::vector<std::string>> paths;
+  // Each path given, and what names it in messages.
+  std::vector<std::pair<std::vector<std::string>, std::string>> paths;
   for (const auto& s : query.slots)
-    if (!s.path.empty()) paths.push_back(s.path);
-  if (!query.extra.empty()) paths.push_back(query.extra);
+    if (!s.path.empty()) paths.emplace_back(s.path, "--cols " + s.spelled);
+  if (!query.extra.empty()) {
+    const std::string spelled = joined(query.extra, ".");
+    paths.emplace_back(query.extra, query.extra_default ? fmt::format("the time's member \"{}\" ({} names another)",
+                                                                      spelled, query.extra_option)
+                                                        : query.extra_option + " " + spelled);
+  }
+  for (const auto& [path, named] : paths)
+    for (const auto& [n, s] : claimed)
+      if (path.front() == n)
+        throw std::invalid_argument(fmt::format("with JSON input, {} names the member \"{}\", which operand {} "
+                                                "reads: --cols PATH says where the operand is",
+                                                named, n, s + 1));
+  // A path may not run through another's end.
   for (std::size_t i = 0; i < paths.size(); ++i)
-    for (std::size_t j = 0; j < paths.size(); ++j)
-      if (i != j && paths[i].size() <= paths[j].size() && std::equal(paths[i].begin(), paths[i].end(), paths[j].begin()))
-        throw std::invalid_argument(fmt::format("the member paths {} and {} overlap: one is inside the other",
-                                                joined(paths[i], "."), joined(paths[j], ".")));
+    for (std::size_t j = i + 1; j < paths.size(); ++j) {
+      const auto& a = paths[i].first;
+      const auto& b = paths[j].first;
+      const std::size_t common = std::min(a.size(), b.size());
+      if (std::equal(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(common), b.begin()))
+        throw std::invalid_argument(fmt::format("with JSON input, {} and {} {}", paths[i].second, paths[j].second,
+                                                a.size() == b.size() ? "name the same member"
+                                                                     : "overlap: one is inside the other"));
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
