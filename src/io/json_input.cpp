@@ -78,6 +78,56 @@ std::string describe(simdjson::error_code e) {
   }
 }
 
+// The offset of the first byte of `s` that is not part of a well-formed UTF-8 character
+// (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF), or s.size().
+std::size_t invalid_utf8_at(std::string_view s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = p[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    int more = 0;
+    unsigned char low = 0x80, high = 0xBF;  // the second byte's range
+    if (c >= 0xC2 && c <= 0xDF) more = 1;
+    else if (c == 0xE0) more = 2, low = 0xA0;
+    else if (c == 0xED) more = 2, high = 0x9F;
+    else if (c >= 0xE1 && c <= 0xEF) more = 2;
+    else if (c == 0xF0) more = 3, low = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) more = 3;
+    else if (c == 0xF4) more = 3, high = 0x8F;
+    else return i;
+    for (int k = 1; k <= more; ++k) {
+      if (i + static_cast<std::size_t>(k) >= n) return i;
+      const unsigned char d = p[i + static_cast<std::size_t>(k)];
+      if (k == 1 ? (d < low || d > high) : (d < 0x80 || d > 0xBF)) return i;
+    }
+    i += static_cast<std::size_t>(more) + 1;
+  }
+  return n;
+}
+
+// The offset of the first byte below 0x20 inside a string of the JSON text `s`, or s.size().
+std::size_t control_in_string_at(std::string_view s) {
+  bool in_string = false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
+    if (!in_string) {
+      in_string = ch == '"';
+    } else if (static_cast<unsigned char>(ch) < 0x20) {
+      return i;
+    } else if (ch == '\\') {
+      ++i;
+    } else if (ch == '"') {
+      in_string = false;
+    }
+  }
+  return s.size();
+}
+
 }  // namespace
 
 bool is_json_number(std::string_view t) {
@@ -257,6 +307,8 @@ struct JsonRecordStream::Parser {
   bool extra_seen = false;
   std::optional<core::AngleUnit> unit;
   const char* base = nullptr;   // the record's first byte
+  std::size_t length = 0;       // and its length
+  od::document* doc = nullptr;  // the record's, while it is read
   std::size_t last = 0;         // the offset of the value last looked at (for simdjson's errors)
   std::string what;             // the problem, if the walk failed
   std::size_t where = 0;
@@ -273,7 +325,39 @@ struct JsonRecordStream::Parser {
     }
     return false;
   }
-  bool fail(simdjson::error_code e) { return fail(last, describe(e)); }
+  bool fail(simdjson::error_code e) {
+    // simdjson checks the whole record's UTF-8 and its strings' bytes first, without saying
+    // where: the place is the first bad byte's.
+    if (e == simdjson::UTF8_ERROR) {
+      const std::size_t bad = invalid_utf8_at(std::string_view(base, length));
+      if (bad < length)
+        return fail(bad, fmt::format("not valid UTF-8 (the byte 0x{:02X} here starts no well-formed character)",
+                                     static_cast<unsigned char>(base[bad])));
+    }
+    if (e == simdjson::UNESCAPED_CHARS) {
+      const std::size_t bad = control_in_string_at(std::string_view(base, length));
+      if (bad < length)
+        return fail(bad, fmt::format("a string holds the control character 0x{0:02X} unescaped (JSON writes it "
+                                     "\\u00{0:02x})",
+                                     static_cast<unsigned char>(base[bad])));
+    }
+    // A misplaced ',' or ':' or bracket: where simdjson stopped (else the value last looked at).
+    std::size_t at = last;
+    const char* stopped = nullptr;
+    if (e == simdjson::TAPE_ERROR && doc && !doc->current_location().get(stopped) && stopped >= base &&
+        stopped < base + length) {
+      at = static_cast<std::size_t>(stopped - base);
+      // There a word that is no JSON value (+1, .5, NaN, 'a'), or a value where a ',' or ':'
+      // is due (which the message below says).
+      std::size_t end = at;
+      while (end < length && std::string_view(" \t\r\n,:[]{}\"").find(base[end]) == std::string_view::npos) ++end;
+      const std::string_view word(base + at, end - at);
+      if (!word.empty() && !is_json_number(word) && word != "true" && word != "false" && word != "null")
+        return fail(at, word.find('\'') == std::string_view::npos ? fmt::format("'{}' is not a JSON value", word)
+                                                                   : fmt::format("{} is not a JSON value", word));
+    }
+    return fail(at, describe(e));
+  }
 
   // A number: its text as written (a JSON number), or a message naming `name`.
   // What a number is called in messages ("w", "quat" element 2, "matrix" row 1 element 3),
@@ -341,7 +425,7 @@ struct JsonRecordStream::Parser {
       }
       case od::json_type::boolean: {
         bool b;
-        if (auto e = v.get_bool().get(b)) return fail(e);
+        if (v.get_bool().get(b)) return fail(simdjson::T_ATOM_ERROR);  // "tru", "f"
         return true;
       }
       case od::json_type::null: {
@@ -687,15 +771,19 @@ struct JsonRecordStream::Parser {
   }
 
   // Reads the record at `text` (with padding readable after it). False: `what` says why.
-  bool read(const char* text, std::size_t length, std::size_t room, JsonRecord& r) {
+  bool read(const char* text, std::size_t size, std::size_t room, JsonRecord& r) {
     reset();
     base = text;
-    od::document doc;
-    if (auto e = parser.iterate(text, length, room).get(doc)) return fail(e);
+    length = size;
+    od::document document;
+    if (auto e = parser.iterate(text, size, room).get(document)) return fail(e);
+    doc = &document;
     od::object o;
-    if (auto e = doc.get_object().get(o)) return fail(e);
-    if (!object(o, root, &root_members)) return false;
-    if (!finish_record()) return false;
+    bool ok = false;
+    if (auto e = document.get_object().get(o)) ok = fail(e);
+    else ok = object(o, root, &root_members);
+    doc = nullptr;
+    if (!ok || !finish_record()) return false;
     r.numbers.clear();
     r.offsets.clear();
     if (!extra_option.empty()) {
