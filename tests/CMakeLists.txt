@@ -17,6 +17,7 @@ add_executable(rotconv_tests
   io/test_number.cpp
   io/test_tokenizer.cpp
   io/test_writer.cpp
+  io/test_json_input.cpp
   cli/test_records.cpp
   cli/test_runner.cpp
   cli/test_identify.cpp
@@ -27,7 +28,7 @@ target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURR
 target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
 
 # One ctest entry per doctest test suite, so the summary names what failed.
-foreach(suite angles quaternion_matrix euler roundtrip reference interpolation decimal frame rodrigues algebra number tokenizer writer records runner identify)
+foreach(suite angles quaternion_matrix euler roundtrip reference interpolation decimal frame rodrigues algebra number tokenizer writer json_input records runner identify)
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 

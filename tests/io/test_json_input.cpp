@@ -1,0 +1,262 @@
+// The JSON record stream (io/json_input): how it cuts a stream into records across the refills
+// of its buffer (JSON lines and one array, through a file and through a pipe written in odd
+// pieces; records that straddle its 256 KiB block, a record bigger than the block), where it
+// says each record and number is, the carried members' text, what it does after a bad record,
+// and is_json_number.
+#include <doctest/doctest.h>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "cli/temp_file.hpp"
+#include "io/json_input.hpp"
+
+using namespace rotconv;
+using namespace rotconv::io;
+
+using rotconv::test::TempFile;
+
+namespace {
+
+JsonQuery quat_query(bool carry = false) {
+  JsonQuery q;
+  JsonSlot s;
+  s.kind = JsonSlot::Kind::Rotation;
+  s.form = *core::parse_form("quat");
+  s.count = 4;
+  q.slots.push_back(s);
+  q.carry = carry;
+  return q;
+}
+
+struct Read {
+  std::vector<JsonRecord> records;  // text and numbers copied into `kept`
+  std::vector<std::string> kept;
+  std::vector<std::vector<std::string>> numbers;
+  std::vector<std::vector<TextPosition>> number_at;
+  std::vector<std::vector<std::pair<std::string, std::string>>> members;
+  std::vector<std::string> problems;  // "L:C what" (Bad), "stop L:C what" (Stop)
+  int error = 0;
+};
+
+std::string place(const TextPosition& p) { return std::to_string(p.line) + ":" + std::to_string(p.column); }
+
+// Every record of the stream on `fd` (after `prefix`).
+Read read_all(int fd, std::string prefix = {}, JsonQuery query = quat_query()) {
+  JsonRecordStream stream(fd, std::move(prefix), std::move(query));
+  Read out;
+  JsonRecord r;
+  JsonProblem problem;
+  for (;;) {
+    const auto status = stream.next(r, problem);
+    if (status == JsonRecordStream::Status::End) break;
+    if (status == JsonRecordStream::Status::Bad) {
+      out.problems.push_back(place(problem.at) + " " + problem.what);
+      continue;
+    }
+    if (status == JsonRecordStream::Status::Stop) {
+      out.problems.push_back("stop " + place(problem.at) + " " + problem.what);
+      break;
+    }
+    out.kept.emplace_back(r.text);
+    out.records.push_back(r);
+    std::vector<std::string> n;
+    std::vector<TextPosition> at;
+    for (std::size_t k = 0; k < r.numbers.size(); ++k) {
+      n.emplace_back(r.numbers[k]);
+      at.push_back(r.position(r.offsets[k]));
+      // Each number's text is where its offset says, in the record's text.
+      CHECK(r.text.substr(r.offsets[k], r.numbers[k].size()) == r.numbers[k]);
+    }
+    out.numbers.push_back(n);
+    out.number_at.push_back(at);
+    std::vector<std::pair<std::string, std::string>> m;
+    for (const auto& member : r.members) m.emplace_back(member.key, member.text);
+    out.members.push_back(m);
+  }
+  out.error = stream.error();
+  return out;
+}
+
+Read read_text(const std::string& text, JsonQuery query = quat_query()) {
+  TempFile f(text);
+  const int fd = ::open(f.path.c_str(), O_RDONLY);
+  REQUIRE(fd >= 0);
+  Read r = read_all(fd, {}, std::move(query));
+  ::close(fd);
+  return r;
+}
+
+// The same bytes through a pipe, written `piece` bytes at a time by another thread.
+Read read_piped(const std::string& text, std::size_t piece, JsonQuery query = quat_query()) {
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  std::thread writer([&] {
+    for (std::size_t at = 0; at < text.size();) {
+      const ssize_t n = ::write(fds[1], text.data() + at, std::min(piece, text.size() - at));
+      if (n <= 0) break;
+      at += static_cast<std::size_t>(n);
+    }
+    ::close(fds[1]);
+  });
+  Read r = read_all(fds[0], {}, std::move(query));
+  writer.join();
+  ::close(fds[0]);
+  return r;
+}
+
+// N records of varying length (a padding member of 0 to 997 bytes), one a line or as one array
+// (one record a line after the '[').
+std::string many(int n, bool array) {
+  std::string s = array ? "[\n" : "";
+  for (int k = 0; k < n; ++k) {
+    const std::string pad(static_cast<std::size_t>(k * 37 % 998), 'p');
+    s += "{\"quat\":[" + std::to_string(k) + ",0,0,0],\"pad\":\"" + pad + "\"}";
+    if (array && k + 1 < n) s += ",";
+    s += "\n";
+  }
+  if (array) s += "]\n";
+  return s;
+}
+
+void check_many(const Read& r, int n, bool array) {
+  REQUIRE(r.problems.empty());
+  REQUIRE(r.records.size() == static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    CHECK(r.numbers[i][0] == std::to_string(k));
+    CHECK(r.numbers[i][1] == "0");
+    const long line = k + 1 + (array ? 1 : 0);
+    CHECK(r.records[i].at.line == line);
+    CHECK(r.records[i].at.column == 1);
+    CHECK(place(r.number_at[i][0]) == std::to_string(line) + ":10");
+  }
+}
+
+}  // namespace
+
+TEST_SUITE("json_input") {
+  TEST_CASE("JSON lines and one array across refills: records straddling the block, from a file and a pipe") {
+    // 3000 records of about 500 bytes: 1.5 MB, six blocks of 256 KiB and more.
+    for (bool array : {false, true}) {
+      CAPTURE(array);
+      const std::string text = many(3000, array);
+      REQUIRE(text.size() > 5 * (std::size_t{1} << 18));
+      check_many(read_text(text), 3000, array);
+      for (std::size_t piece : {std::size_t{1} << 16, std::size_t{4093}, std::size_t{1} << 20}) {
+        CAPTURE(piece);
+        check_many(read_piped(text, piece), 3000, array);
+      }
+    }
+  }
+
+  TEST_CASE("a record bigger than the block, between small ones") {
+    const std::string big(3 * (std::size_t{1} << 18) + 12345, 'b');
+    const std::string text =
+        "{\"quat\":[1,0,0,0]}\n{\"pad\":\"" + big + "\",\n \"quat\":[2,0,0,0]}\n{\"quat\":[3,0,0,0]}\n";
+    for (int piped = 0; piped < 2; ++piped) {
+      const Read r = piped ? read_piped(text, 65536, quat_query(true)) : read_text(text, quat_query(true));
+      REQUIRE(r.problems.empty());
+      REQUIRE(r.records.size() == 3);
+      CHECK(r.numbers[1][0] == "2");
+      CHECK(place(r.records[1].at) == "2:1");
+      CHECK(place(r.number_at[1][0]) == "3:10");
+      CHECK(place(r.records[2].at) == "4:1");
+      REQUIRE(r.members[1].size() == 2);
+      CHECK(r.members[1][0].first == "pad");
+      CHECK(r.members[1][0].second == "\"pad\":\"" + big + "\"");
+      CHECK(r.members[1][1].second == "\"quat\":[2,0,0,0]");
+    }
+  }
+
+  TEST_CASE("the bytes read before (the detection's) come first") {
+    TempFile f("0,0,0]}\n{\"quat\":[2,0,0,0]}\n");
+    const int fd = ::open(f.path.c_str(), O_RDONLY);
+    const Read r = read_all(fd, "\n{\"quat\":[1,");
+    ::close(fd);
+    REQUIRE(r.records.size() == 2);
+    CHECK(r.numbers[0][0] == "1");
+    CHECK(place(r.records[0].at) == "2:1");
+    CHECK(place(r.records[1].at) == "3:1");
+  }
+
+  TEST_CASE("positions: lines and columns in bytes, over CRLF, tabs, blanks, a byte order mark") {
+    const Read r =
+        read_text("\xEF\xBB\xBF{\"quat\":[1,0,0,0]}\r\n\r\n\t  {\"quat\":\r\n  [2, 0,\t0,0]} {\"quat\":[3,0,0,0]}");
+    REQUIRE(r.records.size() == 3);
+    CHECK(place(r.records[0].at) == "1:1");  // the mark is no column
+    CHECK(place(r.records[1].at) == "3:4");
+    CHECK(place(r.number_at[1][0]) == "4:4");
+    CHECK(place(r.number_at[1][2]) == "4:10");
+    CHECK(place(r.records[2].at) == "4:16");
+    CHECK(place(r.number_at[2][3]) == "4:31");
+  }
+
+  TEST_CASE("the carried members: each `\"key\": value` as written, keys decoded") {
+    const Read r = read_text(
+        "{ \"a\" : 1 , \"quat\":[1,0,0,0],\"b\":{\"c\":[1,{\"d\":2}]},\"s\":\"x,y:z}\\\"\",\"k\\u00e9y\":[],\n"
+        "  \"e\":-0.0e+0 }\n",
+        quat_query(true));
+    REQUIRE(r.records.size() == 1);
+    const std::vector<std::pair<std::string, std::string>> want = {
+        {"a", "\"a\" : 1"},
+        {"quat", "\"quat\":[1,0,0,0]"},
+        {"b", "\"b\":{\"c\":[1,{\"d\":2}]}"},
+        {"s", "\"s\":\"x,y:z}\\\"\""},
+        {"k\xC3\xA9y", "\"k\\u00e9y\":[]"},
+        {"e", "\"e\":-0.0e+0"},
+    };
+    CHECK(r.members[0] == want);
+    // Without carry, no members.
+    CHECK(read_text("{\"quat\":[1,0,0,0],\"a\":1}").members[0].empty());
+  }
+
+  TEST_CASE("after a bad record: JSON lines read on at the next line, an array stops") {
+    const Read lines = read_text(
+        "{\"quat\":[1,0,0,0]}\n{\"quat\":[1,0,0,0]]\n{\"quat\":\"x\n{\"quat\":[2,0,0,0]}\n5\n{\"quat\":[3,0,0,0]}\n");
+    CHECK(lines.problems == std::vector<std::string>{
+                                "2:18 expected '}' to close the object, found ']'",
+                                "3:9 a string has no closing quote before the line ends",
+                                "5:1 expected a JSON object (a record) or an array of them, found '5'",
+                            });
+    REQUIRE(lines.records.size() == 3);
+    CHECK(lines.numbers[2][0] == "3");
+    const Read array = read_text("[{\"quat\":[1,0,0,0]},\n {\"quat\":[1,0,0,0]]},\n {\"quat\":[2,0,0,0]}]\n");
+    CHECK(array.problems == std::vector<std::string>{"stop 2:19 expected '}' to close the object, found ']'"});
+    CHECK(array.records.size() == 1);
+    const Read open = read_text("[{\"quat\":[1,0,0,0]}");
+    CHECK(open.problems == std::vector<std::string>{"stop 1:1 this array is not closed: the input ends inside it"});
+  }
+
+  TEST_CASE("a string's backslash escapes the next byte alone") {
+    const Read r = read_text("{\"s\":\"\\\\\",\"quat\":[1,0,0,0]}\n{\"s\":\"\\u00e9 \\\" \\\\\",\"quat\":[2,0,0,0]}\n",
+                             quat_query(true));
+    REQUIRE(r.problems.empty());
+    REQUIRE(r.records.size() == 2);
+    CHECK(r.members[1][0].second == "\"s\":\"\\u00e9 \\\" \\\\\"");
+  }
+
+  TEST_CASE("a read error ends the stream with its errno") {
+    const int fd = ::open("/", O_RDONLY | O_DIRECTORY);
+    REQUIRE(fd >= 0);
+    const Read r = read_all(fd);
+    ::close(fd);
+    CHECK(r.records.empty());
+    CHECK(r.error != 0);
+  }
+
+  TEST_CASE("is_json_number: RFC 8259's grammar") {
+    for (const char* good : {"0", "-0", "1", "-1", "10", "1.5", "-0.25", "1e5", "1E5", "1e+5", "1e-5", "0.0e0",
+                             "123456789012345678901234567890", "1e999", "-1e-99999999999999999999"})
+      CHECK_MESSAGE(is_json_number(good), good);
+    for (const char* bad : {"", "-", "01", "-01", "00", "1.", ".5", "+1", "1e", "1e+", "1E-", "0x10", "NaN",
+                            "Infinity", "-Infinity", " 1", "1 ", "--1", "1.5.5", "1e5e5", "1,5", "٣"})
+      CHECK_MESSAGE(!is_json_number(bad), bad);
+  }
+}
