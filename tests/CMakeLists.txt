@@ -45,6 +45,10 @@ foreach(dir ${case_dirs})
   endif()
 endforeach()
 
+# Every output format of rotconv read back by rotconv (issue 14): the same rotations.
+add_test(NAME cli/roundtrip_formats
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/roundtrip_formats.sh $<TARGET_FILE_DIR:rotconv>)
+
 # Benchmark tools (tests/bench/run.sh): the floor program, the input generator, and the
 # micro-benchmark of number parsing and formatting (tests/bench/README.md).
 add_executable(rotconv_bench_floor bench/floor.cpp)
