@@ -18,6 +18,7 @@ add_executable(rotconv_tests
   io/test_number.cpp
   io/test_tokenizer.cpp
   io/test_writer.cpp
+  io/test_json_input.cpp
   cli/test_records.cpp
   cli/test_runner.cpp
   cli/test_identify.cpp
@@ -28,7 +29,7 @@ target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURR
 target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
 
 # One ctest entry per doctest test suite, so the summary names what failed.
-foreach(suite angles quaternion_matrix euler roundtrip reference interpolation channels rates decimal frame rodrigues algebra number tokenizer writer records runner identify)
+foreach(suite angles quaternion_matrix euler roundtrip reference interpolation channels rates decimal frame rodrigues algebra number tokenizer writer json_input records runner identify)
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 
@@ -44,6 +45,10 @@ foreach(dir ${case_dirs})
              COMMAND env ROTCONV_REFERENCE=1 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE_DIR:rotconv> ${dir})
   endif()
 endforeach()
+
+# Every output format of rotconv read back by rotconv (issue 14): the same rotations.
+add_test(NAME cli/roundtrip_formats
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/roundtrip_formats.sh $<TARGET_FILE_DIR:rotconv>)
 
 # Benchmark tools (tests/bench/run.sh): the floor program, the input generator, and the
 # micro-benchmark of number parsing and formatting (tests/bench/README.md).

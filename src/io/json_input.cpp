@@ -78,6 +78,56 @@ std::string describe(simdjson::error_code e) {
   }
 }
 
+// The offset of the first byte of `s` that is not part of a well-formed UTF-8 character
+// (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF), or s.size().
+std::size_t invalid_utf8_at(std::string_view s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = p[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    int more = 0;
+    unsigned char low = 0x80, high = 0xBF;  // the second byte's range
+    if (c >= 0xC2 && c <= 0xDF) more = 1;
+    else if (c == 0xE0) more = 2, low = 0xA0;
+    else if (c == 0xED) more = 2, high = 0x9F;
+    else if (c >= 0xE1 && c <= 0xEF) more = 2;
+    else if (c == 0xF0) more = 3, low = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) more = 3;
+    else if (c == 0xF4) more = 3, high = 0x8F;
+    else return i;
+    for (int k = 1; k <= more; ++k) {
+      if (i + static_cast<std::size_t>(k) >= n) return i;
+      const unsigned char d = p[i + static_cast<std::size_t>(k)];
+      if (k == 1 ? (d < low || d > high) : (d < 0x80 || d > 0xBF)) return i;
+    }
+    i += static_cast<std::size_t>(more) + 1;
+  }
+  return n;
+}
+
+// The offset of the first byte below 0x20 inside a string of the JSON text `s`, or s.size().
+std::size_t control_in_string_at(std::string_view s) {
+  bool in_string = false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
+    if (!in_string) {
+      in_string = ch == '"';
+    } else if (static_cast<unsigned char>(ch) < 0x20) {
+      return i;
+    } else if (ch == '\\') {
+      ++i;
+    } else if (ch == '"') {
+      in_string = false;
+    }
+  }
+  return s.size();
+}
+
 }  // namespace
 
 bool is_json_number(std::string_view t) {
@@ -257,6 +307,8 @@ struct JsonRecordStream::Parser {
   bool extra_seen = false;
   std::optional<core::AngleUnit> unit;
   const char* base = nullptr;   // the record's first byte
+  std::size_t length = 0;       // and its length
+  od::document* doc = nullptr;  // the record's, while it is read
   std::size_t last = 0;         // the offset of the value last looked at (for simdjson's errors)
   std::string what;             // the problem, if the walk failed
   std::size_t where = 0;
@@ -273,7 +325,39 @@ struct JsonRecordStream::Parser {
     }
     return false;
   }
-  bool fail(simdjson::error_code e) { return fail(last, describe(e)); }
+  bool fail(simdjson::error_code e) {
+    // simdjson checks the whole record's UTF-8 and its strings' bytes first, without saying
+    // where: the place is the first bad byte's.
+    if (e == simdjson::UTF8_ERROR) {
+      const std::size_t bad = invalid_utf8_at(std::string_view(base, length));
+      if (bad < length)
+        return fail(bad, fmt::format("not valid UTF-8 (the byte 0x{:02X} here starts no well-formed character)",
+                                     static_cast<unsigned char>(base[bad])));
+    }
+    if (e == simdjson::UNESCAPED_CHARS) {
+      const std::size_t bad = control_in_string_at(std::string_view(base, length));
+      if (bad < length)
+        return fail(bad, fmt::format("a string holds the control character 0x{0:02X} unescaped (JSON writes it "
+                                     "\\u00{0:02x})",
+                                     static_cast<unsigned char>(base[bad])));
+    }
+    // A misplaced ',' or ':' or bracket: where simdjson stopped (else the value last looked at).
+    std::size_t at = last;
+    const char* stopped = nullptr;
+    if (e == simdjson::TAPE_ERROR && doc && !doc->current_location().get(stopped) && stopped >= base &&
+        stopped < base + length) {
+      at = static_cast<std::size_t>(stopped - base);
+      // There a word that is no JSON value (+1, .5, NaN, 'a'), or a value where a ',' or ':'
+      // is due (which the message below says).
+      std::size_t end = at;
+      while (end < length && std::string_view(" \t\r\n,:[]{}\"").find(base[end]) == std::string_view::npos) ++end;
+      const std::string_view word(base + at, end - at);
+      if (!word.empty() && !is_json_number(word) && word != "true" && word != "false" && word != "null")
+        return fail(at, word.find('\'') == std::string_view::npos ? fmt::format("'{}' is not a JSON value", word)
+                                                                   : fmt::format("{} is not a JSON value", word));
+    }
+    return fail(at, describe(e));
+  }
 
   // A number: its text as written (a JSON number), or a message naming `name`.
   // What a number is called in messages ("w", "quat" element 2, "matrix" row 1 element 3),
@@ -341,7 +425,7 @@ struct JsonRecordStream::Parser {
       }
       case od::json_type::boolean: {
         bool b;
-        if (auto e = v.get_bool().get(b)) return fail(e);
+        if (v.get_bool().get(b)) return fail(simdjson::T_ATOM_ERROR);  // "tru", "f"
         return true;
       }
       case od::json_type::null: {
@@ -611,24 +695,30 @@ struct JsonRecordStream::Parser {
         best_count = count;
       }
     }
+    // A way of writing the slot: `a member "rpy"`, `members roll pitch yaw`.
+    auto way = [](const Alternative& a) {
+      if (a.members.size() == 1) return fmt::format("a member {}", a.members[0].shown);
+      return "members " + a.names();
+    };
     std::vector<std::string> ways;
     for (const auto& a : p.alternatives)
-      if (!at_root || a.at_root) ways.push_back("members " + a.names());
+      if (!at_root || a.at_root) ways.push_back(way(a));
     if (best >= 0) {
       std::vector<std::string> found;
       for (std::size_t m = 0; m < st.seen[best].size(); ++m)
         if (st.seen[best][m]) found.push_back(p.alternatives[best].members[m].name);
-      return fail(at, fmt::format("{} needs {}, found {}", name, ways.size() == 1 ? ways[0] : joined(ways, " or "),
-                                  joined(found, " ")));
+      return fail(at, fmt::format("{} needs {}, found {}", name, joined(ways, " or "), joined(found, " ")));
     }
     std::vector<std::string> options;
-    if (!p.key.empty() && with_key) options.push_back(fmt::format("a member {}", dq(p.key)));
-    for (const auto& a : p.alternatives)
-      if (!at_root || a.at_root)
-        options.push_back(a.members.size() == 1 ? fmt::format("a member {}", dq(a.members[0].name))
-                                                : "members " + a.names());
-    return fail(at, fmt::format("{} has {} ({})", name,
-                                options.size() == 1 ? "no " + options[0] : "none of: " + joined(options, "; "),
+    if (!p.key.empty() && with_key) options.push_back(fmt::format("a member {}", p.shown_key));
+    options.insert(options.end(), ways.begin(), ways.end());
+    std::string none;
+    if (options.size() == 1) {
+      none = "no " + (options[0].starts_with("a ") ? options[0].substr(2) : options[0]);
+    } else {
+      none = "none of: " + joined(options, "; ");
+    }
+    return fail(at, fmt::format("{} has {} ({})", name, none,
                                 has.empty() ? std::string("it has no members") : "it has " + joined(has, ", ")));
   }
 
@@ -681,15 +771,19 @@ struct JsonRecordStream::Parser {
   }
 
   // Reads the record at `text` (with padding readable after it). False: `what` says why.
-  bool read(const char* text, std::size_t length, std::size_t room, JsonRecord& r) {
+  bool read(const char* text, std::size_t size, std::size_t room, JsonRecord& r) {
     reset();
     base = text;
-    od::document doc;
-    if (auto e = parser.iterate(text, length, room).get(doc)) return fail(e);
+    length = size;
+    od::document document;
+    if (auto e = parser.iterate(text, size, room).get(document)) return fail(e);
+    doc = &document;
     od::object o;
-    if (auto e = doc.get_object().get(o)) return fail(e);
-    if (!object(o, root, &root_members)) return false;
-    if (!finish_record()) return false;
+    bool ok = false;
+    if (auto e = document.get_object().get(o)) ok = fail(e);
+    else ok = object(o, root, &root_members);
+    doc = nullptr;
+    if (!ok || !finish_record()) return false;
     r.numbers.clear();
     r.offsets.clear();
     if (!extra_option.empty()) {
@@ -706,42 +800,57 @@ struct JsonRecordStream::Parser {
 };
 
 void check_query(const JsonQuery& query) {
-  // Each slot's member names at the root must be its own.
+  // The members each slot without a path reads at the root are its own: no other slot's, and
+  // not the first step of a path given.
   std::vector<std::pair<std::string, std::size_t>> claimed;  // a root member, and the slot that reads it
-  auto claim = [&](const std::string& name, std::size_t s) {
-    for (const auto& [n, other] : claimed)
-      if (n == name && other != s)
-        throw std::invalid_argument(fmt::format(
-            "with JSON input, operands {} and {} would both read the member \"{}\": --cols PATH,PATH,... says where "
-            "each one is",
-            other + 1, s + 1, name));
-    claimed.emplace_back(name, s);
-  };
   for (std::size_t s = 0; s < query.slots.size(); ++s) {
     const JsonSlot& slot = query.slots[s];
-    if (!slot.path.empty()) {
-      claim(slot.path.front(), s);
-      continue;
-    }
+    if (!slot.path.empty()) continue;
     if (slot.kind == JsonSlot::Kind::Numbers)
       throw std::invalid_argument("with JSON input, --cols PATH,PATH names the member of each operand "
                                   "(an array of the unknown numbers, then the known rotation)");
     const SlotPlan p = plan_slot(slot);
-    if (!p.key.empty()) claim(p.key, s);
+    std::vector<std::string> names;
+    if (!p.key.empty()) names.push_back(p.key);
     for (const auto& a : p.alternatives)
       if (a.at_root)
-        for (const auto& m : a.members) claim(m.name, s);
+        for (const auto& m : a.members) names.push_back(m.name);
+    for (const auto& name : names) {
+      for (const auto& [n, other] : claimed)
+        if (n == name && other != s)
+          throw std::invalid_argument(fmt::format("with JSON input, operands {} and {} would both read the member "
+                                                  "\"{}\": --cols PATH,PATH,... says where each one is",
+                                                  other + 1, s + 1, name));
+      claimed.emplace_back(name, s);
+    }
   }
-  // A path may not run through another's end.
-  std::vector<std::vector<std::string>> paths;
+  // Each path given, and what names it in messages.
+  std::vector<std::pair<std::vector<std::string>, std::string>> paths;
   for (const auto& s : query.slots)
-    if (!s.path.empty()) paths.push_back(s.path);
-  if (!query.extra.empty()) paths.push_back(query.extra);
+    if (!s.path.empty()) paths.emplace_back(s.path, "--cols " + s.spelled);
+  if (!query.extra.empty()) {
+    const std::string spelled = joined(query.extra, ".");
+    paths.emplace_back(query.extra, query.extra_default ? fmt::format("the time's member \"{}\" ({} names another)",
+                                                                      spelled, query.extra_option)
+                                                        : query.extra_option + " " + spelled);
+  }
+  for (const auto& [path, named] : paths)
+    for (const auto& [n, s] : claimed)
+      if (path.front() == n)
+        throw std::invalid_argument(fmt::format("with JSON input, {} names the member \"{}\", which operand {} "
+                                                "reads: --cols PATH says where the operand is",
+                                                named, n, s + 1));
+  // A path may not run through another's end.
   for (std::size_t i = 0; i < paths.size(); ++i)
-    for (std::size_t j = 0; j < paths.size(); ++j)
-      if (i != j && paths[i].size() <= paths[j].size() && std::equal(paths[i].begin(), paths[i].end(), paths[j].begin()))
-        throw std::invalid_argument(fmt::format("the member paths {} and {} overlap: one is inside the other",
-                                                joined(paths[i], "."), joined(paths[j], ".")));
+    for (std::size_t j = i + 1; j < paths.size(); ++j) {
+      const auto& a = paths[i].first;
+      const auto& b = paths[j].first;
+      const std::size_t common = std::min(a.size(), b.size());
+      if (std::equal(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(common), b.begin()))
+        throw std::invalid_argument(fmt::format("with JSON input, {} and {} {}", paths[i].second, paths[j].second,
+                                                a.size() == b.size() ? "name the same member"
+                                                                     : "overlap: one is inside the other"));
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -887,32 +996,37 @@ std::string JsonRecordStream::found() const {
 
 JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProblem& problem) {
   separators_.clear();
+  closers_.assign(1, '}');  // what closes each open bracket, innermost last
   const TextPosition start = position_;
   std::size_t i = 1, string_at = 0;
-  int depth = 1;
   bool in_string = false, escaped = false;
+  // Where the byte at i is, for a message.
+  auto at = [&](std::size_t offset) {
+    JsonRecord r;
+    r.text = std::string_view(buffer_.get() + begin_, offset);
+    r.at = start;
+    return r.position(offset);
+  };
   for (;;) {
     const char* s = buffer_.get() + begin_;
     const std::size_t n = end_ - begin_;
     for (; i < n; ++i) {
-      // The byte after a backslash is the escape's, whatever it is.
       if (escaped) {
+        // The byte after a backslash, whatever it is ('"', '\\', 'u'...), but a line end.
         escaped = false;
-        continue;
+        if (s[i] != '\n') continue;
+      } else {
+        // Most bytes are neither quotes, backslashes, brackets, separators nor line ends.
+        while (i < n && !kSpecial[static_cast<unsigned char>(s[i])]) ++i;
+        if (i == n) break;
       }
-      // Most bytes are neither quotes, backslashes, brackets, separators nor line ends.
-      while (i < n && !kSpecial[static_cast<unsigned char>(s[i])]) ++i;
-      if (i == n) break;
       const char ch = s[i];
       if (in_string) {
         if (ch == '\\') escaped = true;
         else if (ch == '"') in_string = false;
         else if (ch == '\n') {
           // JSON strings hold no raw line ends: the quote is missing.
-          JsonRecord r;
-          r.text = std::string_view(s, i);
-          r.at = start;
-          problem = {r.position(string_at), "a string has no closing quote before the line ends"};
+          problem = {at(string_at), "a string has no closing quote before the line ends"};
           length = i;
           return Status::Bad;
         }
@@ -925,18 +1039,30 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
           break;
         case '{':
         case '[':
-          ++depth;
+          if (closers_.size() >= kMaxDepth) {
+            problem = {at(i), fmt::format("nested more deeply than rotconv reads ({} levels)", kMaxDepth)};
+            length = i;
+            return Status::Bad;
+          }
+          closers_.push_back(ch == '{' ? '}' : ']');
           break;
         case '}':
         case ']':
-          if (--depth == 0) {
+          if (ch != closers_.back()) {
+            problem = {at(i), fmt::format("expected '{}' to close the {}, found '{}'", closers_.back(),
+                                          closers_.back() == '}' ? "object" : "array", ch)};
+            length = i;
+            return Status::Bad;
+          }
+          closers_.pop_back();
+          if (closers_.empty()) {
             length = i + 1;
             return Status::Record;
           }
           break;
         case ':':
         case ',':
-          if (depth == 1 && query_.carry) separators_.push_back(i);
+          if (closers_.size() == 1 && query_.carry) separators_.push_back(i);
           break;
         default:
           break;
@@ -1012,6 +1138,7 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
     if (framed == Status::Stop) return framed;
     if (framed == Status::Bad) {
       if (in_array_) return Status::Stop;  // nothing to start again at
+      advance(length);  // to the bad byte: the next line is the next record's
       skip_line();
       return Status::Bad;
     }
