@@ -395,14 +395,24 @@ int read_json(const Config& c, int fd, io::Output& out, Diagnostics& diag, Recor
   io::JsonProblem problem;
   std::vector<io::Field> fields;
   std::string label;
+  bool records = false;  // a record (or a message) came
   for (;;) {
     const auto status = stream.next(record, problem);
     if (status == io::JsonRecordStream::Status::End) break;
     if (status != io::JsonRecordStream::Status::Record) {
+      // Text lines in braces ("{1, 0, 0, 0}", as Python prints a set) start like JSON: the
+      // first message of an input taken for JSON by its first byte says so.
+      const bool syntax = problem.what.rfind("not valid JSON", 0) == 0 ||
+                          problem.what.find("is not a JSON value") != std::string::npos;
+      if (!records && syntax && c.input_format == Config::InputFormat::Auto)
+        problem.what += " (the input is read as JSON, as it starts with '{' or '[{'; --input-format text reads "
+                        "it as text lines)";
+      records = true;
       diag.error(json_place(problem.at), problem.what);
       if (status == io::JsonRecordStream::Status::Stop || !c.keep_going) break;
       continue;
     }
+    records = true;
     fields.clear();
     for (std::string_view n : record.numbers) fields.push_back(io::Field{n, false});
     reader.set_json_record(&record);
