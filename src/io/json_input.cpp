@@ -12,6 +12,8 @@
 #include <fmt/format.h>
 #include <simdjson.h>
 
+#include "io/reader.hpp"
+
 namespace rotconv::io {
 
 namespace od = simdjson::ondemand;
@@ -933,21 +935,14 @@ bool JsonRecordStream::fill() {
     capacity_ = bigger;
   }
   if (hook_) hook_(hook_context_);
-  for (;;) {
-    const ssize_t n = ::read(fd_, buffer_.get() + end_, capacity_ - end_);
-    if (n > 0) {
-      end_ += static_cast<std::size_t>(n);
-      return true;
-    }
-    if (n == 0) {
-      eof_ = true;
-      return false;
-    }
-    if (errno == EINTR) continue;
-    error_ = errno;
-    eof_ = true;
-    return false;
+  const long n = read_some(fd_, buffer_.get() + end_, capacity_ - end_);
+  if (n > 0) {
+    end_ += static_cast<std::size_t>(n);
+    return true;
   }
+  if (n < 0) error_ = static_cast<int>(-n);
+  eof_ = true;
+  return false;
 }
 
 void JsonRecordStream::advance(std::size_t n) {

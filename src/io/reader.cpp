@@ -7,6 +7,14 @@
 
 namespace rotconv::io {
 
+long read_some(int fd, char* at, std::size_t room) {
+  for (;;) {
+    const ssize_t n = ::read(fd, at, room);
+    if (n >= 0) return static_cast<long>(n);
+    if (errno != EINTR) return -static_cast<long>(errno);
+  }
+}
+
 LineReader::LineReader(int fd, std::size_t block) : fd_(fd), capacity_(block), buffer_(new char[block]) {}
 
 void LineReader::prefill(std::string_view bytes) {
@@ -40,21 +48,14 @@ bool LineReader::fill() {
     capacity_ = bigger;
   }
   if (hook_) hook_(hook_context_);
-  for (;;) {
-    const ssize_t n = ::read(fd_, buffer_.get() + end_, capacity_ - end_);
-    if (n > 0) {
-      end_ += static_cast<std::size_t>(n);
-      return true;
-    }
-    if (n == 0) {
-      eof_ = true;
-      return false;
-    }
-    if (errno == EINTR) continue;
-    error_ = errno;
-    eof_ = true;
-    return false;
+  const long n = read_some(fd_, buffer_.get() + end_, capacity_ - end_);
+  if (n > 0) {
+    end_ += static_cast<std::size_t>(n);
+    return true;
   }
+  if (n < 0) error_ = static_cast<int>(-n);
+  eof_ = true;
+  return false;
 }
 
 bool LineReader::next(std::string_view& line) {

@@ -10,6 +10,10 @@
 
 namespace rotconv::io {
 
+// One read(2) of at most `room` bytes, again if a signal interrupts it: the bytes read (0 at the
+// end of the input), or minus the errno.
+long read_some(int fd, char* at, std::size_t room);
+
 class LineReader {
  public:
   // Called before each read(2) that may block, so the caller can flush its output first
