@@ -41,10 +41,12 @@ target_compile_features(rotconv_core PUBLIC cxx_std_20)
 add_library(rotconv_io STATIC
   src/io/number.cpp
   src/io/tokenizer.cpp
+  src/io/input_buffer.cpp
   src/io/reader.cpp
   src/io/output.cpp
   src/io/writer.cpp
   src/io/json_input.cpp
+  src/io/ros_stamp.cpp
 )
 target_link_libraries(rotconv_io PUBLIC rotconv_core PRIVATE fmt::fmt-header-only simdjson::simdjson)
 

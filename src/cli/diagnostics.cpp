@@ -7,6 +7,8 @@
 #include <cstring>
 #include <fmt/format.h>
 
+#include "io/number.hpp"
+
 namespace rotconv::cli {
 
 void Diagnostics::error(std::string_view where, std::string_view what) {
@@ -69,6 +71,7 @@ void Diagnostics::write_line(const std::string& line) {
 }
 
 std::string quote_value(std::string_view value) {
+  if (io::needs_escape(value)) return fmt::format("'{}'", io::escaped(value));  // no raw control bytes
   if (!value.empty() && value.find_first_of(" \t\n") == std::string_view::npos) return std::string(value);
   return fmt::format("'{}'", value);
 }

@@ -65,7 +65,8 @@ class Diagnostics {
 };
 
 // An option's value as a message shows it: whole, as written, and in single quotes when it has
-// white space in it or is empty ("--at '0.1, x'"), so that where it starts and ends is plain.
+// white space in it or is empty ("--at '0.1, x'"), so that where it starts and ends is plain;
+// control characters and broken UTF-8 in it as \xNN (io::escaped), in quotes.
 std::string quote_value(std::string_view value);
 
 // A usage error found only once the input is seen (exit status 2).

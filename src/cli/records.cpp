@@ -52,13 +52,13 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
     if (item == "0") return fmt::format("{} {}: field numbers start at 1", option, quote_value(spec));
     if (!header)
       return fmt::format("{} {}: '{}' is not a field number, and the input has no header line to name it", option,
-                         quote_value(spec), item);
+                         quote_value(spec), io::escaped(item));
     std::string names;
-    for (const auto& h : *header) names += (names.empty() ? "" : ", ") + h;
+    for (const auto& h : *header) names += (names.empty() ? "" : ", ") + io::escaped(h);
     // "Rotation X" in a header split at white space is two names.
     const bool split = item.find_first_of(" \t") != std::string_view::npos &&
                        (delimiter == io::Delimiter::Any || delimiter == io::Delimiter::Space);
-    return fmt::format("{} {}: no column named '{}' in the header ({}){}", option, quote_value(spec), item, names,
+    return fmt::format("{} {}: no column named '{}' in the header ({}){}", option, quote_value(spec), io::escaped(item), names,
                        split ? "; its names were split at white space: --delimiter comma, semicolon or tab keeps "
                                "names with spaces"
                              : "");
@@ -78,7 +78,7 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
       const std::string_view from = trim(item.substr(0, dash)), to = trim(item.substr(dash + 1));
       if (!field(from, a)) return unknown(from);
       if (!field(to, b)) return unknown(to);
-      if (b < a) return fmt::format("{} {}: the range {} runs backwards", option, quote_value(spec), item);
+      if (b < a) return fmt::format("{} {}: the range {} runs backwards", option, quote_value(spec), io::escaped(item));
       for (int n = a; n <= b; ++n) cols.push_back(n - 1);
     } else {
       return unknown(item);
@@ -186,6 +186,7 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
   r.passthrough.clear();
   r.passthrough_index.clear();
   r.members = {};
+  r.stamp = false;
   if (json_) return parse_json(fields, count, where, r);
   // Every line has the header's number of fields (or the first record's): a row with one more
   // or one fewer would put its values under the wrong names. Without a header and --cols the
@@ -262,6 +263,7 @@ bool RecordReader::parse_json(const io::Field* fields, std::size_t count, const 
   if (timed_) {
     if (!number(fields, 0, where, r.time)) return false;
     r.time_text = fields[0].text;
+    r.stamp = json_record_ && json_record_->stamp;
   } else if (extra_) {
     if (!number(fields, 0, where, r.weight)) return false;
     if (!(r.weight >= 0) || !std::isfinite(r.weight)) {
@@ -555,6 +557,7 @@ io::JsonQuery json_query(const Config& c) {
     q.extra_option = "--time-col";
     q.extra_default = c.time_col.empty();
     q.extra = c.time_col.empty() ? std::vector<std::string>{"t"} : split("--time-col", c.time_col);
+    q.stamps = true;
   } else if (!c.weight_col.empty()) {
     q.extra_option = "--weight-col";
     q.extra = split("--weight-col", c.weight_col);
@@ -568,40 +571,16 @@ io::JsonQuery json_query(const Config& c) {
   return q;
 }
 
-bool input_is_json(const Config& c, int fd, std::string& prefix) {
-  if (c.input_format != Config::InputFormat::Auto) return c.input_format == Config::InputFormat::Json;
-  // A regular file is read where it stands (pread), leaving its offset; a pipe's bytes are kept.
-  const off_t start = ::lseek(fd, 0, SEEK_CUR);
-  const bool seekable = start >= 0;
-  std::string bytes;
-  auto more = [&] {
-    char block[1 << 12];
-    ssize_t n;
-    do {
-      n = seekable ? ::pread(fd, block, sizeof block, start + static_cast<off_t>(bytes.size()))
-                   : ::read(fd, block, sizeof block);
-    } while (n < 0 && errno == EINTR);
-    if (n <= 0) return false;  // the end (or an error, which the reader meets again and reports)
-    bytes.append(block, static_cast<std::size_t>(n));
-    if (!seekable) prefix = bytes;
-    return true;
-  };
-  while (bytes.size() < 3 && more()) {
+InputStart start_input(const Config& c, int fd) {
+  InputStart start{io::InputBuffer(fd, std::size_t{1} << 18, io::JsonRecordStream::kPadding)};
+  if (c.input_format != Config::InputFormat::Auto) {
+    start.json = c.input_format == Config::InputFormat::Json;
+    return start;
   }
-  std::size_t at = bytes.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
-  bool open_bracket = false;
-  for (;;) {
-    for (; at < bytes.size(); ++at) {
-      const char ch = bytes[at];
-      if (ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r') continue;
-      if (ch == '[' && !open_bracket) {
-        open_bracket = true;
-        continue;
-      }
-      return ch == '{';
-    }
-    if (!more()) return false;
-  }
+  const io::Sniffed sniffed = io::sniff_input(start.bytes);
+  start.json = sniffed.json;
+  start.blank_lines = sniffed.blank_lines;
+  return start;
 }
 
 std::optional<Input> open_input(const Config& c, int in_fd, Diagnostics& diag) {

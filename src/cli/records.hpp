@@ -32,6 +32,7 @@ struct Record {
   double time = 0;
   double weight = 1;                  // --weight-col (mean, align), else 1
   std::string_view time_text;  // the time field as read (resample), valid while the line is
+  bool stamp = false;          // the time was a ROS stamp (JSON): time_text is S.NNNNNNNNN seconds
   bool named = false;               // the rotation's numbers were given by name (x=0.5 ...)
   std::size_t named_field[4] = {};  // then the field of each, in the form's order
   std::vector<std::string_view> passthrough;
@@ -357,12 +358,20 @@ std::string input_name(const Config& c);
 // the longest rotconv takes (line is its number).
 void report_input_end(const Config& c, Diagnostics& diag, int read_error, bool too_long, long line);
 
+// The open input's bytes as read so far, and what they say it is: --input-format, or (auto)
+// io::sniff_input's look at the first bytes, which consumes the blank lines before them.
+struct InputStart {
+  io::InputBuffer bytes;
+  bool json = false;
+  long blank_lines = 0;  // lines consumed before the record source's first
+};
+InputStart start_input(const Config& c, int fd);
+
 // Every line of the open input through a LineLoop. Returns the exit status so far.
 template <class Job>
-int read_lines(const Config& c, int fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job,
-               std::string_view prefix = {}) {
-  io::LineReader lines(fd);
-  lines.prefill(prefix);
+int read_lines(const Config& c, InputStart start, io::Output& out, Diagnostics& diag, RecordReader& reader,
+               Job& job) {
+  io::LineReader lines(std::move(start.bytes), start.blank_lines);
   // Flush before each read that may wait: a terminal or a slow pipe sees each result at once.
   lines.set_refill_hook([](void* o) { static_cast<io::Output*>(o)->flush(); }, &out);
   LineLoop<Job> loop(c, diag, reader, job);
@@ -382,13 +391,12 @@ int read_lines(const Config& c, int fd, io::Output& out, Diagnostics& diag, Reco
 // Where a JSON problem is: "line N, column M".
 inline std::string json_place(const io::TextPosition& p) { return fmt::format("line {}, column {}", p.line, p.column); }
 
-// Every record of JSON input (the values of fd after `prefix`, the bytes already read from it)
-// through the Job, as LineLoop gives the records of lines: each record's numbers are its
-// fields. Returns the exit status so far.
+// Every record of JSON input through the Job, as LineLoop gives the records of lines: each
+// record's numbers are its fields. Returns the exit status so far.
 template <class Job>
-int read_json(const Config& c, int fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job,
-              std::string prefix) {
-  io::JsonRecordStream stream(fd, std::move(prefix), json_query(c));
+int read_json(const Config& c, InputStart start, io::Output& out, Diagnostics& diag, RecordReader& reader,
+              Job& job) {
+  io::JsonRecordStream stream(std::move(start.bytes), start.blank_lines, json_query(c));
   stream.set_refill_hook([](void* o) { static_cast<io::Output*>(o)->flush(); }, &out);
   reader.set_json();
   io::JsonRecord record;
@@ -428,17 +436,12 @@ int read_json(const Config& c, int fd, io::Output& out, Diagnostics& diag, Recor
   return 0;
 }
 
-// Whether the input is JSON (--input-format, or CLI.md's rule for auto: the first non-blank
-// byte is '{', or '[' followed by '{'). Bytes it had to read from a stream that cannot be read
-// again are put in `prefix` (a regular file is read at its offset without moving it).
-bool input_is_json(const Config& c, int fd, std::string& prefix);
-
 // The records of the open input: its lines, or its JSON values. Returns the exit status so far.
 template <class Job>
-int read_input(const Config& c, int fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job,
-               bool json, std::string prefix) {
-  if (json) return read_json(c, fd, out, diag, reader, job, std::move(prefix));
-  return read_lines(c, fd, out, diag, reader, job, prefix);
+int read_input(const Config& c, InputStart start, io::Output& out, Diagnostics& diag, RecordReader& reader,
+               Job& job) {
+  if (start.json) return read_json(c, std::move(start), out, diag, reader, job);
+  return read_lines(c, std::move(start), out, diag, reader, job);
 }
 
 // Every record: the positional NUMBERs, or else the lines or JSON values of the input (-i FILE
@@ -448,9 +451,7 @@ int read_records(const Config& c, int in_fd, io::Output& out, Diagnostics& diag,
   if (!c.positional.empty()) return read_positional(c, diag, reader, job);
   const auto input = open_input(c, in_fd, diag);
   if (!input) return 1;
-  std::string prefix;
-  const bool json = input_is_json(c, input->fd(), prefix);
-  return read_input(c, input->fd(), out, diag, reader, job, json, std::move(prefix));
+  return read_input(c, start_input(c, input->fd()), out, diag, reader, job);
 }
 
 }  // namespace rotconv::cli

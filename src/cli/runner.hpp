@@ -99,9 +99,9 @@ inline int threads_wanted(const Config& c) {
 // The parallel run: the first record (and the header before it) the ordinary way, then the
 // rest in chunks.
 template <class Job>
-int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, Diagnostics& diag, Job& job,
-                 int threads) {
-  io::LineReader lines(fd, 1 << 16);
+int run_parallel(const Config& c, InputStart input, int fd, std::uint64_t start, io::Output& out, Diagnostics& diag,
+                 Job& job, int threads) {
+  io::LineReader lines(std::move(input.bytes), input.blank_lines);
   LineLoop<Job> loop(c, diag, job.reader(), job);
   std::string_view line;
   bool more = true, stopped = false;
@@ -244,16 +244,17 @@ int run_each_record(const Config& c, int in_fd, io::Output& out, Diagnostics& di
     if (!input) return 1;
     // Chunks need a file that can be read at any offset, and records that do not depend on
     // the ones before.
-    // JSON input is read on one thread.
-    std::string prefix;
-    const bool json = input_is_json(c, input->fd(), prefix);
+    // JSON input is read on one thread. The chunks start where the lines read first end: at
+    // the offset the file had (before the first bytes were read) and the bytes they consumed.
+    const off_t start = ::lseek(input->fd(), 0, SEEK_CUR);
+    InputStart first = start_input(c, input->fd());
     const int threads = runner_detail::threads_wanted(c);
     struct stat st {};
-    const off_t start = ::lseek(input->fd(), 0, SEEK_CUR);
-    if (!json && prefix.empty() && threads > 1 && job.independent() && ::fstat(input->fd(), &st) == 0 &&
-        S_ISREG(st.st_mode) && start >= 0)
-      return runner_detail::run_parallel(c, input->fd(), static_cast<std::uint64_t>(start), out, diag, job, threads);
-    status = read_input(c, input->fd(), out, diag, job.reader(), job, json, std::move(prefix));
+    if (!first.json && threads > 1 && job.independent() && ::fstat(input->fd(), &st) == 0 && S_ISREG(st.st_mode) &&
+        start >= 0)
+      return runner_detail::run_parallel(c, std::move(first), input->fd(), static_cast<std::uint64_t>(start), out,
+                                         diag, job, threads);
+    status = read_input(c, std::move(first), out, diag, job.reader(), job);
   }
   if (status != 0) return status;
   job.finish();

@@ -12,7 +12,8 @@
 #include <fmt/format.h>
 #include <simdjson.h>
 
-#include "io/reader.hpp"
+#include "io/number.hpp"
+#include "io/ros_stamp.hpp"
 
 namespace rotconv::io {
 
@@ -21,14 +22,20 @@ namespace od = simdjson::ondemand;
 namespace {
 
 constexpr std::size_t kBlock = 1 << 18;
-constexpr std::size_t kPadding = simdjson::SIMDJSON_PADDING;
+static_assert(JsonRecordStream::kPadding >= simdjson::SIMDJSON_PADDING);
 
 bool blank(char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r'; }
+
+// A control character that JSON text never holds raw (a string writes it escaped); tabs and
+// line ends are white space between values (simdjson tells of one inside a string).
+constexpr bool stray_control(unsigned char ch) { return ch < 0x20 && ch != '\n' && ch != '\t' && ch != '\r'; }
 
 // The bytes the scan of a record stops at.
 constexpr auto kSpecial = [] {
   std::array<bool, 256> t{};
   for (unsigned char ch : std::string_view("\"\\{}[]:,\n")) t[ch] = true;
+  for (unsigned ch = 0; ch < 0x20; ++ch)
+    if (stray_control(static_cast<unsigned char>(ch))) t[ch] = true;
   return t;
 }();
 
@@ -38,7 +45,9 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::string dq(std::string_view s) { return fmt::format("\"{}\"", s); }
+// A name in a message, in double quotes: as a JSON key (or a --cols path) is written, with
+// control characters and broken UTF-8 as \xNN (io::escaped), never raw.
+std::string dq(std::string_view s) { return fmt::format("\"{}\"", escaped(s)); }
 
 // "w x y z", "pose.orientation"
 template <class Names>
@@ -47,6 +56,17 @@ std::string joined(const Names& names, const char* between) {
   for (const auto& n : names) {
     if (!out.empty()) out += between;
     out += n;
+  }
+  return out;
+}
+
+// Names from the input or the command line, listed in a message (escaped as dq does).
+template <class Names>
+std::string listed(const Names& names, const char* between) {
+  std::string out;
+  for (const auto& n : names) {
+    if (!out.empty()) out += between;
+    out += escaped(n);
   }
   return out;
 }
@@ -307,6 +327,9 @@ struct JsonRecordStream::Parser {
   std::string_view extra_text;
   std::size_t extra_offset = 0;
   bool extra_seen = false;
+  bool stamps = false;       // the extra (the time) may be a ROS stamp
+  bool extra_stamp = false;  // it was: extra_text is stamp_text
+  std::string stamp_text;
   std::optional<core::AngleUnit> unit;
   const char* base = nullptr;   // the record's first byte
   std::size_t length = 0;       // and its length
@@ -355,8 +378,9 @@ struct JsonRecordStream::Parser {
       while (end < length && std::string_view(" \t\r\n,:[]{}\"").find(base[end]) == std::string_view::npos) ++end;
       const std::string_view word(base + at, end - at);
       if (!word.empty() && !is_json_number(word) && word != "true" && word != "false" && word != "null")
-        return fail(at, word.find('\'') == std::string_view::npos ? fmt::format("'{}' is not a JSON value", word)
-                                                                   : fmt::format("{} is not a JSON value", word));
+        return fail(at, word.find('\'') == std::string_view::npos
+                            ? fmt::format("{} is not a JSON value", quote(word))
+                            : fmt::format("{} is not a JSON value", escaped(word.substr(0, 50))));
     }
     return fail(at, describe(e));
   }
@@ -383,7 +407,7 @@ struct JsonRecordStream::Parser {
     if (t != od::json_type::number)
       return fail(at, fmt::format("{} must be a number, found {}", name.str(), type_name(t)));
     text = trim(token);
-    if (!is_json_number(text)) return fail(at, fmt::format("{}: '{}' is not a valid JSON number", name.str(), text));
+    if (!is_json_number(text)) return fail(at, fmt::format("{}: {} is not a valid JSON number", name.str(), quote(text)));
     return true;
   }
 
@@ -417,7 +441,7 @@ struct JsonRecordStream::Parser {
       }
       case od::json_type::number: {
         const std::string_view text = trim(v.raw_json_token());
-        if (!is_json_number(text)) return fail(last, fmt::format("'{}' is not a valid JSON number", text));
+        if (!is_json_number(text)) return fail(last, fmt::format("{} is not a valid JSON number", quote(text)));
         return true;
       }
       case od::json_type::string: {
@@ -557,6 +581,45 @@ struct JsonRecordStream::Parser {
     return number(v, Name{m.shown}, state[s].numbers[m.first], state[s].offsets[m.first]);
   }
 
+  // The place of the key of the member whose value is v: back from the value over blanks, ':'
+  // and the key's text.
+  std::size_t key_offset(od::value& v) const {
+    std::size_t key_at = offset(v.raw_json_token());
+    while (key_at > 0 && base[key_at - 1] != '"') --key_at;
+    if (key_at > 0) --key_at;
+    while (key_at > 0 && base[key_at - 1] != '"') --key_at;
+    if (key_at > 0) --key_at;
+    return key_at;
+  }
+
+  // The time as a ROS stamp object (io/ros_stamp) at `at`: its exact seconds into stamp_text.
+  bool stamp(od::value& v, std::size_t at) {
+    od::object o;
+    if (auto e = v.get_object().get(o)) return fail(e);
+    RosStampReader reader;
+    std::string problem;
+    for (auto field : o) {
+      std::string_view key;
+      if (auto e = field.unescaped_key().get(key)) return fail(e);
+      od::value x;
+      if (auto e = field.value().get(x)) return fail(e);
+      const std::size_t key_at = key_offset(x);
+      std::string_view text;
+      std::size_t number_at = 0;
+      if (RosStampReader::is_stamp_member(key) && !number(x, Name{dq(key)}, text, number_at)) return false;
+      switch (reader.member(key, text, problem)) {
+        case RosStampReader::Fault::None: break;
+        case RosStampReader::Fault::Name: return fail(key_at, problem);
+        case RosStampReader::Fault::Value: return fail(number_at, problem);
+      }
+    }
+    if (!reader.finish(stamp_text, problem)) return fail(at, problem);
+    extra_text = stamp_text;
+    extra_offset = at;
+    extra_stamp = true;
+    return true;
+  }
+
   // The members of an object (the record, or an object on a path), those of interest by `node`.
   bool object(od::value& v, Node& node, std::vector<std::string_view>* members) {
     od::object o;
@@ -574,13 +637,7 @@ struct JsonRecordStream::Parser {
       Node* child = nullptr;
       for (std::size_t k = 0; k < node.children.size(); ++k)
         if (node.children[k].key == key) {
-          // The key's place: back from the value over blanks, ':' and the key's text.
-          const std::size_t value_at = offset(x.raw_json_token());
-          std::size_t key_at = value_at;
-          while (key_at > 0 && base[key_at - 1] != '"') --key_at;
-          if (key_at > 0) --key_at;
-          while (key_at > 0 && base[key_at - 1] != '"') --key_at;
-          if (key_at > 0) --key_at;
+          const std::size_t key_at = key_offset(x);
           const std::uint64_t bit = std::uint64_t{1} << (k & 63);
           if ((seen & bit) && node.children[k].capture.kind != Capture::Kind::Bare)
             return fail(key_at, fmt::format("member {} appears twice", dq(key)));
@@ -646,13 +703,16 @@ struct JsonRecordStream::Parser {
       }
       case Capture::Kind::Bare:
         return bare(v, c.slot, c.alternative, c.member, key_at);
-      case Capture::Kind::Extra:
+      case Capture::Kind::Extra: {
         if (extra_seen) return fail(key_at, fmt::format("member {} appears twice", dq(node.key)));
         extra_seen = true;
-        {
-          const std::string name = dq(node.key);
-          return number(v, Name{name}, extra_text, extra_offset);
-        }
+        const std::string name = dq(node.key);
+        if (stamps && t == od::json_type::object) return stamp(v, at);
+        if (stamps && t != od::json_type::number)
+          return fail(at, fmt::format("{} must be a number or a ROS stamp ({{\"sec\": S, \"nanosec\": N}}), found {}",
+                                      name, type_name(t)));
+        return number(v, Name{name}, extra_text, extra_offset);
+      }
       case Capture::Kind::Units: {
         if (unit) return fail(key_at, "member \"units\" appears twice");
         std::string_view s;
@@ -660,7 +720,7 @@ struct JsonRecordStream::Parser {
           return fail(at, fmt::format("\"units\" must be \"deg\" or \"rad\", found {}", type_name(t)));
         if (s == "deg" || s == "degrees") unit = core::AngleUnit::Degrees;
         else if (s == "rad" || s == "radians") unit = core::AngleUnit::Radians;
-        else return fail(at, fmt::format("\"units\" must be \"deg\" or \"rad\", found \"{}\"", s));
+        else return fail(at, fmt::format("\"units\" must be \"deg\" or \"rad\", found {}", dq(s)));
         return true;
       }
     }
@@ -673,7 +733,7 @@ struct JsonRecordStream::Parser {
       if (!p.slot.spelled.empty() && std::find(p.slot.path.begin(), p.slot.path.end(), node.key) != p.slot.path.end())
         names.push_back(p.slot.spelled);
     if (names.empty()) names.push_back(extra_spelled);
-    return joined(names, ", ");
+    return listed(names, ", ");
   }
 
   // The members a slot's object is read by: its bare members, and (at a path given) its form's
@@ -721,7 +781,7 @@ struct JsonRecordStream::Parser {
       none = "none of: " + joined(options, "; ");
     }
     return fail(at, fmt::format("{} has {} ({})", name, none,
-                                has.empty() ? std::string("it has no members") : "it has " + joined(has, ", ")));
+                                has.empty() ? std::string("it has no members") : "it has " + listed(has, ", ")));
   }
 
   // After the whole record: every slot read.
@@ -750,8 +810,9 @@ struct JsonRecordStream::Parser {
   std::vector<std::string> extra_path;
 
   std::string missing_path(const std::string& spelled, const char* option) {
-    return fmt::format("{} {}: the record has no member at {} (it has {})", option, spelled, spelled,
-                       root_members.empty() ? std::string("no members") : joined(root_members, ", "));
+    const std::string shown = escaped(spelled);
+    return fmt::format("{} {}: the record has no member at {} (it has {})", option, shown, shown,
+                       root_members.empty() ? std::string("no members") : listed(root_members, ", "));
   }
 
   void reset() {
@@ -765,6 +826,7 @@ struct JsonRecordStream::Parser {
       for (auto& a : st.seen) std::fill(a.begin(), a.end(), false);
     }
     extra_seen = false;
+    extra_stamp = false;
     unit.reset();
     what.clear();
     where = 0;
@@ -797,6 +859,7 @@ struct JsonRecordStream::Parser {
       r.offsets.insert(r.offsets.end(), st.offsets.begin(), st.offsets.end());
     }
     r.unit = unit;
+    r.stamp = extra_stamp;
     return true;
   }
 };
@@ -829,9 +892,9 @@ void check_query(const JsonQuery& query) {
   // Each path given, and what names it in messages.
   std::vector<std::pair<std::vector<std::string>, std::string>> paths;
   for (const auto& s : query.slots)
-    if (!s.path.empty()) paths.emplace_back(s.path, "--cols " + s.spelled);
+    if (!s.path.empty()) paths.emplace_back(s.path, "--cols " + escaped(s.spelled));
   if (!query.extra.empty()) {
-    const std::string spelled = joined(query.extra, ".");
+    const std::string spelled = escaped(joined(query.extra, "."));
     paths.emplace_back(query.extra, query.extra_default ? fmt::format("the time's member \"{}\" ({} names another)",
                                                                       spelled, query.extra_option)
                                                         : query.extra_option + " " + spelled);
@@ -858,18 +921,25 @@ void check_query(const JsonQuery& query) {
 // ---------------------------------------------------------------------------------------------
 // The stream.
 
-JsonRecordStream::JsonRecordStream(int fd, std::string prefix, JsonQuery query)
-    : fd_(fd), query_(std::move(query)), parser_(std::make_unique<Parser>()) {
-  capacity_ = std::max(kBlock, prefix.size());
-  buffer_.reset(new char[capacity_ + kPadding]);
-  std::memcpy(buffer_.get(), prefix.data(), prefix.size());
-  end_ = prefix.size();
-  std::memset(buffer_.get() + capacity_, ' ', kPadding);
+JsonRecordStream::JsonRecordStream(int fd, std::string_view prefix, JsonQuery query)
+    : JsonRecordStream(
+          [&] {
+            InputBuffer in(fd, kBlock, kPadding);
+            in.prefill(prefix);
+            return in;
+          }(),
+          0, std::move(query)) {}
 
+JsonRecordStream::JsonRecordStream(InputBuffer in, long lines_before, JsonQuery query)
+    : in_(std::move(in)), query_(std::move(query)), parser_(std::make_unique<Parser>()) {
+  in_.reserve_padding(kPadding);
+  position_.line = lines_before + 1;
+  started_ = in_.consumed() > 0;  // a byte order mark is only at the start
   Parser& p = *parser_;
   p.carry = query_.carry;
   p.extra_option = query_.extra_option;
   p.extra_default = query_.extra_default;
+  p.stamps = query_.stamps;
   p.extra_path = query_.extra;
   p.extra_spelled = joined(query_.extra, ".");
   auto path_node = [&](const std::vector<std::string>& path) -> Node& {
@@ -912,41 +982,15 @@ JsonRecordStream::JsonRecordStream(int fd, std::string prefix, JsonQuery query)
     else path_node(query_.slots[s].path).capture = {Capture::Kind::Target, int(s)};
   }
   if (!query_.extra.empty()) path_node(query_.extra).capture = {Capture::Kind::Extra};
-  bool angles = false;
-  for (const auto& s : query_.slots) angles = angles || (s.kind == JsonSlot::Kind::Rotation && s.form.has_angles());
-  if (angles && !p.root.child("units")) p.root.children.push_back(Node{"units", {}, {Capture::Kind::Units}});
+  // "units" is rotconv's member, checked in every record (also of forms without angles, where
+  // it says nothing: a "units" that rotconv's output replaces must have meant deg or rad).
+  if (!p.root.child("units")) p.root.children.push_back(Node{"units", {}, {Capture::Kind::Units}});
 }
 
 JsonRecordStream::~JsonRecordStream() = default;
 
-bool JsonRecordStream::fill() {
-  if (eof_) return false;
-  if (begin_ > 0) {
-    std::memmove(buffer_.get(), buffer_.get() + begin_, end_ - begin_);
-    end_ -= begin_;
-    begin_ = 0;
-  }
-  if (end_ == capacity_) {
-    const std::size_t bigger = capacity_ * 2;
-    std::unique_ptr<char[]> grown(new char[bigger + kPadding]);
-    std::memcpy(grown.get(), buffer_.get(), end_);
-    std::memset(grown.get() + bigger, ' ', kPadding);
-    buffer_ = std::move(grown);
-    capacity_ = bigger;
-  }
-  if (hook_) hook_(hook_context_);
-  const long n = read_some(fd_, buffer_.get() + end_, capacity_ - end_);
-  if (n > 0) {
-    end_ += static_cast<std::size_t>(n);
-    return true;
-  }
-  if (n < 0) error_ = static_cast<int>(-n);
-  eof_ = true;
-  return false;
-}
-
 void JsonRecordStream::advance(std::size_t n) {
-  const std::string_view bytes(buffer_.get() + begin_, n);
+  const std::string_view bytes(in_.data(), n);
   const std::size_t last_nl = bytes.rfind('\n');
   if (last_nl == std::string_view::npos) {
     position_.column += static_cast<long>(n);
@@ -954,68 +998,113 @@ void JsonRecordStream::advance(std::size_t n) {
     position_.line += static_cast<long>(std::count(bytes.begin(), bytes.end(), '\n'));
     position_.column = static_cast<long>(n - last_nl);
   }
-  begin_ += n;
+  in_.consume(n);
 }
 
 bool JsonRecordStream::skip_blanks() {
   for (;;) {
-    if (begin_ == end_ && !fill()) return false;
+    if (in_.size() == 0 && !in_.fill()) return false;
     if (!started_) {
-      if (end_ - begin_ < 3 && !eof_ && fill()) continue;
+      if (in_.size() < 3 && !in_.eof() && in_.fill()) continue;
       started_ = true;
-      if (end_ - begin_ >= 3 && std::memcmp(buffer_.get() + begin_, "\xEF\xBB\xBF", 3) == 0) begin_ += 3;
+      if (in_.size() >= 3 && std::memcmp(in_.data(), "\xEF\xBB\xBF", 3) == 0) in_.consume(3);
       continue;
     }
-    while (begin_ < end_ && blank(buffer_[begin_])) advance(1);
-    if (begin_ < end_) return true;
+    const char* p = in_.data();
+    std::size_t n = 0;
+    while (n < in_.size() && blank(p[n])) ++n;
+    advance(n);
+    if (in_.size() > 0) return true;
   }
 }
 
-void JsonRecordStream::skip_line() {
+bool JsonRecordStream::skip_line(JsonProblem& problem) {
+  const TextPosition from = position_;
+  std::size_t skipped = 0;
   for (;;) {
-    const void* nl = std::memchr(buffer_.get() + begin_, '\n', end_ - begin_);
+    const void* nl = std::memchr(in_.data(), '\n', in_.size());
     if (nl) {
-      advance(static_cast<std::size_t>(static_cast<const char*>(nl) - (buffer_.get() + begin_)) + 1);
-      return;
+      advance(static_cast<std::size_t>(static_cast<const char*>(nl) - in_.data()) + 1);
+      return true;
     }
-    begin_ = end_;  // the column no longer matters: the line ends further on
-    if (!fill()) return;
+    // The column no longer matters: the line ends further on.
+    skipped += in_.size();
+    in_.consume(in_.size());
+    if (skipped >= kMaxRecord) {
+      problem = {from, "the rest of this line is longer than 1 GiB; not read"};
+      return false;
+    }
+    if (!in_.fill()) return true;
   }
 }
 
 std::string JsonRecordStream::found() const {
-  const unsigned char ch = static_cast<unsigned char>(buffer_[begin_]);
+  const unsigned char ch = static_cast<unsigned char>(in_.data()[0]);
   if (ch >= 0x21 && ch < 0x7F) return fmt::format("'{}'", static_cast<char>(ch));
   return fmt::format("the byte 0x{:02X}", ch);
+}
+
+bool JsonRecordStream::next_line_starts_record(std::size_t i) {
+  std::size_t j = i + 1;
+  bool bracket = false;
+  for (;;) {
+    const char* s = in_.data();
+    for (; j < in_.size(); ++j) {
+      if (blank(s[j])) continue;
+      if (s[j] == '[' && !bracket) {
+        bracket = true;
+        continue;
+      }
+      return s[j] == '{';
+    }
+    if (j >= kMaxRecord || !in_.fill()) return false;
+  }
 }
 
 JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProblem& problem) {
   separators_.clear();
   closers_.assign(1, '}');  // what closes each open bracket, innermost last
   const TextPosition start = position_;
+  const bool lines = layout_ == Layout::Lines;
+  // At a line end inside the record, whether the next line starts a record instead: at every
+  // line end in JSON lines, at the first of the first record (a pretty-printed object's first
+  // line is its '{', and the next starts with a key).
+  bool check_line_end = lines || (layout_ == Layout::Unknown && !in_array_);
   std::size_t i = 1, string_at = 0;
   bool in_string = false, escaped = false;
   // Where the byte at i is, for a message.
   auto at = [&](std::size_t offset) {
     JsonRecord r;
-    r.text = std::string_view(buffer_.get() + begin_, offset);
+    r.text = std::string_view(in_.data(), offset);
     r.at = start;
     return r.position(offset);
   };
   for (;;) {
-    const char* s = buffer_.get() + begin_;
-    const std::size_t n = end_ - begin_;
+    const char* s = in_.data();
+    std::size_t n = in_.size();
     for (; i < n; ++i) {
       if (escaped) {
-        // The byte after a backslash, whatever it is ('"', '\\', 'u'...), but a line end.
+        // The byte after a backslash, whatever it is ('"', '\\', 'u'...), but a line end or a
+        // control character.
         escaped = false;
-        if (s[i] != '\n') continue;
+        if (s[i] != '\n' && !stray_control(static_cast<unsigned char>(s[i]))) continue;
       } else {
-        // Most bytes are neither quotes, backslashes, brackets, separators nor line ends.
+        // Most bytes are neither quotes, backslashes, brackets, separators, line ends nor
+        // control characters.
         while (i < n && !kSpecial[static_cast<unsigned char>(s[i])]) ++i;
         if (i == n) break;
       }
       const char ch = s[i];
+      const unsigned char byte = static_cast<unsigned char>(ch);
+      if (stray_control(byte)) {
+        // Never in JSON text (a string writes it escaped): a file of NUL bytes ends here.
+        problem = {at(i), in_string ? fmt::format("a string holds the control character 0x{0:02X} unescaped (JSON "
+                                                  "writes it \\u00{0:02x})",
+                                                  byte)
+                                    : fmt::format("the control character 0x{:02X} is not JSON", byte)};
+        length = i;
+        return Status::Bad;
+      }
       if (in_string) {
         if (ch == '\\') escaped = true;
         else if (ch == '"') in_string = false;
@@ -1059,26 +1148,63 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
         case ',':
           if (closers_.size() == 1 && query_.carry) separators_.push_back(i);
           break;
+        case '\n':
+          if (check_line_end) {
+            const bool starts = next_line_starts_record(i);
+            s = in_.data();  // it may have read more
+            n = in_.size();
+            if (starts) {
+              // A record cut short (a truncated line of JSON lines): said here, not at the end
+              // of the input, and the next line is read next.
+              problem = {start, "this object is not closed at the end of its line, and the next line starts a "
+                                "new record"};
+              length = i;
+              if (layout_ == Layout::Unknown) layout_ = Layout::Lines;  // records are lines
+              return Status::Bad;
+            }
+            check_line_end = lines;
+          }
+          break;
         default:
           break;
       }
     }
     if (n >= kMaxRecord) {
       problem = {start, "a record longer than 1 GiB; not read"};
-      return Status::Stop;
+      length = n;
+      return lines ? Status::Bad : Status::Stop;
     }
-    if (!fill()) {
-      problem = {start, error_ != 0 ? std::string(std::strerror(error_))
-                                    : "this object is not closed: the input ends inside it"};
+    if (!in_.fill()) {
+      problem = {start, in_.error() != 0 ? std::string(std::strerror(in_.error()))
+                                         : "this object is not closed: the input ends inside it"};
       return Status::Stop;
     }
   }
 }
 
+void JsonRecordStream::value_ended(long first_line) {
+  // JSON lines when the first value is one line and the next starts on a later one (next()).
+  if (layout_ != Layout::Unknown) return;
+  if (first_line == position_.line) one_line_ = first_line;
+  else layout_ = Layout::Free;
+}
+
+JsonRecordStream::Status JsonRecordStream::array_error(JsonProblem& problem, std::string what) {
+  problem = {position_, std::move(what)};
+  if (layout_ != Layout::Lines) return Status::Stop;  // no line to start again at
+  in_array_ = after_element_ = after_comma_ = false;
+  skip_pending_ = true;
+  return Status::Bad;
+}
+
 JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem& problem) {
+  if (skip_pending_) {
+    skip_pending_ = false;
+    if (!skip_line(problem)) return Status::Stop;
+  }
   for (;;) {
     if (!skip_blanks()) {
-      if (error_ != 0) return Status::End;
+      if (in_.error() != 0) return Status::End;
       if (in_array_) {
         problem = {array_at_, "this array is not closed: the input ends inside it"};
         in_array_ = false;
@@ -1086,45 +1212,45 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
       }
       return Status::End;
     }
-    const char ch = buffer_[begin_];
+    if (!in_array_ && layout_ == Layout::Unknown && one_line_ > 0)
+      layout_ = position_.line > one_line_ ? Layout::Lines : Layout::Free;
+    const char ch = in_.data()[0];
     if (in_array_) {
       if (after_element_) {
-        if (ch == ',' || ch == ']') {
-          after_element_ = ch == ',';  // a ',' wants another record
-          if (ch == ']') in_array_ = false;
-          advance(1);
-          if (ch == ',') {
-            // After a ',' a record must follow.
-            if (!skip_blanks()) continue;
-            if (buffer_[begin_] != '{') {
-              problem = {position_, fmt::format("expected an object (a record) after ',', found {}", found())};
-              return Status::Stop;
-            }
-            after_element_ = false;
-          }
-          continue;
-        }
-        problem = {position_, fmt::format("expected ',' or ']' after a record of the array, found {}", found())};
-        return Status::Stop;
-      }
-      if (ch == ']') {  // [] or [ ]
-        in_array_ = false;
+        if (ch != ',' && ch != ']')
+          return array_error(problem,
+                             fmt::format("expected ',' or ']' after a record of the array, found {}", found()));
+        after_element_ = false;
+        after_comma_ = ch == ',';  // a ',' wants another record
         advance(1);
+        if (ch == ']') {
+          in_array_ = false;
+          value_ended(array_at_.line);
+        }
         continue;
       }
-      if (ch != '{') {
-        problem = {position_, fmt::format("expected an object (a record) in the array, found {}", found())};
-        return Status::Stop;
+      if (ch == ']' && !after_comma_) {  // [] or [ ]
+        in_array_ = false;
+        advance(1);
+        value_ended(array_at_.line);
+        continue;
       }
+      if (ch != '{')
+        return array_error(problem, fmt::format("expected an object (a record) {}, found {}",
+                                                after_comma_ ? "after ','" : "in the array", found()));
+      after_comma_ = false;
     } else if (ch == '[') {
       in_array_ = true;
-      after_element_ = false;
+      after_element_ = after_comma_ = false;
       array_at_ = position_;
       advance(1);
       continue;
     } else if (ch != '{') {
+      // Said at once (a file of NUL bytes has no line end to wait for); in JSON lines the next
+      // line is read next, otherwise there is no telling where a record starts again.
       problem = {position_, fmt::format("expected a JSON object (a record) or an array of them, found {}", found())};
-      skip_line();
+      if (layout_ != Layout::Lines) return Status::Stop;
+      skip_pending_ = true;
       return Status::Bad;
     }
 
@@ -1132,16 +1258,17 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
     const Status framed = frame(length, problem);
     if (framed == Status::Stop) return framed;
     if (framed == Status::Bad) {
-      if (in_array_) return Status::Stop;  // nothing to start again at
+      if (in_array_ && layout_ != Layout::Lines) return Status::Stop;  // nothing to start again at
+      in_array_ = after_element_ = after_comma_ = false;
       advance(length);  // to the bad byte: the next line is the next record's
-      skip_line();
+      skip_pending_ = true;
       return Status::Bad;
     }
     if (in_array_) after_element_ = true;
-    record.text = std::string_view(buffer_.get() + begin_, length);
+    record.text = std::string_view(in_.data(), length);
     record.at = position_;
     Parser& p = *parser_;
-    const bool ok = p.read(buffer_.get() + begin_, length, capacity_ + kPadding - begin_, record);
+    const bool ok = p.read(in_.data(), length, in_.room(), record);
     if (ok && query_.carry) {
       // The top-level members' text, between the separators the scan found.
       record.members.clear();
@@ -1164,6 +1291,11 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
       }
     }
     advance(length);
+    if (in_array_) {
+      if (layout_ == Layout::Unknown && position_.line != array_at_.line) layout_ = Layout::Free;
+    } else {
+      value_ended(record.at.line);
+    }
     if (!ok) {
       problem = {record.position(p.where), p.what};
       return Status::Bad;

@@ -1,5 +1,6 @@
 #include "io/number.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <clocale>
 #include <cmath>
@@ -114,16 +115,17 @@ bool visible(std::string_view ch) {
 
 }  // namespace
 
-std::string quote(std::string_view text) {
-  constexpr std::size_t kShown = 40;
-  std::string out = "'";
-  const std::size_t n = text.size() > kShown + 10 ? kShown : text.size();
-  for (std::size_t i = 0; i < n; ++i) {
+namespace {
+
+// `text` onto `out`, fit to show inside a one-line message: printable ASCII kept, a whole,
+// valid UTF-8 character above ASCII that shows kept as it is (a full-width digit reads better
+// than its bytes), every other byte (control characters, DEL, broken UTF-8; the backslash, so
+// that \xNN is never ambiguous) as \xNN.
+void append_escaped(std::string& out, std::string_view text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    // A whole, valid UTF-8 character above ASCII is shown as it is (a full-width digit reads
-    // better than its bytes); control characters and broken bytes as \xNN.
     std::size_t len = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 ? 2 : 0;
-    if (len > 0 && i + len <= n && is_valid_utf8(text.substr(i, len)) && visible(text.substr(i, len))) {
+    if (len > 0 && i + len <= text.size() && is_valid_utf8(text.substr(i, len)) && visible(text.substr(i, len))) {
       out.append(text.substr(i, len));
       i += len - 1;
       continue;
@@ -137,6 +139,29 @@ std::string quote(std::string_view text) {
       out += hex[c & 15];
     }
   }
+}
+
+}  // namespace
+
+bool needs_escape(std::string_view text) {
+  std::string plain(text);
+  std::replace(plain.begin(), plain.end(), '\\', 'a');  // a backslash alone is no reason
+  std::string shown;
+  append_escaped(shown, plain);
+  return shown != plain;
+}
+
+std::string escaped(std::string_view text) {
+  std::string out;
+  append_escaped(out, text);
+  return out;
+}
+
+std::string quote(std::string_view text) {
+  constexpr std::size_t kShown = 40;
+  const std::size_t n = text.size() > kShown + 10 ? kShown : text.size();
+  std::string out = "'";
+  append_escaped(out, text.substr(0, n));
   out += '\'';
   if (n < text.size()) out += "... (" + std::to_string(text.size()) + " characters)";
   return out;

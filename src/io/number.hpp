@@ -28,9 +28,15 @@ std::string describe(NumberError error, std::string_view text);
 // Whether text is valid UTF-8 (JSON strings must be; messages show such characters as they are).
 bool is_valid_utf8(std::string_view text);
 
-// A token fit to show inside a one-line message: printable ASCII kept, other bytes as \xNN,
-// and long tokens cut (with the full length said).
+// A token fit to show inside a one-line message, in single quotes: printable ASCII kept, other
+// bytes as \xNN, and long tokens cut (with the full length said).
 std::string quote(std::string_view text);
+// Text from the input or the command line (a JSON member's name, a header's, a --cols path)
+// as a message may show it: whole, with quote()'s \xNN for control characters, DEL, broken
+// UTF-8 and the backslash, so that no byte of it can act on a terminal.
+std::string escaped(std::string_view text);
+// Whether text holds a byte that escaped() writes as \xNN, other than the backslash.
+bool needs_escape(std::string_view text);
 
 struct NumberFormat {
   int precision = 15;     // significant digits, 1..17

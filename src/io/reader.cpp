@@ -7,83 +7,37 @@
 
 namespace rotconv::io {
 
-long read_some(int fd, char* at, std::size_t room) {
-  for (;;) {
-    const ssize_t n = ::read(fd, at, room);
-    if (n >= 0) return static_cast<long>(n);
-    if (errno != EINTR) return -static_cast<long>(errno);
-  }
-}
-
-LineReader::LineReader(int fd, std::size_t block) : fd_(fd), capacity_(block), buffer_(new char[block]) {}
-
-void LineReader::prefill(std::string_view bytes) {
-  if (bytes.empty()) return;
-  if (capacity_ < bytes.size()) {
-    capacity_ = bytes.size();
-    buffer_.reset(new char[capacity_]);
-  }
-  std::memcpy(buffer_.get(), bytes.data(), bytes.size());
-  begin_ = 0;
-  end_ = bytes.size();
-}
-
-bool LineReader::fill() {
-  // Move the partial line to the front, growing the buffer if the line fills it.
-  if (begin_ > 0) {
-    std::memmove(buffer_.get(), buffer_.get() + begin_, end_ - begin_);
-    end_ -= begin_;
-    begin_ = 0;
-  }
-  if (end_ == capacity_) {
-    if (capacity_ >= kMaxLine) {
-      too_long_ = true;
-      eof_ = true;
-      return false;
-    }
-    const std::size_t bigger = capacity_ * 2;
-    std::unique_ptr<char[]> grown(new char[bigger]);
-    std::memcpy(grown.get(), buffer_.get(), end_);
-    buffer_ = std::move(grown);
-    capacity_ = bigger;
-  }
-  if (hook_) hook_(hook_context_);
-  const long n = read_some(fd_, buffer_.get() + end_, capacity_ - end_);
-  if (n > 0) {
-    end_ += static_cast<std::size_t>(n);
-    return true;
-  }
-  if (n < 0) error_ = static_cast<int>(-n);
-  eof_ = true;
-  return false;
-}
-
 bool LineReader::next(std::string_view& line) {
+  if (too_long_) return false;
   for (;;) {
-    char* const base = buffer_.get();
-    const void* nl = std::memchr(base + begin_ + scanned_, '\n', end_ - begin_ - scanned_);
+    char* const base = in_.data();
+    const std::size_t size = in_.size();
+    const void* nl = std::memchr(base + scanned_, '\n', size - scanned_);
     std::size_t stop;
     std::size_t skip;
     if (nl) {
       stop = static_cast<std::size_t>(static_cast<const char*>(nl) - base);
       skip = 1;
-    } else if (!eof_) {
-      scanned_ = end_ - begin_;
-      fill();
+    } else if (!in_.eof()) {
+      scanned_ = size;
+      if (size >= kMaxLine) {
+        too_long_ = true;
+        return false;
+      }
+      in_.fill();
       continue;
-    } else if (error_ != 0 || too_long_ || begin_ == end_) {
+    } else if (in_.error() != 0 || size == 0) {
       return false;
     } else {
-      stop = end_;  // the last line has no newline
+      stop = size;  // the last line has no newline
       skip = 0;
     }
-    std::size_t first = begin_;
-    if (line_number_ == 0 && stop - first >= 3 && std::memcmp(base + first, "\xEF\xBB\xBF", 3) == 0) first += 3;
+    std::size_t first = 0;
+    if (in_.consumed() == 0 && stop >= 3 && std::memcmp(base, "\xEF\xBB\xBF", 3) == 0) first = 3;
     std::size_t last = stop;
     if (last > first && base[last - 1] == '\r') --last;
     line = std::string_view(base + first, last - first);
-    consumed_ += stop + skip - begin_;
-    begin_ = stop + skip;
+    in_.consume(stop + skip);
     scanned_ = 0;
     ++line_number_;
     return true;

@@ -8,27 +8,21 @@
 #include <string>
 #include <string_view>
 
-namespace rotconv::io {
+#include "io/input_buffer.hpp"
 
-// One read(2) of at most `room` bytes, again if a signal interrupts it: the bytes read (0 at the
-// end of the input), or minus the errno.
-long read_some(int fd, char* at, std::size_t room);
+namespace rotconv::io {
 
 class LineReader {
  public:
+  explicit LineReader(int fd, std::size_t block = 1 << 18) : LineReader(InputBuffer(fd, block)) {}
+  // The lines of `in` from its unread bytes on, the first numbered lines_before + 1 (the blank
+  // lines that sniff_input consumed come before it).
+  explicit LineReader(InputBuffer in, long lines_before = 0) : in_(std::move(in)), line_number_(lines_before) {}
+
   // Called before each read(2) that may block, so the caller can flush its output first
   // (then a terminal or a slow pipe sees each result as soon as its line is complete).
-  using RefillHook = void (*)(void* context);
-
-  explicit LineReader(int fd, std::size_t block = 1 << 18);
-
-  void set_refill_hook(RefillHook hook, void* context) {
-    hook_ = hook;
-    hook_context_ = context;
-  }
-
-  // Bytes already read from the descriptor (to decide what the input is), read first.
-  void prefill(std::string_view bytes);
+  using RefillHook = InputBuffer::RefillHook;
+  void set_refill_hook(RefillHook hook, void* context) { in_.set_refill_hook(hook, context); }
 
   // The next line without its line end ("\n" or "\r\n"), and without a UTF-8 byte order mark
   // at the start of the input. False at the end of the input or on a read error (then
@@ -36,29 +30,20 @@ class LineReader {
   bool next(std::string_view& line);
 
   long line_number() const { return line_number_; }
-  // Bytes of the input taken by the lines returned so far (with their line ends).
-  std::uint64_t consumed() const { return consumed_; }
-  int error() const { return error_; }
+  // Bytes of the input taken by the lines returned so far (with their line ends, and the
+  // blank lines before them that sniff_input consumed).
+  std::uint64_t consumed() const { return in_.consumed(); }
+  int error() const { return in_.error(); }
   // A line longer than kMaxLine ended the input (error() is then 0).
   bool line_too_long() const { return too_long_; }
 
   static constexpr std::size_t kMaxLine = std::size_t{1} << 30;
 
  private:
-  bool fill();
-
-  int fd_;
-  std::size_t capacity_;
-  std::unique_ptr<char[]> buffer_;  // not zero-filled: its pages are touched only when used
-  std::size_t begin_ = 0, end_ = 0;  // the unread bytes
-  std::size_t scanned_ = 0;          // bytes after begin_ known to hold no newline
+  InputBuffer in_;
+  std::size_t scanned_ = 0;  // unread bytes known to hold no newline
   long line_number_ = 0;
-  std::uint64_t consumed_ = 0;
-  bool eof_ = false;
   bool too_long_ = false;
-  int error_ = 0;
-  RefillHook hook_ = nullptr;
-  void* hook_context_ = nullptr;
 };
 
 // Lines of a regular file cut into chunks that end at a line end, read at any offset (pread):

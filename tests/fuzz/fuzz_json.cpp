@@ -41,6 +41,14 @@ void stream(const io::JsonQuery& query, const std::uint8_t* data, std::size_t si
     previous = r.at;
     if (r.numbers.size() != r.offsets.size()) std::abort();
     for (std::size_t k = 0; k < r.numbers.size(); ++k) {
+      if (k == 0 && r.stamp) {
+        // A ROS stamp's time: exact seconds S.NNNNNNNNN, at the stamp object's place.
+        const std::string_view t = r.numbers[0];
+        const std::size_t dot = t.find('.');
+        if (r.text[r.offsets[0]] != '{' || dot == std::string_view::npos || t.size() - dot != 10) std::abort();
+        if (!io::is_json_number(t)) std::abort();
+        continue;
+      }
       if (r.offsets[k] + r.numbers[k].size() > r.text.size()) std::abort();
       if (r.text.substr(r.offsets[k], r.numbers[k].size()) != r.numbers[k]) std::abort();
       if (!io::is_json_number(r.numbers[k])) std::abort();
@@ -89,6 +97,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     q.extra = mode & 8 ? std::vector<std::string>{"t"} : std::vector<std::string>{"header", "stamp"};
     q.extra_option = "--time-col";
     q.extra_default = mode & 8;
+    q.stamps = true;
   }
   q.carry = mode & 16;
   stream(q, data, size, more % 8 == 0 ? 0 : std::min<std::size_t>(size, more % 64));

@@ -16,6 +16,7 @@
 
 #include "cli/temp_file.hpp"
 #include "io/json_input.hpp"
+#include "io/ros_stamp.hpp"
 
 using namespace rotconv;
 using namespace rotconv::io;
@@ -47,6 +48,13 @@ struct Read {
 
 std::string place(const TextPosition& p) { return std::to_string(p.line) + ":" + std::to_string(p.column); }
 
+// Problems one a line (doctest shows a string when a check fails).
+std::string all(const std::vector<std::string>& problems) {
+  std::string out;
+  for (const auto& p : problems) out += p + "\n";
+  return out;
+}
+
 // Every record of the stream on `fd` (after `prefix`).
 Read read_all(int fd, std::string prefix = {}, JsonQuery query = quat_query()) {
   JsonRecordStream stream(fd, std::move(prefix), std::move(query));
@@ -71,8 +79,10 @@ Read read_all(int fd, std::string prefix = {}, JsonQuery query = quat_query()) {
     for (std::size_t k = 0; k < r.numbers.size(); ++k) {
       n.emplace_back(r.numbers[k]);
       at.push_back(r.position(r.offsets[k]));
-      // Each number's text is where its offset says, in the record's text.
-      CHECK(r.text.substr(r.offsets[k], r.numbers[k].size()) == r.numbers[k]);
+      // Each number's text is where its offset says, in the record's text (a stamp's offset is
+      // its object's).
+      if (k == 0 && r.stamp) CHECK(r.text[r.offsets[k]] == '{');
+      else CHECK(r.text.substr(r.offsets[k], r.numbers[k].size()) == r.numbers[k]);
     }
     out.numbers.push_back(n);
     out.number_at.push_back(at);
@@ -220,18 +230,230 @@ TEST_SUITE("json_input") {
   TEST_CASE("after a bad record: JSON lines read on at the next line, an array stops") {
     const Read lines = read_text(
         "{\"quat\":[1,0,0,0]}\n{\"quat\":[1,0,0,0]]\n{\"quat\":\"x\n{\"quat\":[2,0,0,0]}\n5\n{\"quat\":[3,0,0,0]}\n");
-    CHECK(lines.problems == std::vector<std::string>{
+    CHECK(all(lines.problems) == all({
                                 "2:18 expected '}' to close the object, found ']'",
                                 "3:9 a string has no closing quote before the line ends",
                                 "5:1 expected a JSON object (a record) or an array of them, found '5'",
-                            });
+                            }));
     REQUIRE(lines.records.size() == 3);
     CHECK(lines.numbers[2][0] == "3");
     const Read array = read_text("[{\"quat\":[1,0,0,0]},\n {\"quat\":[1,0,0,0]]},\n {\"quat\":[2,0,0,0]}]\n");
-    CHECK(array.problems == std::vector<std::string>{"stop 2:19 expected '}' to close the object, found ']'"});
+    CHECK(all(array.problems) == all({"stop 2:19 expected '}' to close the object, found ']'"}));
     CHECK(array.records.size() == 1);
     const Read open = read_text("[{\"quat\":[1,0,0,0]}");
-    CHECK(open.problems == std::vector<std::string>{"stop 1:1 this array is not closed: the input ends inside it"});
+    CHECK(all(open.problems) == all({"stop 1:1 this array is not closed: the input ends inside it"}));
+  }
+
+  TEST_CASE("JSON lines: a record cut short at the end of its line is bad there, the next line is read next") {
+    // The next line starts a record ('{', or '[' then '{'): the record before it was cut short.
+    const std::string text =
+        "{\"quat\":[1,0,0,0]}\n{\"t\":1,\"quat\":[1,0,\n{\"quat\":[2,0,0,0]}\n  [{\"quat\":[3,0,0,0]}]\n"
+        "{\"quat\":[4,0,0,0],\n[ {\"quat\":[5,0,0,0]}]\n{\"quat\":[6,\n";
+    const std::vector<std::string> problems = {
+        "2:1 this object is not closed at the end of its line, and the next line starts a new record",
+        "5:1 this object is not closed at the end of its line, and the next line starts a new record",
+        "stop 7:1 this object is not closed: the input ends inside it",
+    };
+    const Read file = read_text(text);
+    CHECK(file.problems == problems);
+    REQUIRE(file.numbers.size() == 4);
+    CHECK(file.numbers[3][0] == "5");
+    CHECK(place(file.records[1].at) == "3:1");
+    // The same a byte at a time through a pipe: the look at the next line reads across refills.
+    for (std::size_t piece : {std::size_t{1}, std::size_t{7}}) {
+      CAPTURE(piece);
+      const Read piped = read_piped(text, piece);
+      CHECK(piped.problems == problems);
+      CHECK(piped.numbers.size() == 4);
+    }
+  }
+
+  TEST_CASE("JSON lines: a record may go on over lines that do not start a record") {
+    const Read r = read_text("{\"quat\":[1,0,0,0]}\n{\"quat\":\n  [2,0,0,0],\n \"a\":{\"b\":\n\n  1}}\n");
+    CHECK(r.problems.empty());
+    REQUIRE(r.records.size() == 2);
+    CHECK(r.numbers[1][0] == "2");
+    // But a line that starts a record ends the one before, even one that would close later.
+    const Read cut = read_text("{\"quat\":[1,0,0,0]}\n{\"quat\":[2,0,0,0],\"a\":[\n{\"c\":1}]}\n{\"quat\":[3,0,0,0]}\n");
+    CHECK(all(cut.problems) == all({
+                              "2:1 this object is not closed at the end of its line, and the next line starts a new record",
+                              "3:1 the record has none of: a member \"quat\"; members w x y z (it has c)",
+                              "3:8 expected a JSON object (a record) or an array of them, found ']'"}));
+    CHECK(cut.records.size() == 2);
+  }
+
+  TEST_CASE("the first record cut short: the input is JSON lines from there") {
+    const Read r = read_text("{\"quat\":[1,0,\n{\"quat\":[2,0,0,0]}\nx\n{\"quat\":[3,0,0,0]}\n");
+    CHECK(all(r.problems) == all({
+                            "1:1 this object is not closed at the end of its line, and the next line starts a new record",
+                            "3:1 expected a JSON object (a record) or an array of them, found 'x'"}));
+    CHECK(r.records.size() == 2);
+  }
+
+  TEST_CASE("the layout: JSON lines when the first value is one line and the next starts on a later one") {
+    auto layout = [](const std::string& text) {
+      TempFile f(text);
+      const int fd = ::open(f.path.c_str(), O_RDONLY);
+      JsonRecordStream stream(fd, {}, quat_query());
+      JsonRecord r;
+      JsonProblem problem;
+      while (stream.next(r, problem) != JsonRecordStream::Status::End) {
+      }
+      ::close(fd);
+      return stream.layout();
+    };
+    using L = JsonRecordStream::Layout;
+    CHECK(layout("{\"quat\":[1,0,0,0]}\n{\"quat\":[1,0,0,0]}\n") == L::Lines);
+    CHECK(layout("{\"quat\":[1,0,0,0]}\n\n\n  {\"quat\":[1,0,0,0]}") == L::Lines);
+    CHECK(layout("[{\"quat\":[1,0,0,0]}, {\"quat\":[1,0,0,0]}]\n[{\"quat\":[1,0,0,0]}]\n") == L::Lines);
+    CHECK(layout("{\"quat\":[1,0,0,0]}{\"quat\":[1,0,0,0]}\n{\"quat\":[1,0,0,0]}\n") == L::Free);
+    CHECK(layout("{\n  \"quat\": [1, 0, 0, 0]\n}\n{\"quat\":[1,0,0,0]}\n") == L::Free);
+    CHECK(layout("[\n{\"quat\":[1,0,0,0]},\n{\"quat\":[1,0,0,0]}\n]\n") == L::Free);
+    CHECK(layout("[{\"quat\":[1,0,0,0]},\n{\"quat\":[1,0,0,0]}]\n") == L::Free);
+    CHECK(layout("{\"quat\":[1,0,0,0]}\n") == L::Unknown);  // one value: nothing to decide
+  }
+
+  TEST_CASE("pretty-printed records keep their lines, nested arrays of objects too") {
+    const Read r = read_text(
+        "{\n  \"quat\": [1, 0, 0, 0],\n  \"list\": [\n    {\n      \"b\": 1\n    },\n    {\"b\": 2}\n  ]\n}\n"
+        "{\n  \"quat\": [2, 0, 0, 0]\n}\n");
+    CHECK(r.problems.empty());
+    REQUIRE(r.records.size() == 2);
+    CHECK(place(r.records[1].at) == "10:1");
+    // A byte where a record should start stops such an input (there is no line to start at).
+    const Read bad = read_text("{\n  \"quat\": [1, 0, 0, 0]\n}\nx\n{\n  \"quat\": [2, 0, 0, 0]\n}\n");
+    CHECK(all(bad.problems) == all({"stop 4:1 expected a JSON object (a record) or an array of them, found 'x'"}));
+    CHECK(bad.records.size() == 1);
+  }
+
+  TEST_CASE("JSON lines: an error in an array ends at the end of its line") {
+    const Read r = read_text(
+        "[{\"quat\":[1,0,0,0]}]\n[{\"quat\":[2,0,0,0]} {\"quat\":[9,0,0,0]}]\n[{\"quat\":[3,0,0,0]},]\n"
+        "[{\"quat\":[4,0,0,0]]}]\n[{\"quat\":[5,0,0,0]}]\n");
+    CHECK(all(r.problems) == all({
+                            "2:21 expected ',' or ']' after a record of the array, found '{'",
+                            "3:21 expected an object (a record) after ',', found ']'",
+                            "4:19 expected '}' to close the object, found ']'",
+                        }));
+    REQUIRE(r.records.size() == 4);
+    CHECK(r.numbers[3][0] == "5");
+  }
+
+  TEST_CASE("control characters: said at their byte at once, in a string or out (a file of NUL bytes ends)") {
+    using namespace std::string_literals;
+    const Read r = read_text("{\"quat\":[1,0,0,0]}\n{\"quat\":[1,\0,0,0]}\n{\"s\":\"a\x1b[0m\",\"quat\":[2,0,0,0]}\n"
+                             "\0\0\0\n{\"quat\":[3,0,0,0]}\n\x7f\n{\"quat\":[4,0,0,0]}\n"s);
+    CHECK(all(r.problems) == all({
+                            "2:12 the control character 0x00 is not JSON",
+                            "3:8 a string holds the control character 0x1B unescaped (JSON writes it \\u001b)",
+                            "4:1 expected a JSON object (a record) or an array of them, found the byte 0x00",
+                            "6:1 expected a JSON object (a record) or an array of them, found the byte 0x7F",
+                        }));
+    REQUIRE(r.records.size() == 3);
+    CHECK(r.numbers[2][0] == "4");
+    // Where the layout is not JSON lines, a byte where a record should start stops the input.
+    const Read zeros = read_text(std::string(100000, '\0'));
+    CHECK(zeros.problems ==
+          std::vector<std::string>{"stop 1:1 expected a JSON object (a record) or an array of them, found the byte 0x00"});
+  }
+
+  TEST_CASE("a bad line is said before the rest of it is read (it may never end)") {
+    int fds[2];
+    REQUIRE(::pipe(fds) == 0);
+    const std::string first = "{\"quat\":[1,0,0,0]}\n{\"quat\":]";
+    REQUIRE(::write(fds[1], first.data(), first.size()) == static_cast<ssize_t>(first.size()));
+    JsonRecordStream stream(fds[0], {}, quat_query());
+    JsonRecord r;
+    JsonProblem problem;
+    CHECK(stream.next(r, problem) == JsonRecordStream::Status::Record);
+    // Nothing more is written yet (the writer is still there): the problem comes all the same.
+    CHECK(stream.next(r, problem) == JsonRecordStream::Status::Bad);
+    CHECK(place(problem.at) == "2:9");  // at the ']'
+    const std::string rest = "...]\n{\"quat\":[2,0,0,0]}\n";
+    REQUIRE(::write(fds[1], rest.data(), rest.size()) == static_cast<ssize_t>(rest.size()));
+    ::close(fds[1]);
+    REQUIRE(stream.next(r, problem) == JsonRecordStream::Status::Record);
+    CHECK(r.numbers[0] == "2");
+    CHECK(stream.next(r, problem) == JsonRecordStream::Status::End);
+    ::close(fds[0]);
+  }
+
+  TEST_CASE("\"units\" is read for every form: deg or rad, else the record is bad") {
+    const Read r = read_text(
+        "{\"quat\":[1,0,0,0],\"units\":\"rad\"}\n{\"quat\":[1,0,0,0],\"units\":\"m\"}\n{\"units\":1,\"quat\":[1,0,0,0]}\n"
+        "{\"quat\":[1,0,0,0],\"units\":\"deg\",\"units\":\"deg\"}\n{\"quat\":[1,0,0,0],\"units\":\"\\u001b[2J\"}\n");
+    CHECK(all(r.problems) == all({
+                            "2:27 \"units\" must be \"deg\" or \"rad\", found \"m\"",
+                            "3:10 \"units\" must be \"deg\" or \"rad\", found a number",
+                            "4:33 member \"units\" appears twice",
+                            "5:27 \"units\" must be \"deg\" or \"rad\", found \"\\x1b[2J\"",
+                        }));
+    REQUIRE(r.records.size() == 1);
+    REQUIRE(r.records[0].unit.has_value());
+    CHECK(*r.records[0].unit == core::AngleUnit::Radians);
+  }
+
+  TEST_CASE("names in messages: control characters and broken UTF-8 escaped") {
+    const Read r = read_text("{\"a\\u001b[31m\":1,\"b\x7f\":2}\n");
+    CHECK(all(r.problems) == all({
+                            "1:1 the record has none of: a member \"quat\"; members w x y z (it has a\\x1b[31m, b\\x7f)"}));
+  }
+
+  TEST_CASE("a ROS stamp as the time: exact seconds S.NNNNNNNNN, the stamp object's place") {
+    JsonQuery q = quat_query();
+    q.extra = {"header", "stamp"};
+    q.extra_option = "--time-col";
+    q.stamps = true;
+    const Read r = read_text(
+        "{\"header\":{\"stamp\":{\"sec\":1700000000,\"nanosec\":5}},\"quat\":[1,0,0,0]}\n"
+        "{\"header\":{\"stamp\":{\"nsecs\":500000000,\"secs\":-1}},\"quat\":[1,0,0,0]}\n"
+        "{\"header\":{\"stamp\":12.5},\"quat\":[1,0,0,0]}\n"
+        "{\"header\":{\"stamp\":{\"sec\":1,\"nanosec\":1000000000}},\"quat\":[1,0,0,0]}\n"
+        "{\"header\":{\"stamp\":{\"sec\":1,\"nsecs\":0}},\"quat\":[1,0,0,0]}\n"
+        "{\"header\":{\"stamp\":{\"sec\":1,\"nanosec\":0,\"frame_id\":\"map\"}},\"quat\":[1,0,0,0]}\n"
+        "{\"header\":{\"stamp\":{\"sec\":1.5,\"nanosec\":0}},\"quat\":[1,0,0,0]}\n"
+        "{\"header\":{\"stamp\":{\"sec\":1}},\"quat\":[1,0,0,0]}\n"
+        "{\"header\":{\"stamp\":{}},\"quat\":[1,0,0,0]}\n"
+        "{\"header\":{\"stamp\":{\"sec\":1,\"nanosec\":\"0\"}},\"quat\":[1,0,0,0]}\n"
+        "{\"header\":{\"stamp\":{\"sec\":1,\"sec\":2,\"nanosec\":0}},\"quat\":[1,0,0,0]}\n"
+        "{\"header\":{\"stamp\":\"now\"},\"quat\":[1,0,0,0]}\n",
+        q);
+    CHECK(all(r.problems) == all({
+                            "4:39 \"nanosec\" must be a whole number of nanoseconds from 0 to 999999999, found '1000000000'",
+                            "5:29 \"nsecs\" is a ROS 1 name, and this stamp's first member a ROS 2 one: a ROS stamp has "
+                            "the members \"sec\" and \"nanosec\" (ROS 2) or \"secs\" and \"nsecs\" (ROS 1)",
+                            "6:41 a ROS stamp has the members \"sec\" and \"nanosec\" (ROS 2) or \"secs\" and \"nsecs\" "
+                            "(ROS 1), found \"frame_id\"",
+                            "7:27 \"sec\" must be a whole number of seconds (digits, no fraction or exponent), found '1.5'",
+                            "8:20 this ROS stamp has \"sec\" and no \"nanosec\" (it needs both)",
+                            "9:20 a ROS stamp has the members \"sec\" and \"nanosec\" (ROS 2) or \"secs\" and \"nsecs\" "
+                            "(ROS 1); this object has none",
+                            "10:39 \"nanosec\" must be a number, found a string",
+                            "11:29 member \"sec\" appears twice",
+                            "12:20 \"stamp\" must be a number or a ROS stamp ({\"sec\": S, \"nanosec\": N}), found a string",
+                        }));
+    REQUIRE(r.records.size() == 3);
+    CHECK(r.numbers[0][0] == "1700000000.000000005");
+    CHECK(r.records[0].stamp);
+    CHECK(place(r.number_at[0][0]) == "1:20");  // the stamp object's '{'
+    CHECK(r.numbers[1][0] == "-0.500000000");
+    CHECK(r.numbers[2][0] == "12.5");
+    CHECK(!r.records[2].stamp);
+  }
+
+  TEST_CASE("stamp_seconds: exact, nine decimals, the sign of the sum") {
+    CHECK(stamp_seconds("0", "0") == "0.000000000");
+    CHECK(stamp_seconds("1700000000", "123456789") == "1700000000.123456789");
+    CHECK(stamp_seconds("1", "5") == "1.000000005");
+    CHECK(stamp_seconds("-1", "500000000") == "-0.500000000");
+    CHECK(stamp_seconds("-1", "0") == "-1.000000000");
+    CHECK(stamp_seconds("-10", "1") == "-9.999999999");
+    CHECK(stamp_seconds("-100", "999999999") == "-99.000000001");
+    CHECK(stamp_seconds("-0", "250000000") == "0.250000000");
+    CHECK(stamp_seconds("-0", "0") == "0.000000000");
+    CHECK(stamp_seconds("007", "000000042") == "7.000000042");  // leading zeros (YAML may write them)
+    CHECK(stamp_seconds("123456789012345678901234567890", "1") == "123456789012345678901234567890.000000001");
+    CHECK(stamp_seconds("-123456789012345678901234567890", "1") == "-123456789012345678901234567889.999999999");
   }
 
   TEST_CASE("a string's backslash escapes the next byte alone") {

@@ -113,6 +113,20 @@ TEST_SUITE("number") {
     CHECK(quote(longer) == "'" + std::string(40, '7') + "'... (1000 characters)");
   }
 
+  TEST_CASE("escaped: whole, no byte that can act on a terminal (issue 20, item 14)") {
+    CHECK(escaped("pose.orientation") == "pose.orientation");
+    CHECK(escaped("\x1b[31mred") == "\\x1b[31mred");
+    CHECK(escaped(std::string("a\0b\x7f", 4)) == "a\\x00b\\x7f");
+    CHECK(escaped("caf\xc3\xa9 \xff\xc3") == "caf\xc3\xa9 \\xff\\xc3");  // é kept; broken bytes not
+    CHECK(escaped("\xc2\x9b") == "\\xc2\\x9b");  // a C1 control (CSI) is not shown
+    CHECK(escaped("a\\b") == "a\\x5cb");
+    const std::string longer(1000, '7');
+    CHECK(escaped(longer) == longer);  // never cut
+    CHECK(!needs_escape("a b\\c"));  // a backslash alone is no reason to escape
+    CHECK(needs_escape("a\tb"));
+    CHECK(needs_escape("\xff"));
+  }
+
   TEST_CASE("formatting: 15 significant digits, trailing zeros dropped, never -0") {
     CHECK(fmt(0.70710678118654757) == "0.707106781186548");
     CHECK(fmt(90) == "90");
