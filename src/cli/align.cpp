@@ -60,7 +60,7 @@ void add_align_options(CLI::App* app, Options& raw) {
 std::optional<std::string> configure_align(const Options& raw, Config& c) {
   if (!raw.from.empty())
     return "-f " + quote_value(raw.from) + ": align reads pairs of vectors (a x y z, then b x y z), not rotations";
-  c.schema.slots = {{Slot::Kind::Vector, {}}, {Slot::Kind::Vector, {}}};
+  c.schema.slots = {{Slot::Kind::Vector, core::Role::BodyVector, {}}, {Slot::Kind::Vector, core::Role::WorldVector, {}}};
   c.from = *core::parse_form("quat");
   if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   return std::nullopt;

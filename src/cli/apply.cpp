@@ -15,7 +15,7 @@ using core::operator*;  // matrix products (std::array operands: no argument-dep
 class ApplyMapper {
  public:
   explicit ApplyMapper(const Config& c) : c_(c) {
-    if (c.vector) vector_ = c.transform.apply_to_vector(*c.vector);
+    if (c.vector) vector_ = c.transform.apply(*c.vector, core::Role::BodyVector);  // --vector: a body vector
   }
   bool independent() const { return true; }
 
@@ -64,7 +64,7 @@ std::optional<std::string> configure_apply(const Options& raw, Config& c) {
     if (auto err = vector_option("--vector", raw.vector, v)) return err;
     c.vector = v;
   } else {
-    c.schema.slots.push_back({Slot::Kind::Vector, {}});
+    c.schema.slots.push_back({Slot::Kind::Vector, core::Role::BodyVector, {}});
   }
   return std::nullopt;
 }

@@ -37,7 +37,7 @@ class CollectJob {
     } else {
       // a in body coordinates, b in world ones (b = R a), each into the output's frames.
       auto a = vector_of(c_, record_, reader_, where, diag_, 0);
-      auto b = a ? vector_of(c_, record_, reader_, where, diag_, 1, true) : std::nullopt;
+      auto b = a ? vector_of(c_, record_, reader_, where, diag_, 1) : std::nullopt;
       if (!b) return c_.keep_going;
       a_.push_back(*a);
       b_.push_back(*b);

@@ -41,8 +41,12 @@ class ComposeMapper {
 
   bool map(const Record& r, const RecordReader& reader, const Location& where, Diagnostics& diag, Mapped& out) {
     std::optional<core::Rotation> p;
+    // --running: the first record's product is the orientation, each later one a step of the
+    // body (body-relative), first operand included.
+    const bool step = c_.running && total_.has_value();
     for (std::size_t s = 0; s < c_.schema.slots.size(); ++s) {
-      auto rotation = rotation_of(c_, c_.policy, r, reader, where, diag, s);
+      auto rotation = rotation_of(c_, c_.policy, r, reader, where, diag, s,
+                                  step ? std::optional(core::Role::BodyRelative) : std::nullopt);
       if (!rotation) return false;
       p = p ? product(*p, *rotation, matrices_) : *rotation;
     }
@@ -82,10 +86,12 @@ void add_compose_options(CLI::App* app, Options& raw) {
 std::optional<std::string> configure_compose(const Options& raw, Config& c) {
   if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   c.running = raw.running;
+  // The roles (cli/transform.hpp): R1 is the orientation, R2 ... Rn turn the body in its own axes.
+  for (std::size_t s = 1; s < c.schema.slots.size(); ++s) c.schema.slots[s].role = core::Role::BodyRelative;
   if (raw.left_given)
-    if (auto err = fixed_rotation("--left", raw.left, c, c.left)) return err;
+    if (auto err = fixed_rotation("--left", raw.left, c, core::Role::WorldRelative, c.left)) return err;
   if (raw.right_given)
-    if (auto err = fixed_rotation("--right", raw.right, c, c.right)) return err;
+    if (auto err = fixed_rotation("--right", raw.right, c, core::Role::BodyRelative, c.right)) return err;
   return std::nullopt;
 }
 

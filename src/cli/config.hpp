@@ -23,14 +23,19 @@ enum class Command { Convert, Interp, Resample, Compose, Inverse, Apply, Diff, M
 // that hold numbers (all but a time or weight column, or those --cols names). Most commands
 // read one rotation in the input form; compose and diff read several, apply a rotation and a
 // vector, align two vectors, identify some numbers (of no known form) and a rotation.
+//
+// Each slot declares its role (core::Role): what the value is, which says how --in-frame and
+// --out-frame re-express it when it is decoded (cli/transform.hpp lists every command's). A new
+// command states the role of each slot it adds; there is no default to forget.
 struct Slot {
   enum class Kind { Rotation, Vector, Numbers } kind = Kind::Rotation;
+  core::Role role = core::Role::Orientation;  // a rotation role for Rotation, a vector role for Vector
   core::Form form;  // of a rotation
   int count = 0;      // Numbers: how many
   std::string label;  // if not empty, what describe() calls it: "euler (3 numbers)", "quat (4)"
 
-  Slot() = default;
-  Slot(Kind k, core::Form f, int n = 0, std::string l = {}) : kind(k), form(f), count(n), label(std::move(l)) {}
+  Slot(Kind k, core::Role r, core::Form f, int n = 0, std::string l = {})
+      : kind(k), role(r), form(f), count(n), label(std::move(l)) {}
 
   int size() const { return kind == Kind::Vector ? 3 : kind == Kind::Numbers ? count : form.size(); }
   // "quat", "euler:ZYX", "a vector"

@@ -63,7 +63,7 @@ class ConvertJob {
     if (!fast_ok_ || (expected != 0 && expected != static_cast<std::size_t>(c_.from.size())) ||
         !io::simple_numbers(line, c_.from.size(), record_.numbers, reader_.delimiter()))
       return 0;
-    auto rotation = decode_rotation(c_, record_.numbers, policy_);
+    auto rotation = decode_orientation(c_, record_.numbers, policy_);
     if (!rotation) return 0;
     if (!emitter_.names_sent()) emitter_.set_field_names({});
     if (!written(emitter_.emit(*rotation, {}, 0, {}), [&] { return fmt::format("line {}", number); }))

@@ -349,8 +349,8 @@ std::optional<std::string> configure_identify(const Options& raw, Config& c) {
   // The known side's matrices may be as rounded as the unknown numbers.
   c.policy.tolerance = c.fit_tolerance;
   const int n = core::family_size(c.family);
-  Slot unknown{Slot::Kind::Numbers, {}, n, fmt::format("{} ({} numbers)", core::family_name(c.family), n)};
-  Slot given{Slot::Kind::Rotation, *known, 0, fmt::format("{} ({})", known->name(), known->size())};
+  Slot unknown{Slot::Kind::Numbers, core::Role::Orientation, {}, n, fmt::format("{} ({} numbers)", core::family_name(c.family), n)};
+  Slot given{Slot::Kind::Rotation, core::Role::Orientation, *known, 0, fmt::format("{} ({})", known->name(), known->size())};
   c.schema.slots = {unknown, given};
   c.from = *known;
   return std::nullopt;

@@ -138,7 +138,7 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
       channel_values = point.value;
       if (order != core::RateOrder::None && at == t) rates = channel_rates(c, point);
       if (key < 0) {
-        auto r = decode_rotation(c, channel_values.data(), c.policy);
+        auto r = decode_orientation(c, channel_values.data(), c.policy);
         if (!r) {  // keys near the largest doubles can take the spline beyond them
           ++sample;
           diag.error(fmt::format("sample {} (u {})", sample, io::number_string(t, c.number)), kChannelsNotFinite);

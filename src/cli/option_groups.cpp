@@ -271,7 +271,7 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
       if (name.empty()) return "-f " + quote_value(raw.from) + ": an empty form name";
       auto from = core::parse_form(name);
       if (!from) return "-f " + raw.from + ": " + from.error().message;
-      c.schema.slots.push_back({Slot::Kind::Rotation, *from});
+      c.schema.slots.push_back({Slot::Kind::Rotation, core::Role::Orientation, *from});
     }
     c.from = c.schema.slots[0].form;
   }
@@ -353,7 +353,7 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
 }
 
 std::optional<std::string> fixed_rotation(const char* name, const std::string& text, const Config& c,
-                                          std::optional<core::Rotation>& out) {
+                                          core::Role role, std::optional<core::Rotation>& out) {
   const std::string_view t = io::trim_blanks(text);
   const std::size_t space = t.find_first_of(" \t");
   const std::string example = fmt::format("expected 'FORM NUMBER...', e.g. {} 'euler:ZYX 90 0 0'", name);
@@ -373,7 +373,7 @@ std::optional<std::string> fixed_rotation(const char* name, const std::string& t
     if (e != io::NumberError::None)
       return fmt::format("{} {}: {}", name, quote_value(text), io::describe(e, fields[i].text));
   }
-  auto r = decode_rotation(c, *form, numbers, c.policy);
+  auto r = decode_rotation(c, *form, numbers, c.policy, role);
   if (!r) return fmt::format("{} {}: {}", name, quote_value(text), r.error().message);
   out = *r;
   return std::nullopt;

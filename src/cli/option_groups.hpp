@@ -54,9 +54,10 @@ std::optional<std::string> build_sequence(const Options& raw, Config& c);
 std::optional<std::string> one_form(const Options& raw, const Config& c, std::string_view command);
 
 // A fixed rotation given as 'FORM N N ...' (compose --left/--right), in the input's units and
-// frames. A message on error.
+// frames, re-expressed in the output's by its role (--left a world-relative turn, --right a
+// body-relative one). A message on error.
 std::optional<std::string> fixed_rotation(const char* name, const std::string& text, const Config& c,
-                                          std::optional<core::Rotation>& out);
+                                          core::Role role, std::optional<core::Rotation>& out);
 // A list of exactly three numbers (apply --vector X,Y,Z).
 std::optional<std::string> vector_option(const char* name, const std::string& text, core::Vec3& out);
 

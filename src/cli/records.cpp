@@ -472,18 +472,20 @@ bool RecordReader::number(const io::Field* fields, std::size_t f, const Location
 }
 
 core::Result<core::Rotation> decode_rotation(const Config& c, const core::Form& form, const double* numbers,
-                                             const core::InputPolicy& policy) {
+                                             const core::InputPolicy& policy, core::Role role) {
   auto rotation = core::rotation_from_numbers(form, numbers, policy);
-  if (rotation) c.transform.apply(*rotation);
+  if (rotation) c.transform.apply(*rotation, role);
   return rotation;
 }
 
 std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPolicy& policy, const Record& r,
                                           const RecordReader& reader, const Location& where, Diagnostics& diag,
-                                          std::size_t slot) {
+                                          std::size_t slot, std::optional<core::Role> role) {
   const int offset = slot == 0 ? 0 : c.schema.offset(slot);
   const core::Form& form = slot == 0 ? c.from : c.schema.slots[slot].form;
-  auto rotation = decode_rotation(c, form, r.numbers + offset, policy);
+  // A Config made without a command line (as tests make them) has no schema: one orientation.
+  const core::Role slot_role = slot < c.schema.slots.size() ? c.schema.slots[slot].role : core::Role::Orientation;
+  auto rotation = decode_rotation(c, form, r.numbers + offset, policy, role.value_or(slot_role));
   if (rotation) return *rotation;
   const core::Error& e = rotation.error();
   diag.error(e.number >= 0 ? where.field(reader.field_of_number(r, offset + e.number)) : where.record(), e.message);
@@ -491,7 +493,7 @@ std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPoli
 }
 
 std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const RecordReader& reader,
-                                    const Location& where, Diagnostics& diag, std::size_t slot, bool world) {
+                                    const Location& where, Diagnostics& diag, std::size_t slot) {
   const int offset = c.schema.offset(slot);
   core::Vec3 v;
   for (int k = 0; k < 3; ++k) {
@@ -501,7 +503,7 @@ std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const Reco
       return std::nullopt;
     }
   }
-  return world ? c.transform.apply_to_world_vector(v) : c.transform.apply_to_vector(v);
+  return c.transform.apply(v, c.schema.slots[slot].role);
 }
 
 io::JsonQuery json_query(const Config& c) {

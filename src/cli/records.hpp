@@ -44,7 +44,7 @@ struct Record {
 inline RecordSchema schema_of(const Config& c) {
   if (!c.schema.slots.empty()) return c.schema;
   RecordSchema s;
-  s.slots.push_back({Slot::Kind::Rotation, c.from});
+  s.slots.push_back({Slot::Kind::Rotation, core::Role::Orientation, c.from});
   return s;
 }
 
@@ -166,23 +166,27 @@ class RecordReader {
 io::JsonQuery json_query(const Config& c);
 
 // The decoder's last step: the rotation of `form` written by `numbers`, through the transform
-// stage (c.transform). Every path that reads a rotation goes through it.
+// stage (c.transform) by its role (cli/transform.hpp). Every path that reads a rotation goes
+// through it, saying what the rotation is.
 core::Result<core::Rotation> decode_rotation(const Config& c, const core::Form& form, const double* numbers,
-                                             const core::InputPolicy& policy);
-inline core::Result<core::Rotation> decode_rotation(const Config& c, const double* numbers,
-                                                    const core::InputPolicy& policy) {
-  return decode_rotation(c, c.from, numbers, policy);
+                                             const core::InputPolicy& policy, core::Role role);
+// An orientation in the input form (convert's records, interp's and resample's keys and samples).
+inline core::Result<core::Rotation> decode_orientation(const Config& c, const double* numbers,
+                                                       const core::InputPolicy& policy) {
+  return decode_rotation(c, c.from, numbers, policy, core::Role::Orientation);
 }
 
 // The rotation of slot `slot` of the record schema (the first: c.from) from a parsed record
-// (decode_rotation), or a reported error (naming the field when it can).
+// (decode_rotation, in the slot's role, or in `role` where the command gives the same slot
+// another role from record to record: compose --running), or a reported error (naming the field
+// when it can).
 std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPolicy& policy, const Record& r,
                                           const RecordReader& reader, const Location& where, Diagnostics& diag,
-                                          std::size_t slot = 0);
-// A vector slot's numbers, through the transform stage (into the output's body frame, or with
-// `world` its world frame), or a reported error (a number that is not finite).
+                                          std::size_t slot = 0, std::optional<core::Role> role = std::nullopt);
+// A vector slot's numbers, through the transform stage in the slot's role (a body or a world
+// vector), or a reported error (a number that is not finite).
 std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const RecordReader& reader,
-                                    const Location& where, Diagnostics& diag, std::size_t slot, bool world = false);
+                                    const Location& where, Diagnostics& diag, std::size_t slot);
 
 // What a Job offers the loops below:
 //   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view label)

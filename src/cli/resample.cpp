@@ -466,7 +466,7 @@ class Sampler {
           const core::ChannelPoint p = channel.at(tau);
           if (order_ != core::RateOrder::None) rates = channel_rates(c_, p);
           const core::Angles3 values = p.value;
-          auto rotation = decode_rotation(c_, values.data(), c_.policy);
+          auto rotation = decode_orientation(c_, values.data(), c_.policy);
           if (rotation) {
             put(s, *rotation, values.data(), b.decimals, &rates);
           } else {  // keys near the largest doubles can take the spline beyond them
@@ -748,7 +748,7 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     auto key_at = [&](std::size_t k) {
       Key key;
       store->numbers(k, numbers);
-      key.rotation = *decode_rotation(c, numbers, c.policy);
+      key.rotation = *decode_orientation(c, numbers, c.policy);
       std::copy(numbers, numbers + c.from.size(), key.numbers.begin());
       key.q = key.rotation.q();
       if (k > 0) key.q = core::choose_sign(previous, key.q, c.long_way);

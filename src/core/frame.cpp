@@ -252,6 +252,22 @@ Result<FrameChange> frame_change(const FrameSpec& in, const FrameSpec& out) {
   return FrameChange::make(axis_map(in.world, out.world), axis_map(in.body, out.body));
 }
 
+FrameChange FrameChange::for_role(Role role) const {
+  auto pair = [](const SignedPermutation& left, const SignedPermutation& right) {
+    // det L = det R' always: the role pairs are (M_w, M_b), which make() checked, or one map twice.
+    return *make(left, right);
+  };
+  switch (role) {
+    case Role::Orientation: return *this;
+    case Role::BodyRelative: return pair(body_, body_);
+    case Role::WorldRelative: return pair(world_, world_);
+    case Role::InverseOrientation: return pair(body_, world_);
+    case Role::BodyVector: return pair(body_, body_);
+    case Role::WorldVector: return pair(world_, world_);
+  }
+  return *this;
+}
+
 Quaternion FrameChange::apply(const Quaternion& q) const {
   // q1 = (w, d M_w v): M_w R M_w^T, exact.
   const Vec3 mv = world_ * q.vec();

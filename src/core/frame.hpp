@@ -135,6 +135,30 @@ struct FrameSpec {
 };
 Result<FrameSpec> parse_frame_spec(std::string_view text);
 
+// The role of a value read or written under a change of frames (shared/CLI.md, "Roles"): what
+// the value is decides how it is re-expressed. With M_w mapping world coordinates and M_b body
+// coordinates from the input's frames to the output's:
+//
+//   role                  what it is                                 re-expressed as
+//   Orientation           body to world (v_world = R v_body)         M_w R M_b^T, t -> M_w t
+//   BodyRelative          a turn of the body in its own axes         M_b R M_b^T, t -> M_b t
+//   WorldRelative         a turn of the world                        M_w R M_w^T, t -> M_w t
+//   InverseOrientation    world to body (the inverse of an orientation)  M_b R M_w^T, t -> M_b t
+//   BodyVector            a vector in body coordinates               M_b v
+//   WorldVector           a vector or point in world coordinates     M_w v
+//
+// Each rotation role is R -> L R R'^T for a pair (L, R') of the two maps, and a pose's
+// translation (p_left = R p_right + t) maps by L. The roles compose as the values do: an
+// orientation times a body-relative turn is an orientation (M_w a M_b^T M_b b M_b^T =
+// M_w (a b) M_b^T), the inverse of an orientation is an inverse orientation, a^-1 b of two
+// orientations is body-relative, R v of a body vector is a world vector. So a command that reads
+// each value in its role and computes as it would without frames writes each result in the
+// result's role: it gives what it gives in the input's frames followed by the re-expression of
+// its result. Rates are pseudovectors: det(M_w) M_w w and det(M_b) M_b W (below).
+enum class Role { Orientation, BodyRelative, WorldRelative, InverseOrientation, BodyVector, WorldVector };
+
+constexpr bool is_vector_role(Role r) { return r == Role::BodyVector || r == Role::WorldVector; }
+
 // The change from the frames of the input to those of the output: R -> M_w R M_b^T.
 class FrameChange {
  public:
@@ -160,6 +184,11 @@ class FrameChange {
   Vec3 apply_to_translation(const Vec3& t) const { return world_ * t; }
   // A moving rotation's rates, as pseudovectors (the rule above), exact.
   Rates apply_to_rates(const Rates& r) const;
+
+  // The change of a rotation role (the table above Role): the FrameChange whose world and body
+  // maps are the role's pair (L, R'), so that its apply() is L R R'^T and its translation L t.
+  // For a vector role, L = R' = the role's map (apply_to_translation is then M v).
+  FrameChange for_role(Role role) const;
 
  private:
   SignedPermutation world_, body_;

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "cli/options.hpp"
-#include "cli/temp_file.hpp"
+#include "cli/in_process.hpp"
 #include "cli/pipeline.hpp"
 #include "core/algebra.hpp"
 #include "core/identify.hpp"
@@ -29,36 +29,8 @@ using namespace rotconv;
 
 namespace {
 
-struct Ran {
-  int status = 0;
-  std::string out, err;
-};
-
-// rotconv ARGS (without the program name) on the records of `input`, in process.
-Ran run_rotconv(std::vector<std::string> args, const std::string& input) {
-  test::TempFile in(input), out(""), err("");
-  args.insert(args.begin(), "rotconv");
-  args.push_back("-i");
-  args.push_back(in.path);
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  cli::ParseOutcome p = cli::parse_command_line(static_cast<int>(argv.size()), argv.data());
-  Ran r;
-  if (!p.run) {
-    r.status = p.status;
-    r.out = p.out;
-    r.err = p.err;
-    return r;
-  }
-  const int out_fd = ::open(out.path.c_str(), O_WRONLY | O_TRUNC);
-  const int err_fd = ::open(err.path.c_str(), O_WRONLY | O_TRUNC);
-  r.status = cli::run(p.config, 0, out_fd, err_fd);
-  ::close(out_fd);
-  ::close(err_fd);
-  r.out = out.read();
-  r.err = err.read();
-  return r;
-}
+using test::Ran;
+using test::run_rotconv;
 
 std::vector<std::string> words(const std::string& s) {
   std::istringstream in(s);
