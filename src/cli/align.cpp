@@ -38,7 +38,10 @@ int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     diag.error(where, what);
     return fail_result(out, diag, emitter);
   }
-  if (r->note == core::AlignNote::kAllParallel)
+  if (r->note == core::AlignNote::kOnePair)
+    diag.warning("", "one pair does not fix the rotation: the turn about b is free (every rotation taking a's "
+                     "direction to b's fits it); the shortest rotation is given");
+  else if (r->note == core::AlignNote::kAllParallel)
     diag.warning("", "every pair is parallel: the turn about their direction is not fixed by them; the shortest "
                      "rotation is given");
   else if (r->note == core::AlignNote::kNotUnique)

@@ -14,14 +14,16 @@ using core::operator*;  // matrix products (std::array operands: no argument-dep
 
 // a^-1 b, in quaternions (normalised against rounding), the matrices too where both have one
 // from the input (exact matrices give an exact difference); as transforms (matrix4), the
-// relative pose [Ra^T Rb, Ra^T (tb - ta)].
+// relative pose [Ra^T Rb, Ra^T (tb - ta)]. Both products are formed from b - a
+// (core::conjugate_product, core::transpose_product): a rotation's difference from itself is
+// the identity bit for bit, and close rotations keep their small difference's digits.
 core::Rotation difference(const core::Rotation& a, const core::Rotation& b) {
-  const core::Quaternion q = *core::normalized(core::conjugate(a.q()) * b.q());
+  const core::Quaternion q = *core::normalized(core::conjugate_product(a.q(), b.q()));
   const core::Vec3 d = {b.translation[0] - a.translation[0], b.translation[1] - a.translation[1],
                         b.translation[2] - a.translation[2]};
   const core::Vec3 t = d == core::Vec3{0, 0, 0} ? d : core::transpose(a.m()) * d;
   if (a.has_matrix() && b.has_matrix() && !(a.has_quaternion() && b.has_quaternion()))
-    return core::Rotation(q, core::transpose(a.m()) * b.m(), t);
+    return core::Rotation(q, core::transpose_product(a.m(), b.m()), t);
   return core::Rotation::from_quaternion(q, t);
 }
 
@@ -36,6 +38,7 @@ class DiffMapper {
     if (c_.consecutive) {
       const std::optional<core::Rotation> before = previous_;
       previous_ = *a;
+      if (++records_ == 1) first_ = where.record();
       if (!before) {
         out.skip = true;  // the first record has no difference
         return true;
@@ -49,9 +52,19 @@ class DiffMapper {
     return true;
   }
 
+  // --consecutive of a single good record writes nothing: said, not left silent.
+  void finish(Diagnostics& diag) const {
+    if (c_.consecutive && records_ == 1)
+      diag.warning(first_, fmt::format("the only {}record: diff --consecutive writes the difference from each record "
+                                       "to the next, so one record gives none",
+                                       diag.errors() > 0 ? "good " : ""));
+  }
+
  private:
   const Config& c_;
   std::optional<core::Rotation> previous_;
+  long records_ = 0;   // --consecutive: the good records so far
+  std::string first_;  // and where the first one was
 };
 
 int run_diff(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {

@@ -8,6 +8,7 @@
 //   bool independent() const;                  whether a record's result depends on no other
 //   bool map(const Record& r, const RecordReader& reader, const Location& where,
 //            Diagnostics& diag, Mapped& out);  false: a bad record, already reported
+//   void finish(Diagnostics& diag);            optional: after the last record
 #pragma once
 
 #include <optional>
@@ -65,6 +66,7 @@ class MapJob {
   }
 
   void finish() {
+    if constexpr (requires { mapper_.finish(diag_); }) mapper_.finish(diag_);  // its last word, if any
     if (!emitter_.names_sent()) emitter_.set_field_names(reader_.header_passthrough_names());
     emitter_.finish();
   }

@@ -314,6 +314,7 @@ Result<AlignResult> align(std::span<const Vec3> a, std::span<const Vec3> b, std:
   AlignResult out;
   if (active == 1) {
     out.rotation = shortest_rotation(a[first], b[first]);
+    out.note = AlignNote::kOnePair;
   } else {
     // The a's, the b's and the weights each scaled exactly by a power of two (R does not
     // change), so that B neither overflows nor underflows for lengths from 1e-300 to 1e300.

@@ -59,6 +59,9 @@ Result<MeanResult> mean(std::span<const Quaternion> q, std::span<const double> w
 
 enum class AlignNote {
   kNone,
+  // One pair (with weight > 0): every rotation taking a's direction to b's fits it exactly (a
+  // turn about b is free); the shortest is given. (scipy warns here too.)
+  kOnePair,
   // More than one pair (with weight > 0), and B = sum w b a^T of rank 1: all the a's, or all
   // the b's, on one line (sigma2 <= kAlignRankOne sigma1). Every rotation taking B's right
   // singular direction v to its left one u is optimal; the shortest is given, with v signed as

@@ -27,6 +27,17 @@ Matrix3 transpose(const Matrix3& m) {
   return t;
 }
 
+Matrix3 transpose_product(const Matrix3& a, const Matrix3& b) {
+  Matrix3 d{};
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j) d[k][j] = b[k][j] - a[k][j];
+  Matrix3 r{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      r[i][j] = (i == j ? 1.0 : 0.0) + (a[0][i] * d[0][j] + a[1][i] * d[1][j] + a[2][i] * d[2][j]);
+  return r;
+}
+
 Matrix3 inverse(const Matrix3& m) {
   const double det = determinant(m);
   Matrix3 inv{};

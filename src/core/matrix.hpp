@@ -19,6 +19,11 @@ inline constexpr Matrix3 kIdentity3 = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
 Matrix3 operator*(const Matrix3& a, const Matrix3& b);
 Matrix3 transpose(const Matrix3& m);
 double determinant(const Matrix3& m);
+// a^T b for rotation matrices, the rotation from a to b (a^-1 b), computed as I + a^T (b - a):
+// exactly I when b = a bit for bit, and for close rotations the small off-diagonal entries come
+// from the small b - a rather than from the cancellation of order-1 products. (For matrices
+// only within the tolerance of orthonormal it differs from a^T b by I - a^T a, the same order.)
+Matrix3 transpose_product(const Matrix3& a, const Matrix3& b);
 // By cofactors: adj(m) / det(m) (m must not be singular).
 Matrix3 inverse(const Matrix3& m);
 Vec3 operator*(const Matrix3& m, const Vec3& v);

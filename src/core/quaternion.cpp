@@ -11,6 +11,18 @@ Quaternion operator*(const Quaternion& a, const Quaternion& b) {
           a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
+Quaternion conjugate_product(const Quaternion& a, const Quaternion& b) {
+  const double s = dot(a, b) < 0 ? -1.0 : 1.0;
+  const Quaternion c{s * b.w, s * b.x, s * b.y, s * b.z};
+  const Vec3 av = a.vec();
+  const Vec3 dv = {c.x - a.x, c.y - a.y, c.z - a.z};
+  const double dw = c.w - a.w;
+  const Vec3 k = cross(av, dv);
+  const Quaternion r{dot(a, c), a.w * dv[0] - dw * a.x - k[0], a.w * dv[1] - dw * a.y - k[1],
+                     a.w * dv[2] - dw * a.z - k[2]};
+  return s < 0 ? -r : r;
+}
+
 double norm(const Quaternion& q) { return norm(std::array<double, 4>{q.w, q.x, q.y, q.z}); }
 
 std::optional<Quaternion> normalized(const Quaternion& q) {

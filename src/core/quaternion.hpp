@@ -29,6 +29,14 @@ inline double dot(const Quaternion& a, const Quaternion& b) {
   return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
+// conj(a) b, the rotation from a to b (a^-1 b for a unit a), computed as
+// conj(a) (a + d) with d = b - a for the b of the sign nearer a (the result signed back):
+// vector part a.w d.v - d.w a.v - a.v x d.v, scalar part a . b. It is exactly (|a|^2, 0, 0, 0)
+// when b = a or b = -a bit for bit (the plain product leaves rounding of its order-1 terms,
+// 5.55e-17, in the vector part), and for close rotations the small vector part comes from
+// the small d, to its last bits, instead of from the cancellation of order-1 products.
+Quaternion conjugate_product(const Quaternion& a, const Quaternion& b);
+
 // Norm without overflow or underflow (components from 1e-320 to 1e300 are fine).
 double norm(const Quaternion& q);
 

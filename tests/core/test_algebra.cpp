@@ -366,12 +366,12 @@ TEST_SUITE("algebra") {
     }
   }
 
-  TEST_CASE("align: one pair is the shortest rotation; all pairs parallel are flagged") {
+  TEST_CASE("align: one pair is the shortest rotation, flagged; all pairs parallel are flagged") {
     const Vec3 a[] = {{1, 2, 3}};
     const Vec3 b[] = {{-3, 0.5, 2}};
     const auto one = align(a, b);
     REQUIRE(one);
-    CHECK(one->note == AlignNote::kNone);
+    CHECK(one->note == AlignNote::kOnePair);  // the turn about b is free (scipy warns too)
     CHECK(one->rotation == shortest_rotation(a[0], b[0]));
     CHECK(one->separation == 1);
     const Vec3 anti[] = {{-2, -4, -6}};
@@ -389,9 +389,9 @@ TEST_SUITE("algebra") {
     const auto par2 = align(pa, pb, w);
     CHECK(par2->note == AlignNote::kAllParallel);
     CHECK(rotation_distance(par2->rotation, shortest_rotation(pa[1], pb[1])) < 1e-15);
-    // only one pair has weight: that pair, no warning
+    // only one pair has weight: that pair, as one pair alone
     const double w1[] = {0, 0, 1};
-    CHECK(align(pa, pb, w1)->note == AlignNote::kNone);
+    CHECK(align(pa, pb, w1)->note == AlignNote::kOnePair);
     CHECK(align(pa, pb, w1)->rotation == shortest_rotation(pa[2], pb[2]));
   }
 

@@ -30,6 +30,48 @@ TEST_SUITE("quaternion_matrix") {
     }
   }
 
+  TEST_CASE("a^-1 b from b - a: exact for b = +-a, accurate for close rotations") {
+    std::mt19937_64 rng(20);
+    std::normal_distribution<double> normal;
+    double worst_new = 0, worst_plain = 0;
+    for (int n = 0; n < 2000; ++n) {
+      const Quaternion a = rotconv::test::random_quaternion(rng);
+      // The identity bit for bit (the plain product leaves 5.55e-17 and the like).
+      const Quaternion same = conjugate_product(a, a);
+      CHECK(same.x == 0);
+      CHECK(same.y == 0);
+      CHECK(same.z == 0);
+      CHECK(*normalized(same) == Quaternion{1, 0, 0, 0});
+      const Quaternion opposite = conjugate_product(a, -a);
+      CHECK((opposite.x == 0 && opposite.y == 0 && opposite.z == 0));
+      CHECK(transpose_product(to_matrix(a), to_matrix(a)) == kIdentity3);
+      // b a tiny turn from a (the doubles of b are the data): the vector part against the same
+      // product in __float128 (113-bit mantissa: exact enough at 1e-11 of order-1 terms, which
+      // long double is not), relative to its own size.
+      const double angle = std::pow(10.0, -4 - n % 8);  // 1e-4 to 1e-11 rad
+      const Vec3 axis = *unit(Vec3{normal(rng), normal(rng), normal(rng)});
+      const Quaternion turn{std::cos(angle / 2), axis[0] * std::sin(angle / 2), axis[1] * std::sin(angle / 2),
+                            axis[2] * std::sin(angle / 2)};
+      const Quaternion b = (n % 2 ? a : -a) * turn;  // either sign
+      using Q = __float128;
+      const Q aw = a.w, ax = a.x, ay = a.y, az = a.z, bw = b.w, bx = b.x, by = b.y, bz = b.z;
+      const Q ref[3] = {aw * bx - ax * bw - ay * bz + az * by, aw * by + ax * bz - ay * bw - az * bx,
+                        aw * bz - ax * by + ay * bx - az * bw};
+      const double size = std::sqrt(static_cast<double>(ref[0] * ref[0] + ref[1] * ref[1] + ref[2] * ref[2]));
+      const Quaternion d = conjugate_product(a, b), p = conjugate(a) * b;
+      const double got[3] = {d.x, d.y, d.z}, plain[3] = {p.x, p.y, p.z};
+      for (int i = 0; i < 3; ++i) {
+        const double e_new = static_cast<double>(got[i] - ref[i]), e_plain = static_cast<double>(plain[i] - ref[i]);
+        worst_new = std::max(worst_new, std::fabs(e_new) / size);
+        worst_plain = std::max(worst_plain, std::fabs(e_plain) / size);
+      }
+      CHECK(std::fabs(d.w - static_cast<double>(aw * bw + ax * bx + ay * by + az * bz)) < 3e-16);
+    }
+    MESSAGE("relative error of a^-1 b's vector part: from b - a ", worst_new, ", plain product ", worst_plain);
+    CHECK(worst_new < 1e-14);
+    CHECK(worst_plain > 1e-8);  // what the plain product loses at 1e-11 rad (this test can tell)
+  }
+
   TEST_CASE("products compose like matrices") {
     std::mt19937_64 rng(2);
     for (int n = 0; n < 100; ++n) {
