@@ -183,10 +183,46 @@ Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const s
     r.numbers = item_numbers_.data();
   }
   r.label = label;
+  // The one check of every number written, whatever the command and the format: a result
+  // beyond the doubles (an overflow: every input number is finite) is refused, never written as
+  // inf or nan (which no reader takes, and JSON cannot hold).
+  if (const char* what = not_finite(r, rotation)) {
+    refusal_ = what;
+    return Emitted::Refused;
+  }
   writer_->write(r);
   out_.maybe_flush();
   const bool locked = std::any_of(numbers_.begin(), numbers_.end(), [](const auto& n) { return n.gimbal_lock; });
   return locked && !c_.quiet ? Emitted::GimbalLock : Emitted::Written;
+}
+
+const char* Emitter::not_finite(const io::OutRecord& r, const core::Rotation& rotation) const {
+  if (spec_.index != io::IndexKind::None && r.index_text.empty() && !std::isfinite(r.index))
+    return spec_.index == io::IndexKind::U ? "the sample's u is not finite (beyond the doubles)"
+                                           : "the sample's time is not finite (beyond the doubles)";
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    const core::FormNumbers& n = r.numbers[i];
+    if (std::all_of(n.v.begin(), n.v.begin() + n.n, [](double x) { return std::isfinite(x); })) continue;
+    switch (items_[i].kind) {
+      case OutputItem::Kind::Form: {
+        const core::Vec3& t = rotation.translation;
+        if (items_[i].form.kind == core::FormKind::Matrix4 &&
+            !(std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2])))
+          return "the result's translation is not finite (beyond the doubles: |t| > 1.8e308)";
+        return "the result's rotation is not finite (beyond the doubles)";
+      }
+      case OutputItem::Kind::Vector: return "the rotated vector is not finite (beyond the doubles: |v| > 1.8e308)";
+      case OutputItem::Kind::Angle: return "the rotation's angle is not finite";
+      case OutputItem::Kind::Rms: return "the RMS of |b - R a| is not finite (beyond the doubles: above 1.8e308)";
+      case OutputItem::Kind::Velocity:
+      case OutputItem::Kind::BodyVelocity:
+        return "the angular velocity is not finite (beyond the doubles: above 1.8e308 per time unit)";
+      case OutputItem::Kind::Acceleration:
+      case OutputItem::Kind::BodyAcceleration:
+        return "the angular acceleration is not finite (beyond the doubles: above 1.8e308 per time unit squared)";
+    }
+  }
+  return nullptr;
 }
 
 void Emitter::write_channels(core::FormNumbers& n, const double* values) const {

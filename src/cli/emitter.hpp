@@ -52,7 +52,9 @@ class Emitter {
 
   // What emit() did: wrote the record; wrote it, at gimbal lock in some form (then call warn());
   // or wrote nothing, as the rotation has no numbers in some form asked for (a half turn's Gibbs
-  // vector: refusal() says why, for an error naming the record).
+  // vector) or a number to be written is not finite (a result beyond the doubles: a matrix4's
+  // translation, apply's vector, a rate): refusal() says why, for an error naming the record.
+  // Every number any command writes passes this check, in every output form and format.
   enum class Emitted { Written, GimbalLock, Refused };
 
   // Writes one record (`vector`: apply's rotated vector, for -t vector; `rms`: align's; `rates`:
@@ -78,6 +80,8 @@ class Emitter {
   void finish();
 
  private:
+  // What of the record is not finite, as the error names it; nullptr if all is.
+  const char* not_finite(const io::OutRecord& r, const core::Rotation& rotation) const;
   void keep_as_read(const core::Form& form, core::FormNumbers& n, const double* as_read) const;
   void write_channels(core::FormNumbers& n, const double* values) const;
 
