@@ -50,6 +50,10 @@ endforeach()
 add_test(NAME cli/roundtrip_formats
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/roundtrip_formats.sh $<TARGET_FILE_DIR:rotconv>)
 
+# Every value option of every command refuses an empty value (issue 20): enumerated from --help.
+add_test(NAME cli/empty_values
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty_values.sh $<TARGET_FILE:rotconv> ${CMAKE_SOURCE_DIR})
+
 # Benchmark tools (tests/bench/run.sh): the floor program, the input generator, and the
 # micro-benchmark of number parsing and formatting (tests/bench/README.md).
 add_executable(rotconv_bench_floor bench/floor.cpp)

@@ -215,13 +215,36 @@ void add_sequence(CLI::App* app, Options& raw, bool timed) {
   }
 }
 
-std::optional<std::string> whole(const char* name, const std::string& text, long lo, long hi, long& n) {
-  double v;
-  const io::NumberError e = io::parse_number(text, v);
-  if (e != io::NumberError::None || v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
-    if (hi == kMost) return fmt::format("{} {}: expected a whole number, at least {}", name, text, lo);
-    return fmt::format("{} {}: expected a whole number from {} to {}", name, text, lo, hi);
+std::optional<std::string> whole_u64(const char* name, const std::string& text, std::uint64_t lo, std::uint64_t hi,
+                                     std::uint64_t& n) {
+  const std::string_view t = io::trim_blanks(text);
+  std::uint64_t v = 0;
+  bool digits = !t.empty(), fits = true;
+  for (const char ch : t) {
+    if (ch < '0' || ch > '9') {
+      digits = false;
+      break;
+    }
+    const auto d = static_cast<std::uint64_t>(ch - '0');
+    if (v > (UINT64_MAX - d) / 10) fits = false;
+    if (fits) v = v * 10 + d;
   }
+  if (digits && fits && v >= lo && v <= hi) {
+    n = v;
+    return std::nullopt;
+  }
+  // A number in another spelling (1e1, +3, 3.0) that would be in range: say how to write it.
+  std::string hint;
+  double x = 0;
+  if (!digits && io::parse_number(t, x) == io::NumberError::None && x == std::floor(x) &&
+      x >= static_cast<double>(lo) && x <= static_cast<double>(hi))
+    hint = fmt::format(", written in decimal digits alone ({:.0f})", x);
+  return fmt::format("{} {}: expected a whole number from {} to {}{}", name, quote_value(text), lo, hi, hint);
+}
+
+std::optional<std::string> whole(const char* name, const std::string& text, long lo, long hi, long& n) {
+  std::uint64_t v = 0;
+  if (auto err = whole_u64(name, text, static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi), v)) return err;
   n = static_cast<long>(v);
   return std::nullopt;
 }
@@ -232,11 +255,6 @@ namespace {
 // hand alike.
 std::optional<std::string> build_frames(const Options& raw, Config& c) {
   if (!raw.in_frame_given && !raw.out_frame_given) return std::nullopt;
-  for (const auto& [name, given, value] : {std::tuple{"--in-frame", raw.in_frame_given, &raw.in_frame},
-                                           std::tuple{"--out-frame", raw.out_frame_given, &raw.out_frame}})
-    if (given && io::trim_blanks(*value).empty())
-      return fmt::format("{} {}: an empty frame (an unset shell variable?): name one, like FLU or enu", name,
-                         quote_value(*value));
   if (raw.in_frame.empty() || raw.out_frame.empty())
     return fmt::format("{} needs {} too: the frames the input is written in and those to write it in (a plain FRAME "
                        "is world and body; --in-frame F --out-frame F changes nothing)",

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -60,7 +61,11 @@ std::optional<std::string> fixed_rotation(const char* name, const std::string& t
 // A list of exactly three numbers (apply --vector X,Y,Z).
 std::optional<std::string> vector_option(const char* name, const std::string& text, core::Vec3& out);
 
-// A whole number option in [lo, hi].
+// A whole number option in [lo, hi] (lo >= 0). One rule for every whole-number option: decimal
+// digits alone, blanks around them allowed (as "$(wc -l < f)" pads them on BSD); no sign,
+// point, exponent or hexadecimal. The message gives the range.
 std::optional<std::string> whole(const char* name, const std::string& text, long lo, long hi, long& n);
+std::optional<std::string> whole_u64(const char* name, const std::string& text, std::uint64_t lo, std::uint64_t hi,
+                                     std::uint64_t& n);
 
 }  // namespace rotconv::cli

@@ -3,10 +3,13 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <deque>
 #include <optional>
 
 #include "cli/command.hpp"
+#include "cli/diagnostics.hpp"
 #include "core/form.hpp"
+#include "io/tokenizer.hpp"
 
 namespace rotconv::cli {
 
@@ -136,6 +139,31 @@ std::optional<std::string> check_record_source(const Options& raw, const Config&
   return std::nullopt;
 }
 
+// An option's name as messages give it: "-t/--to", "--cols", "-n/--count".
+std::string option_name(const CLI::Option& o) {
+  const auto& shorts = o.get_snames();
+  const auto& longs = o.get_lnames();
+  std::string name = shorts.empty() ? "" : "-" + shorts[0];
+  if (!longs.empty()) name += (name.empty() ? "--" : "/--") + longs[0];
+  return name;
+}
+
+// An empty value of any option that takes one (an unset shell variable: --weight-col "$COL") is
+// a usage error, never "not given": the one check every value option passes through, so that a
+// new option gets it too. A value of white space alone is empty as well, but for a FILE (a file
+// may be named " ").
+std::optional<std::string> empty_value(const CLI::App& target) {
+  for (const CLI::Option* o : target.get_options()) {
+    if (o->get_items_expected_min() == 0 || o->count() == 0) continue;  // a flag, or not given
+    const bool file = o->get_type_name() == "FILE";
+    for (const std::string& value : o->results())
+      if (file ? value.empty() : io::trim_blanks(value).empty())
+        return fmt::format("{} {}: an empty value (an unset shell variable?): give {}", option_name(*o),
+                           quote_value(value), o->get_type_name());
+  }
+  return std::nullopt;
+}
+
 // The usage message of CLI11's help with our Usage: line (CLI11's knows nothing of NUMBERs or
 // the required choices).
 std::string command_help(CLI::App* target, const CommandSpec& spec) {
@@ -191,6 +219,18 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     return outcome;
   }
 
+  // "--cols=" is "--cols ''" (CLI11 would call the value missing): an empty value, said below.
+  static const char* const kEmpty = "";
+  std::deque<std::string> names;  // (a deque: args points into its strings as it grows)
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    if (a.size() > 3 && a.starts_with("--") && a.back() == '=' && a.find('=') == a.size() - 1) {
+      names.emplace_back(a.substr(0, a.size() - 1));
+      args[i] = names.back().c_str();
+      args.insert(args.begin() + static_cast<long>(i) + 1, kEmpty);
+      ++i;
+    }
+  }
   try {
     app.parse(static_cast<int>(args.size()), args.data());
   } catch (const CLI::CallForHelp&) {
@@ -202,6 +242,11 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     return outcome;
   }
 
+  if (auto err = empty_value(*target)) {
+    outcome.status = 2;
+    outcome.err = *err;
+    return outcome;
+  }
   CLI::App* sub = target;
   Config& c = outcome.config;
   c.command = spec.id;

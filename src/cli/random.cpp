@@ -10,7 +10,6 @@
 #include "cli/command.hpp"
 #include "cli/emitter.hpp"
 #include "core/random.hpp"
-#include "io/tokenizer.hpp"
 
 namespace rotconv::cli {
 
@@ -18,24 +17,6 @@ namespace {
 
 // The most rotations -n asks for: far more than anyone waits for.
 constexpr std::uint64_t kMostRotations = 1'000'000'000'000ULL;
-
-// A whole number in [0, most], written in decimal digits (a seed may be any 64-bit number,
-// beyond the doubles' exact integers, so not through parse_number).
-std::optional<std::string> whole_u64(const char* name, const std::string& text, std::uint64_t most,
-                                     std::uint64_t& out) {
-  const std::string_view t = io::trim_blanks(text);
-  std::uint64_t v = 0;
-  bool ok = !t.empty();
-  for (std::size_t i = t.starts_with('+') ? 1 : 0; ok && i < t.size(); ++i) {
-    const char ch = t[i];
-    ok = ch >= '0' && ch <= '9' && v <= (most - static_cast<std::uint64_t>(ch - '0')) / 10;
-    if (ok) v = v * 10 + static_cast<std::uint64_t>(ch - '0');
-  }
-  ok = ok && t != "+";
-  if (!ok) return fmt::format("{} {}: expected a whole number from 0 to {}", name, quote_value(text), most);
-  out = v;
-  return std::nullopt;
-}
 
 int run_random(const Config& c, int, io::Output& out, Diagnostics& diag) {
   Emitter emitter(c, out, diag, c.to, io::IndexKind::None);
@@ -76,9 +57,9 @@ std::optional<std::string> configure_random(const Options& raw, Config& c) {
   if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   c.count = 1;
   if (!raw.count_n.empty())
-    if (auto err = whole_u64("-n", raw.count_n, kMostRotations, c.count)) return err;
+    if (auto err = whole_u64("-n", raw.count_n, 0, kMostRotations, c.count)) return err;
   if (!raw.seed.empty()) {
-    if (auto err = whole_u64("--seed", raw.seed, UINT64_MAX, c.seed)) return err;
+    if (auto err = whole_u64("--seed", raw.seed, 0, UINT64_MAX, c.seed)) return err;
     c.seeded = true;
   }
   return std::nullopt;

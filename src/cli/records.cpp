@@ -30,14 +30,18 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
                                            const std::vector<std::string>* header, bool ranges,
                                            io::Delimiter delimiter, std::vector<int>& cols) {
   cols.clear();
-  auto number = [](std::string_view s, int& n) {
-    if (s.empty() || s.size() > 9) return false;
-    n = 0;
-    for (char ch : s) {
-      if (ch < '0' || ch > '9') return false;
-      n = n * 10 + (ch - '0');
-    }
-    return n >= 1;
+  // Field numbers go up to the most fields a line may hold: a larger one is too large (said by
+  // unknown()), whatever its digits.
+  constexpr long kLargest = static_cast<long>(io::kMaxFields);
+  auto digits = [](std::string_view s) {
+    return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
+  };
+  auto number = [&](std::string_view s, int& n) {
+    if (!digits(s)) return false;
+    long v = 0;
+    for (char ch : s) v = std::min(v * 10 + (ch - '0'), kLargest + 1);
+    n = static_cast<int>(v);
+    return v >= 1 && v <= kLargest;
   };
   auto field = [&](std::string_view s, int& n) {
     if (header)
@@ -49,7 +53,11 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
     return number(s, n);
   };
   auto unknown = [&](std::string_view item) -> std::string {
-    if (item == "0") return fmt::format("{} {}: field numbers start at 1", option, quote_value(spec));
+    if (digits(item) && item.find_first_not_of('0') == std::string_view::npos)
+      return fmt::format("{} {}: field numbers start at 1", option, quote_value(spec));
+    if (digits(item))
+      return fmt::format("{} {}: field {} is too large: a line holds at most {} fields", option, quote_value(spec),
+                         item, kLargest);
     if (!header)
       return fmt::format("{} {}: '{}' is not a field number, and the input has no header line to name it", option,
                          quote_value(spec), item);
@@ -608,7 +616,7 @@ std::optional<Input> open_input(const Config& c, int in_fd, Diagnostics& diag) {
   if (c.input.empty() || c.input == "-") return Input(in_fd, false);
   const int fd = ::open(c.input.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
-    diag.error(c.input, std::strerror(errno));
+    diag.error(quote_value(c.input), std::strerror(errno));  // quoted if it has blanks ("-i ' '")
     return std::nullopt;
   }
   return Input(fd, true);
