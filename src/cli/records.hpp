@@ -184,6 +184,22 @@ std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPoli
 std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const RecordReader& reader,
                                     const Location& where, Diagnostics& diag, std::size_t slot, bool world = false);
 
+// What is wrong with a line as text, before it is split: a UTF-16 input (a byte order mark FF FE
+// or FE FF at its start, or NUL bytes between its characters: PowerShell's > writes UTF-16), NUL
+// bytes (binary data: never a header), a carriage return inside the line (line ends of CR
+// alone, as classic Mac OS wrote them). `what` is empty for a good line; `stop` says the whole
+// input is unreadable (UTF-16), so that --keep-going does not report every line of it.
+struct LineTrouble {
+  std::string what;
+  bool stop = false;
+};
+LineTrouble line_trouble(std::string_view line, bool first_of_input);
+
+// Excel's first line "sep=X" (X one character; the line may be quoted, "sep=;"): the delimiter it
+// declares (Comma, Semicolon, Tab, Space), or a message for any other X. Nothing for a line that
+// is not such a declaration.
+std::optional<io::Delimiter> excel_separator(std::string_view line, std::string& error);
+
 // What a Job offers the loops below:
 //   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view label)
 //     one record's fields; false to stop;
@@ -212,11 +228,28 @@ class LineLoop {
         return taken > 0;
       }
     }
+    if (LineTrouble t = line_trouble(line, number == 1); !t.what.empty()) {
+      diag_.error(fmt::format("line {}", number), t.what);
+      return c_.keep_going && !t.stop;
+    }
+    if (number == 1 && first_) {
+      // Excel's "sep=;" before the header: the delimiter, declared (unless --delimiter says).
+      std::string error;
+      if (const auto d = excel_separator(line, error)) {
+        declared_ = *d;
+        return true;
+      }
+      if (!error.empty()) {
+        diag_.error(fmt::format("line {}", number), error);
+        return false;
+      }
+    }
     auto tok = io::tokenize(line, fields_, scratch_, true, first_ ? io::Delimiter::Any : reader_.delimiter());
     if (tok.ok && first_ && !fields_.empty()) {
-      // The first line with fields says how every line is split (unless --delimiter did).
+      // The first line with fields says how every line is split (unless --delimiter or a
+      // "sep=" line did).
       io::Delimiter d = c_.delimiter;
-      if (d == io::Delimiter::Auto) d = io::detect_delimiter(line);
+      if (d == io::Delimiter::Auto) d = declared_ ? *declared_ : io::detect_delimiter(line);
       reader_.set_delimiter(d);
       if (d != io::Delimiter::Any) tok = io::tokenize(line, fields_, scratch_, true, d);
     }
@@ -265,6 +298,7 @@ class LineLoop {
   std::string scratch_;
   std::string label_;
   bool first_ = true;
+  std::optional<io::Delimiter> declared_;  // by a "sep=" first line
   long header_line_ = 0;  // the header's line, if there is one
   bool records_ = false;  // a line with fields came after the first
 };
