@@ -73,6 +73,13 @@ struct UsageError {
   std::string message;
 };
 
+// Memory ran out where a place is known (a line being read): "rotconv: error: line N: out of
+// memory", exit status 1 (cli/pipeline.cpp; a std::bad_alloc anywhere else says it without
+// the place).
+struct OutOfMemory {
+  std::string where;
+};
+
 // The exit status once the output is finished: a write failure other than a closed pipe is an
 // error of its own.
 int conclude(io::Output& out, Diagnostics& diag, int status);

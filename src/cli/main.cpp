@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <new>
 #include <cstring>
 #include <string>
 
@@ -23,11 +24,7 @@ int put(int fd, const std::string& s) {
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // A closed pipe shows up as EPIPE from write(2), and the run ends quietly.
-  std::signal(SIGPIPE, SIG_IGN);
+int run_main(int argc, char** argv) {
   const auto outcome = rotconv::cli::parse_command_line(argc, argv);
   if (!outcome.run) {
     if (!outcome.out.empty()) {
@@ -42,4 +39,18 @@ int main(int argc, char** argv) {
     return outcome.status;
   }
   return rotconv::cli::run(outcome.config, 0, 1, 2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A closed pipe shows up as EPIPE from write(2), and the run ends quietly.
+  std::signal(SIGPIPE, SIG_IGN);
+  try {
+    return run_main(argc, argv);
+  } catch (const std::bad_alloc&) {  // the run's own are reported in cli::run, with a place if known
+    static const char kMessage[] = "rotconv: error: out of memory\n";
+    if (::write(2, kMessage, sizeof kMessage - 1) < 0) return 1;
+    return 1;
+  }
 }

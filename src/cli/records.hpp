@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstring>
+#include <new>
 #include <optional>
 #include <span>
 #include <string>
@@ -402,11 +403,20 @@ int read_lines(const Config& c, int fd, io::Output& out, Diagnostics& diag, Reco
   LineLoop<Job> loop(c, diag, reader, job);
   std::string_view line;
   bool stopped = false;
-  while (lines.next(line))
-    if (!loop.line(line, lines.line_number())) {
-      stopped = true;
-      break;
+  long at = 1;  // the line being read or taken
+  try {
+    for (;;) {
+      at = lines.line_number() + 1;
+      if (!lines.next(line)) break;
+      at = lines.line_number();
+      if (!loop.line(line, at)) {
+        stopped = true;
+        break;
+      }
     }
+  } catch (const std::bad_alloc&) {  // a line too long for the memory, or too many records kept
+    throw OutOfMemory{fmt::format("line {}", at)};
+  }
   report_input_end(c, diag, lines.error(), lines.line_too_long(), lines.line_number() + 1);
   if (!loop.started()) reader.set_columns(nullptr);  // no data: still check --cols
   if (!stopped) loop.finish();

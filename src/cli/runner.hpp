@@ -24,6 +24,7 @@
 #include <deque>
 #include <map>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <string>
 #include <thread>
@@ -44,8 +45,22 @@ struct ChunkResult {
   std::string output;
   std::vector<Diagnostics::Message> messages;
   bool stop = false;  // a bad record under fail-fast: nothing after this chunk is written
-  std::string failure;  // the worker could not do it (out of memory): the run ends with this
+  std::string failure;  // the worker could not do it (out of memory): the run ends with this,
+                        // none of the chunk written, at its first line
+  long first_line = 0;  // the chunk's first line, and the line after its last
+  long next_line = 0;
 };
+
+// The message of a worker's failure ("out of memory" fits std::string's own room: setting it
+// allocates nothing).
+inline void set_failure(std::string& failure, const std::exception& e) {
+  failure = "out of memory";
+  if (dynamic_cast<const std::bad_alloc*>(&e)) return;
+  try {
+    failure = std::string("cannot convert: ") + e.what();
+  } catch (const std::exception&) {
+  }
+}
 
 // A worker thread's own Job, writing to memory.
 template <class Job>
@@ -60,6 +75,7 @@ class ChunkWorker {
 
   ChunkResult run(const io::Chunk& chunk) {
     ChunkResult r;
+    r.first_line = chunk.first_line;
     bytes_.reserve(chunk.text.size() * 2);  // about what the output takes: grow once at most
     std::string_view text = chunk.text;
     long number = chunk.first_line;
@@ -74,11 +90,18 @@ class ChunkWorker {
       }
     }
     out_.flush();
+    r.next_line = number;
     r.output = std::move(bytes_);
     r.messages = std::move(messages_);
     bytes_.clear();
     messages_.clear();
     return r;
+  }
+  // After a failure in run(): nothing of the chunk is kept.
+  void discard() {
+    bytes_.clear();
+    bytes_.shrink_to_fit();
+    messages_.clear();
   }
 
  private:
@@ -105,15 +128,22 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
   LineLoop<Job> loop(c, diag, job.reader(), job);
   std::string_view line;
   bool more = true, stopped = false;
-  while (job.emitted() == 0) {
-    if (!lines.next(line)) {
-      more = false;
-      break;
+  long reading = 1;  // the line being read or taken
+  try {
+    while (job.emitted() == 0) {
+      reading = lines.line_number() + 1;
+      if (!lines.next(line)) {
+        more = false;
+        break;
+      }
+      reading = lines.line_number();
+      if (!loop.line(line, reading)) {
+        stopped = true;
+        break;
+      }
     }
-    if (!loop.line(line, lines.line_number())) {
-      stopped = true;
-      break;
-    }
+  } catch (const std::bad_alloc&) {
+    throw OutOfMemory{fmt::format("line {}", reading)};
   }
   if (!more || stopped || lines.error() != 0 || lines.line_too_long()) {
     report_input_end(c, diag, lines.error(), lines.line_too_long(), lines.line_number() + 1);
@@ -129,6 +159,7 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
   std::deque<std::pair<std::size_t, io::Chunk>> tasks;
   std::map<std::size_t, ChunkResult> results;
   bool done = false;
+  bool broken = false;  // a worker could not hand in its result (out of memory)
   int alive = threads;  // workers that could start
   std::vector<std::thread> pool;
   auto work = [&] {
@@ -154,14 +185,21 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
       ChunkResult r;
       try {
         r = worker.run(task.second);
-      } catch (const std::exception& e) {
+      } catch (const std::exception& e) {  // out of memory, above all: the run ends here
+        worker.discard();
         r = ChunkResult{};
         r.stop = true;
-        r.failure = e.what();
+        r.first_line = task.second.first_line;
+        set_failure(r.failure, e);
       }
-      {
+      // No exception may leave a thread (std::terminate): a result that cannot be handed in
+      // breaks the run, which the main thread reports.
+      try {
         std::lock_guard lock(mutex);
         results.emplace(task.first, std::move(r));
+      } catch (const std::exception&) {
+        std::lock_guard lock(mutex);
+        broken = true;
       }
       result_ready.notify_all();
     }
@@ -180,44 +218,63 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
   const std::size_t window = static_cast<std::size_t>(threads) + 2;
   std::size_t queued = 0, written = 0;
   bool input_done = false, stop = false;
-  while (!stop) {
-    while (!input_done && queued - written < window) {
-      auto chunk = reader.next();
-      if (!chunk) {
-        input_done = true;
-        break;
+  long unwritten = lines.line_number() + 1;  // the first line not yet written
+  bool out_of_memory = false;                // here, or a worker's result lost to it
+  long reading_failed = 0;                   // the line that memory ran out reading
+  // Nothing may leave this loop by an exception while the workers run (their std::thread
+  // would terminate the program): out of memory ends the run, reported after they are joined.
+  try {
+    while (!stop) {
+      while (!input_done && queued - written < window) {
+        std::optional<io::Chunk> chunk;
+        try {
+          chunk = reader.next();
+        } catch (const std::bad_alloc&) {  // a line too long for the memory: the chunks before it are written
+          reading_failed = reader.line();
+        }
+        if (!chunk) {
+          input_done = true;
+          break;
+        }
+        {
+          std::lock_guard lock(mutex);
+          tasks.emplace_back(queued++, std::move(*chunk));
+        }
+        task_ready.notify_one();
       }
+      if (written == queued) break;
+      ChunkResult r;
       {
-        std::lock_guard lock(mutex);
-        tasks.emplace_back(queued++, std::move(*chunk));
+        std::unique_lock lock(mutex);
+        result_ready.wait(lock, [&] { return results.count(written) > 0 || alive == 0 || broken; });
+        if (results.count(written) > 0) {
+          r = std::move(results[written]);
+          results.erase(written);
+        } else if (broken) {
+          out_of_memory = true;
+          break;
+        } else {
+          r.stop = true;
+          r.first_line = unwritten;
+          r.failure = "cannot convert: no worker thread could start";
+        }
       }
-      task_ready.notify_one();
-    }
-    if (written == queued) break;
-    ChunkResult r;
-    {
-      std::unique_lock lock(mutex);
-      result_ready.wait(lock, [&] { return results.count(written) > 0 || alive == 0; });
-      if (results.count(written) > 0) {
-        r = std::move(results[written]);
-        results.erase(written);
-      } else {
-        r.stop = true;
-        r.failure = "no worker thread could start";
+      ++written;
+      // The chunk's output, with its messages where they were made.
+      std::size_t at = 0;
+      for (const auto& m : r.messages) {
+        out.put(std::string_view(r.output).substr(at, m.output_offset - at));
+        at = m.output_offset;
+        diag.replay(m);
       }
+      out.put(std::string_view(r.output).substr(at));
+      out.maybe_flush();
+      if (!r.failure.empty()) diag.error(fmt::format("line {}", r.first_line), r.failure);
+      if (r.next_line > 0) unwritten = r.next_line;
+      stop = r.stop || out.failed();
     }
-    ++written;
-    // The chunk's output, with its messages where they were made.
-    std::size_t at = 0;
-    for (const auto& m : r.messages) {
-      out.put(std::string_view(r.output).substr(at, m.output_offset - at));
-      at = m.output_offset;
-      diag.replay(m);
-    }
-    out.put(std::string_view(r.output).substr(at));
-    out.maybe_flush();
-    if (!r.failure.empty()) diag.error(fmt::format("line {}", reader.line()), "cannot convert: " + r.failure);
-    stop = r.stop || out.failed();
+  } catch (const std::bad_alloc&) {
+    out_of_memory = true;
   }
   {
     std::lock_guard lock(mutex);
@@ -226,6 +283,11 @@ int run_parallel(const Config& c, int fd, std::uint64_t start, io::Output& out, 
   }
   task_ready.notify_all();
   for (auto& t : pool) t.join();
+  if (out_of_memory) {
+    results.clear();
+    throw OutOfMemory{fmt::format("line {}", unwritten)};
+  }
+  if (reading_failed > 0 && !stop) throw OutOfMemory{fmt::format("line {}", reading_failed)};
   if (!stop) report_input_end(c, diag, reader.error(), reader.too_long(), reader.line());
   job.finish();
   return conclude(out, diag, 0);

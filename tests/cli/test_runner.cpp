@@ -11,6 +11,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdlib>
+#include <new>
 #include <random>
 #include <string>
 #include <vector>
@@ -44,6 +45,7 @@ class DoubleJob {
   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view) {
     if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
     const double v = record_.numbers[0];
+    if (v == 999) throw std::bad_alloc();  // memory that runs out at this record
     if (static_cast<long>(v) % 2 != 0) {
       diag_.error(where.record(), "odd");
       return c_.keep_going;
@@ -87,7 +89,12 @@ Result run_job(const std::string& lines, std::vector<std::string> positional, in
     Diagnostics diag(err_fd, output, false);
     DoubleJob job(c, output, diag, RecordReader(c, diag, false));
     job.set_independent(independent);
-    status = run_each_record(c, 0, output, diag, job);
+    try {
+      status = run_each_record(c, 0, output, diag, job);
+    } catch (const OutOfMemory& e) {  // as cli::run reports it
+      diag.error(e.where, "out of memory");
+      status = 1;
+    }
     output.flush();
   }
   ::close(out_fd);
@@ -126,6 +133,37 @@ TEST_SUITE("runner") {
     }
     // A Job whose records depend on each other is not cut into chunks: still the same.
     CHECK(run_job(lines, {}, 3, true, false).out == expected);
+  }
+
+  TEST_CASE("memory that runs out is an error at its line, on the main thread and in the workers") {
+    // No std::bad_alloc may leave a worker thread (std::terminate); the output ends before the
+    // line named, every line before it written (one thread) or every chunk before its own.
+    std::string lines, expected;
+    for (long i = 0; i < 200'000; ++i) {
+      const long v = i == 150'000 ? 999 : 2 * i;
+      lines += std::to_string(v) + " 0 0\n";
+      if (i < 150'000) expected += std::to_string(2 * v) + "\n";
+    }
+    for (const int threads : {1, 2, 3}) {
+      for (const bool keep_going : {false, true}) {
+        CAPTURE(threads);
+        CAPTURE(keep_going);
+        const Result r = run_job(lines, {}, threads, keep_going);
+        CHECK(r.status == 1);
+        const std::string prefix = "rotconv: error: line ";
+        REQUIRE(r.err.starts_with(prefix));
+        REQUIRE(r.err.ends_with(": out of memory\n"));
+        const long line = std::stol(r.err.substr(prefix.size()));
+        if (threads == 1) CHECK(line == 150'001);
+        CHECK(line <= 150'001);
+        CHECK(line > 100'000);  // the chunk that ran out, not the run's start
+        // Every line before the one named is written, and nothing after.
+        CHECK(r.out == expected.substr(0, r.out.size()));
+        long written = 0;
+        for (char ch : r.out) written += ch == '\n';
+        CHECK(written == line - 1);
+      }
+    }
   }
 
   TEST_CASE("--lossless: the whole pipeline's text reads back bit for bit") {
