@@ -30,14 +30,18 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
                                            const std::vector<std::string>* header, bool ranges,
                                            io::Delimiter delimiter, std::vector<int>& cols) {
   cols.clear();
-  auto number = [](std::string_view s, int& n) {
-    if (s.empty() || s.size() > 9) return false;
-    n = 0;
-    for (char ch : s) {
-      if (ch < '0' || ch > '9') return false;
-      n = n * 10 + (ch - '0');
-    }
-    return n >= 1;
+  // Field numbers go up to the most fields a line may hold: a larger one is too large (said by
+  // unknown()), whatever its digits.
+  constexpr long kLargest = static_cast<long>(io::kMaxFields);
+  auto digits = [](std::string_view s) {
+    return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
+  };
+  auto number = [&](std::string_view s, int& n) {
+    if (!digits(s)) return false;
+    long v = 0;
+    for (char ch : s) v = std::min(v * 10 + (ch - '0'), kLargest + 1);
+    n = static_cast<int>(v);
+    return v >= 1 && v <= kLargest;
   };
   auto field = [&](std::string_view s, int& n) {
     if (header)
@@ -49,7 +53,11 @@ std::optional<std::string> resolve_columns(const char* option, const std::string
     return number(s, n);
   };
   auto unknown = [&](std::string_view item) -> std::string {
-    if (item == "0") return fmt::format("{} {}: field numbers start at 1", option, quote_value(spec));
+    if (digits(item) && item.find_first_not_of('0') == std::string_view::npos)
+      return fmt::format("{} {}: field numbers start at 1", option, quote_value(spec));
+    if (digits(item))
+      return fmt::format("{} {}: field {} is too large: a line holds at most {} fields", option, quote_value(spec),
+                         item, kLargest);
     if (!header)
       return fmt::format("{} {}: '{}' is not a field number, and the input has no header line to name it", option,
                          quote_value(spec), item);
@@ -471,6 +479,66 @@ bool RecordReader::number(const io::Field* fields, std::size_t f, const Location
   return false;
 }
 
+LineTrouble line_trouble(std::string_view line, bool first_of_input) {
+  constexpr const char* kIconv = "rotconv reads UTF-8 (or ASCII): convert it first, e.g. iconv -f UTF-16 -t UTF-8";
+  if (first_of_input && line.size() >= 2 &&
+      (line.substr(0, 2) == "\xFF\xFE" || line.substr(0, 2) == "\xFE\xFF"))
+    return {fmt::format("the input is UTF-16: it starts with the byte order mark {}, as PowerShell's > and Out-File "
+                        "write; {}",
+                        line[0] == '\xFF' ? "FF FE" : "FE FF", kIconv),
+            true};
+  if (std::memchr(line.data(), '\0', line.size())) {
+    // UTF-16 text of ASCII characters: a NUL at every other byte, and only there.
+    std::size_t nul[2] = {0, 0}, bytes[2] = {0, 0};
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      ++bytes[i % 2];
+      if (line[i] == '\0') ++nul[i % 2];
+    }
+    for (int parity = 0; parity < 2; ++parity)
+      if (line.size() >= 2 && nul[parity] == bytes[parity] && nul[1 - parity] == 0)
+        return {fmt::format("NUL bytes between the characters: the input looks like UTF-16 (as PowerShell's > "
+                            "writes); {}",
+                            kIconv),
+                true};
+    return {fmt::format("the line holds NUL bytes (binary data, not text), the first at byte {}",
+                        static_cast<const char*>(std::memchr(line.data(), '\0', line.size())) - line.data() + 1),
+            false};
+  }
+  // A carriage return with more of the line after it (outside quotes and comments): lines that
+  // end in CR alone run together into one.
+  for (std::size_t at = line.find('\r'); at != std::string_view::npos; at = line.find('\r', at + 1)) {
+    bool quoted = false;
+    for (std::size_t i = 0; i < at; ++i) {
+      if (line[i] == '"') quoted = !quoted;
+      if (line[i] == '#' && !quoted) return {};
+    }
+    if (quoted) continue;
+    if (line.find_first_not_of("\r \t", at) == std::string_view::npos) break;
+    return {"a carriage return (CR) inside the line: the input's lines seem to end in CR alone (as classic Mac OS "
+            "and some exports write them), and rotconv's end in LF or CR LF; convert them first, e.g. tr '\\r' "
+            "'\\n'",
+            false};
+  }
+  return {};
+}
+
+std::optional<io::Delimiter> excel_separator(std::string_view line, std::string& error) {
+  std::string_view t = line;
+  if (t.size() >= 2 && t.front() == '"' && t.back() == '"') t = t.substr(1, t.size() - 2);
+  if (t.size() != 5 || t.substr(0, 4) != "sep=") return std::nullopt;
+  switch (t[4]) {
+    case ',': return io::Delimiter::Comma;
+    case ';': return io::Delimiter::Semicolon;
+    case '\t': return io::Delimiter::Tab;
+    case ' ': return io::Delimiter::Space;
+    default:
+      error = fmt::format("{}: a delimiter declaration (as Excel writes) of a separator rotconv does not split at; "
+                          "its fields are separated by commas, semicolons, tabs or spaces",
+                          io::quote(line));
+      return std::nullopt;
+  }
+}
+
 core::Result<core::Rotation> decode_rotation(const Config& c, const core::Form& form, const double* numbers,
                                              const core::InputPolicy& policy, core::Role role) {
   auto rotation = core::rotation_from_numbers(form, numbers, policy);
@@ -610,7 +678,7 @@ std::optional<Input> open_input(const Config& c, int in_fd, Diagnostics& diag) {
   if (c.input.empty() || c.input == "-") return Input(in_fd, false);
   const int fd = ::open(c.input.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
-    diag.error(c.input, std::strerror(errno));
+    diag.error(quote_value(c.input), std::strerror(errno));  // quoted if it has blanks ("-i ' '")
     return std::nullopt;
   }
   return Input(fd, true);
