@@ -8,14 +8,16 @@ namespace rotconv::core {
 namespace {
 
 constexpr NamedFrame kNamedFrames[] = {
-    {"ros", "FLU"}, {"flu", "FLU"},    {"enu", "ENU"},    {"ned", "NED"},  {"frd", "FRD"},
-    {"opencv", "RDF"}, {"opengl", "RUB"}, {"gltf", "LUF"}, {"unity", "RUF"}, {"unreal", "FRU"},
+    {"flu", "FLU", "FLU"},    {"enu", "ENU", "ENU"},       {"ned", "NED", "NED"},   {"frd", "FRD", "FRD"},
+    {"opencv", "RDF", "RDF"}, {"opengl", "RUB", "RUB"},    {"gltf", "LUF", "LUF"},  {"unity", "RUF", "RUF"},
+    {"unreal", "FRU", "FRU"}, {"ros", "ENU", "FLU"},       {"px4", "NED", "FRD"},
 };
 
 constexpr const char* kHowToWrite =
     " (a frame is three letters saying where +x, +y, +z point, one of each pair F/B, L/R, U/D"
     " (forward/back, left/right, up/down) in any order, E/W/N/S for R/L/F/B, like FLU or NED;"
-    " or a name: ros, flu, enu, ned, frd, opencv, opengl, gltf, unity, unreal)";
+    " or a name: flu, enu, ned, frd, opencv, opengl, gltf, unity, unreal; or a system's world/body"
+    " pair: ros (enu/flu), px4 (ned/frd))";
 
 // Directions as signed axes of the reference frame FLU: (axis, sign).
 constexpr int axis_of(Direction d) { return static_cast<int>(d) / 2; }
@@ -188,10 +190,10 @@ SignedPermutation axis_map(const Frame& from, const Frame& to) {
 
 std::span<const NamedFrame> named_frames() { return kNamedFrames; }
 
-Result<Frame> parse_frame(std::string_view text) {
+Result<Frame> parse_frame(std::string_view text, FrameHalf half) {
   for (const NamedFrame& n : kNamedFrames)
     if (equal_ignoring_case(text, n.name)) {
-      text = n.letters;  // valid letters: the loop below accepts them
+      text = half == FrameHalf::World ? n.world : n.body;  // valid letters: the loop below accepts them
       break;
     }
   if (text.empty()) return Error{join({"an empty frame", kHowToWrite})};
@@ -219,18 +221,18 @@ Result<Frame> parse_frame(std::string_view text) {
 Result<FrameSpec> parse_frame_spec(std::string_view text) {
   const auto slash = text.find('/');
   if (slash == std::string_view::npos) {
-    auto f = parse_frame(text);
-    if (!f) return f.error();
-    return FrameSpec{*f, *f};
+    auto w = parse_frame(text, FrameHalf::World);
+    if (!w) return w.error();
+    return FrameSpec{*w, *parse_frame(text, FrameHalf::Body)};  // valid as a world frame: valid as a body
   }
   const std::string_view world = text.substr(0, slash), body = text.substr(slash + 1);
   if (body.find('/') != std::string_view::npos)
     return Error{join({"'", text, "' has more than one '/': expected FRAME or FRAME/BODY"})};
   if (world.empty() || body.empty())
     return Error{join({"'", text, "' lacks the ", world.empty() ? "world" : "body", " frame: expected FRAME or FRAME/BODY"})};
-  auto w = parse_frame(world);
+  auto w = parse_frame(world, FrameHalf::World);
   if (!w) return w.error();
-  auto b = parse_frame(body);
+  auto b = parse_frame(body, FrameHalf::Body);
   if (!b) return b.error();
   return FrameSpec{*w, *b};
 }

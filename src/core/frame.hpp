@@ -52,7 +52,7 @@
 // Named frames (sources: the documents themselves; shared/REFERENCES.md):
 //
 //   name         axes  hand   used by, source
-//   ros, flu     FLU   right  ROS body frames (base_link): REP 103, "x forward, y left, z up"
+//   flu          FLU   right  ROS body frames (base_link): REP 103, "x forward, y left, z up"
 //   enu          ENU   right  ROS world frames (map, odom): REP 103, "x east, y north, z up"
 //   ned          NED   right  aerospace and PX4 world frames: PX4 docs, "Coordinate Frames"
 //                             (local frame NED: x north, y east, z down)
@@ -65,6 +65,16 @@
 //                             forward, -X right"
 //   unity        RUF   left   Unity manual: left-handed, +X right, +Y up, +Z forward
 //   unreal       FRU   left   Unreal Engine docs: left-handed, +X forward, +Y right, +Z up
+//
+// A system's name stands for its world/body pair (shared/CLI.md, "System names"; the second
+// release read ros as FLU for the world too):
+//
+//   ros          ENU/FLU      REP 103: world frames ENU, body frames FLU
+//   px4          NED/FRD      PX4 docs: world NED, body FRD
+//
+// so `ros` alone is enu/flu, and in a FRAME/BODY pair a system's name stands for its world half
+// on the left and its body half on the right (ros/opencv = enu/opencv, px4/flu = ned/flu,
+// flu/ros = flu/flu).
 #pragma once
 
 #include <array>
@@ -115,19 +125,26 @@ SignedPermutation operator*(const SignedPermutation& a, const SignedPermutation&
 // M with v_to = M v_from for the coordinates of one vector in the two frames.
 SignedPermutation axis_map(const Frame& from, const Frame& to);
 
-// A named frame of the table above.
+// A named frame of the tables above: one frame (world and body alike) or a system's pair.
 struct NamedFrame {
   const char* name;
-  const char* letters;
+  const char* world;  // the letters of the frame it stands for as a world frame ...
+  const char* body;   // ... and as a body frame: the same but for a system's name
+  bool system() const { return std::string_view(world) != body; }
 };
-// In the order of the table (ros and flu both listed).
+// In the order of the tables (the single frames, then the systems).
 std::span<const NamedFrame> named_frames();
 
-// A frame from three letters or a name (either case). Errors say what is wrong and then how a
-// frame is written, with the names.
-Result<Frame> parse_frame(std::string_view text);
+// Which half of a world/body pair a frame is read for (a system's name differs in the two).
+enum class FrameHalf { World, Body };
 
-// The value of --in-frame / --out-frame: FRAME or FRAME/BODY. A plain FRAME is world and body.
+// A frame from three letters or a name (either case); a system's name gives its world or its
+// body frame, as `half` says. Errors say what is wrong and then how a frame is written, with
+// the names.
+Result<Frame> parse_frame(std::string_view text, FrameHalf half);
+
+// The value of --in-frame / --out-frame: FRAME or FRAME/BODY. A plain FRAME is world and body
+// (a system's name: its world frame and its body frame).
 struct FrameSpec {
   Frame world;
   Frame body;

@@ -95,7 +95,7 @@ std::vector<SignedPermutation> all_signed_permutations() {
 }
 
 Frame frame(const std::string& text) {
-  auto f = parse_frame(text);
+  auto f = parse_frame(text, FrameHalf::World);
   REQUIRE_MESSAGE(f, text);
   return *f;
 }
@@ -313,30 +313,81 @@ TEST_SUITE("frame") {
 
   TEST_CASE("the named frames: letters and hand as in shared/CLI.md") {
     const std::map<std::string, std::pair<std::string, bool>> table = {
-        {"ros", {"FLU", true}},    {"flu", {"FLU", true}},    {"enu", {"ENU", true}},
-        {"ned", {"NED", true}},    {"frd", {"FRD", true}},    {"opencv", {"RDF", true}},
-        {"opengl", {"RUB", true}}, {"gltf", {"LUF", true}},   {"unity", {"RUF", false}},
-        {"unreal", {"FRU", false}},
+        {"flu", {"FLU", true}},    {"enu", {"ENU", true}},    {"ned", {"NED", true}},
+        {"frd", {"FRD", true}},    {"opencv", {"RDF", true}}, {"opengl", {"RUB", true}},
+        {"gltf", {"LUF", true}},   {"unity", {"RUF", false}}, {"unreal", {"FRU", false}},
     };
-    CHECK(named_frames().size() == table.size());
+    int singles = 0;
     for (const NamedFrame& n : named_frames()) {
       INFO(n.name);
+      if (n.system()) continue;
+      ++singles;
       REQUIRE(table.count(n.name) == 1);
       const auto& [letters, right] = table.at(n.name);
-      CHECK(n.letters == letters);
+      CHECK(n.world == letters);
+      CHECK(n.body == letters);
       const Frame f = frame(n.name);
       CHECK(f == frame(letters));
+      CHECK(*parse_frame(n.name, FrameHalf::Body) == f);
       CHECK(f.right_handed() == right);
       CHECK(f.right_handed() == (det(frame_matrix(letters)) > 0));
       std::string upper = n.name;
       for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
       CHECK(frame(upper) == f);
+      // A single frame's name is world and body.
+      const FrameSpec s = *parse_frame_spec(n.name);
+      CHECK(s.world == f);
+      CHECK(s.body == f);
     }
+    CHECK(singles == static_cast<int>(table.size()));
     CHECK(frame("ENU").letters() == "RFU");
     CHECK(frame("NED").letters() == "FRD");
     CHECK(frame("nwu") == frame("FLU"));
     CHECK(frame("dSe").letters() == "DBR");
     CHECK(frame("OpenCV") == frame("rdf"));
+  }
+
+  TEST_CASE("a system's name is its world/body pair: ros = enu/flu (REP 103), px4 = ned/frd") {
+    // shared/CLI.md, "System names" (the second release read ros as FLU for the world too).
+    const std::map<std::string, std::pair<std::string, std::string>> systems = {{"ros", {"ENU", "FLU"}},
+                                                                                {"px4", {"NED", "FRD"}}};
+    int count = 0;
+    for (const NamedFrame& n : named_frames()) {
+      if (!n.system()) continue;
+      INFO(n.name);
+      ++count;
+      REQUIRE(systems.count(n.name) == 1);
+      CHECK(n.world == systems.at(n.name).first);
+      CHECK(n.body == systems.at(n.name).second);
+    }
+    CHECK(count == 2);
+    auto spec = [](const char* text) {
+      auto s = parse_frame_spec(text);
+      REQUIRE_MESSAGE(s, text);
+      return *s;
+    };
+    CHECK(spec("ros") == spec("enu/flu"));
+    CHECK(spec("ROS") == spec("ENU/FLU"));
+    CHECK(spec("px4") == spec("ned/frd"));
+    CHECK(spec("PX4") == spec("NED/FRD"));
+    // In a pair, the world half on the left, the body half on the right.
+    CHECK(spec("ros/opencv") == spec("enu/opencv"));
+    CHECK(spec("px4/flu") == spec("ned/flu"));
+    CHECK(spec("flu/ros") == spec("flu/flu"));
+    CHECK(spec("ros/px4") == spec("enu/frd"));
+    CHECK(spec("px4/ros") == spec("ned/flu"));
+    CHECK(spec("ros/ros") == spec("ros"));
+    CHECK(spec("unity/ros") == spec("unity/flu"));
+    // ROS orientations to PX4 ones: yaw 90 (facing north in ENU) is yaw 0 in NED.
+    const FrameChange c = change("ros", "px4");
+    CHECK(c.world() == axis_map(frame("ENU"), frame("NED")));
+    CHECK(c.body() == axis_map(frame("FLU"), frame("FRD")));
+    const double k = std::sqrt(0.5);
+    CHECK(rotconv::test::rotation_distance(c.apply(Quaternion{k, 0, 0, k}), Quaternion{1, 0, 0, 0}) < 1e-15);
+    // ros to flu: the world ENU re-expressed as FLU, the body unchanged.
+    const FrameChange d = change("ros", "flu");
+    CHECK(d.world() == axis_map(frame("ENU"), frame("FLU")));
+    CHECK(d.body().is_identity());
   }
 
   TEST_CASE("parser errors say what is wrong, explain the letters and list the names") {
@@ -350,7 +401,8 @@ TEST_SUITE("frame") {
     auto explains = [](const std::string& m) {
       CHECK(m.find("one of each pair F/B, L/R, U/D") != std::string::npos);
       CHECK(m.find("E/W/N/S for R/L/F/B") != std::string::npos);
-      CHECK(m.find("ros, flu, enu, ned, frd, opencv, opengl, gltf, unity, unreal") != std::string::npos);
+      CHECK(m.find("flu, enu, ned, frd, opencv, opengl, gltf, unity, unreal") != std::string::npos);
+      CHECK(m.find("ros (enu/flu), px4 (ned/frd)") != std::string::npos);
     };
     // Each error of a frame: what is wrong first, then how a frame is written.
     const std::pair<const char*, const char*> frame_errors[] = {
