@@ -25,12 +25,6 @@ std::vector<core::Form> every_form() {
 
 namespace {
 
-// Whether two forms write the same Euler angles in the same order (rpy and euler:xyz do).
-bool same_angles(const core::Form& a, const core::Form& b) {
-  return a.kind == core::FormKind::Euler && b.kind == core::FormKind::Euler && a.sequence == b.sequence &&
-         (a.alias == core::EulerAlias::Unity) == (b.alias == core::EulerAlias::Unity);
-}
-
 // The rates' columns (shared/CLI.md, "Rates for sequences").
 struct RateColumn {
   const char* key;
@@ -148,7 +142,7 @@ Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const s
     const bool channels = core::channels(c_.method) && c_.from.kind == core::FormKind::Euler;
     for (std::size_t f = 0; f < maker_.forms().size(); ++f) {
       const core::Form& form = maker_.forms()[f];
-      if (channels && same_angles(form, c_.from)) write_channels(numbers_[f], as_read);
+      if (channels && form.same_angles(c_.from)) write_channels(numbers_[f], as_read);
       else if (form == c_.from) keep_as_read(form, numbers_[f], as_read);
     }
   }
@@ -235,16 +229,19 @@ void Emitter::warn(const std::string& where) {
     const core::Form& form = maker_.forms()[f];
     const std::string middle =
         io::number_string(numbers_[f].v[static_cast<std::size_t>(form.angle_number(1))], c_.number);
-    // euler:unity names its angles (x is the middle one, y the third).
-    const bool unity = form.alias == core::EulerAlias::Unity;
-    const std::string lock = unity ? fmt::format("x {}", middle) : fmt::format("middle angle {}", middle);
+    // euler:unity and euler:unreal name their angles (unity: x is the middle one, z the first,
+    // y the third; unreal: pitch the middle, yaw the first, roll the third).
+    const bool unity = form.alias == core::EulerAlias::Unity, unreal = form.alias == core::EulerAlias::Unreal;
+    const std::string lock = unity    ? fmt::format("x {}", middle)
+                             : unreal ? fmt::format("pitch {}", middle)
+                                      : fmt::format("middle angle {}", middle);
     if (continued_ && c_.unwrap)
       diag_.warning(where, fmt::format("{} is at gimbal lock ({}): {} split to follow the previous record", form.name(),
-                                       lock, unity ? "z and y" : "first and third angles"),
+                                       lock, unity ? "z and y" : unreal ? "yaw and roll" : "first and third angles"),
                     "gimbal-lock");
     else
       diag_.warning(where, fmt::format("{} is at gimbal lock ({}): {} set to 0", form.name(), lock,
-                                       unity ? "y" : "third angle"),
+                                       unity ? "y" : unreal ? "roll" : "third angle"),
                     "gimbal-lock");
   }
   if (all_forms_ && locked > 0)

@@ -113,7 +113,8 @@ RecordReader::RecordReader(const Config& c, Diagnostics& diag, bool timed)
   if (form.kind == core::FormKind::Quaternion)
     names_ = form.scalar_last ? std::vector<std::string_view>{"x", "y", "z", "w"}
                               : std::vector<std::string_view>{"w", "x", "y", "z"};
-  else if (form.kind == core::FormKind::Euler && form.alias == core::EulerAlias::Rpy)
+  else if (form.kind == core::FormKind::Euler &&
+           (form.alias == core::EulerAlias::Rpy || form.alias == core::EulerAlias::Unreal))
     names_ = {"roll", "pitch", "yaw"};
   else if (form.kind == core::FormKind::Euler && form.alias == core::EulerAlias::Ypr)
     names_ = {"yaw", "pitch", "roll"};
@@ -322,8 +323,8 @@ int RecordReader::read_named(const io::Field* fields, const std::size_t* at, std
   const std::string form = schema_.describe();
   if (names_.empty()) {
     diag_->error(where.field(at[first]),
-                 fmt::format("{} takes no numbers by name, found {} (quat and quat:xyzw take w x y z, rpy and ypr "
-                             "roll pitch yaw)", form, io::quote(fields[at[first]].text)));
+                 fmt::format("{} takes no numbers by name, found {} (quat and quat:xyzw take w x y z; rpy, ypr and "
+                             "euler:unreal roll pitch yaw)", form, io::quote(fields[at[first]].text)));
     return -1;
   }
   const std::string list = fmt::format("{}", fmt::join(names_, " "));

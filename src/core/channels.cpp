@@ -110,9 +110,10 @@ EulerRates channel_rates(const Form& form, const ChannelPoint& channels, AngleUn
   Angles3 angles, rates, accelerations;
   for (int k = 0; k < 3; ++k) {
     const int n = form.angle_number(k);
-    angles[k] = to_radians(channels.value[n], unit);
-    rates[k] = to_radians(channels.rate[n], unit);
-    accelerations[k] = to_radians(channels.acceleration[n], unit);
+    const double sign = form.angle_sign(k);
+    angles[k] = sign * to_radians(channels.value[n], unit);
+    rates[k] = sign * to_radians(channels.rate[n], unit);
+    accelerations[k] = sign * to_radians(channels.acceleration[n], unit);
   }
   return euler_rates(form.sequence, angles, rates, accelerations);
 }

@@ -88,8 +88,9 @@ struct EulerRates {
 EulerRates euler_rates(const EulerSequence& seq, const Angles3& angles, const Angles3& rates, const Angles3& accelerations);
 
 // The rates of channels of an Euler form (its numbers in the form's order, in `unit`, per unit of
-// time): euler_rates with the numbers put in the sequence's order (form.angle_number: euler:unity
-// lists x y z for the sequence z x y) and in radians. The results are in radians per unit of time.
+// time): euler_rates with the numbers put in the sequence's order and sign (form.angle_number and
+// angle_sign: euler:unity lists x y z for the sequence z x y, euler:unreal roll pitch yaw for ZYX's
+// yaw, -pitch, -roll) and in radians. The results are in radians per unit of time.
 EulerRates channel_rates(const Form& form, const ChannelPoint& channels, AngleUnit unit);
 
 }  // namespace rotconv::core

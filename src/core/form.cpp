@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 
 #include "core/rodrigues.hpp"
 
@@ -37,6 +38,7 @@ std::string Form::euler_key() const {
   if (alias == EulerAlias::Rpy) return "rpy";
   if (alias == EulerAlias::Ypr) return "ypr";
   if (alias == EulerAlias::Unity) return "unity";
+  if (alias == EulerAlias::Unreal) return "unreal";
   return sequence.name();
 }
 
@@ -49,6 +51,8 @@ std::vector<std::string> Form::column_names() const {
       if (alias == EulerAlias::Rpy) return {"roll", "pitch", "yaw"};
       if (alias == EulerAlias::Ypr) return {"yaw", "pitch", "roll"};
       if (alias == EulerAlias::Unity) return {"x", "y", "z"};
+      // Not roll pitch yaw: next to rpy's in one header they would name other angles.
+      if (alias == EulerAlias::Unreal) return {"unreal_roll", "unreal_pitch", "unreal_yaw"};
       return {sequence.name() + "_1", sequence.name() + "_2", sequence.name() + "_3"};
     case FormKind::AxisAngle: return {"ax", "ay", "az", "angle"};
     case FormKind::RotationVector: return {"rx", "ry", "rz"};
@@ -77,6 +81,7 @@ std::string Form::name() const {
       if (alias == EulerAlias::Rpy) return "rpy";
       if (alias == EulerAlias::Ypr) return "ypr";
       if (alias == EulerAlias::Unity) return "euler:unity";
+      if (alias == EulerAlias::Unreal) return "euler:unreal";
       return "euler:" + sequence.name();
     case FormKind::AxisAngle: return "axisangle";
     case FormKind::RotationVector: return "rotvec";
@@ -91,8 +96,8 @@ std::string Form::name() const {
 namespace {
 
 const char* const kFormList =
-    "quat, quat:xyzw, euler:SEQ, euler:unity, rpy, ypr, axisangle, rotvec, mrp, gibbs, matrix, matrix:col, matrix4, "
-    "matrix4:col";
+    "quat, quat:xyzw, euler:SEQ, euler:unity, euler:unreal, rpy, ypr, axisangle, rotvec, mrp, gibbs, matrix, "
+    "matrix:col, matrix4, matrix4:col";
 
 // A number in a message with as few digits as tell the truth about it: at least 6, and more
 // until the text read back is still on the same side of the tolerance as the number itself
@@ -161,6 +166,12 @@ Result<Form> parse_form(std::string_view text) {
     f.sequence = EulerSequence{{2, 0, 1}, false};
     return f;
   }
+  if (text == "euler:unreal") {
+    f.kind = FormKind::Euler;
+    f.alias = EulerAlias::Unreal;
+    f.sequence = EulerSequence{{2, 1, 0}, true};
+    return f;
+  }
   if (text == "euler") return Error{"'euler' needs an axis sequence, like euler:ZYX (intrinsic) or euler:xyz (extrinsic)"};
   if (text.starts_with("euler:")) {
     auto seq = parse_euler_sequence(text.substr(6));
@@ -173,8 +184,9 @@ Result<Form> parse_form(std::string_view text) {
 }
 
 std::vector<std::string> form_spellings() {
-  std::vector<std::string> v = {"quat", "quat:wxyz", "quat:xyzw", "rpy", "ypr", "euler:unity", "axisangle", "rotvec", "mrp", "gibbs",
-                                "matrix", "matrix:row", "matrix:col", "matrix4", "matrix4:row", "matrix4:col"};
+  std::vector<std::string> v = {"quat", "quat:wxyz", "quat:xyzw", "rpy", "ypr", "euler:unity", "euler:unreal",
+                                "axisangle", "rotvec", "mrp", "gibbs", "matrix", "matrix:row", "matrix:col",
+                                "matrix4", "matrix4:row", "matrix4:col"};
 
   for (const char* s : kAxisSequences) {
     std::string upper(s);
@@ -244,7 +256,8 @@ Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const 
       r = from_quaternion(v, form.scalar_last, policy);
       break;
     case FormKind::Euler: {
-      const Angles3 a = {v[form.angle_number(0)], v[form.angle_number(1)], v[form.angle_number(2)]};
+      const Angles3 a = {form.angle_sign(0) * v[form.angle_number(0)], form.angle_sign(1) * v[form.angle_number(1)],
+                         form.angle_sign(2) * v[form.angle_number(2)]};
       if (!policy.need_matrix)
         r = Rotation::from_quaternion(quaternion_from_euler(form.sequence, a, unit));
       else if (!policy.need_quaternion)
@@ -349,7 +362,15 @@ void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
         const bool unwrap = continuity_ && has_previous_;
         if (unwrap) a = unwrap_euler(form.sequence, a, e, previous_euler_[f], unit_);
         previous_euler_[f] = a;
-        for (int k = 0; k < 3; ++k) v[form.angle_number(k)] = a[static_cast<std::size_t>(k)];
+        for (int k = 0; k < 3; ++k) {
+          double x = a[static_cast<std::size_t>(k)];
+          if (form.angle_sign(k) < 0) {
+            // Negated, (-pi, pi] becomes [-pi, pi): a half turn is written +pi again, and 0 not -0.
+            const double half = from_radians(std::numbers::pi, unit_);
+            x = x == 0 ? 0.0 : (!unwrap && x == half) ? half : -x;
+          }
+          v[form.angle_number(k)] = x;
+        }
         o.gimbal_lock = e.gimbal_lock;
         o.lock_split = e.gimbal_lock && unwrap;
         break;

@@ -9,6 +9,16 @@
 //   euler:unity       3   x y z of Unity's Transform.eulerAngles and Quaternion.Euler(x, y, z):
 //                         z about z, then x about x, then y about y, about the fixed axes,
 //                         R = R_y(y) R_x(x) R_z(z) = euler:zxy with its angles listed x y z
+//   euler:unreal      3   roll pitch yaw of Unreal's FRotator, as its editor's X Y Z fields,
+//                         Blueprint's Make Rotator and Python's unreal.Rotator(roll, pitch, yaw):
+//                         the quaternion of Epic's FRotator::Quaternion() (half angles' s, c)
+//                           x = cr sp sy - sr cp cy     y = -cr sp cy - sr cp sy
+//                           z = cr cp sy - sr sp cy     w = cr cp cy + sr sp sy
+//                         = euler:ZYX of (yaw, -pitch, -roll): in Unreal's left-handed axes
+//                         (FRU) yaw follows the left-hand rule, pitch and roll the right-hand
+//                         rule (Epic's TRotator docs), so pitch 30 is nose up. Written with
+//                         pitch in [-90, 90], roll and yaw in (-180, 180]; it names angles, not
+//                         a frame (--in-frame unreal re-expresses the rotation).
 //   axisangle         4   axis x y z, then the angle
 //   rotvec            3   rotation vector: unit axis times angle
 //   matrix, :row      9   3x3 rotation matrix, row-major
@@ -37,7 +47,7 @@
 namespace rotconv::core {
 
 enum class FormKind { Quaternion, Euler, AxisAngle, RotationVector, Matrix, Matrix4, Mrp, Gibbs };
-enum class EulerAlias { None, Rpy, Ypr, Unity };
+enum class EulerAlias { None, Rpy, Ypr, Unity, Unreal };
 
 // How a group of output numbers is laid out in JSON and pretty output (io/writer.cpp writes
 // each layout one way, whatever the form or pseudo-form behind it):
@@ -62,7 +72,7 @@ struct Form {
   FormKind kind = FormKind::Quaternion;
   bool scalar_last = false;   // quat:xyzw
   bool column_major = false;  // matrix:col, matrix4:col
-  EulerSequence sequence;     // euler, rpy, ypr
+  EulerSequence sequence;     // euler, rpy, ypr, euler:unity, euler:unreal
   EulerAlias alias = EulerAlias::None;
 
   // How many numbers the form takes.
@@ -72,15 +82,26 @@ struct Form {
   // The canonical spelling: quat, quat:xyzw, euler:ZYX, rpy, matrix:col, ...
   std::string name() const;
   // The CSV column names of its numbers, in the order written: qw qx qy qz, m00 m01 ...,
-  // ZYX_1 ZYX_2 ZYX_3, roll pitch yaw, ax ay az angle, rx ry rz.
+  // ZYX_1 ZYX_2 ZYX_3, roll pitch yaw, unreal_roll unreal_pitch unreal_yaw, ax ay az angle,
+  // rx ry rz.
   std::vector<std::string> column_names() const;
-  // Its key under "euler" in JSON (ZYX, xyz, rpy, ypr, unity); Euler forms only.
+  // Its key under "euler" in JSON (ZYX, xyz, rpy, ypr, unity, unreal); Euler forms only.
   std::string euler_key() const;
-  // Euler forms: the position among the form's numbers of the sequence's k-th angle (k = 0, 1,
-  // 2: first, middle, last). k itself, but for euler:unity (x y z for the sequence z x y).
+  // Euler forms: the sequence's k-th angle (k = 0, 1, 2: first, middle, last) is
+  // angle_sign(k) times the form's number angle_number(k). The number k itself, but for
+  // euler:unity (x y z for the sequence z x y) and euler:unreal (roll pitch yaw for ZYX's
+  // yaw, -pitch, -roll).
   int angle_number(int k) const {
-    constexpr int unity[3] = {2, 0, 1};
-    return alias == EulerAlias::Unity ? unity[k] : k;
+    constexpr int unity[3] = {2, 0, 1}, unreal[3] = {2, 1, 0};
+    return alias == EulerAlias::Unity ? unity[k] : alias == EulerAlias::Unreal ? unreal[k] : k;
+  }
+  int angle_sign(int k) const { return alias == EulerAlias::Unreal && k > 0 ? -1 : 1; }
+  // Whether two Euler forms write the same angles in the same places (rpy and euler:xyz do).
+  bool same_angles(const Form& o) const {
+    if (kind != FormKind::Euler || o.kind != FormKind::Euler || !(sequence == o.sequence)) return false;
+    for (int k = 0; k < 3; ++k)
+      if (angle_number(k) != o.angle_number(k) || angle_sign(k) != o.angle_sign(k)) return false;
+    return true;
   }
   friend bool operator==(const Form&, const Form&) = default;
 };

@@ -252,7 +252,7 @@ SlotPlan plan_slot(const JsonSlot& s) {
         }
         case core::FormKind::Euler:
           p.alternatives.push_back({{BareMember{f.euler_key(), 3, true, 0}}, true});
-          if (f.alias == core::EulerAlias::Rpy)
+          if (f.alias == core::EulerAlias::Rpy || f.alias == core::EulerAlias::Unreal)
             p.alternatives.push_back({{number("roll", 0), number("pitch", 1), number("yaw", 2)}, true});
           if (f.alias == core::EulerAlias::Ypr)
             p.alternatives.push_back({{number("yaw", 0), number("pitch", 1), number("roll", 2)}, true});

@@ -472,12 +472,14 @@ class PrettyWriter final : public Writer {
             rows.emplace_back(std::move(pair_label), "");
             ++f;
           } else {
-            const bool unity = form.alias == core::EulerAlias::Unity;
+            const bool unity = form.alias == core::EulerAlias::Unity, unreal = form.alias == core::EulerAlias::Unreal;
             const char* lock = !r.numbers[f].gimbal_lock ? ""
-                               : r.numbers[f].lock_split ? (unity ? "  (gimbal lock: z and y split to follow the last)"
-                                                                  : "  (gimbal lock: first and third split to follow the last)")
-                               : unity ? "  (gimbal lock: y 0)"
-                                       : "  (gimbal lock: third angle 0)";
+                               : r.numbers[f].lock_split ? (unity    ? "  (gimbal lock: z and y split to follow the last)"
+                                                            : unreal ? "  (gimbal lock: yaw and roll split to follow the last)"
+                                                                     : "  (gimbal lock: first and third split to follow the last)")
+                               : unity  ? "  (gimbal lock: y 0)"
+                               : unreal ? "  (gimbal lock: roll 0)"
+                                        : "  (gimbal lock: third angle 0)";
             rows.emplace_back(label + deg, join(v, 3) + lock);
           }
           break;

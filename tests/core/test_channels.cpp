@@ -84,6 +84,29 @@ double relative(const Vec3& got, const Vec3& want) {
   return norm(d) / std::max(norm(want), 1e-3);
 }
 
+// Checks the rates e of R(tau) at tau = 0 against central differences of rotation(tau) (step hv
+// for the velocity, 1e-4 for the acceleration): relative differences below 1e-6 and 1e-3, the
+// worst kept.
+template <class RotationAt>
+void check_against_differences(const EulerRates& e, RotationAt rotation, double hv, double& worst_velocity,
+                               double& worst_acceleration) {
+  const Matrix3 r = rotation(0), rt = transpose(r);
+  const double ha = 1e-4;
+  const Matrix3 dr = combine(rotation(hv), 1 / (2 * hv), rotation(-hv), -1 / (2 * hv));
+  const Matrix3 ddr = combine(combine(rotation(ha), 1, rotation(-ha), 1), 1 / (ha * ha), r, -2 / (ha * ha));
+  const Vec3 w = vee(dr * rt), body = vee(rt * dr);
+  const Vec3 dw = vee(combine(ddr * rt, 1, cross_squared(w), -1));
+  const Vec3 dbody = vee(combine(rt * ddr, 1, cross_squared(body), -1));
+  for (double v : {relative(e.velocity, w), relative(e.body_velocity, body)}) {
+    worst_velocity = std::max(worst_velocity, v);
+    CHECK(v < 1e-6);
+  }
+  for (double v : {relative(e.acceleration, dw), relative(e.body_acceleration, dbody)}) {
+    worst_acceleration = std::max(worst_acceleration, v);
+    CHECK(v < 1e-3);
+  }
+}
+
 }  // namespace
 
 TEST_SUITE("channels") {
@@ -156,22 +179,7 @@ TEST_SUITE("channels") {
             for (int i = 0; i < 3; ++i) t[i] = a[i] + d1[i] * tau + d2[i] * tau * tau / 2;
             return matrix_from_euler(seq, t, AngleUnit::Radians);
           };
-          const Matrix3 r = rotation(0), rt = transpose(r);
-          const double hv = 1e-5, ha = 1e-4;
-          const Matrix3 dr = combine(rotation(hv), 1 / (2 * hv), rotation(-hv), -1 / (2 * hv));
-          const Matrix3 ddr = combine(combine(rotation(ha), 1, rotation(-ha), 1), 1 / (ha * ha), r, -2 / (ha * ha));
-          const Vec3 w = vee(dr * rt), body = vee(rt * dr);
-          const Vec3 dw = vee(combine(ddr * rt, 1, cross_squared(w), -1));
-          const Vec3 dbody = vee(combine(rt * ddr, 1, cross_squared(body), -1));
-          const EulerRates e = euler_rates(seq, a, d1, d2);
-          for (double v : {relative(e.velocity, w), relative(e.body_velocity, body)}) {
-            worst_velocity = std::max(worst_velocity, v);
-            CHECK(v < 1e-6);
-          }
-          for (double v : {relative(e.acceleration, dw), relative(e.body_acceleration, dbody)}) {
-            worst_acceleration = std::max(worst_acceleration, v);
-            CHECK(v < 1e-3);
-          }
+          check_against_differences(euler_rates(seq, a, d1, d2), rotation, 1e-5, worst_velocity, worst_acceleration);
         }
       }
     }
@@ -188,6 +196,47 @@ TEST_SUITE("channels") {
       CHECK(got.velocity[i] == doctest::Approx(want.velocity[i]));
       CHECK(got.body_acceleration[i] == doctest::Approx(want.body_acceleration[i]));
     }
+  }
+
+  TEST_CASE("channel_rates of euler:unreal (roll pitch yaw: ZYX's yaw, -pitch, -roll) against finite differences") {
+    // The channels are Unreal's numbers; the rates must be those of the rotation they make,
+    // whatever the reordering and the signs of pitch and roll.
+    const Form unreal = *parse_form("euler:unreal");
+    std::mt19937_64 rng(20);
+    std::uniform_real_distribution<double> angle(-170.0, 170.0), rate(-120.0, 120.0);
+    double worst_velocity = 0, worst_acceleration = 0;
+    for (AngleUnit unit : {AngleUnit::Degrees, AngleUnit::Radians}) {
+      const double scale = unit == AngleUnit::Degrees ? 1 : kRadiansPerDegree;
+      for (int trial = 0; trial < 60; ++trial) {
+        ChannelPoint p;
+        for (int i = 0; i < 3; ++i) {
+          p.value[i] = angle(rng) * scale;
+          p.rate[i] = rate(rng) * scale;
+          p.acceleration[i] = rate(rng) * scale;
+        }
+        if (trial % 3 == 1) p.value[1] = (trial % 2 ? 89.99 : -89.99) * scale;  // near the lock
+        auto rotation = [&](double tau) {
+          double v[3];
+          for (int i = 0; i < 3; ++i) v[i] = p.value[i] + p.rate[i] * tau + p.acceleration[i] * tau * tau / 2;
+          InputPolicy policy;
+          policy.unit = unit;
+          return rotation_from_numbers(unreal, v, policy)->m();
+        };
+        CAPTURE(trial);
+        check_against_differences(channel_rates(unreal, p, unit), rotation, 1e-6, worst_velocity, worst_acceleration);
+      }
+    }
+    MESSAGE("euler:unreal: worst relative difference: velocity " << worst_velocity << ", acceleration "
+                                                                  << worst_acceleration);
+    // And by hand: a yaw rate alone turns about +z at that rate (ZYX's first angle is +yaw), a
+    // roll or a pitch rate about the body x or y at minus it (ZYX's -roll and -pitch).
+    const double d = kRadiansPerDegree;
+    const EulerRates yaw = channel_rates(unreal, ChannelPoint{{0, 0, 0}, {0, 0, 10}, {0, 0, 0}}, AngleUnit::Degrees);
+    CHECK(yaw.velocity[2] == doctest::Approx(10 * d));
+    const EulerRates roll = channel_rates(unreal, ChannelPoint{{0, 0, 0}, {10, 0, 0}, {0, 0, 0}}, AngleUnit::Degrees);
+    CHECK(roll.body_velocity[0] == doctest::Approx(-10 * d));
+    const EulerRates pitch = channel_rates(unreal, ChannelPoint{{0, 0, 0}, {0, 10, 0}, {0, 0, 0}}, AngleUnit::Degrees);
+    CHECK(pitch.body_velocity[1] == doctest::Approx(-10 * d));
   }
 
   TEST_CASE("Euler kinematics: one channel about a fixed axis, and the body rate is R^T w") {

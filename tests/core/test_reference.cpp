@@ -1,8 +1,13 @@
 // Agreement with independent reference values: scipy 1.10 (tests/data, made by
-// gen_reference.py) where it is trustworthy, and known angles near gimbal lock.
+// gen_reference.py) where it is trustworthy, known angles near gimbal lock, and Epic's
+// FRotator::Quaternion() for euler:unreal (unreal.txt, made by gen_unreal.py).
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <numbers>
+#include <string>
 
 #include "core/form.hpp"
 #include "support.hpp"
@@ -153,5 +158,85 @@ TEST_SUITE("reference") {
       }
     }
     MESSAGE("gimbal cases: worst rotation error " << worst_rotation);
+  }
+}
+
+TEST_SUITE("reference") {
+  // tests/data/unreal.txt (gen_unreal.py): Epic's FRotator::Quaternion() of roll pitch yaw,
+  // evaluated in 50 digits and rounded once, over random angles, angles beyond the ranges, the
+  // grid of multiples of 90, and pitch at and near +-90.
+  TEST_CASE("euler:unreal both ways against Epic's FRotator::Quaternion()") {
+    const auto rows = read_table("unreal.txt");
+    REQUIRE(rows.size() > 500);
+    double worst_in = 0, worst_back = 0, worst_angles = 0;
+    int locks = 0;
+    for (const auto& row : rows) {
+      const std::string& kind = row[0];
+      const double known[3] = {num(row[1]), num(row[2]), num(row[3])};  // roll pitch yaw
+      const Quaternion epic = quat_at(row, 4);
+      INFO(kind, " ", known[0], " ", known[1], " ", known[2]);
+      // euler:unreal -> quaternion, by the quaternion route and by the matrix route.
+      const Rotation r = rotation_of("euler:unreal", known);
+      const FormNumbers q = numbers_of("quat", r);
+      check_quat({q.v[0], q.v[1], q.v[2], q.v[3]}, epic);
+      worst_in = std::max(worst_in, rotation_distance(r.q(), epic));
+      InputPolicy by_matrix;
+      by_matrix.need_quaternion = false;
+      const Rotation rm = *rotation_from_numbers(*parse_form("euler:unreal"), known, by_matrix);
+      CHECK(rotation_distance(to_quaternion(rm.m()), epic) < 2e-15);
+      // In radians: the same rotation.
+      const double rad[3] = {known[0] * kRadiansPerDegree, known[1] * kRadiansPerDegree, known[2] * kRadiansPerDegree};
+      CHECK(rotation_distance(rotation_of("euler:unreal", rad, AngleUnit::Radians).q(), epic) < 2e-15);
+
+      // quaternion -> euler:unreal -> quaternion, in the output ranges.
+      const double qv[4] = {epic.w, epic.x, epic.y, epic.z};
+      const FormNumbers e = numbers_of("euler:unreal", rotation_of("quat", qv));
+      const double roll = e.v[0], pitch = e.v[1], yaw = e.v[2];
+      CHECK(pitch >= -90);
+      CHECK(pitch <= 90);
+      CHECK(roll > -180);
+      CHECK(roll <= 180);
+      CHECK(yaw > -180);
+      CHECK(yaw <= 180);
+      const double err = rotation_distance(rotation_of("euler:unreal", e.v.data()).q(), epic);
+      worst_back = std::max(worst_back, err);
+      CHECK(err < 2e-15);
+      if (kind == "lock") {
+        // At gimbal lock: pitch exactly +-90, roll (ZYX's third angle) 0.
+        ++locks;
+        CHECK(e.gimbal_lock);
+        CHECK(roll == 0);
+        CHECK(pitch == known[1]);
+      } else if (kind == "random" || kind.starts_with("near")) {
+        // In the ranges and off the lock: the same angles come back, the outer ones as well as
+        // the quaternion's digits determine them (about 1e-16 over the distance from lock).
+        CHECK_FALSE(e.gimbal_lock);
+        const double distance = kind == "random" ? 1 : std::stod(kind.substr(4)) * kRadiansPerDegree;
+        const double tol = std::max(1e-12, 4e-16 / distance * kDegreesPerRadian);
+        const double off = std::max({std::fabs(roll - known[0]), std::fabs(pitch - known[1]), std::fabs(yaw - known[2])});
+        if (kind == "random") worst_angles = std::max(worst_angles, off);
+        CHECK(std::fabs(pitch - known[1]) < 1e-12);
+        CHECK(std::fabs(roll - known[0]) < tol);
+        CHECK(std::fabs(yaw - known[2]) < tol);
+      }
+    }
+    CHECK(locks == 16);
+    MESSAGE("euler:unreal -> quat: worst " << worst_in << " rad; quat -> euler:unreal -> quat: worst " << worst_back
+                                           << " rad; random angles back within " << worst_angles << " deg");
+  }
+
+  TEST_CASE("euler:unreal: a half turn of roll or yaw is written 180, never -180, also in radians") {
+    // (-180, 180]: Unreal's own FRotator::Normalize() range for roll and yaw.
+    for (AngleUnit unit : {AngleUnit::Degrees, AngleUnit::Radians}) {
+      const double h = unit == AngleUnit::Degrees ? 180 : std::numbers::pi;
+      for (const auto& a : {std::array<double, 3>{-h, 0, 0}, {0, 0, -h}, {-h, 0, -h}, {h, 0, h}, {-h, h / 6, -h}}) {
+        const FormNumbers e = numbers_of("euler:unreal", rotation_of("euler:unreal", a.data(), unit), unit);
+        INFO(a[0], " ", a[1], " ", a[2]);
+        // The same rotation again, with -180 written 180.
+        CHECK(e.v[0] == (a[0] == 0 ? 0 : h));
+        CHECK(std::fabs(e.v[1] - a[1]) < 1e-13);
+        CHECK(e.v[2] == (a[2] == 0 ? 0 : h));
+      }
+    }
   }
 }

@@ -101,6 +101,17 @@ void check_canonical(const Form& f, const Rotation& r, AngleUnit unit) {
       break;
     }
     case FormKind::Euler: {
+      if (f.alias == EulerAlias::Unreal) {
+        // roll pitch yaw: pitch in [-90, 90], roll and yaw in (-180, 180] (a half turn is +180:
+        // roll is minus ZYX's last angle, so its range is not simply the sequence's).
+        CHECK(n.v[0] > -half);
+        CHECK(n.v[0] <= half);
+        CHECK(n.v[1] >= -half / 2);
+        CHECK(n.v[1] <= half / 2);
+        CHECK(n.v[2] > -half);
+        CHECK(n.v[2] <= half);
+        break;
+      }
       // The sequence's first, middle and last angles (euler:unity lists them x y z: middle first).
       const double first = n.v[f.angle_number(0)], middle = n.v[f.angle_number(1)], last = n.v[f.angle_number(2)];
       CHECK(first > -half);
@@ -132,8 +143,9 @@ TEST_SUITE("roundtrip") {
     std::mt19937_64 rng(12);
     for (int n = 0; n < 200; ++n) cases.push_back({"random", rotconv::test::random_quaternion(rng)});
     const std::vector<Form> forms = every_form();
-    // quat x2, axisangle, rotvec, mrp, gibbs, matrix x2, matrix4 x2, rpy, ypr, euler:unity, 24 euler
-    REQUIRE(forms.size() == 37);
+    // quat x2, axisangle, rotvec, mrp, gibbs, matrix x2, matrix4 x2, rpy, ypr, euler:unity,
+    // euler:unreal, 24 euler
+    REQUIRE(forms.size() == 38);
     std::map<std::string, double> worst;  // per form pair
     double worst_all = 0;
     std::string worst_where;
