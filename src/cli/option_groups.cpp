@@ -125,8 +125,8 @@ CLI::Option* option(CLI::App* app, const char* names, std::string& value, const 
 void add_common(CLI::App* app, Options& raw, bool sequence) {
   app->set_help_flag("-h,--help", "Print this help and exit");
   option(app, "-f,--from", raw.from,
-         "Form of the input (required): quat, quat:xyzw, euler:SEQ, euler:unity, rpy, ypr, axisangle, rotvec, mrp, "
-         "gibbs, matrix, matrix:col, matrix4, matrix4:col",
+         "Form of the input (required): quat, quat:xyzw, euler:SEQ, euler:unity, euler:unreal, rpy, ypr, axisangle, "
+         "rotvec, mrp, gibbs, matrix, matrix:col, matrix4, matrix4:col",
          "FORM");
   option(app, "-t,--to", raw.to,
          sequence ? "Forms to write, comma-separated (default: the input's form); also angvel, angvel:body, "
@@ -156,8 +156,8 @@ void add_common(CLI::App* app, Options& raw, bool sequence) {
   option(app, "--out-units", raw.out_units, "Angle unit of the output alone", "UNIT");
   option(app, "--in-frame", raw.in_frame,
          "Frames the input is written in, world/body (a plain FRAME is both): three letters for +x +y +z "
-         "from F/B L/R U/D (E/W/N/S for world frames), e.g. FLU, NED, or ros, enu, ned, frd, opencv, opengl, "
-         "gltf, unity, unreal; with --out-frame",
+         "from F/B L/R U/D (E/W/N/S for world frames), e.g. FLU, NED, or flu, enu, ned, frd, opencv, opengl, "
+         "gltf, unity, unreal, or a system's pair: ros (enu/flu), px4 (ned/frd); with --out-frame",
          "FRAME[/BODY]")
       ->each([&raw](const std::string&) { raw.in_frame_given = true; });
   option(app, "--out-frame", raw.out_frame, "Frames to re-express every rotation in (R_out = M_w R M_b^T); with --in-frame",
@@ -402,7 +402,7 @@ std::optional<std::string> build_sequence(const Options& raw, Config& c) {
   if (core::channels(c.method)) {
     if (c.from.kind != core::FormKind::Euler)
       return fmt::format("--method {}: interpolates each Euler angle as a number of its own, so it needs an Euler "
-                         "input form (euler:SEQ, rpy, ypr or euler:unity), not -f {}",
+                         "input form (euler:SEQ, rpy, ypr, euler:unity or euler:unreal), not -f {}",
                          raw.method, c.from.name());
     if (raw.long_way)
       return fmt::format("--method {} and --long-way: the channels go from key to key as the angles are written, "

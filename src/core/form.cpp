@@ -172,6 +172,13 @@ Result<Form> parse_form(std::string_view text) {
     f.sequence = EulerSequence{{2, 1, 0}, true};
     return f;
   }
+  for (const char* engine : {"euler:unity", "euler:unreal"}) {  // euler:Unreal: not an axis sequence
+    const std::string_view e = engine;
+    bool same = text.size() == e.size();
+    for (std::size_t i = 0; same && i < e.size(); ++i)
+      same = text[i] == e[i] || (text[i] >= 'A' && text[i] <= 'Z' && text[i] - 'A' + 'a' == e[i]);
+    if (same) return Error{"unknown form '" + std::string(text) + "' (the engines' Euler forms are written " + engine + ")"};
+  }
   if (text == "euler") return Error{"'euler' needs an axis sequence, like euler:ZYX (intrinsic) or euler:xyz (extrinsic)"};
   if (text.starts_with("euler:")) {
     auto seq = parse_euler_sequence(text.substr(6));
