@@ -7,8 +7,8 @@
 # tests/docs checks that the options here are those of `rotconv ... --help` and that the forms
 # are those of core::form_spellings() (src/core/form.cpp).
 
-_rotconv_forms="quat quat:wxyz quat:xyzw rpy ypr euler:unity axisangle rotvec mrp gibbs matrix
-matrix:row matrix:col matrix4 matrix4:row matrix4:col
+_rotconv_forms="quat quat:wxyz quat:xyzw rpy ypr euler:unity euler:unreal axisangle rotvec mrp gibbs
+matrix matrix:row matrix:col matrix4 matrix4:row matrix4:col
 euler:XYZ euler:xyz euler:XZY euler:xzy euler:YXZ euler:yxz euler:YZX euler:yzx
 euler:ZXY euler:zxy euler:ZYX euler:zyx euler:XYX euler:xyx euler:XZX euler:xzx
 euler:YXY euler:yxy euler:YZY euler:yzy euler:ZXZ euler:zxz euler:ZYZ euler:zyz
@@ -25,8 +25,9 @@ _rotconv_sequence_to_extra="angvel angvel:body angacc angacc:body"
 # The commands (rotconv --list-commands).
 _rotconv_commands="convert interp resample compose inverse apply diff mean align random"
 
-# The named frames of --in-frame and --out-frame (src/core/frame.hpp); three letters work too.
-_rotconv_frames="ros flu enu ned frd opencv opengl gltf unity unreal"
+# The named frames of --in-frame and --out-frame (src/core/frame.hpp), then the systems' pairs
+# (ros = enu/flu, px4 = ned/frd); three letters work too.
+_rotconv_frames="flu enu ned frd opencv opengl gltf unity unreal ros px4"
 
 # Options of every command, then those of each.
 _rotconv_common_options="-f --from -t --to -i --input --input-format --cols --delimiter --format --no-header --units

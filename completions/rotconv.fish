@@ -33,6 +33,7 @@ function __rotconv_forms
         'rpy	roll pitch yaw about fixed X, Y, Z (= euler:xyz)' \
         "ypr	yaw pitch roll, intrinsic Z-Y'-X'' (= euler:ZYX)" \
         "euler:unity	x y z as Unity's Transform.eulerAngles (= euler:zxy, listed x y z)" \
+        "euler:unreal	roll pitch yaw as Unreal's FRotator (= euler:ZYX of yaw, -pitch, -roll)" \
         'axisangle	axis x y z, then the angle' \
         'rotvec	rotation vector: unit axis times angle' \
         'mrp	modified Rodrigues parameters, n tan(angle/4)' \
@@ -77,7 +78,6 @@ function __rotconv_frames
     set -l token (string replace -r -- '^--(in|out)-frame=' '' (commandline -ct))
     set -l before (string match -r -- '^[^/]*/' $token)
     for frame in \
-        'ros	FLU, right-handed: ROS body frames (base_link)' \
         'flu	FLU, right-handed: ROS body frames (base_link)' \
         'enu	ENU, right-handed: ROS world frames (map, odom)' \
         'ned	NED, right-handed: aerospace and PX4 world frames' \
@@ -86,7 +86,9 @@ function __rotconv_frames
         'opengl	RUB, right-handed: OpenGL, three.js and Blender cameras' \
         'gltf	LUF, right-handed: glTF 2.0' \
         'unity	RUF, left-handed: Unity' \
-        'unreal	FRU, left-handed: Unreal Engine'
+        'unreal	FRU, left-handed: Unreal Engine' \
+        "ros	ENU/FLU, a system's world/body pair: ROS REP 103" \
+        "px4	NED/FRD, a system's world/body pair: PX4"
         echo "$before$frame"
     end
 end

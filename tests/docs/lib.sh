@@ -267,6 +267,8 @@ run_completion_cases() {
   expect "rotconv -f quat --input-format " "$(printf '%s\n' auto text json)"
   expect "rotconv mean --input-format=j" "--input-format=json"
   expect "rotconv -f quat --in-frame o" "$(printf '%s\n' opencv opengl)"
+  expect "rotconv -f quat --in-frame p" "px4"
+  expect "rotconv -f quat --in-frame ros --out-frame ros/p" "ros/px4"
   expect "rotconv -f quat --in-frame enu --out-frame enu/f" "$(printf '%s\n' enu/flu enu/frd)"
   expect "rotconv -f quat --delimiter=s" "$(printf '%s\n' --delimiter=semicolon --delimiter=space)"
   expect "rotconv -f quat --in-units " "$(printf '%s\n' deg rad)"
