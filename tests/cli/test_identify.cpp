@@ -21,6 +21,7 @@
 #include "cli/temp_file.hpp"
 #include "cli/pipeline.hpp"
 #include "core/algebra.hpp"
+#include "core/frame.hpp"
 #include "core/identify.hpp"
 #include "core/random.hpp"
 #include "support.hpp"
@@ -189,6 +190,16 @@ std::string check_answer(const core::Reading& reading, const Case& c, bool frame
   REQUIRE(command.size() > 2);
   REQUIRE(command[0] == "rotconv");
   command.erase(command.begin());
+  // Its frames are one change of axes for world and body alike, written as letters: never a
+  // system's name, which stands for a world/body pair (shared/CLI.md, "System names").
+  for (std::size_t i = 0; i + 1 < command.size(); ++i)
+    if (command[i] == "--in-frame" || command[i] == "--out-frame") {
+      const std::string& frame = command[i + 1];
+      CHECK(frame.size() == 3);
+      const auto spec = core::parse_frame_spec(frame);
+      REQUIRE(spec);
+      CHECK(spec->world == spec->body);
+    }
   // With four random records, one group of readings fits, not several.
   CHECK(id.out.find("\n#") == std::string::npos);
   const Ran ran = run_rotconv(command, c.records);
