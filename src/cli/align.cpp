@@ -38,7 +38,10 @@ int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     diag.error(where, what);
     return fail_result(out, diag, emitter);
   }
-  if (r->note == core::AlignNote::kAllParallel)
+  if (r->note == core::AlignNote::kOnePair)
+    diag.warning("", "one pair does not fix the rotation: the turn about b is free (every rotation taking a's "
+                     "direction to b's fits it); the shortest rotation is given");
+  else if (r->note == core::AlignNote::kAllParallel)
     diag.warning("", "every pair is parallel: the turn about their direction is not fixed by them; the shortest "
                      "rotation is given");
   else if (r->note == core::AlignNote::kNotUnique)
@@ -60,7 +63,7 @@ void add_align_options(CLI::App* app, Options& raw) {
 std::optional<std::string> configure_align(const Options& raw, Config& c) {
   if (!raw.from.empty())
     return "-f " + quote_value(raw.from) + ": align reads pairs of vectors (a x y z, then b x y z), not rotations";
-  c.schema.slots = {{Slot::Kind::Vector, {}}, {Slot::Kind::Vector, {}}};
+  c.schema.slots = {{Slot::Kind::Vector, core::Role::BodyVector, {}}, {Slot::Kind::Vector, core::Role::WorldVector, {}}};
   c.from = *core::parse_form("quat");
   if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   return std::nullopt;

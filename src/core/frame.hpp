@@ -52,7 +52,7 @@
 // Named frames (sources: the documents themselves; shared/REFERENCES.md):
 //
 //   name         axes  hand   used by, source
-//   ros, flu     FLU   right  ROS body frames (base_link): REP 103, "x forward, y left, z up"
+//   flu          FLU   right  ROS body frames (base_link): REP 103, "x forward, y left, z up"
 //   enu          ENU   right  ROS world frames (map, odom): REP 103, "x east, y north, z up"
 //   ned          NED   right  aerospace and PX4 world frames: PX4 docs, "Coordinate Frames"
 //                             (local frame NED: x north, y east, z down)
@@ -65,6 +65,16 @@
 //                             forward, -X right"
 //   unity        RUF   left   Unity manual: left-handed, +X right, +Y up, +Z forward
 //   unreal       FRU   left   Unreal Engine docs: left-handed, +X forward, +Y right, +Z up
+//
+// A system's name stands for its world/body pair (shared/CLI.md, "System names"; the second
+// release read ros as FLU for the world too):
+//
+//   ros          ENU/FLU      REP 103: world frames ENU, body frames FLU
+//   px4          NED/FRD      PX4 docs: world NED, body FRD
+//
+// so `ros` alone is enu/flu, and in a FRAME/BODY pair a system's name stands for its world half
+// on the left and its body half on the right (ros/opencv = enu/opencv, px4/flu = ned/flu,
+// flu/ros = flu/flu).
 #pragma once
 
 #include <array>
@@ -115,25 +125,56 @@ SignedPermutation operator*(const SignedPermutation& a, const SignedPermutation&
 // M with v_to = M v_from for the coordinates of one vector in the two frames.
 SignedPermutation axis_map(const Frame& from, const Frame& to);
 
-// A named frame of the table above.
+// A named frame of the tables above: one frame (world and body alike) or a system's pair.
 struct NamedFrame {
   const char* name;
-  const char* letters;
+  const char* world;  // the letters of the frame it stands for as a world frame ...
+  const char* body;   // ... and as a body frame: the same but for a system's name
+  bool system() const { return std::string_view(world) != body; }
 };
-// In the order of the table (ros and flu both listed).
+// In the order of the tables (the single frames, then the systems).
 std::span<const NamedFrame> named_frames();
 
-// A frame from three letters or a name (either case). Errors say what is wrong and then how a
-// frame is written, with the names.
-Result<Frame> parse_frame(std::string_view text);
+// Which half of a world/body pair a frame is read for (a system's name differs in the two).
+enum class FrameHalf { World, Body };
 
-// The value of --in-frame / --out-frame: FRAME or FRAME/BODY. A plain FRAME is world and body.
+// A frame from three letters or a name (either case); a system's name gives its world or its
+// body frame, as `half` says. Errors say what is wrong and then how a frame is written, with
+// the names.
+Result<Frame> parse_frame(std::string_view text, FrameHalf half);
+
+// The value of --in-frame / --out-frame: FRAME or FRAME/BODY. A plain FRAME is world and body
+// (a system's name: its world frame and its body frame).
 struct FrameSpec {
   Frame world;
   Frame body;
   friend bool operator==(const FrameSpec&, const FrameSpec&) = default;
 };
 Result<FrameSpec> parse_frame_spec(std::string_view text);
+
+// The role of a value read or written under a change of frames (shared/CLI.md, "Roles"): what
+// the value is decides how it is re-expressed. With M_w mapping world coordinates and M_b body
+// coordinates from the input's frames to the output's:
+//
+//   role                  what it is                                 re-expressed as
+//   Orientation           body to world (v_world = R v_body)         M_w R M_b^T, t -> M_w t
+//   BodyRelative          a turn of the body in its own axes         M_b R M_b^T, t -> M_b t
+//   WorldRelative         a turn of the world                        M_w R M_w^T, t -> M_w t
+//   InverseOrientation    world to body (the inverse of an orientation)  M_b R M_w^T, t -> M_b t
+//   BodyVector            a vector in body coordinates               M_b v
+//   WorldVector           a vector or point in world coordinates     M_w v
+//
+// Each rotation role is R -> L R R'^T for a pair (L, R') of the two maps, and a pose's
+// translation (p_left = R p_right + t) maps by L. The roles compose as the values do: an
+// orientation times a body-relative turn is an orientation (M_w a M_b^T M_b b M_b^T =
+// M_w (a b) M_b^T), the inverse of an orientation is an inverse orientation, a^-1 b of two
+// orientations is body-relative, R v of a body vector is a world vector. So a command that reads
+// each value in its role and computes as it would without frames writes each result in the
+// result's role: it gives what it gives in the input's frames followed by the re-expression of
+// its result. Rates are pseudovectors: det(M_w) M_w w and det(M_b) M_b W (below).
+enum class Role { Orientation, BodyRelative, WorldRelative, InverseOrientation, BodyVector, WorldVector };
+
+constexpr bool is_vector_role(Role r) { return r == Role::BodyVector || r == Role::WorldVector; }
 
 // The change from the frames of the input to those of the output: R -> M_w R M_b^T.
 class FrameChange {
@@ -160,6 +201,11 @@ class FrameChange {
   Vec3 apply_to_translation(const Vec3& t) const { return world_ * t; }
   // A moving rotation's rates, as pseudovectors (the rule above), exact.
   Rates apply_to_rates(const Rates& r) const;
+
+  // The change of a rotation role (the table above Role): the FrameChange whose world and body
+  // maps are the role's pair (L, R'), so that its apply() is L R R'^T and its translation L t.
+  // For a vector role, L = R' = the role's map (apply_to_translation is then M v).
+  FrameChange for_role(Role role) const;
 
  private:
   SignedPermutation world_, body_;
