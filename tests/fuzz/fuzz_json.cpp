@@ -1,7 +1,8 @@
 // The JSON record source on any bytes: the stream (io::JsonRecordStream) with a query the first
 // bytes choose, checking what must hold of every record it gives (the numbers' and members'
-// text lie within the record's, where their offsets say, each number is a JSON number, the
-// records come in order), then the whole pipeline with --input-format json over the same
+// text lie within the record's, where their offsets say, each number is a JSON number or a ROS
+// stamp's exact seconds, the records come in order, no message holds a control byte), the
+// same with sniff_input first (the same records and problems), then the whole pipeline with --input-format json over the same
 // bytes (convert, resample, compose with --cols paths), which must end with a status the
 // contract allows.
 #include <unistd.h>
@@ -14,31 +15,61 @@
 #include "cli/options.hpp"
 #include "core/form.hpp"
 #include "fuzz_support.hpp"
+#include "io/input_buffer.hpp"
 #include "io/json_input.hpp"
 
 using namespace rotconv;
 
 namespace {
 
-void stream(const io::JsonQuery& query, const std::uint8_t* data, std::size_t size, std::size_t split) {
-  // The first `split` bytes as the detection's prefix, the rest from the descriptor.
+// What the stream gave, in order: each record's place and text, or each problem's.
+struct Seen {
+  io::JsonRecordStream::Status status;
+  long line, column;
+  std::string text;
+  bool operator==(const Seen&) const = default;
+};
+
+std::vector<Seen> stream(const io::JsonQuery& query, const std::uint8_t* data, std::size_t size, std::size_t split,
+                         bool sniffed) {
+  // The first `split` bytes as bytes read before, the rest from the descriptor; with `sniffed`,
+  // after sniff_input has looked at them and consumed the blank lines before the first byte.
   const int fd = fuzz::input_fd(data + split, size - split);
-  io::JsonRecordStream s(fd, std::string(reinterpret_cast<const char*>(data), split), query);
+  io::InputBuffer in(fd, std::size_t{1} << 18, io::JsonRecordStream::kPadding);
+  in.prefill(std::string_view(reinterpret_cast<const char*>(data), split));
+  long blank_lines = 0;
+  if (sniffed) {
+    const io::Sniffed look = io::sniff_input(in);
+    blank_lines = look.blank_lines;
+    // What it consumed is the whole blank lines: so many line ends, nothing else.
+    std::size_t newlines = 0;
+    for (std::size_t k = 0; k < in.consumed(); ++k) {
+      const std::uint8_t ch = data[k];
+      if (ch == '\n') ++newlines;
+      else if (ch != ' ' && ch != '\t' && ch != '\r' && !(k < 3 && data[0] == 0xEF)) std::abort();
+    }
+    if (newlines != static_cast<std::size_t>(blank_lines)) std::abort();
+    if (in.consumed() > 0 && data[in.consumed() - 1] != '\n') std::abort();
+  }
+  io::JsonRecordStream s(std::move(in), blank_lines, query);
   io::JsonRecord r;
   io::JsonProblem problem;
   io::TextPosition previous{0, 0};
+  std::vector<Seen> seen;
   for (int guard = 0;; ++guard) {
     if (guard > 1 << 20) std::abort();  // no record or problem without progress
     const auto status = s.next(r, problem);
     if (status == io::JsonRecordStream::Status::End) break;
-    if (status == io::JsonRecordStream::Status::Stop) break;
-    if (status == io::JsonRecordStream::Status::Bad) {
+    if (status != io::JsonRecordStream::Status::Record) {
       if (problem.what.empty() || problem.at.line < 1 || problem.at.column < 1) std::abort();
+      seen.push_back({status, problem.at.line, problem.at.column, problem.what});
+      if (status == io::JsonRecordStream::Status::Stop) break;
       continue;
     }
     if (r.text.empty() || r.text.front() != '{' || r.text.back() != '}') std::abort();
     if (r.at.line < previous.line || (r.at.line == previous.line && r.at.column <= previous.column)) std::abort();
     previous = r.at;
+    seen.push_back({status, r.at.line, r.at.column, std::string(r.text)});
     if (r.numbers.size() != r.offsets.size()) std::abort();
     for (std::size_t k = 0; k < r.numbers.size(); ++k) {
       if (k == 0 && r.stamp) {
@@ -59,8 +90,14 @@ void stream(const io::JsonQuery& query, const std::uint8_t* data, std::size_t si
       if (m.text.data() < r.text.data() || m.text.data() + m.text.size() > r.text.data() + r.text.size()) std::abort();
       if (m.text.empty() || m.text.front() != '"') std::abort();
     }
+    // No message holds a raw control byte or DEL (issue 20, item 14).
   }
+  for (const auto& x : seen)
+    if (x.status != io::JsonRecordStream::Status::Record)
+      for (unsigned char ch : x.text)
+        if (ch < 0x20 || ch == 0x7F) std::abort();
   ::close(fd);
+  return seen;
 }
 
 }  // namespace
@@ -100,7 +137,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     q.stamps = true;
   }
   q.carry = mode & 16;
-  stream(q, data, size, more % 8 == 0 ? 0 : std::min<std::size_t>(size, more % 64));
+  // The same records and problems whether sniff_input looked first or not (it consumes blank
+  // lines alone, and the line numbers go on after them).
+  const std::size_t split = more % 8 == 0 ? 0 : std::min<std::size_t>(size, more % 64);
+  if (stream(q, data, size, split, false) != stream(q, data, size, split, true)) std::abort();
 
   // The pipeline: a command line of the commands that read records, with a few options.
   const std::string& f = spellings[data[-3] % spellings.size()];
