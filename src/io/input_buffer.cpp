@@ -21,27 +21,24 @@ InputBuffer::InputBuffer(int fd, std::size_t block, std::size_t padding)
   std::memset(buffer_.get() + capacity_, ' ', padding_);
 }
 
-void InputBuffer::reserve_padding(std::size_t padding) {
-  if (padding <= padding_) return;
-  std::unique_ptr<char[]> grown(new char[capacity_ + padding]);
+void InputBuffer::reallocate(std::size_t capacity, std::size_t padding) {
+  std::unique_ptr<char[]> grown(new char[capacity + padding]);
   std::memcpy(grown.get(), buffer_.get() + begin_, end_ - begin_);
-  std::memset(grown.get() + capacity_, ' ', padding);
+  std::memset(grown.get() + capacity, ' ', padding);
   end_ -= begin_;
   begin_ = 0;
   buffer_ = std::move(grown);
+  capacity_ = capacity;
   padding_ = padding;
+}
+
+void InputBuffer::reserve_padding(std::size_t padding) {
+  if (padding > padding_) reallocate(capacity_, padding);
 }
 
 void InputBuffer::prefill(std::string_view bytes) {
   if (bytes.empty()) return;
-  if (capacity_ - end_ < bytes.size()) {
-    const std::size_t bigger = std::max(capacity_ * 2, end_ + bytes.size());
-    std::unique_ptr<char[]> grown(new char[bigger + padding_]);
-    std::memcpy(grown.get(), buffer_.get(), end_);
-    std::memset(grown.get() + bigger, ' ', padding_);
-    buffer_ = std::move(grown);
-    capacity_ = bigger;
-  }
+  if (capacity_ - end_ < bytes.size()) reallocate(std::max(capacity_ * 2, size() + bytes.size()), padding_);
   std::memcpy(buffer_.get() + end_, bytes.data(), bytes.size());
   end_ += bytes.size();
 }
@@ -54,14 +51,7 @@ bool InputBuffer::fill() {
     end_ -= begin_;
     begin_ = 0;
   }
-  if (end_ == capacity_) {
-    const std::size_t bigger = capacity_ * 2;
-    std::unique_ptr<char[]> grown(new char[bigger + padding_]);
-    std::memcpy(grown.get(), buffer_.get(), end_);
-    std::memset(grown.get() + bigger, ' ', padding_);
-    buffer_ = std::move(grown);
-    capacity_ = bigger;
-  }
+  if (end_ == capacity_) reallocate(capacity_ * 2, padding_);
   if (hook_) hook_(hook_context_);
   const long n = read_some(fd_, buffer_.get() + end_, capacity_ - end_);
   if (n > 0) {

@@ -58,6 +58,9 @@ class InputBuffer {
   void prefill(std::string_view bytes);
 
  private:
+  // A new buffer holding the unread bytes at its front.
+  void reallocate(std::size_t capacity, std::size_t padding);
+
   int fd_;
   std::size_t capacity_;
   std::size_t padding_;
