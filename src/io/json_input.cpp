@@ -1248,7 +1248,9 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
     } else if (ch != '{') {
       // Said at once (a file of NUL bytes has no line end to wait for); in JSON lines the next
       // line is read next, otherwise there is no telling where a record starts again.
-      problem = {position_, fmt::format("expected a JSON object (a record) or an array of them, found {}", found())};
+      problem = {position_, fmt::format("expected a JSON object (a record) or an array of them, found {}{}", found(),
+                                        layout_ == Layout::Free ? "; reading stops here, as the input is not JSON lines"
+                                                                : "")};
       if (layout_ != Layout::Lines) return Status::Stop;
       skip_pending_ = true;
       return Status::Bad;

@@ -322,7 +322,8 @@ TEST_SUITE("json_input") {
     CHECK(place(r.records[1].at) == "10:1");
     // A byte where a record should start stops such an input (there is no line to start at).
     const Read bad = read_text("{\n  \"quat\": [1, 0, 0, 0]\n}\nx\n{\n  \"quat\": [2, 0, 0, 0]\n}\n");
-    CHECK(all(bad.problems) == all({"stop 4:1 expected a JSON object (a record) or an array of them, found 'x'"}));
+    CHECK(all(bad.problems) == all({"stop 4:1 expected a JSON object (a record) or an array of them, found 'x'; reading "
+                                                   "stops here, as the input is not JSON lines"}));
     CHECK(bad.records.size() == 1);
   }
 
