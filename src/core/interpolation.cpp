@@ -511,11 +511,12 @@ Mat3 inverse(const Mat3& m) {
 // start (the initial rates) contracts fast: the passes stop when the rates are at their rounding
 // noise (tolerances.hpp), or when a pass changed them by more than kCubicNewtonContraction times
 // the pass before (Slow: the Gauss-Seidel sweeps carry on from there), or by no less than the
-// pass before (Diverged, or not a number: they start again from the initial rates).
+// pass before (Diverged, or not a number: they start again from the initial rates). A change
+// is measured against |w| + scale (cubic_rates says which scale).
 enum class Newton { Converged, Slow, Diverged };
 
 template <class Terms>
-Newton newton_rates(std::span<const Vec3> r, std::span<Vec3> w, const Terms& segment_terms) {
+Newton newton_rates(std::span<const Vec3> r, std::span<Vec3> w, const Terms& segment_terms, double scale) {
   using Long = long double;
   const std::size_t n = r.size();  // segments; the unknowns are w[1..n-1]
   using SegmentTerms = decltype(segment_terms(0));
@@ -580,7 +581,7 @@ Newton newton_rates(std::span<const Vec3> r, std::span<Vec3> w, const Terms& seg
         if (k < first || k >= last) continue;
         for (int i = 0; i < 3; ++i) {
           const double next = w[k][i] + x[i];
-          step = std::max(step, std::fabs(next - w[k][i]) / (1 + std::fabs(next)));
+          step = std::max(step, std::fabs(next - w[k][i]) / (scale + std::fabs(next)));
           w[k][i] = next;
         }
       }
@@ -614,6 +615,14 @@ bool cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::sp
   };
   start();
   if (n < 2) return finite();
+  // The changes of the rates are measured against |w| + scale, scale the largest chord rate
+  // |r_k| / h_k rounded down to a power of two (1 if no key moves): so the iteration ends at the
+  // same relative accuracy in any unit of time (the equations scale exactly: times T t give
+  // rates w / T), where a fixed 1 would stop rates of 1e-9 rad/ns at their first digits; and keys
+  // that turn a radian or so a second measure as with 1.
+  double fastest = 0;
+  for (std::size_t k = 0; k < n; ++k) fastest = std::max(fastest, norm(r[k]) / h(k));
+  const double scale = fastest > 0 && std::isfinite(fastest) ? std::ldexp(1.0, std::ilogb(fastest)) : 1;
   // Continuity of the angular acceleration at interior key k (1..n-1):
   //   2 J(e_k-1) A(s_k-1) w_k-1 / h_k-1 + 4 (1/h_k-1 + 1/h_k) w_k + 2 J(s_k) A(e_k) w_k+1 / h_k
   //     = 6 (r_k-1 / h_k-1^2 + r_k / h_k^2) + n(s_k, A(s_k) w_k) - n(e_k-1, A(e_k-1) w_k)
@@ -636,7 +645,7 @@ bool cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::sp
     const double hk = h(k);
     return SegmentTerms{arc_terms(r[k], -centre), arc_terms(r[k], 1 - centre), 1 / hk, 2 / hk, 6 / (hk * hk)};
   };
-  switch (newton_rates(r, w, segment_terms)) {
+  switch (newton_rates(r, w, segment_terms, scale)) {
     case Newton::Converged: return finite();
     case Newton::Slow: break;
     case Newton::Diverged: start(); break;
@@ -672,7 +681,7 @@ bool cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::sp
         const Long rhs = Long(r[k - 1][i]) * before.six + Long(r[k][i]) * after.six + n_start[i] - n_end[i] -
                          Long(before.two) * lower[i] - Long(after.two) * upper[i];
         const double next = static_cast<double>(rhs * inv_diag);
-        change = std::max(change, std::fabs(next - w[k][i]) / (1 + std::fabs(next)));
+        change = std::max(change, std::fabs(next - w[k][i]) / (scale + std::fabs(next)));
         any = any || next != w[k][i];
         w[k][i] = next;
       }

@@ -380,6 +380,41 @@ TEST_SUITE("rates") {
     CHECK(worst_a < 1e-6);
   }
 
+  TEST_CASE("any unit of time: times T t give the same curve and rates w / T (the cubic's iteration too)") {
+    // resample --time-unit ns hands the curve nanoseconds: rates of 1e-9 rad per unit, which a
+    // change measured against 1 + |w| would stop at its first digits (1e-6 off, measured).
+    std::mt19937_64 rng(71);
+    std::uniform_real_distribution<double> at(0, 1);
+    double worst_q = 0, worst_v = 0, worst_a = 0;
+    for (int set = 0; set < 6; ++set) {
+      const KeySet s = random_keys(rng, 4 + 3 * set);
+      for (const double scale : {1e9, 1e6, 1e3, 1e-3}) {
+        std::vector<double> scaled;
+        for (double t : s.times) scaled.push_back(t * scale);
+        for (const Method m : kMethods) {
+          const Interpolator f(s.keys, s.times, m, false), g(s.keys, scaled, m, false);
+          for (int k = 0; k < 40; ++k) {
+            const double t = s.times.front() + at(rng) * (s.times.back() - s.times.front());
+            Rates a, b;
+            const Quaternion qa = f.at(t, RateOrder::Acceleration, a);
+            const Quaternion qb = g.at(t * scale, RateOrder::Acceleration, b);
+            worst_q = std::max(worst_q, rotation_distance(qa, qb));
+            const Vec3 v = {b.velocity[0] * scale, b.velocity[1] * scale, b.velocity[2] * scale};
+            const double s2 = scale * scale;
+            const Vec3 acc = {b.acceleration[0] * s2, b.acceleration[1] * s2, b.acceleration[2] * s2};
+            worst_v = std::max(worst_v, relative(v, a.velocity));
+            worst_a = std::max(worst_a, relative(acc, a.acceleration));
+          }
+        }
+      }
+    }
+    MESSAGE("times scaled by 1e9 .. 1e-3: worst rotation " << worst_q << " rad, velocity " << worst_v
+                                                          << ", acceleration " << worst_a << " (relative)");
+    CHECK(worst_q < 1e-12);
+    CHECK(worst_v < 1e-11);
+    CHECK(worst_a < 1e-10);
+  }
+
   TEST_CASE("at a key: the segment that starts there, at the last key the one that ends there") {
     std::mt19937_64 rng(33);
     const KeySet s = random_keys(rng, 5);
