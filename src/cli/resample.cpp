@@ -310,11 +310,12 @@ class Sampler {
     }
   }
 
-  // --times (without --clamp): whether every listed time lies within the keys' (then the
-  // samples are written), and the first that does not.
-  const Sample* outside(const Time& t1) const {
+  // --times (without --clamp): whether every listed time lies within the keys' [t0, t1] (then
+  // the samples are written), and the first that does not. (Given both ends: the stored methods
+  // ask before the sampler has seen a key.)
+  const Sample* outside(const Time& t0, const Time& t1) const {
     for (const Sample& s : listed_)
-      if (compare(s.time, t0_) < 0 || compare(s.time, t1) > 0) return &s;
+      if (compare(s.time, t0) < 0 || compare(s.time, t1) > 0) return &s;
     return nullptr;
   }
 
@@ -731,7 +732,7 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   const Time& t1 = job.last();
   if (listed && !c.clamp) {
     // Checked before anything is written: the samples wait until the end.
-    if (const Sample* s = sampler.outside(t1)) {
+    if (const Sample* s = sampler.outside(t0, t1)) {
       diag.error("", fmt::format("--times {}: outside the keys' times [{}, {}] (--clamp holds the end keys)",
                                  time_text(s->time, c.number), time_text(t0, c.number), time_text(t1, c.number)));
       return fail(2);
