@@ -160,6 +160,12 @@ complete -c rotconv -n '__rotconv_using resample' -l times -x -d 'Samples at the
 complete -c rotconv -n '__rotconv_using resample' -l clamp -d "Times outside the keys' span take the end keys"
 complete -c rotconv -n '__rotconv_using resample' -l time-col -x -d 'The field that holds the time (number or header name)'
 complete -c rotconv -n '__rotconv_using resample' -l key-fps -x -d "The keys' times are frame numbers at F per second"
+complete -c rotconv -n '__rotconv_using resample' -l time-unit -x -d "What the keys' times count" -a "
+    s\t'seconds (default)'
+    ms\t'milliseconds'
+    us\t'microseconds'
+    ns\t'nanoseconds'"
+complete -c rotconv -n '__rotconv_using resample' -l max-samples -x -d 'The most samples between two keys (default 100000000)'
 
 # compose alone.
 complete -c rotconv -n '__rotconv_using compose' -l left -x -d "A fixed rotation multiplied on the left of every product: 'FORM N...'"

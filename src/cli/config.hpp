@@ -96,6 +96,9 @@ inline core::RateOrder rate_order(const std::vector<OutputItem>& items) {
   return order;
 }
 
+// resample's limit of samples between two keys unless --max-samples is given (CLI.md, "Times").
+inline constexpr long kDefaultMaxSamples = 100'000'000;
+
 struct Config {
   Command command = Command::Convert;
   core::Form from;         // the input form (of the first rotation, if a record holds several)
@@ -138,6 +141,13 @@ struct Config {
   // as written in key_fps_text.
   double key_fps = 0;
   std::string key_fps_text;
+  // resample --time-unit: the keys' times count 10^-time_exponent seconds (s 0, ms 3, us 6,
+  // ns 9); time_unit_given: said on the command line (the sample guard's hint is for when not).
+  int time_exponent = 0;
+  bool time_unit_given = false;
+  // resample --max-samples: the most samples one segment (key to key) may get before the run is
+  // refused (resample.cpp's SampleGuard).
+  long max_samples = kDefaultMaxSamples;
 
   // compose, apply, diff
   std::optional<core::Rotation> left, right;  // compose --left, --right

@@ -50,6 +50,8 @@ constexpr Choice<core::Method> kMethods[] = {{"slerp", core::Method::Slerp},
                                              {"cubic:symmetric", core::Method::CubicSymmetric},
                                              {"channels:linear", core::Method::ChannelsLinear},
                                              {"channels:cubic", core::Method::ChannelsCubic}};
+// --time-unit: the power of ten of a second that the keys' times count.
+constexpr Choice<int> kTimeUnits[] = {{"s", 0}, {"ms", 3}, {"us", 6}, {"ns", 9}};
 
 // The value of `text` in the table, or the message "NAME TEXT: expected a, b or c" (TEXT
 // quoted where it needs to be, given `quote`).
@@ -208,6 +210,13 @@ void add_sequence(CLI::App* app, Options& raw, bool timed) {
            "The keys' times are frame numbers at F per second: --fps, --dt and --times are then in seconds, and "
            "the output's times are frames at --fps (else seconds)",
            "F");
+    option(app, "--time-unit", raw.time_unit,
+           "What the keys' times count: s (default), ms, us or ns; --fps and --dt stay per second and in "
+           "seconds, --times is in the keys' unit, rates are per second",
+           "UNIT");
+    option(app, "--max-samples", raw.max_samples,
+           "The most samples between two keys (default 100000000): more is refused before the first is written",
+           "N");
     app->add_flag("--clamp", raw.clamp, "Times outside the keys' span take the end keys instead of being an error");
     option(app, "--time-col", raw.time_col, "The field holding the time: a 1-based number or a header name "
                                             "(default: the first)",
@@ -415,6 +424,15 @@ std::optional<std::string> build_sequence(const Options& raw, Config& c) {
     c.key_fps_text = raw.key_fps;
     if (auto err = positive("--key-fps", raw.key_fps, c.key_fps)) return err;
   }
+  if (!raw.time_unit.empty()) {
+    if (!raw.key_fps.empty())
+      return fmt::format("--time-unit {} and --key-fps {}: with --key-fps the keys' times are frame numbers: give one",
+                         raw.time_unit, raw.key_fps);
+    if (auto err = choose("--time-unit", raw.time_unit, kTimeUnits, c.time_exponent)) return err;
+    c.time_unit_given = true;
+  }
+  if (!raw.max_samples.empty())
+    if (auto err = whole("--max-samples", raw.max_samples, 1, kMost, c.max_samples)) return err;
   // Exactly one way of choosing the samples.
   std::vector<std::string> given;
   for (const auto& [name, value] : {std::pair{"--steps", &raw.steps}, std::pair{"--at", &raw.at},

@@ -133,6 +133,44 @@ struct TimeScale {
 // --key-fps with --fps: the samples are every output frame, a step of 1 in the scaled times.
 bool frame_grid(const Config& c) { return c.key_fps > 0 && c.sampling == Config::Sampling::Fps; }
 
+// The keys' unit of time in seconds' powers of ten (--time-unit): 1, 10^3, 10^6 or 10^9 units a
+// second, exactly.
+double units_per_second(const Config& c) { return std::pow(10.0, c.time_exponent); }
+
+// The step of the --fps or --dt grid in the unit the samples are taken in: 10^e / F for F per
+// second, S 10^e for S seconds (10^e units a second), 1 for every output frame (--key-fps with
+// --fps); exactly where it fits (F and S read as decimals).
+struct GridStep {
+  std::optional<core::Rational> exact;
+  double value = 0;
+};
+
+GridStep grid_step(const Config& c) {
+  GridStep s;
+  if (frame_grid(c)) {
+    s.exact = core::Rational{1, 1};
+    s.value = 1;
+    return s;
+  }
+  const bool fps = c.sampling == Config::Sampling::Fps;
+  s.value = fps ? units_per_second(c) / c.step : c.step * units_per_second(c);
+  if (const auto d = core::parse_decimal(c.step_text)) {
+    const core::Rational given = core::to_rational(*d);
+    const auto seconds = fps ? core::reciprocal(given) : std::optional(core::reduced(given));
+    if (seconds) s.exact = core::multiply(*seconds, core::power_of_ten(c.time_exponent));
+  }
+  return s;
+}
+
+// The i-th --times time: exact from its text where it fits. (A Config made without the texts,
+// not from the command line, has doubles only.)
+Time listed_time(const Config& c, std::size_t i) {
+  if (i < c.at_text.size()) return time_from_text(c.at_text[i], c.at[i]);
+  Time t;
+  t.value = c.at[i];
+  return t;
+}
+
 // A key in the window.
 struct Key {
   core::Rotation rotation;        // as read
@@ -234,7 +272,7 @@ class Sampler {
           const std::vector<core::Angles3>* moments)
       : c_(c), emitter_(emitter), out_(out), diag_(diag), cubic_(cubic), moments_(moments),
         channels_(core::channels(c.method)), order_(emitter.rate_order()),
-        rate_scale_(frame_grid(c) ? c.step : 1) {
+        rate_scale_(frame_grid(c) ? c.step : units_per_second(c)) {
     grid_ = c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt ||
             c.sampling == Config::Sampling::Count;
     lookahead_ = (c.method == core::Method::Squad || c.method == core::Method::Bezier) ? 2 : 1;
@@ -242,9 +280,7 @@ class Sampler {
     if (!grid_) {
       for (std::size_t i = 0; i < c.at.size(); ++i) {
         Sample s;
-        // A Config made without the texts (not from the command line) has doubles only.
-        if (i < c.at_text.size()) s.time = time_from_text(c.at_text[i], c.at[i]);
-        else s.time.value = c.at[i];
+        s.time = listed_time(c, i);
         s.order = i;
         listed_.push_back(s);
       }
@@ -332,19 +368,10 @@ class Sampler {
  private:
   void start(const Key& first) {
     t0_ = first.time;
-    if (frame_grid(c_)) {  // --key-fps and --fps: every output frame
-      step_ = 1;
-      if (t0_.exact) exact_ = core::TimeGrid::make(t0_.r, core::Rational{1, 1});
-      if (exact_) step_exact_ = exact_->step();
-    } else if (c_.sampling == Config::Sampling::Fps || c_.sampling == Config::Sampling::Dt) {
-      double step = c_.sampling == Config::Sampling::Fps ? 1 / c_.step : c_.step;
-      step_ = step;
-      if (t0_.exact)
-        if (const auto d = core::parse_decimal(c_.step_text)) {
-          const core::Rational given = core::to_rational(*d);
-          const auto s = c_.sampling == Config::Sampling::Fps ? core::reciprocal(given) : std::optional(core::reduced(given));
-          if (s) exact_ = core::TimeGrid::make(t0_.r, *s);
-        }
+    if (c_.sampling == Config::Sampling::Fps || c_.sampling == Config::Sampling::Dt) {
+      const GridStep step = grid_step(c_);
+      step_ = step.value;
+      if (t0_.exact && step.exact) exact_ = core::TimeGrid::make(t0_.r, *step.exact);
       if (exact_) step_exact_ = exact_->step();
     }
   }
@@ -375,8 +402,11 @@ class Sampler {
       double t;
       if (count_ >= 0)
         t = k_ == count_ - 1 ? last_.approx() : t0 + (last_.approx() - t0) * kd / static_cast<double>(count_ - 1);
-      else
-        t = frame_grid(c_) ? t0 + kd : c_.sampling == Config::Sampling::Fps ? t0 + kd / c_.step : t0 + kd * c_.step;
+      else if (frame_grid(c_))
+        t = t0 + kd;
+      else  // k 10^e / F or k S 10^e, as one product and one quotient
+        t = c_.sampling == Config::Sampling::Fps ? t0 + kd * units_per_second(c_) / c_.step
+                                                 : t0 + kd * (c_.step * units_per_second(c_));
       s.time.value = t;
       s.offset = t - t0;
     }
@@ -507,7 +537,9 @@ class Sampler {
   void put(const Sample& s, const core::Rotation& rotation, const double* as_read, int decimals,
            const core::Rates* rates = nullptr) {
     core::Rates scaled;
-    if (rates && rate_scale_ != 1) {  // --key-fps with --fps: per output frame, made per second
+    // Per second: the curve's rates are per unit of the times it was given (a nanosecond under
+    // --time-unit ns, an output frame under --key-fps with --fps).
+    if (rates && rate_scale_ != 1) {
       scaled = *rates;
       for (int k = 0; k < 3; ++k) {
         scaled.velocity[k] *= rate_scale_;
@@ -572,7 +604,7 @@ class Sampler {
   core::CubicSegment last_cubic_;
   double last_h_ = 1;
   core::ChannelSegment last_channel_;
-  double rate_scale_ = 1;  // --key-fps with --fps: output frames per second
+  double rate_scale_ = 1;  // the sampled times' units a second (--time-unit; output frames with --key-fps)
   bool grid_ = false;
   std::size_t lookahead_ = 1;
   int precision_ = 15;
@@ -595,12 +627,128 @@ class Sampler {
   bool stopped_ = false;
 };
 
+// The per-segment sample guard (CLI.md, "Times"): a segment between two keys that would get
+// more than --max-samples samples (10^8 unless given) is refused before its first sample is
+// written. Times in a smaller unit than the one assumed (integer nanoseconds read as seconds)
+// would otherwise write 10^9 times the samples, for days. A segment's samples are those at
+// times in [a, b): ceil((b - t0) / s) - ceil((a - t0) / s) of a grid from t0 with step s
+// (--fps, --dt, --count), the listed times there (--times).
+class SampleGuard {
+ public:
+  explicit SampleGuard(const Config& c) : c_(c) {
+    if (c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt) {
+      const GridStep step = grid_step(c);
+      step_ = step.exact;
+      step_value_ = step.value;
+    } else if (c.sampling == Config::Sampling::Times) {
+      for (std::size_t i = 0; i < c.at.size(); ++i) listed_.push_back(listed_time(c, i));
+      std::sort(listed_.begin(), listed_.end(), [](const Time& a, const Time& b) { return compare(a, b) < 0; });
+    }
+  }
+
+  // --count: its grid is known once the last key is (t1).
+  void set_span(const Time& t0, const Time& t1) {
+    if (t0.exact && t1.exact)
+      if (const auto d = core::subtract(t1.r, t0.r)) step_ = core::divide(*d, c_.steps - 1);
+    step_value_ = offset(t1, t0) / static_cast<double>(c_.steps - 1);
+  }
+  // Whether a segment can get too many at all (--count: not when N is within the limit).
+  bool needed() const { return c_.sampling != Config::Sampling::Count || c_.steps > c_.max_samples; }
+
+  // The samples of the segment from a to b (times as the samples are taken, t0 the first key's),
+  // if they are more than the limit.
+  std::optional<double> too_many(const Time& t0, const Time& a, const Time& b) const {
+    const double limit = static_cast<double>(c_.max_samples);
+    double n = 0;
+    if (c_.sampling == Config::Sampling::Times) {
+      auto first_at = [&](const Time& t) {
+        return std::lower_bound(listed_.begin(), listed_.end(), t, [](const Time& x, const Time& y) { return compare(x, y) < 0; });
+      };
+      n = static_cast<double>(first_at(b) - first_at(a));
+    } else if (offset(b, a) / step_value_ < limit * (1 - 1e-9) - 1) {
+      return std::nullopt;  // clearly within (most segments): no exact count needed
+    } else if (const auto exact = exact_count(t0, a, b)) {
+      n = *exact;
+    } else {
+      n = std::ceil(offset(b, t0) / step_value_) - std::ceil(offset(a, t0) / step_value_);
+    }
+    if (!(n > limit)) return std::nullopt;
+    return n;
+  }
+
+  // The refusal, said at the key b (read: the keys' times as read).
+  std::string message(double n, const Time& a_read, const std::string& a_where, const Time& b_read) const {
+    std::string count = n < 9e18 ? std::to_string(static_cast<long long>(n)) : fmt::format("about {:.3g}", n);
+    std::string how;
+    switch (c_.sampling) {
+      case Config::Sampling::Fps: how = fmt::format(" at --fps {}", c_.step_text); break;
+      case Config::Sampling::Dt: how = fmt::format(" at --dt {}", c_.step_text); break;
+      case Config::Sampling::Count: how = fmt::format(" of --count {}", c_.steps); break;
+      default: how = " of --times"; break;
+    }
+    if (c_.time_unit_given) how += fmt::format(" (--time-unit {})", unit_name(c_.time_exponent));
+    const std::string limit = c_.max_samples == kDefaultMaxSamples
+                                  ? fmt::format("more than the {} one segment may get (--max-samples N allows more)", c_.max_samples)
+                                  : fmt::format("more than --max-samples {} allows", c_.max_samples);
+    return fmt::format("{} samples{} from the key before ({}, t {}) to this one (t {}), {}: refused, none of them "
+                       "written{}",
+                       count, how, a_where, time_text(a_read, c_.number), time_text(b_read, c_.number), limit,
+                       hint(b_read));
+  }
+
+ private:
+  static const char* unit_name(int exponent) {
+    return exponent == 9 ? "ns" : exponent == 6 ? "us" : exponent == 3 ? "ms" : "s";
+  }
+
+  // ceil((b - t0) / s) - ceil((a - t0) / s) exactly, where it fits.
+  std::optional<double> exact_count(const Time& t0, const Time& a, const Time& b) const {
+    if (!step_ || !t0.exact || !a.exact || !b.exact) return std::nullopt;
+    auto steps = [&](const Time& t) -> std::optional<core::Int128> {
+      const auto d = core::subtract(t.r, t0.r);
+      if (!d) return std::nullopt;
+      const auto x = core::multiply(*d, step_->den);
+      if (!x) return std::nullopt;
+      const auto q = core::divide(*x, step_->num);  // (t - t0) / s >= 0, reduced
+      if (!q) return std::nullopt;
+      return q->num / q->den + (q->num % q->den != 0 ? 1 : 0);
+    };
+    const auto sb = steps(b), sa = steps(a);
+    if (!sb || !sa) return std::nullopt;
+    return static_cast<double>(*sb - *sa);
+  }
+
+  // Integer times this large are more likely nanoseconds (epoch stamps), microseconds or
+  // milliseconds than seconds: said when neither --time-unit nor --key-fps says what they are.
+  std::string hint(const Time& t) const {
+    if (c_.time_unit_given || c_.key_fps > 0 || !t.exact) return {};
+    if (c_.sampling != Config::Sampling::Fps && c_.sampling != Config::Sampling::Dt) return {};
+    const core::Rational r = core::absolute(core::reduced(t.r));
+    if (r.den != 1) return {};
+    struct Unit {
+      int exponent;
+      const char* name;
+      const char* words;
+    };
+    for (const Unit u : {Unit{17, "ns", "nanoseconds"}, Unit{14, "us", "microseconds"}, Unit{11, "ms", "milliseconds"}})
+      if (r.num >= core::power_of_ten(u.exponent))
+        return fmt::format("; integer times of 1e{} or more look like {}: --time-unit {}", u.exponent, u.words, u.name);
+    return {};
+  }
+
+  const Config& c_;
+  std::optional<core::Rational> step_;
+  double step_value_ = 1;
+  std::vector<Time> listed_;  // --times, in time order
+};
+
 // Reads the keys (for LineLoop and read_positional): each good key goes to the sampler
 // (streaming) or the store.
 class ResampleJob {
  public:
   ResampleJob(const Config& c, Diagnostics& diag, Emitter& emitter, Sampler* sampler, KeyStore* store)
-      : c_(c), diag_(diag), reader_(c, diag, true), emitter_(emitter), sampler_(sampler), store_(store), scale_(c) {}
+      : c_(c), diag_(diag), reader_(c, diag, true), emitter_(emitter), sampler_(sampler), store_(store), scale_(c),
+        guard_(c) {}
 
   RecordReader& reader() { return reader_; }
   std::size_t keys() const { return keys_; }
@@ -625,6 +773,12 @@ class ResampleJob {
       return c_.keep_going;
     }
     const Time t = scale_.apply(read);
+    if (keys_ > 0 && c_.sampling != Config::Sampling::Count)
+      if (const auto n = guard_.too_many(first_, last_, t)) {
+        diag_.error(where.record(), guard_.message(*n, last_read_, previous_where_, read));
+        refused_ = true;
+        return false;
+      }
     if (keys_ == 0) first_ = t;
     last_ = t;
     last_read_ = read;
@@ -640,9 +794,9 @@ class ResampleJob {
     ++keys_;
     if (store_) {
       store_->push(record_.numbers, read);
+      if (c_.sampling == Config::Sampling::Count && guard_.needed()) places_.push_back(where.record());
       return true;
     }
-    if (bound_exceeded(t)) return false;
     Key key;
     key.rotation = *rotation;
     std::copy(record_.numbers, record_.numbers + c_.from.size(), key.numbers.begin());
@@ -656,21 +810,24 @@ class ResampleJob {
   }
   int fast(std::string_view, long) { return 0; }
 
-  // --fps/--dt: whether the keys so far span more samples than rotconv writes (then said).
-  bool bound_exceeded(const Time& t) {
-    if (c_.sampling != Config::Sampling::Fps && c_.sampling != Config::Sampling::Dt) return false;
-    const double step = frame_grid(c_) ? 1 : c_.sampling == Config::Sampling::Fps ? 1 / c_.step : c_.step;
-    const double samples = offset(t, first_) / step + 1;
-    constexpr double kMostSamples = 1e12;
-    if (!(samples > kMostSamples)) return false;
-    diag_.error("", fmt::format("{} {}: about {} samples over the keys' times [{}, {}], more than the 1e12 rotconv writes",
-                                c_.sampling == Config::Sampling::Fps ? "--fps" : "--dt", io::number_string(c_.step, c_.number),
-                                io::number_string(samples, io::NumberFormat{3, false}), time_text(first_, c_.number),
-                                time_text(t, c_.number)));
-    bound_ = true;
-    return true;
+  // --count, once every key is read: the first segment that gets too many samples is said
+  // (true), before any is written.
+  bool refuse_count(const KeyStore& store) {
+    if (!guard_.needed()) return false;
+    guard_.set_span(first_, last_);
+    Time a = first_;
+    for (std::size_t k = 1; k < store.size(); ++k) {
+      const Time b = scale_.apply(store.time(k));
+      if (const auto n = guard_.too_many(first_, a, b)) {
+        diag_.error(places_[k], guard_.message(*n, store.time(k - 1), places_[k - 1], store.time(k)));
+        return refused_ = true;
+      }
+      a = b;
+    }
+    return false;
   }
-  bool bound() const { return bound_; }
+  // A segment was refused (the guard said so).
+  bool refused() const { return refused_; }
   // --key-fps: how key times become the samples' (see TimeScale).
   const TimeScale& scale() const { return scale_; }
 
@@ -689,9 +846,10 @@ class ResampleJob {
   Time last_read_;     // as written
   core::Quaternion previous_q_;
   std::string previous_where_;
+  SampleGuard guard_;
+  std::vector<std::string> places_;  // --count beyond the limit: where each key was read
   bool stopped_ = false;
-  bool bound_ = false;
-
+  bool refused_ = false;
 };
 
 // resample: the keys streamed through a window (slerp, nlerp, squad, bezier at --fps, --dt or
@@ -717,7 +875,7 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   ResampleJob job(c, diag, emitter, stored ? nullptr : &sampler, store ? &*store : nullptr);
   const int status = read_records(c, in_fd, out, diag, job.reader(), job);
   if (status != 0) return status;
-  if (job.bound()) return fail(2);
+  if (job.refused()) return fail(1);
   if (job.stopped()) return fail(0);  // the output failed: conclude says so
   // --times without --clamp writes nothing before every listed time is known to lie within the
   // keys' times, which a bad key leaves unknown.
@@ -739,9 +897,10 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     }
   }
   if (stored) {
-    if ((c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt) && job.bound_exceeded(t1))
-      return fail(2);
-    if (c.sampling == Config::Sampling::Count) sampler.set_last(t0, t1);
+    if (c.sampling == Config::Sampling::Count) {
+      if (job.refuse_count(*store)) return fail(1);
+      sampler.set_last(t0, t1);
+    }
     const std::size_t n = store->size();
     // The keys again, in order, from their numbers as read.
     double numbers[16];
