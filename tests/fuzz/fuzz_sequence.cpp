@@ -48,7 +48,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (data[3] & 0x40) {  // --key-fps 24 (with the exact grid, exactly)
       c.key_fps = 24;
       c.key_fps_text = "24";
+    } else {  // --time-unit s, ms, us or ns
+      c.time_exponent = 3 * ((data[2] >> 6) & 3);
     }
+    if (data[2] & 0x20) c.max_samples = 100;  // the sample guard within reach of short inputs
   }
   fuzz::run(c, data + 4, size - 4);
   return 0;
