@@ -34,7 +34,7 @@ _rotconv_common_options="-f --from -t --to -i --input --input-format --cols --de
 --strict --tolerance --orthonormalize -h --help"
 _rotconv_convert_options="-j --threads"
 _rotconv_interp_options="--method --long-way --steps --at"
-_rotconv_resample_options="--method --long-way --fps --dt --count --times --clamp --time-col --key-fps --time-unit --max-samples"
+_rotconv_resample_options="--method --long-way --fps --dt --count --times --clamp --time-col --key-fps --start-frame --time-unit --max-samples"
 _rotconv_compose_options="--left --right --running"
 _rotconv_inverse_options=""
 _rotconv_apply_options="--vector --direction"
@@ -170,7 +170,7 @@ _rotconv()
             _rotconv_trim_wordbreaks "$word"
             return
             ;;
-        --cols | --precision | --tolerance | --steps | --at | --fps | --dt | --count | --times | --time-col | --key-fps | --max-samples | \
+        --cols | --precision | --tolerance | --steps | --at | --fps | --dt | --count | --times | --time-col | --key-fps | --start-frame | --max-samples | \
             --left | --right | --vector | --weight-col | -n | --seed | -j | --threads)
             # A number or a list: nothing to offer.
             return

@@ -160,6 +160,7 @@ complete -c rotconv -n '__rotconv_using resample' -l times -x -d 'Samples at the
 complete -c rotconv -n '__rotconv_using resample' -l clamp -d "Times outside the keys' span take the end keys"
 complete -c rotconv -n '__rotconv_using resample' -l time-col -x -d 'The field that holds the time (number or header name)'
 complete -c rotconv -n '__rotconv_using resample' -l key-fps -x -d "The keys' times are frame numbers at F per second"
+complete -c rotconv -n '__rotconv_using resample' -l start-frame -x -d "With --key-fps and --fps: the first output frame's number"
 complete -c rotconv -n '__rotconv_using resample' -l time-unit -x -d "What the keys' times count" -a "
     s\t'seconds (default)'
     ms\t'milliseconds'

@@ -141,6 +141,10 @@ struct Config {
   // as written in key_fps_text.
   double key_fps = 0;
   std::string key_fps_text;
+  // resample --start-frame (with --key-fps and --fps): the first output frame's number, as
+  // written (empty: the first key's frame number).
+  double start_frame = 0;
+  std::string start_frame_text;
   // resample --time-unit: the keys' times count 10^-time_exponent seconds (s 0, ms 3, us 6,
   // ns 9); time_unit_given: said on the command line (the sample guard's hint is for when not).
   int time_exponent = 0;

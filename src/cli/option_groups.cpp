@@ -210,6 +210,9 @@ void add_sequence(CLI::App* app, Options& raw, bool timed) {
            "The keys' times are frame numbers at F per second: --fps, --dt and --times are then in seconds, and "
            "the output's times are frames at --fps (else seconds)",
            "F");
+    option(app, "--start-frame", raw.start_frame,
+           "With --key-fps and --fps: the first output frame's number (default: the first key's frame number)",
+           "N");
     option(app, "--time-unit", raw.time_unit,
            "What the keys' times count: s (default), ms, us or ns; --fps and --dt stay per second and in "
            "seconds, --times is in the keys' unit, rates are per second",
@@ -430,6 +433,14 @@ std::optional<std::string> build_sequence(const Options& raw, Config& c) {
                          raw.time_unit, raw.key_fps);
     if (auto err = choose("--time-unit", raw.time_unit, kTimeUnits, c.time_exponent)) return err;
     c.time_unit_given = true;
+  }
+  if (!raw.start_frame.empty()) {
+    if (raw.key_fps.empty() || raw.fps.empty())
+      return fmt::format("--start-frame {}: numbers output frames, so it needs --key-fps F and --fps G", raw.start_frame);
+    const io::NumberError e = io::parse_number(raw.start_frame, c.start_frame);
+    if (e != io::NumberError::None) return fmt::format("--start-frame {}: {}", raw.start_frame, io::describe(e, raw.start_frame));
+    if (!std::isfinite(c.start_frame)) return fmt::format("--start-frame {}: expected a finite number", raw.start_frame);
+    c.start_frame_text = raw.start_frame;
   }
   if (!raw.max_samples.empty())
     if (auto err = whole("--max-samples", raw.max_samples, 1, kMost, c.max_samples)) return err;

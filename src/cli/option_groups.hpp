@@ -23,7 +23,7 @@ struct Options {
   bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
   bool keep_going = false, strict = false, orthonormalize = false;
   // interp and resample
-  std::string method, at, times, steps, count, fps, dt, key_fps, time_unit, max_samples;
+  std::string method, at, times, steps, count, fps, dt, key_fps, time_unit, max_samples, start_frame;
   bool long_way = false, clamp = false;
   // the algebra commands
   std::string left, right, vector, count_n, seed;

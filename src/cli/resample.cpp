@@ -98,13 +98,14 @@ std::string time_text(const Time& t, const io::NumberFormat& number) {
 // --fps G, as frames at the output's rate (t G / F). The factor, exactly where it fits.
 struct TimeScale {
   bool on = false;
+  bool frames = false;  // with --fps: output frames, numbered on from the first key's
   std::optional<core::Rational> exact;
   double value = 1;
 
-  explicit TimeScale(const Config& c) {
+  explicit TimeScale(const Config& c) : c_(c) {
     if (c.key_fps <= 0) return;
     on = true;
-    const bool frames = c.sampling == Config::Sampling::Fps;
+    frames = c.sampling == Config::Sampling::Fps;
     value = frames ? c.step / c.key_fps : 1 / c.key_fps;
     const auto key_fps = core::parse_decimal(c.key_fps_text);
     const auto fps = frames ? core::parse_decimal(c.step_text) : core::parse_decimal("1");
@@ -113,21 +114,37 @@ struct TimeScale {
     if (const auto a = core::multiply(g, f.den)) exact = core::divide(*a, f.num);
   }
 
+  // The first key's time as read. With --fps the output frames continue the keys' numbering
+  // (CLI.md, "Times"): the first key is at output frame `first` (or --start-frame's), and a key
+  // at frame n at first + (n - n_0) G/F.
+  void set_first(const Time& first) {
+    first_ = first;
+    label_ = c_.start_frame_text.empty() ? first : time_from_text(c_.start_frame_text, c_.start_frame);
+  }
+
   // A key's time as read, in the unit the samples are taken in.
   Time apply(const Time& t) const {
     if (!on) return t;
     Time out;
-    if (t.exact && exact)
-      if (const auto a = core::multiply(t.r, exact->num))
-        if (const auto b = core::divide(*a, exact->den)) {
-          out.exact = true;
-          out.r = *b;
-          out.decimals = core::finite_decimals(*b).value_or(t.decimals);
-          return out;
-        }
-    out.value = t.approx() * value;
+    if (t.exact && exact && (!frames || (first_.exact && label_.exact))) {
+      std::optional<core::Rational> d = frames ? core::subtract(t.r, first_.r) : std::optional(t.r);
+      if (d) d = core::multiply(*d, exact->num);
+      if (d) d = core::divide(*d, exact->den);
+      if (d && frames) d = core::add(*d, label_.r);
+      if (d) {
+        out.exact = true;
+        out.r = *d;
+        out.decimals = core::finite_decimals(*d).value_or(t.decimals);
+        return out;
+      }
+    }
+    out.value = frames ? label_.approx() + offset(t, first_) * value : t.approx() * value;
     return out;
   }
+
+ private:
+  const Config& c_;
+  Time first_, label_;  // --fps: the first key's frame as read, and its output frame
 };
 
 // --key-fps with --fps: the samples are every output frame, a step of 1 in the scaled times.
@@ -772,6 +789,7 @@ class ResampleJob {
                                               previous_where_));
       return c_.keep_going;
     }
+    if (keys_ == 0) scale_.set_first(read);
     const Time t = scale_.apply(read);
     if (keys_ > 0 && c_.sampling != Config::Sampling::Count)
       if (const auto n = guard_.too_many(first_, last_, t)) {
