@@ -150,6 +150,17 @@ struct TimeScale {
 // --key-fps with --fps: the samples are every output frame, a step of 1 in the scaled times.
 bool frame_grid(const Config& c) { return c.key_fps > 0 && c.sampling == Config::Sampling::Fps; }
 
+// Whether the times are written in the unit they are read in (CLI.md, "Times"): always but under
+// --key-fps, there only as frames at the keys' own rate (--fps F with --key-fps F). Only then does
+// the time column keep its header's name; else it is t.
+bool written_as_read(const Config& c) {
+  if (c.key_fps <= 0) return true;
+  if (c.sampling != Config::Sampling::Fps) return false;  // seconds
+  const auto f = core::parse_decimal(c.key_fps_text), g = core::parse_decimal(c.step_text);
+  if (f && g) return core::compare(core::to_rational(*f), core::to_rational(*g)) == 0;
+  return c.key_fps == c.step;
+}
+
 // The keys' unit of time in seconds' powers of ten (--time-unit): 1, 10^3, 10^6 or 10^9 units a
 // second, exactly.
 double units_per_second(const Config& c) { return std::pow(10.0, c.time_exponent); }
@@ -776,7 +787,7 @@ class ResampleJob {
   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view) {
     if (!named_) {  // the header (if any) is known now, before any output
       const auto names = reader_.header_names();
-      emitter_.set_input_names(names.first, names.second);
+      emitter_.set_input_names(written_as_read(c_) ? names.first : std::string(), names.second);
       named_ = true;
     }
     if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
