@@ -208,7 +208,7 @@ void add_sequence(CLI::App* app, Options& raw, bool timed) {
     option(app, "--times", raw.times, "Samples at these times, comma-separated", "T[,T...]");
     option(app, "--key-fps", raw.key_fps,
            "The keys' times are frame numbers at F per second: --fps, --dt and --times are then in seconds, and "
-           "the output's times are frames at --fps (else seconds)",
+           "the output's times are frames at --fps, numbered on from the first key's (else seconds)",
            "F");
     option(app, "--start-frame", raw.start_frame,
            "With --key-fps and --fps: the first output frame's number (default: the first key's frame number)",

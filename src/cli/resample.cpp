@@ -95,7 +95,8 @@ std::string time_text(const Time& t, const io::NumberFormat& number) {
 }
 
 // --key-fps: key times are frame numbers at F per second, read as seconds (t / F) or, with
-// --fps G, as frames at the output's rate (t G / F). The factor, exactly where it fits.
+// --fps G, as frames at the output's rate numbered on from the first key's (N + (t - t_0) G / F,
+// N the first key's frame t_0 or --start-frame's). The factor, exactly where it fits.
 struct TimeScale {
   bool on = false;
   bool frames = false;  // with --fps: output frames, numbered on from the first key's
@@ -114,9 +115,8 @@ struct TimeScale {
     if (const auto a = core::multiply(g, f.den)) exact = core::divide(*a, f.num);
   }
 
-  // The first key's time as read. With --fps the output frames continue the keys' numbering
-  // (CLI.md, "Times"): the first key is at output frame `first` (or --start-frame's), and a key
-  // at frame n at first + (n - n_0) G/F.
+  // The first key's time as read (t_0). With --fps the output frames continue the keys'
+  // numbering (CLI.md, "Times"): the first key is output frame N = t_0 (or --start-frame's).
   void set_first(const Time& first) {
     first_ = first;
     label_ = c_.start_frame_text.empty() ? first : time_from_text(c_.start_frame_text, c_.start_frame);
