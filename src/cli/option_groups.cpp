@@ -50,6 +50,8 @@ constexpr Choice<core::Method> kMethods[] = {{"slerp", core::Method::Slerp},
                                              {"cubic:symmetric", core::Method::CubicSymmetric},
                                              {"channels:linear", core::Method::ChannelsLinear},
                                              {"channels:cubic", core::Method::ChannelsCubic}};
+// --time-unit: the power of ten of a second that the keys' times count.
+constexpr Choice<int> kTimeUnits[] = {{"s", 0}, {"ms", 3}, {"us", 6}, {"ns", 9}};
 
 // The value of `text` in the table, or the message "NAME TEXT: expected a, b or c" (TEXT
 // quoted where it needs to be, given `quote`).
@@ -206,8 +208,18 @@ void add_sequence(CLI::App* app, Options& raw, bool timed) {
     option(app, "--times", raw.times, "Samples at these times, comma-separated", "T[,T...]");
     option(app, "--key-fps", raw.key_fps,
            "The keys' times are frame numbers at F per second: --fps, --dt and --times are then in seconds, and "
-           "the output's times are frames at --fps (else seconds)",
+           "the output's times are frames at --fps, numbered on from the first key's (else seconds)",
            "F");
+    option(app, "--start-frame", raw.start_frame,
+           "With --key-fps and --fps: the first output frame's number (default: the first key's frame number)",
+           "N");
+    option(app, "--time-unit", raw.time_unit,
+           "What the keys' times count: s (default), ms, us or ns; --fps and --dt stay per second and in "
+           "seconds, --times is in the keys' unit, rates are per second",
+           "UNIT");
+    option(app, "--max-samples", raw.max_samples,
+           "The most samples between two keys (default 100000000): more is refused before the first is written",
+           "N");
     app->add_flag("--clamp", raw.clamp, "Times outside the keys' span take the end keys instead of being an error");
     option(app, "--time-col", raw.time_col, "The field holding the time: a 1-based number or a header name "
                                             "(default: the first)",
@@ -433,6 +445,23 @@ std::optional<std::string> build_sequence(const Options& raw, Config& c) {
     c.key_fps_text = raw.key_fps;
     if (auto err = positive("--key-fps", raw.key_fps, c.key_fps)) return err;
   }
+  if (!raw.time_unit.empty()) {
+    if (!raw.key_fps.empty())
+      return fmt::format("--time-unit {} and --key-fps {}: with --key-fps the keys' times are frame numbers: give one",
+                         raw.time_unit, raw.key_fps);
+    if (auto err = choose("--time-unit", raw.time_unit, kTimeUnits, c.time_exponent)) return err;
+    c.time_unit_given = true;
+  }
+  if (!raw.start_frame.empty()) {
+    if (raw.key_fps.empty() || raw.fps.empty())
+      return fmt::format("--start-frame {}: numbers output frames, so it needs --key-fps F and --fps G", raw.start_frame);
+    const io::NumberError e = io::parse_number(raw.start_frame, c.start_frame);
+    if (e != io::NumberError::None) return fmt::format("--start-frame {}: {}", raw.start_frame, io::describe(e, raw.start_frame));
+    if (!std::isfinite(c.start_frame)) return fmt::format("--start-frame {}: expected a finite number", raw.start_frame);
+    c.start_frame_text = raw.start_frame;
+  }
+  if (!raw.max_samples.empty())
+    if (auto err = whole("--max-samples", raw.max_samples, 1, kMost, c.max_samples)) return err;
   // Exactly one way of choosing the samples.
   std::vector<std::string> given;
   for (const auto& [name, value] : {std::pair{"--steps", &raw.steps}, std::pair{"--at", &raw.at},
