@@ -50,6 +50,11 @@ endforeach()
 add_test(NAME cli/roundtrip_formats
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/roundtrip_formats.sh $<TARGET_FILE_DIR:rotconv>)
 
+# A bad record in the middle of every input format, for every command that reads records:
+# fail-fast and --keep-going write what the good records give; -j N writes what -j 1 does (issue 20).
+add_test(NAME cli/bad_record_middle
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_record_middle.sh $<TARGET_FILE_DIR:rotconv>)
+
 # Benchmark tools (tests/bench/run.sh): the floor program, the input generator, and the
 # micro-benchmark of number parsing and formatting (tests/bench/README.md).
 add_executable(rotconv_bench_floor bench/floor.cpp)
