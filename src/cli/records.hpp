@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstring>
+#include <new>
 #include <optional>
 #include <span>
 #include <string>
@@ -44,7 +45,7 @@ struct Record {
 inline RecordSchema schema_of(const Config& c) {
   if (!c.schema.slots.empty()) return c.schema;
   RecordSchema s;
-  s.slots.push_back({Slot::Kind::Rotation, c.from});
+  s.slots.push_back({Slot::Kind::Rotation, core::Role::Orientation, c.from});
   return s;
 }
 
@@ -166,23 +167,43 @@ class RecordReader {
 io::JsonQuery json_query(const Config& c);
 
 // The decoder's last step: the rotation of `form` written by `numbers`, through the transform
-// stage (c.transform). Every path that reads a rotation goes through it.
+// stage (c.transform) by its role (cli/transform.hpp). Every path that reads a rotation goes
+// through it, saying what the rotation is.
 core::Result<core::Rotation> decode_rotation(const Config& c, const core::Form& form, const double* numbers,
-                                             const core::InputPolicy& policy);
-inline core::Result<core::Rotation> decode_rotation(const Config& c, const double* numbers,
-                                                    const core::InputPolicy& policy) {
-  return decode_rotation(c, c.from, numbers, policy);
+                                             const core::InputPolicy& policy, core::Role role);
+// An orientation in the input form (convert's records, interp's and resample's keys and samples).
+inline core::Result<core::Rotation> decode_orientation(const Config& c, const double* numbers,
+                                                       const core::InputPolicy& policy) {
+  return decode_rotation(c, c.from, numbers, policy, core::Role::Orientation);
 }
 
 // The rotation of slot `slot` of the record schema (the first: c.from) from a parsed record
-// (decode_rotation), or a reported error (naming the field when it can).
+// (decode_rotation, in the slot's role, or in `role` where the command gives the same slot
+// another role from record to record: compose --running), or a reported error (naming the field
+// when it can).
 std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPolicy& policy, const Record& r,
                                           const RecordReader& reader, const Location& where, Diagnostics& diag,
-                                          std::size_t slot = 0);
-// A vector slot's numbers, through the transform stage (into the output's body frame, or with
-// `world` its world frame), or a reported error (a number that is not finite).
+                                          std::size_t slot = 0, std::optional<core::Role> role = std::nullopt);
+// A vector slot's numbers, through the transform stage in the slot's role (a body or a world
+// vector), or a reported error (a number that is not finite).
 std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const RecordReader& reader,
-                                    const Location& where, Diagnostics& diag, std::size_t slot, bool world = false);
+                                    const Location& where, Diagnostics& diag, std::size_t slot);
+
+// What is wrong with a line as text, before it is split: a UTF-16 input (a byte order mark FF FE
+// or FE FF at its start, or NUL bytes between its characters: PowerShell's > writes UTF-16), NUL
+// bytes (binary data: never a header), a carriage return inside the line (line ends of CR
+// alone, as classic Mac OS wrote them). `what` is empty for a good line; `stop` says the whole
+// input is unreadable (UTF-16), so that --keep-going does not report every line of it.
+struct LineTrouble {
+  std::string what;
+  bool stop = false;
+};
+LineTrouble line_trouble(std::string_view line, bool first_of_input);
+
+// Excel's first line "sep=X" (X one character; the line may be quoted, "sep=;"): the delimiter it
+// declares (Comma, Semicolon, Tab, Space), or a message for any other X. Nothing for a line that
+// is not such a declaration.
+std::optional<io::Delimiter> excel_separator(std::string_view line, std::string& error);
 
 // What a Job offers the loops below:
 //   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view label)
@@ -212,11 +233,28 @@ class LineLoop {
         return taken > 0;
       }
     }
+    if (LineTrouble t = line_trouble(line, number == 1); !t.what.empty()) {
+      diag_.error(fmt::format("line {}", number), t.what);
+      return c_.keep_going && !t.stop;
+    }
+    if (number == 1 && first_) {
+      // Excel's "sep=;" before the header: the delimiter, declared (unless --delimiter says).
+      std::string error;
+      if (const auto d = excel_separator(line, error)) {
+        declared_ = *d;
+        return true;
+      }
+      if (!error.empty()) {
+        diag_.error(fmt::format("line {}", number), error);
+        return false;
+      }
+    }
     auto tok = io::tokenize(line, fields_, scratch_, true, first_ ? io::Delimiter::Any : reader_.delimiter());
     if (tok.ok && first_ && !fields_.empty()) {
-      // The first line with fields says how every line is split (unless --delimiter did).
+      // The first line with fields says how every line is split (unless --delimiter or a
+      // "sep=" line did).
       io::Delimiter d = c_.delimiter;
-      if (d == io::Delimiter::Auto) d = io::detect_delimiter(line);
+      if (d == io::Delimiter::Auto) d = declared_ ? *declared_ : io::detect_delimiter(line);
       reader_.set_delimiter(d);
       if (d != io::Delimiter::Any) tok = io::tokenize(line, fields_, scratch_, true, d);
     }
@@ -265,6 +303,7 @@ class LineLoop {
   std::string scratch_;
   std::string label_;
   bool first_ = true;
+  std::optional<io::Delimiter> declared_;  // by a "sep=" first line
   long header_line_ = 0;  // the header's line, if there is one
   bool records_ = false;  // a line with fields came after the first
 };
@@ -368,11 +407,20 @@ int read_lines(const Config& c, int fd, io::Output& out, Diagnostics& diag, Reco
   LineLoop<Job> loop(c, diag, reader, job);
   std::string_view line;
   bool stopped = false;
-  while (lines.next(line))
-    if (!loop.line(line, lines.line_number())) {
-      stopped = true;
-      break;
+  long at = 1;  // the line being read or taken
+  try {
+    for (;;) {
+      at = lines.line_number() + 1;
+      if (!lines.next(line)) break;
+      at = lines.line_number();
+      if (!loop.line(line, at)) {
+        stopped = true;
+        break;
+      }
     }
+  } catch (const std::bad_alloc&) {  // a line too long for the memory, or too many records kept
+    throw OutOfMemory{fmt::format("line {}", at)};
+  }
   report_input_end(c, diag, lines.error(), lines.line_too_long(), lines.line_number() + 1);
   if (!loop.started()) reader.set_columns(nullptr);  // no data: still check --cols
   if (!stopped) loop.finish();
