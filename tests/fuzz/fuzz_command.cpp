@@ -5,7 +5,8 @@
 // writer thread in small pieces so that reads return partial data, or a regular file, and
 // standard output into a pipe or a file, and checks:
 //   - an exit status of 0, 1 or 2; a non-zero status says why on standard error, an error
-//     message makes the status non-zero, and every line there starts "rotconv: ";
+//     message makes the status non-zero, and every line there starts "rotconv: " and holds no
+//     control byte or invalid UTF-8 (input bytes are escaped, 'x\xff');
 //   - every number written to standard output is finite: no token inf or nan (unless the
 //     input holds that word itself, which pass-through fields carry as written); JSON and
 //     JSON lines output parses;
@@ -36,8 +37,8 @@
 // FUZZ_COMMAND_SHOW=FILE in the environment prints each input's command line on standard error
 // and writes its body to FILE, to turn a finding into a reproducer:
 //   FUZZ_COMMAND_SHOW=/tmp/body fuzz_command crash-... ; rotconv ARGS... < /tmp/body
-// FUZZ_COMMAND_IGNORE=finite,json,... turns the named checks off (finite, json, message, pipe,
-// threads, closed, full), to fuzz on past a known bug.
+// FUZZ_COMMAND_IGNORE=finite,json,... turns the named checks off (finite, json, message, escape,
+// pipe, threads, closed, full), to fuzz on past a known bug.
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <unistd.h>
@@ -148,6 +149,9 @@ const std::vector<Option>& options() {
       {"-n", {"1", "3", "20", "0"}, bit(Command::Random)},
       {"--seed", {"1", "42", "18446744073709551615"}, bit(Command::Random)},
       {"--help", {}, kAll},
+      // CLI.md's "Times" (third release): until they are in, an unknown option (exit 2).
+      {"--time-unit", {"s", "ms", "us", "ns"}, bit(Command::Resample)},
+      {"--max-samples", {"10", "1000"}, bit(Command::Resample)},
   };
   return table;
 }
@@ -330,6 +334,30 @@ ROTCONV_NO_COVERAGE std::string non_finite(std::string_view out, const std::stri
   return {};
 }
 
+// Whether a message line is text a terminal shows as it is: no control byte (tab aside), valid
+// UTF-8 (the messages escape input bytes as 'x\xff', issue 20 item 14).
+ROTCONV_NO_COVERAGE bool printable(std::string_view line) {
+  for (std::size_t i = 0; i < line.size();) {
+    const auto c = static_cast<unsigned char>(line[i]);
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\t') || c == 0x7f) return false;
+      ++i;
+      continue;
+    }
+    // A lead byte and its continuation bytes: 2 to 4 bytes, no overlong form, no surrogate, at
+    // most U+10FFFF.
+    const int n = c >= 0xf0 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 ? 2 : 0;
+    if (n == 0 || c > 0xf4 || i + static_cast<std::size_t>(n) > line.size()) return false;
+    for (int k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(line[i + static_cast<std::size_t>(k)]) & 0xc0) != 0x80) return false;
+    const auto c1 = static_cast<unsigned char>(line[i + 1]);
+    if ((c == 0xe0 && c1 < 0xa0) || (c == 0xed && c1 >= 0xa0) || (c == 0xf0 && c1 < 0x90) || (c == 0xf4 && c1 >= 0x90))
+      return false;
+    i += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
 // The checks of every run on its own.
 ROTCONV_NO_COVERAGE void check(const std::vector<std::string>& args, const Result& r, bool whole_output,
                                const std::string& input, std::string_view format) {
@@ -345,6 +373,8 @@ ROTCONV_NO_COVERAGE void check(const std::vector<std::string>& args, const Resul
     if (nl == std::string_view::npos) fail(args, "standard error does not end with a line end", detail);
     if (!line.starts_with("rotconv: ") && checking("message")) fail(args, "a message not starting 'rotconv: '", detail);
     if (line.starts_with("rotconv: error: ")) error_said = true;
+    if (checking("escape") && !printable(line))
+      fail(args, "a message with a control byte or invalid UTF-8 in it (not escaped)", detail);
     err.remove_prefix(nl + 1);
   }
   if (error_said && r.status == 0 && checking("message")) fail(args, "an error message with exit status 0", detail);
