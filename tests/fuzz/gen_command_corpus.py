@@ -223,6 +223,9 @@ seed("identify_keep_going_json", "identify",
 seed("identify_quat_numbers", "identify", [("-f", "quat"), ("-k", "matrix")],
      "0 0 0 1 1 0 0 0 -1 0 0 0 -1", positional=True)
 
+# Control bytes in a header that a message lists (issue 20, item 14: escaped, as 'x\x1b').
+seed("convert_header_control_bytes", "convert", [("-f", "quat"), ("-t", "ypr"), ("--cols", "qw,qx,qy,qz")],
+     "q\x1b[31mw,qx,qy,qz\n1,0,0,0\n")
 seed("random_json", "random", [("-n", "20"), ("--seed", "42"), ("-t", "quat,rpy"), ("--format", "json")], "",
      compare=3)
 seed("random_closed", "random", [("-n", "20"), ("-t", "matrix")], "", compare=2, param=3)
