@@ -7,8 +7,8 @@
 # tests/docs checks that the options here are those of `rotconv ... --help` and that the forms
 # are those of core::form_spellings() (src/core/form.cpp).
 
-_rotconv_forms="quat quat:wxyz quat:xyzw rpy ypr euler:unity axisangle rotvec mrp gibbs matrix
-matrix:row matrix:col matrix4 matrix4:row matrix4:col
+_rotconv_forms="quat quat:wxyz quat:xyzw rpy ypr euler:unity euler:unreal axisangle rotvec mrp gibbs
+matrix matrix:row matrix:col matrix4 matrix4:row matrix4:col
 euler:XYZ euler:xyz euler:XZY euler:xzy euler:YXZ euler:yxz euler:YZX euler:yzx
 euler:ZXY euler:zxy euler:ZYX euler:zyx euler:XYX euler:xyx euler:XZX euler:xzx
 euler:YXY euler:yxy euler:YZY euler:yzy euler:ZXZ euler:zxz euler:ZYZ euler:zyz
@@ -25,8 +25,9 @@ _rotconv_sequence_to_extra="angvel angvel:body angacc angacc:body"
 # The commands (rotconv --list-commands).
 _rotconv_commands="convert interp resample compose inverse apply diff mean align random"
 
-# The named frames of --in-frame and --out-frame (src/core/frame.hpp); three letters work too.
-_rotconv_frames="ros flu enu ned frd opencv opengl gltf unity unreal"
+# The named frames of --in-frame and --out-frame (src/core/frame.hpp), then the systems' pairs
+# (ros = enu/flu, px4 = ned/frd); three letters work too.
+_rotconv_frames="flu enu ned frd opencv opengl gltf unity unreal ros px4"
 
 # Options of every command, then those of each.
 _rotconv_common_options="-f --from -t --to -i --input --input-format --cols --delimiter --format --no-header --units
@@ -34,7 +35,7 @@ _rotconv_common_options="-f --from -t --to -i --input --input-format --cols --de
 --strict --tolerance --orthonormalize -h --help"
 _rotconv_convert_options="-j --threads"
 _rotconv_interp_options="--method --long-way --steps --at"
-_rotconv_resample_options="--method --long-way --fps --dt --count --times --clamp --time-col --key-fps"
+_rotconv_resample_options="--method --long-way --fps --dt --count --times --clamp --time-col --key-fps --start-frame --time-unit --max-samples"
 _rotconv_compose_options="--left --right --running"
 _rotconv_inverse_options=""
 _rotconv_apply_options="--vector --direction"
@@ -160,12 +161,17 @@ _rotconv()
             _rotconv_trim_wordbreaks "$word"
             return
             ;;
+        --time-unit)
+            mapfile -t COMPREPLY < <(compgen -W "s ms us ns" -P "$value_prefix" -- "$cur")
+            _rotconv_trim_wordbreaks "$word"
+            return
+            ;;
         --units | --in-units | --out-units)
             mapfile -t COMPREPLY < <(compgen -W "deg rad" -P "$value_prefix" -- "$cur")
             _rotconv_trim_wordbreaks "$word"
             return
             ;;
-        --cols | --precision | --tolerance | --steps | --at | --fps | --dt | --count | --times | --time-col | --key-fps | \
+        --cols | --precision | --tolerance | --steps | --at | --fps | --dt | --count | --times | --time-col | --key-fps | --start-frame | --max-samples | \
             --left | --right | --vector | --weight-col | -n | --seed | -j | --threads)
             # A number or a list: nothing to offer.
             return

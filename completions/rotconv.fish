@@ -33,6 +33,7 @@ function __rotconv_forms
         'rpy	roll pitch yaw about fixed X, Y, Z (= euler:xyz)' \
         "ypr	yaw pitch roll, intrinsic Z-Y'-X'' (= euler:ZYX)" \
         "euler:unity	x y z as Unity's Transform.eulerAngles (= euler:zxy, listed x y z)" \
+        "euler:unreal	roll pitch yaw as Unreal's FRotator (= euler:ZYX of yaw, -pitch, -roll)" \
         'axisangle	axis x y z, then the angle' \
         'rotvec	rotation vector: unit axis times angle' \
         'mrp	modified Rodrigues parameters, n tan(angle/4)' \
@@ -77,7 +78,6 @@ function __rotconv_frames
     set -l token (string replace -r -- '^--(in|out)-frame=' '' (commandline -ct))
     set -l before (string match -r -- '^[^/]*/' $token)
     for frame in \
-        'ros	FLU, right-handed: ROS body frames (base_link)' \
         'flu	FLU, right-handed: ROS body frames (base_link)' \
         'enu	ENU, right-handed: ROS world frames (map, odom)' \
         'ned	NED, right-handed: aerospace and PX4 world frames' \
@@ -86,7 +86,9 @@ function __rotconv_frames
         'opengl	RUB, right-handed: OpenGL, three.js and Blender cameras' \
         'gltf	LUF, right-handed: glTF 2.0' \
         'unity	RUF, left-handed: Unity' \
-        'unreal	FRU, left-handed: Unreal Engine'
+        'unreal	FRU, left-handed: Unreal Engine' \
+        "ros	ENU/FLU, a system's world/body pair: ROS REP 103" \
+        "px4	NED/FRD, a system's world/body pair: PX4"
         echo "$before$frame"
     end
 end
@@ -160,6 +162,13 @@ complete -c rotconv -n '__rotconv_using resample' -l times -x -d 'Samples at the
 complete -c rotconv -n '__rotconv_using resample' -l clamp -d "Times outside the keys' span take the end keys"
 complete -c rotconv -n '__rotconv_using resample' -l time-col -x -d 'The field that holds the time (number or header name)'
 complete -c rotconv -n '__rotconv_using resample' -l key-fps -x -d "The keys' times are frame numbers at F per second"
+complete -c rotconv -n '__rotconv_using resample' -l start-frame -x -d "With --key-fps and --fps: the first output frame's number"
+complete -c rotconv -n '__rotconv_using resample' -l time-unit -x -d "What the keys' times count" -a "
+    s\t'seconds (default)'
+    ms\t'milliseconds'
+    us\t'microseconds'
+    ns\t'nanoseconds'"
+complete -c rotconv -n '__rotconv_using resample' -l max-samples -x -d 'The most samples between two keys (default 100000000)'
 
 # compose alone.
 complete -c rotconv -n '__rotconv_using compose' -l left -x -d "A fixed rotation multiplied on the left of every product: 'FORM N...'"
