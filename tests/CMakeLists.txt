@@ -52,6 +52,11 @@ endforeach()
 add_test(NAME cli/roundtrip_formats
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/roundtrip_formats.sh $<TARGET_FILE_DIR:rotconv>)
 
+# A bad record in the middle of every input format, for every command that reads records:
+# fail-fast and --keep-going write what the good records give; -j N writes what -j 1 does (issue 20).
+add_test(NAME cli/bad_record_middle
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_record_middle.sh $<TARGET_FILE_DIR:rotconv>)
+
 # Every value option of every command refuses an empty value (issue 20): enumerated from --help.
 add_test(NAME cli/empty_values
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty_values.sh $<TARGET_FILE:rotconv> ${CMAKE_SOURCE_DIR})
