@@ -76,6 +76,10 @@ std::string quote_value(std::string_view value) {
   return fmt::format("'{}'", value);
 }
 
+std::string shown(const core::Error& error) {
+  return io::needs_escape(error.message) ? io::escaped(error.message) : error.message;
+}
+
 int conclude(io::Output& out, Diagnostics& diag, int status) {
   if (out.failed() && out.error() != EPIPE) {
     diag.error("writing output", std::strerror(out.error()));

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/result.hpp"
 #include "io/output.hpp"
 
 namespace rotconv::cli {
@@ -68,6 +69,10 @@ class Diagnostics {
 // white space in it or is empty ("--at '0.1, x'"), so that where it starts and ends is plain;
 // control characters and broken UTF-8 in it as \xNN (io::escaped), in quotes.
 std::string quote_value(std::string_view value);
+// A message of core's about a value from the command line (an unknown form, a frame name), which
+// holds the value's text as it was given: with io::escaped's \xNN for the bytes that could act
+// on a terminal, when it has any.
+std::string shown(const core::Error& error);
 
 // A usage error found only once the input is seen (exit status 2).
 struct UsageError {

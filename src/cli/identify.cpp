@@ -341,7 +341,7 @@ std::optional<std::string> configure_identify(const Options& raw, Config& c) {
         "...); {} is only an output",
         raw.known, raw.known);
   const auto known = core::parse_form(raw.known);
-  if (!known) return "-k " + quote_value(raw.known) + ": " + known.error().message;
+  if (!known) return "-k " + quote_value(raw.known) + ": " + shown(known.error());
   if (c.format != io::Format::Text && c.format != io::Format::Json)
     return fmt::format("--format {}: identify writes text or json", raw.format);
   c.frames = raw.frames;

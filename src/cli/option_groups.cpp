@@ -273,13 +273,13 @@ std::optional<std::string> build_frames(const Options& raw, Config& c) {
                        raw.in_frame.empty() ? "--out-frame" : "--in-frame",
                        raw.in_frame.empty() ? "--in-frame" : "--out-frame");
   const auto in = core::parse_frame_spec(raw.in_frame);
-  if (!in) return "--in-frame " + quote_value(raw.in_frame) + ": " + in.error().message;
+  if (!in) return "--in-frame " + quote_value(raw.in_frame) + ": " + shown(in.error());
   const auto out = core::parse_frame_spec(raw.out_frame);
-  if (!out) return "--out-frame " + quote_value(raw.out_frame) + ": " + out.error().message;
+  if (!out) return "--out-frame " + quote_value(raw.out_frame) + ": " + shown(out.error());
   const auto change = core::frame_change(*in, *out);
   if (!change)
     return "--in-frame " + quote_value(raw.in_frame) + " --out-frame " + quote_value(raw.out_frame) + ": " +
-           change.error().message;
+           shown(change.error());
   c.transform = Transform(*change);
   return std::nullopt;
 }
@@ -300,7 +300,7 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
                                                                              : list_items(raw.from)) {
       if (name.empty()) return "-f " + quote_value(raw.from) + ": an empty form name";
       auto from = core::parse_form(name);
-      if (!from) return "-f " + raw.from + ": " + from.error().message;
+      if (!from) return "-f " + quote_value(raw.from) + ": " + shown(from.error());
       c.schema.slots.push_back({Slot::Kind::Rotation, core::Role::Orientation, *from});
     }
     c.from = c.schema.slots[0].form;
@@ -326,7 +326,7 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
         continue;
       }
       auto f = core::parse_form(name);
-      if (!f) return "-t " + quote_value(raw.to) + ": " + f.error().message;
+      if (!f) return "-t " + quote_value(raw.to) + ": " + shown(f.error());
       c.to.push_back({OutputItem::Kind::Form, *f});
     }
   }
@@ -390,7 +390,7 @@ std::optional<std::string> fixed_rotation(const char* name, const std::string& t
   if (t.empty()) return fmt::format("{} {}: {}", name, quote_value(text), example);
   const std::string_view form_text = t.substr(0, space);
   const auto form = core::parse_form(form_text);
-  if (!form) return fmt::format("{} {}: {} ({})", name, quote_value(text), form.error().message, example);
+  if (!form) return fmt::format("{} {}: {} ({})", name, quote_value(text), shown(form.error()), example);
   std::vector<io::Field> fields;
   std::string scratch;
   io::tokenize(space == std::string_view::npos ? std::string_view{} : t.substr(space), fields, scratch, false);
@@ -404,7 +404,7 @@ std::optional<std::string> fixed_rotation(const char* name, const std::string& t
       return fmt::format("{} {}: {}", name, quote_value(text), io::describe(e, fields[i].text));
   }
   auto r = decode_rotation(c, *form, numbers, c.policy, role);
-  if (!r) return fmt::format("{} {}: {}", name, quote_value(text), r.error().message);
+  if (!r) return fmt::format("{} {}: {}", name, quote_value(text), shown(r.error()));
   out = *r;
   return std::nullopt;
 }

@@ -9,6 +9,7 @@
 #include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
 #include "core/form.hpp"
+#include "io/number.hpp"
 #include "io/tokenizer.hpp"
 
 namespace rotconv::cli {
@@ -197,7 +198,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   if (defaulted) {
     if (!first.starts_with('-') && !looks_numeric(first)) {
       outcome.status = 2;
-      outcome.err = fmt::format("unknown command '{}' (commands: {})", first, command_names());
+      outcome.err = fmt::format("unknown command '{}' (commands: {})", io::escaped(first), command_names());
       return outcome;
     }
     args.push_back(nullptr);
@@ -239,7 +240,8 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     return outcome;
   } catch (const CLI::ParseError& e) {
     outcome.status = 2;
-    outcome.err = e.what();
+    outcome.err = e.what();  // CLI11's words, which may hold an argument's bytes
+    if (io::needs_escape(outcome.err)) outcome.err = io::escaped(outcome.err);
     return outcome;
   }
 
@@ -255,7 +257,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   for (const std::string& a : sub->remaining()) {
     if (a.starts_with('-') && !looks_numeric(a) && a != "-") {
       outcome.status = 2;
-      outcome.err = fmt::format("unknown option '{}' (see 'rotconv {} --help')", a, sub->get_name());
+      outcome.err = fmt::format("unknown option '{}' (see 'rotconv {} --help')", io::escaped(a), sub->get_name());
       return outcome;
     }
     c.positional.push_back(a);
