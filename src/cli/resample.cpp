@@ -163,6 +163,9 @@ bool written_as_read(const Config& c) {
 
 // The keys' unit of time in seconds' powers of ten (--time-unit): 1, 10^3, 10^6 or 10^9 units a
 // second, exactly.
+// --time-unit's name for 10^-exponent seconds.
+const char* unit_name(int exponent) { return exponent == 9 ? "ns" : exponent == 6 ? "us" : exponent == 3 ? "ms" : "s"; }
+
 double units_per_second(const Config& c) { return std::pow(10.0, c.time_exponent); }
 
 // The step of the --fps or --dt grid in the unit the samples are taken in: 10^e / F for F per
@@ -725,10 +728,6 @@ class SampleGuard {
   }
 
  private:
-  static const char* unit_name(int exponent) {
-    return exponent == 9 ? "ns" : exponent == 6 ? "us" : exponent == 3 ? "ms" : "s";
-  }
-
   // ceil((b - t0) / s) - ceil((a - t0) / s) exactly, where it fits.
   std::optional<double> exact_count(const Time& t0, const Time& a, const Time& b) const {
     if (!step_ || !t0.exact || !a.exact || !b.exact) return std::nullopt;
@@ -793,6 +792,12 @@ class ResampleJob {
     if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
     auto rotation = rotation_of(c_, c_.policy, record_, reader_, where, diag_);
     if (!rotation) return c_.keep_going;
+    if (record_.stamp && c_.time_exponent != 0) {  // a stamp counts seconds, whatever the column's unit
+      diag_.error(where.record(), fmt::format("the time is a ROS stamp, in seconds: --time-unit {} does not apply to it "
+                                              "(leave --time-unit out for stamps)",
+                                              unit_name(c_.time_exponent)));
+      return c_.keep_going;
+    }
     const Time read = time_from_text(record_.time_text, record_.time);  // as written (frames with --key-fps)
     if (keys_ > 0 && compare(read, last_read_) <= 0) {
       diag_.error(where.record(), fmt::format("time {} is not after the previous key's ({}, {}): times must increase",
