@@ -33,9 +33,15 @@ core::Rotation product(const core::Rotation& a, const core::Rotation& b, bool ma
 
 class ComposeMapper {
  public:
-  explicit ComposeMapper(const Config& c) : c_(c) {
+  // --left and --right are copied, one per thread: a Rotation makes its missing part on first
+  // use (core/form.hpp), so the one in the shared Config must not be read by several threads;
+  // and whether each was read as a matrix is taken once, before that first use makes its matrix
+  // (it was asked per record, so the first record alone took the quaternion route).
+  explicit ComposeMapper(const Config& c) : c_(c), left_(c.left), right_(c.right) {
     matrices_ = !c.running;
     for (const Slot& s : c.schema.slots) matrices_ = matrices_ && is_matrix(s.form);
+    left_matrix_ = matrices_ && left_ && left_->has_matrix();
+    right_matrix_ = matrices_ && right_ && right_->has_matrix();
   }
   bool independent() const { return !c_.running; }
 
@@ -54,8 +60,8 @@ class ComposeMapper {
       total_ = total_ ? product(*total_, *p, false) : *p;
       p = total_;
     }
-    if (c_.left) p = product(*c_.left, *p, matrices_ && c_.left->has_matrix());
-    if (c_.right) p = product(*p, *c_.right, matrices_ && c_.right->has_matrix());
+    if (left_) p = product(*left_, *p, left_matrix_);
+    if (right_) p = product(*p, *right_, right_matrix_);
     out.rotation = *p;
     return true;
   }
@@ -63,6 +69,8 @@ class ComposeMapper {
  private:
   const Config& c_;
   bool matrices_ = false;
+  std::optional<core::Rotation> left_, right_;  // this thread's copies of --left, --right
+  bool left_matrix_ = false, right_matrix_ = false;
   std::optional<core::Rotation> total_;  // --running: the product so far
 };
 

@@ -116,7 +116,9 @@ std::vector<std::string> form_spellings();
 // squared out of a matrix or the other way), plus the translation of a matrix4. It is always
 // complete: a part that was not made (InputPolicy says which are needed) is computed from the
 // other on first use, so no reader ever sees a stand-in. (The cache makes a const Rotation
-// unfit to share between threads; every thread has its own.)
+// unfit to share between threads: every thread reads its own copy, e.g. compose's --left and
+// --right, copied from the Config by each thread's mapper. And has_quaternion()/has_matrix()
+// turn true once that part is made: ask them before the first use of q() or m().)
 class Rotation {
  public:
   Rotation() = default;  // the identity
