@@ -37,10 +37,4 @@ inline Rates rates_from_body(const Quaternion& q, const Vec3& body_velocity, con
   return {rotate(q, body_velocity), body_velocity, rotate(q, body_acceleration), body_acceleration};
 }
 
-// The four from the world ones and the rotation q (unit): W = R^T w, dW = R^T dw.
-inline Rates rates_from_world(const Quaternion& q, const Vec3& velocity, const Vec3& acceleration) {
-  const Quaternion back = conjugate(q);
-  return {velocity, rotate(back, velocity), acceleration, rotate(back, acceleration)};
-}
-
 }  // namespace rotconv::core
