@@ -10,7 +10,6 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -264,13 +263,19 @@ TEST_SUITE("identify") {
 
   TEST_CASE("inverse and framed readings, each family") {
     core::Xoshiro256StarStar g(13);
-    for (core::Family f : kFamilies)
+    for (core::Family f : kFamilies) {
+      int checked = 0;
       for (const auto& r : core::readings(f, true))
         if ((r.inverse || r.column_major) && r.frame == 17 && r.order_index == 0 &&
             (f != core::Family::Euler || r.unit == core::AngleUnit::Radians)) {
           CAPTURE(core::family_name(f));
           check_answer(r, make_case(r, g, 3, Noise::SixDecimals), true);
+          ++checked;
         }
+      // A filter that matches nothing would check nothing: each family has such readings.
+      CAPTURE(core::family_name(f));
+      CHECK(checked > 0);
+    }
   }
 
   TEST_CASE("a reading a degree off does not fit") {
@@ -294,16 +299,13 @@ TEST_SUITE("identify") {
       }
   }
 
-  TEST_CASE("--frames on 100 Euler records takes well under a second") {
+  // Its speed is measured in instructions (tests/bench), not asserted in seconds here: a
+  // wall-clock bound fails on a loaded machine or under sanitizers and proves nothing about speed.
+  TEST_CASE("--frames on 100 Euler records finds the reading") {
     core::Xoshiro256StarStar g(5);
     const auto all = core::readings(core::Family::Euler, true);
     const core::Reading reading = all[12345];
     const Case c = make_case(reading, g, 100, Noise::SixDecimals);
-    const auto start = std::chrono::steady_clock::now();
-    const Ran id = run_rotconv(identify_args(reading, c, true), c.records);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    CHECK(id.status == 0);
-    MESSAGE("identify --frames, 100 euler records: " << seconds << " s");
-    CHECK(seconds < 1.0);
+    check_answer(reading, c, true);
   }
 }
