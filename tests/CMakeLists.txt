@@ -35,18 +35,56 @@ foreach(suite angles quaternion_matrix euler roundtrip reference interpolation c
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 
-# CLI golden cases: one folder per case (cmd, optional stdin, stdout, stderr, status).
+# A test build of the program with the reference routes forced (io::force_reference_paths(), from
+# reference_paths.cpp's static initializer): the number formatting through std::to_chars alone,
+# and convert's line by line route for every line. Named rotconv in its own folder, so that the
+# golden cases' commands run it unchanged. Not installed; the rotconv program has no switch for it.
+add_executable(rotconv_reference ${PROJECT_SOURCE_DIR}/src/cli/main.cpp cli/reference_paths.cpp)
+target_link_libraries(rotconv_reference PRIVATE rotconv_cli)
+set_target_properties(rotconv_reference PROPERTIES OUTPUT_NAME rotconv
+                      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/reference)
+
+# Stress cases: large inputs (hundreds of megabytes, millions of lines, memory limits), run by the
+# release build alone; a sanitized build runs everything else (.ci/run: --label-exclude stress).
+set(stress_cases
+  bad_empty_lines_10_million
+  bad_line_100mb_many_fields
+  bad_line_100mb_token
+  convert_threads_same_output
+  faults_out_of_memory
+  input_leading_blank_lines
+  resample_streamed_memory_limit
+)
+
+# CLI golden cases: one folder per case (cmd, optional stdin, stdout, stderr, status, notes).
 file(GLOB case_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases/*)
 foreach(dir ${case_dirs})
   if(IS_DIRECTORY ${dir})
     get_filename_component(name ${dir} NAME)
+    set(labels cli)
+    if(name IN_LIST stress_cases)
+      set(labels cli stress)
+    endif()
     add_test(NAME cli/${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE_DIR:rotconv> ${dir})
-    # The same case with the fast routes turned off (convert's for lines of plain numbers, and
-    # the number formatter's): the expected output must not change by a byte.
-    add_test(NAME cli-reference/${name}
-             COMMAND env ROTCONV_REFERENCE=1 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE_DIR:rotconv> ${dir})
+    # A hang fails at ctest's timeout: no case asserts how long it takes.
+    set_tests_properties(cli/${name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
+    # A case whose output holds numbers (its notes say where they come from, on a line that
+    # starts "numbers:") runs again with the reference routes: its expected output must not
+    # change by a byte. A case without numbers cannot tell the two routes apart.
+    set(numbers "")
+    if(EXISTS ${dir}/notes)
+      file(STRINGS ${dir}/notes numbers REGEX "^numbers:")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${dir}/notes)
+    endif()
+    if(numbers AND NOT name IN_LIST stress_cases)
+      add_test(NAME cli-reference/${name}
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh ${CMAKE_CURRENT_BINARY_DIR}/reference ${dir})
+      set_tests_properties(cli-reference/${name} PROPERTIES LABELS "cli;reference" TIMEOUT 600)
+    endif()
   endif()
 endforeach()
+# Configure again when a case is added (and, above, when a case's notes change).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)
 
 # Every output format of rotconv read back by rotconv (issue 14): the same rotations.
 add_test(NAME cli/roundtrip_formats
@@ -60,6 +98,9 @@ add_test(NAME cli/bad_record_middle
 # Every value option of every command refuses an empty value (issue 20): enumerated from --help.
 add_test(NAME cli/empty_values
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty_values.sh $<TARGET_FILE:rotconv> ${CMAKE_SOURCE_DIR})
+
+# The longest of these start first under ctest -j (a fresh build folder has no timings yet).
+set_tests_properties(cli/bad_record_middle cli/empty_values cli/roundtrip_formats PROPERTIES COST 100)
 
 # Benchmark tools (tests/bench/run.sh): the floor program, the input generator, and the
 # micro-benchmark of number parsing and formatting (tests/bench/README.md).

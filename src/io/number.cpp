@@ -193,13 +193,12 @@ std::string number_string(double v, const NumberFormat& format) {
   return std::string(buf, format_number(buf, v, format));
 }
 
-bool reference_paths() {
-  static const bool on = [] {
-    const char* e = std::getenv("ROTCONV_REFERENCE");
-    return e && e[0] == '1';
-  }();
-  return on;
-}
+namespace {
+bool g_reference_paths = false;
+}  // namespace
+
+bool reference_paths() { return g_reference_paths; }
+void force_reference_paths() { g_reference_paths = true; }
 
 namespace {
 

@@ -58,9 +58,13 @@ std::string number_string(double v, const NumberFormat& format);
 // The same through std::to_chars alone: the reference the fast route is tested against.
 char* format_number_reference(char* p, double v, const NumberFormat& format);
 
-// Whether the reference routes are forced (the environment variable ROTCONV_REFERENCE=1): the
-// formatting through std::to_chars alone, and convert's line by line route for every line (not
-// its fast route for lines of plain numbers), so that tests can compare whole outputs of both.
+// Whether the reference routes are forced: the formatting through std::to_chars alone, and
+// convert's line by line route for every line (not its fast route for lines of plain numbers),
+// so that tests can compare whole outputs of both. Off in the rotconv program; only the test
+// build rotconv-reference (tests/cli/reference_main.cpp) turns it on, once, before the run
+// starts (no thread reads it before that). Nothing the user sets, no environment variable,
+// changes which route the installed program takes.
 bool reference_paths();
+void force_reference_paths();
 
 }  // namespace rotconv::io

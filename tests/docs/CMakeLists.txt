@@ -24,5 +24,8 @@ foreach(t ${docs_tests})
 endforeach()
 # Without GNU parallel (and without ROTCONV_REQUIRE_PARALLEL=1) the parallel test skips.
 set_tests_properties(docs/parallel PROPERTIES SKIP_RETURN_CODE 77)
-# The quick start builds the rotconv target from scratch once (in a copy of the tree).
-set_tests_properties(docs/readme-quickstart PROPERTIES TIMEOUT 900)
+# The quick start builds the rotconv target from scratch once (in a copy of the tree): the
+# longest test, so ctest -j starts it first (COST), not last.
+set_tests_properties(docs/readme-quickstart PROPERTIES TIMEOUT 900 COST 1000)
+set_tests_properties(docs/parallel docs/completion-bash docs/completion-zsh docs/completion-fish docs/options
+                     PROPERTIES COST 100)
