@@ -50,9 +50,12 @@ struct Time {
   bool exact = false;
   core::Rational r;
   int decimals = 0;  // as written (exact decimals only)
-  double value = std::nan("");  // the double; for exact times only where known
+  mutable double value = std::nan("");  // the double; for exact times made once, when first asked
 
-  double approx() const { return std::isnan(value) ? core::to_double(r) : value; }
+  double approx() const {
+    if (std::isnan(value)) value = core::to_double(r);
+    return value;
+  }
 };
 
 Time time_from_text(std::string_view text, double value) {
@@ -75,8 +78,10 @@ int compare(const Time& a, const Time& b) {
 // t - t0 as a double: the exact difference where both are exact, so that epoch times keep
 // every digit in the interpolation.
 double offset(const Time& t, const Time& t0) {
-  if (t.exact && t0.exact)
+  if (t.exact && t0.exact) {
+    if (t0.r.num == 0) return core::to_double(t.r);  // keys from 0: t itself, correctly rounded either way
     if (const auto d = core::subtract(t.r, t0.r)) return core::to_double(*d);
+  }
   return t.approx() - t0.approx();
 }
 

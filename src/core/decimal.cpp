@@ -22,13 +22,22 @@ constexpr Powers kPowers;
 
 UInt128 magnitude(Int128 v) { return v < 0 ? UInt128(0) - static_cast<UInt128>(v) : static_cast<UInt128>(v); }
 
+// Euclid's, in 64 bits once both fit (as times' parts mostly do): a 128-bit remainder costs a
+// library call a step.
 UInt128 gcd(UInt128 a, UInt128 b) {
-  while (b != 0) {
+  while (b != 0 && (a | b) >> 64 != 0) {
     const UInt128 t = a % b;
     a = b;
     b = t;
   }
-  return a;
+  std::uint64_t x = static_cast<std::uint64_t>(a), y = static_cast<std::uint64_t>(b);
+  if (b == 0) return a;
+  while (y != 0) {
+    const std::uint64_t t = x % y;
+    x = y;
+    y = t;
+  }
+  return x;
 }
 
 // The 256-bit product of two unsigned 128-bit numbers, as (high, low) halves.
@@ -133,12 +142,18 @@ int compare(const Rational& a, const Rational& b) {
   const int sa = (a.num > 0) - (a.num < 0), sb = (b.num > 0) - (b.num < 0);
   if (sa != sb) return sa < sb ? -1 : 1;
   if (sa == 0) return 0;
+  if (a.den == b.den) return a.num < b.num ? -1 : a.num > b.num ? 1 : 0;  // decimals of the same places
   const int c = compare_wide(multiply_wide(magnitude(a.num), static_cast<UInt128>(b.den)),
                              multiply_wide(magnitude(b.num), static_cast<UInt128>(a.den)));
   return sa > 0 ? c : -c;
 }
 
 std::optional<Rational> add(const Rational& a, const Rational& b) {
+  if (a.den == b.den) {  // decimals of the same places: no alignment
+    Int128 num;
+    if (!checked_add(a.num, b.num, num)) return std::nullopt;
+    return kept({num, a.den});
+  }
   const Int128 g = static_cast<Int128>(gcd(static_cast<UInt128>(a.den), static_cast<UInt128>(b.den)));
   const Int128 fa = b.den / g, fb = a.den / g;  // lcm = a.den * fa = b.den * fb
   Int128 den, x, y, num;
@@ -183,6 +198,21 @@ double to_double(const Rational& r) {
       if (r.den == kPowers.p[d]) return static_cast<double>(r.num) / static_cast<double>(kPowers.p[d]);
     if (r.den < k53) return static_cast<double>(r.num) / static_cast<double>(r.den);
   }
+  // A decimal with a 64-bit mantissa (a time written with 17 significant digits): its exact
+  // text "mantissa e-d", correctly rounded by from_chars, as the general way below does, with
+  // less work.
+  if (m >> 64 == 0 && r.den >> 64 == 0)
+    for (int d = 0; d <= 19; ++d)  // 10^19 < 2^64
+      if (static_cast<std::uint64_t>(r.den) == static_cast<std::uint64_t>(kPowers.p[d])) {
+        char buf[32] = {'-'};  // a sign, 20 digits, "e-38"
+        char* p = std::to_chars(buf + 1, buf + 22, static_cast<std::uint64_t>(m)).ptr;
+        p[0] = 'e';
+        p[1] = '-';
+        p = std::to_chars(p + 2, buf + sizeof buf, d).ptr;
+        double v = 0;
+        std::from_chars(r.num < 0 ? buf : buf + 1, p, v);
+        return v;
+      }
   if (const auto d = finite_decimals(r); d && *d <= kMaxDigits) {
     char buf[kFixedBuffer];
     if (char* end = write_fixed(buf, r, *d)) {

@@ -2,6 +2,8 @@
 // text of key and grid times (core/sampling.hpp's rule), and the grid itself.
 #include <doctest/doctest.h>
 
+#include <charconv>
+#include <cstring>
 #include <string>
 
 #include "core/decimal.hpp"
@@ -98,6 +100,24 @@ TEST_SUITE("decimal") {
     CHECK(decimal_exponent(dec("0.001")) == -3);
     CHECK(decimal_exponent(dec("999.999")) == 2);
     CHECK(!multiply(dec("10000000000000000000000000000000000000"), 100));  // does not fit
+  }
+
+  TEST_CASE("to_double is correctly rounded for every mantissa size, and gcd reduces wide parts") {
+    // 17 significant digits (mantissas above 2^53, below 2^64), as from_chars reads the text.
+    for (const char* text : {"0.70000000000000007", "-0.70000000000000007", "1700000000.1234567", "9007199254740993",
+                             "18446744073709551615e-19", "0.30000000000000004", "12345678901234567890e-38"}) {
+      double expected = 0;
+      std::from_chars(text, text + std::strlen(text), expected);
+      CHECK(to_double(dec(text)) == expected);
+    }
+    // Beyond 64 bits: the general way.
+    CHECK(to_double(dec("123456789012345678901234567890")) == 123456789012345678901234567890.0);
+    // gcd across the 64-bit boundary: (2^70 3) / (2^66 9) = 16 / 3.
+    const Int128 two70 = Int128(1) << 70, two66 = Int128(1) << 66;
+    const Rational r = reduced(Rational{two70 * 3, two66 * 9});
+    CHECK((r.num == 16 && r.den == 3));
+    CHECK(compare(reduced(Rational{two66 * 5, two66 * 10}), Rational{1, 2}) == 0);
+    CHECK(reduced(Rational{0, 7}).den == 1);
   }
 
   TEST_CASE("rounding is to nearest, half away from zero") {
