@@ -25,6 +25,7 @@ add_library(rotconv_core STATIC
   src/core/euler.cpp
   src/core/form.cpp
   src/core/interpolation.cpp
+  src/core/curve.cpp
   src/core/channels.cpp
   src/core/decimal.cpp
   src/core/sampling.cpp

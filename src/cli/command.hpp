@@ -57,8 +57,11 @@ extern const char* const kCubicUnsolved;
 // What they say when the channels at a sample are beyond the doubles (keys near 1e308).
 extern const char* const kChannelsNotFinite;
 
+// interp's and resample's "needs at least 2 keys": false (said, at the input's place) for fewer.
+bool enough_keys(const Config& c, Diagnostics& diag, std::string_view command, std::size_t keys);
+
 // The warning of interp and resample for a key exactly a half turn from the key before it
-// (core::choose_sign): `where` and `previous` say where each is.
+// (core::Curve::sign_key): `where` and `previous` say where each is.
 void warn_half_turn(const Config& c, Diagnostics& diag, const std::string& where, const std::string& previous);
 
 }  // namespace rotconv::cli

@@ -2,14 +2,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <optional>
 
 #include "cli/command.hpp"
 #include "cli/emitter.hpp"
 #include "cli/records.hpp"
 #include "io/number.hpp"
 #include "core/channels.hpp"
-#include "core/interpolation.hpp"
+#include "core/curve.hpp"
 
 namespace rotconv::cli {
 
@@ -72,12 +71,7 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   std::vector<core::Rotation>& keys = job.keys();
   if (status != 0) return status;
   if (diag.errors() > 0 && !c.keep_going) return fail();
-  if (keys.size() < 2) {
-    const std::string where = !c.positional.empty() ? fmt::format("argument {}", c.positional.size())
-                              : !c.input.empty() && c.input != "-" ? c.input : std::string("standard input");
-    diag.error(where, fmt::format("interp needs at least 2 keys, found {}", keys.size()));
-    return fail();
-  }
+  if (!enough_keys(c, diag, "interp", keys.size())) return fail();
   // The keys at u = 0, 1/(K-1), ..., 1.
   std::vector<double> times(keys.size());
   for (std::size_t i = 0; i < keys.size(); ++i) times[i] = static_cast<double>(i) / static_cast<double>(keys.size() - 1);
@@ -95,26 +89,21 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     }
   }
 
-  // The quaternion methods' curve, or the channels' (the keys' numbers as read).
+  // The curve (core/curve.hpp): of the quaternions, or of the channels (the keys' numbers as
+  // read).
   const bool channels = core::channels(c.method);
   std::vector<core::Quaternion> qs;
   std::vector<core::Angles3> values;
   for (std::size_t k = 0; k < keys.size(); ++k) {
+    qs.push_back(keys[k].q());
     if (channels) values.push_back({job.numbers()[k][0], job.numbers()[k][1], job.numbers()[k][2]});
-    else qs.push_back(keys[k].q());
   }
-  std::optional<core::Interpolator> interpolator;
-  std::optional<core::ChannelCurve> curve;
-  if (channels) {
-    curve.emplace(times, std::move(values), c.method == core::Method::ChannelsCubic);
-  } else {
-    interpolator.emplace(std::move(qs), times, c.method, c.long_way);
-    if (!interpolator->solved()) {
-      diag.error(input_name(c), kCubicUnsolved);
-      return fail();
-    }
-    for (std::size_t k : interpolator->half_turns()) warn_half_turn(c, diag, job.places()[k], job.places()[k - 1]);
+  const core::Interpolator interpolator(std::move(qs), times, c.method, c.long_way, std::move(values));
+  if (!interpolator.solved()) {
+    diag.error(input_name(c), kCubicUnsolved);
+    return fail();
   }
+  for (std::size_t k : interpolator.half_turns()) warn_half_turn(c, diag, job.places()[k], job.places()[k - 1]);
 
   // A generated u within rounding of a key's u is that key's (k / (N - 1) may miss it by an
   // ulp), so the key itself is written there.
@@ -134,7 +123,7 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     core::Angles3 channel_values{};
     core::Quaternion q;
     if (channels) {
-      const core::ChannelPoint point = curve->at(at, &key);
+      const core::ChannelPoint point = interpolator.channels_at(at, &key);
       channel_values = point.value;
       if (order != core::RateOrder::None && at == t) rates = channel_rates(c, point);
       if (key < 0) {
@@ -147,7 +136,7 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
         rotation = *r;
       }
     } else {
-      q = order == core::RateOrder::None ? interpolator->at(at, &key) : interpolator->at(t, order, rates, &key);
+      q = order == core::RateOrder::None ? interpolator.at(at, &key) : interpolator.at(t, order, rates, &key);
     }
     if (key >= 0) {  // the key as it was read
       rotation = keys[static_cast<std::size_t>(key)];

@@ -20,7 +20,7 @@
 #include "core/axis_angle.hpp"
 #include "core/channels.hpp"
 #include "core/decimal.hpp"
-#include "core/interpolation.hpp"
+#include "core/curve.hpp"
 #include "core/sampling.hpp"
 #include "core/tolerances.hpp"
 #include "io/number.hpp"
@@ -34,6 +34,14 @@ const char* const kCubicUnsolved =
 const char* const kChannelsNotFinite =
     "the channels' values here are not finite numbers (the spline through these keys goes beyond the largest "
     "double)";
+
+bool enough_keys(const Config& c, Diagnostics& diag, std::string_view command, std::size_t keys) {
+  if (keys >= 2) return true;
+  const std::string where = !c.positional.empty() ? fmt::format("argument {}", c.positional.size())
+                            : !c.input.empty() && c.input != "-" ? c.input : std::string("standard input");
+  diag.error(where, fmt::format("{} needs at least 2 keys, found {}", command, keys));
+  return false;
+}
 
 void warn_half_turn(const Config& c, Diagnostics& diag, const std::string& where, const std::string& previous) {
   diag.warning(where,
@@ -235,21 +243,23 @@ class Chunked {
   std::size_t size_ = 0;
 };
 
-// Keys kept for --count and cubic: the numbers as read, and the time as a 64-bit mantissa and
-// its decimals (9 bytes), or, for the rare time that needs more, in a side list.
+// Keys kept for --count and cubic: the numbers as read, the time as a 64-bit mantissa, and a
+// byte of its decimals and whether the sign step negated the key's quaternion (9 bytes), the
+// rare time that needs more in a side list.
 class KeyStore {
  public:
   explicit KeyStore(int numbers) : per_key_(static_cast<std::size_t>(numbers)) {}
 
-  void push(const double* numbers, const Time& t) {
+  void push(const double* numbers, const Time& t, bool negated) {
     for (std::size_t i = 0; i < per_key_; ++i) numbers_.push_back(numbers[i]);
     const std::size_t k = mantissas_.size();
+    const std::uint8_t sign = negated ? kNegated : 0;
     if (t.exact && t.r.num >= INT64_MIN && t.r.num <= INT64_MAX) {
       mantissas_.push_back(static_cast<std::int64_t>(t.r.num));
-      decimals_.push_back(static_cast<std::int8_t>(t.decimals));
+      tags_.push_back(static_cast<std::uint8_t>(t.decimals | sign));  // decimals <= 38 < kWide
     } else {
       mantissas_.push_back(0);
-      decimals_.push_back(-1);
+      tags_.push_back(kWide | sign);
       wide_.emplace_back(k, t);
     }
   }
@@ -257,29 +267,25 @@ class KeyStore {
   void numbers(std::size_t k, double* out) const {
     for (std::size_t i = 0; i < per_key_; ++i) out[i] = numbers_[k * per_key_ + i];
   }
+  // Whether key k's quaternion is the negated one of its numbers (the sign step's choice).
+  bool negated(std::size_t k) const { return (tags_[k] & kNegated) != 0; }
   Time time(std::size_t k) const {
-    if (decimals_[k] < 0)
+    if (tags_[k] & kWide)
       return std::lower_bound(wide_.begin(), wide_.end(), k, [](const auto& w, std::size_t i) { return w.first < i; })->second;
     Time t;
     t.exact = true;
-    t.decimals = decimals_[k];
+    t.decimals = tags_[k] & kDecimals;
     t.r = {mantissas_[k], core::power_of_ten(t.decimals)};
     return t;
   }
 
  private:
+  static constexpr std::uint8_t kDecimals = 63, kWide = 64, kNegated = 128;
   std::size_t per_key_;
   Chunked<double> numbers_;
   Chunked<std::int64_t> mantissas_;
-  Chunked<std::int8_t> decimals_;
+  Chunked<std::uint8_t> tags_;
   std::vector<std::pair<std::size_t, Time>> wide_;
-};
-
-// The cubic spline's data for all keys, once solved.
-struct CubicData {
-  std::vector<double> offsets;  // t_k - t0
-  std::vector<core::Vec3> r, w;
-  double centre = 0;
 };
 
 // A sample time with what is written for it.
@@ -303,15 +309,14 @@ struct Held {
 // The samples: made and written in time order from the keys as they come.
 class Sampler {
  public:
-  // moments: channels:cubic's, per key (channels:linear has none).
-  Sampler(const Config& c, Emitter& emitter, io::Output& out, Diagnostics& diag, const CubicData* cubic,
-          const std::vector<core::Angles3>* moments)
-      : c_(c), emitter_(emitter), out_(out), diag_(diag), cubic_(cubic), moments_(moments),
-        channels_(core::channels(c.method)), order_(emitter.rate_order()),
+  // curve: the method's (a spline's solved before its first key is pushed).
+  Sampler(const Config& c, Emitter& emitter, io::Output& out, Diagnostics& diag, const core::Curve& curve)
+      : c_(c), emitter_(emitter), out_(out), diag_(diag), curve_(curve),
+        channels_(curve.channels()), order_(emitter.rate_order()),
         rate_scale_(frame_grid(c) ? c.step : units_per_second(c)) {
     grid_ = c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt ||
             c.sampling == Config::Sampling::Count;
-    lookahead_ = (c.method == core::Method::Squad || c.method == core::Method::Bezier) ? 2 : 1;
+    lookahead_ = std::max<std::size_t>(curve.lookahead(), 1);  // a spline's segment: its two keys, once solved
     precision_ = c.number.lossless ? 17 : c.number.precision;
     if (!grid_) {
       for (std::size_t i = 0; i < c.at.size(); ++i) {
@@ -372,9 +377,8 @@ class Sampler {
       // At the last key, the rates of the segment that ends there; beyond it (--clamp), none.
       core::Rates rates;
       if (order_ != core::RateOrder::None && (cmp <= 0 || snaps(s, last))) {
-        if (channels_) rates = channel_rates(c_, last_channel_.at(last_h_));
-        else if (cubic_) last_cubic_.at(last_h_, order_, rates);
-        else last_curve_.at(1, order_, rates);
+        const core::CurvePoint p = last_segment_.at(last_segment_.duration(), order_);
+        rates = channels_ ? channel_rates(c_, p.channels) : p.rates;
       }
       put(s, last.rotation, last.numbers.data(), last.decimals, &rates);
       advance();
@@ -484,55 +488,36 @@ class Sampler {
         advance();
       }
     }
+    // The segment's curve, made when a sample first needs it.
     bool made = false;
-    core::Segment curve;
-    core::CubicSegment cubic;
-    core::ChannelSegment channel;
+    core::CurveSegment curve;
     const double h = b.offset - a.offset;
-    auto make = [&] {
-      if (made) return;
-      made = true;
-      if (channels_) {
-        const auto& n0 = a.numbers;
-        const auto& n1 = b.numbers;
-        channel = moments_ ? core::ChannelSegment({n0[0], n0[1], n0[2]}, {n1[0], n1[1], n1[2]}, h, (*moments_)[i],
-                                                  (*moments_)[i + 1])
-                           : core::ChannelSegment({n0[0], n0[1], n0[2]}, {n1[0], n1[1], n1[2]}, h);
-      } else if (cubic_) {
-        cubic = core::CubicSegment(a.q, cubic_->r[i], h, cubic_->w[i], cubic_->w[i + 1], cubic_->centre);
-      } else {
-        curve = core::Segment(c_.method, before ? &before->q : nullptr, a.q, b.q, after ? &after->q : nullptr,
-                              before ? a.offset - before->offset : 0, h, after ? after->offset - b.offset : 0);
+    auto make = [&]() -> const core::CurveSegment& {
+      if (!made) {
+        const core::CurveKey kb = before ? curve_key(*before) : core::CurveKey{}, ka = curve_key(a), kc = curve_key(b),
+                             kd = after ? curve_key(*after) : core::CurveKey{};
+        curve = curve_.segment(i, before ? &kb : nullptr, ka, kc, after ? &kd : nullptr);
+        made = true;
       }
-    };
-    // The rotation at tau in [0, h] and its rates (in `rates`, if any are wanted).
-    core::Rates rates;
-    auto point = [&](double tau) {
-      make();
-      if (cubic_) return cubic.at(tau, order_, rates);
-      return curve.at(tau / h, order_, rates);
+      return curve;
     };
     while (!stopped_ && has_sample()) {
       const Sample s = current();
       if (compare(s.time, b.time) >= 0 || (grid_ && snaps(s, b))) break;
       if (snaps(s, a)) {
+        core::Rates rates;
         if (order_ != core::RateOrder::None) {  // the rates of the segment that starts at the key
-          if (channels_) {
-            make();
-            rates = channel_rates(c_, channel.at(0));
-          } else {
-            point(0);
-          }
+          const core::CurvePoint p = make().at(0, order_);
+          rates = channels_ ? channel_rates(c_, p.channels) : p.rates;
         }
         put(s, a.rotation, a.numbers.data(), b.decimals, &rates);
       } else {
         const double tau = std::clamp(s.offset - a.offset, 0.0, h);
         const double u = tau / h;
+        const core::CurvePoint p = make().at(tau, order_);
         if (channels_) {
-          make();
-          const core::ChannelPoint p = channel.at(tau);
-          if (order_ != core::RateOrder::None) rates = channel_rates(c_, p);
-          const core::Angles3 values = p.value;
+          const core::Rates rates = order_ != core::RateOrder::None ? channel_rates(c_, p.channels) : core::Rates{};
+          const core::Angles3 values = p.channels.value;
           auto rotation = decode_orientation(c_, values.data(), c_.policy);
           if (rotation) {
             put(s, *rotation, values.data(), b.decimals, &rates);
@@ -544,28 +529,27 @@ class Sampler {
           advance();
           continue;
         }
-        const core::Quaternion q = point(tau);
-        core::Rotation rotation{q, core::to_matrix(q), {0, 0, 0}};
+        core::Rotation rotation{p.q, core::to_matrix(p.q), {0, 0, 0}};
         if (c_.from.kind == core::FormKind::Matrix4)  // a matrix4's translation moves linearly from key to key
           for (int k = 0; k < 3; ++k)
             rotation.translation[k] = (1 - u) * a.rotation.translation[k] + u * b.rotation.translation[k];
-        put(s, rotation, nullptr, b.decimals, &rates);
+        put(s, rotation, nullptr, b.decimals, &p.rates);
       }
       advance();
     }
     // The curve, for the rates at the last key's samples should this be the last segment.
-    if (order_ != core::RateOrder::None) {
-      make();
-      last_curve_ = curve;
-      last_cubic_ = cubic;
-      last_channel_ = channel;
-      last_h_ = h;
-    }
+    if (order_ != core::RateOrder::None) last_segment_ = make();
     // Keep keys i .. i + 2 (the next segment's before, from, to, after).
     while (base_ + 1 < i + 1 && !window_.empty()) {
       window_.pop_front();
       ++base_;
     }
+  }
+
+  // A key as the curve takes it: its signed quaternion, its numbers (the channels), its time
+  // from the first key's.
+  core::CurveKey curve_key(const Key& k) const {
+    return {k.q, {k.numbers[0], k.numbers[1], k.numbers[2]}, k.offset};
   }
 
   // One sample, with the rotation of a key (as_read: its numbers as read) or an interpolated one
@@ -632,14 +616,10 @@ class Sampler {
   Emitter& emitter_;
   io::Output& out_;
   Diagnostics& diag_;
-  const CubicData* cubic_;
-  const std::vector<core::Angles3>* moments_;
+  const core::Curve& curve_;
   bool channels_;
-  core::RateOrder order_;     // the rates wanted
-  core::Segment last_curve_;  // with rates: the last segment made, for the rates at its end
-  core::CubicSegment last_cubic_;
-  double last_h_ = 1;
-  core::ChannelSegment last_channel_;
+  core::RateOrder order_;         // the rates wanted
+  core::CurveSegment last_segment_;  // with rates: the last segment made, for the rates at its end
   double rate_scale_ = 1;  // the sampled times' units a second (--time-unit; output frames with --key-fps)
   bool grid_ = false;
   std::size_t lookahead_ = 1;
@@ -778,9 +758,10 @@ class SampleGuard {
 // (streaming) or the store.
 class ResampleJob {
  public:
-  ResampleJob(const Config& c, Diagnostics& diag, Emitter& emitter, Sampler* sampler, KeyStore* store)
-      : c_(c), diag_(diag), reader_(c, diag, true), emitter_(emitter), sampler_(sampler), store_(store), scale_(c),
-        guard_(c) {}
+  ResampleJob(const Config& c, Diagnostics& diag, Emitter& emitter, const core::Curve& curve, Sampler* sampler,
+              KeyStore* store)
+      : c_(c), diag_(diag), reader_(c, diag, true), emitter_(emitter), curve_(curve), sampler_(sampler), store_(store),
+        scale_(c), guard_(c) {}
 
   RecordReader& reader() { return reader_; }
   std::size_t keys() const { return keys_; }
@@ -821,18 +802,15 @@ class ResampleJob {
     if (keys_ == 0) first_ = t;
     last_ = t;
     last_read_ = read;
-    // The sign step, here for every path (the stored keys make the same choice again).
-    core::Quaternion q = rotation->q();
-    if (!core::channels(c_.method)) {
-      bool half_turn = false;
-      if (keys_ > 0) q = core::choose_sign(previous_q_, q, c_.long_way, &half_turn);
-      if (half_turn) warn_half_turn(c_, diag_, where.record(), previous_where_);
-    }
+    // The sign step, here for every path (the stored keys keep its choice).
+    bool half_turn = false, negated = false;
+    const core::Quaternion q = curve_.sign_key(keys_ > 0 ? &previous_q_ : nullptr, rotation->q(), &half_turn, &negated);
+    if (half_turn) warn_half_turn(c_, diag_, where.record(), previous_where_);
     previous_q_ = q;
     previous_where_ = where.record();
     ++keys_;
     if (store_) {
-      store_->push(record_.numbers, read);
+      store_->push(record_.numbers, read, negated);
       if (c_.sampling == Config::Sampling::Count && guard_.needed()) places_.push_back(where.record());
       return true;
     }
@@ -875,6 +853,7 @@ class ResampleJob {
   Diagnostics& diag_;
   RecordReader reader_;
   Emitter& emitter_;
+  const core::Curve& curve_;
   Record record_;
   Sampler* sampler_;
   KeyStore* store_;
@@ -902,16 +881,14 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     emitter.finish();
     return conclude(out, diag, status);
   };
-  const bool cubic = c.method == core::Method::Cubic || c.method == core::Method::CubicSymmetric;
-  const bool channel_spline = c.method == core::Method::ChannelsCubic;
-  const bool stored = cubic || channel_spline || c.sampling == Config::Sampling::Count;
+  core::Curve curve = core::make_curve(c.method, c.long_way);
+  // The splines (lookahead 0) and --count need every key before the first sample.
+  const bool stored = curve.lookahead() == 0 || c.sampling == Config::Sampling::Count;
   const bool listed = c.sampling == Config::Sampling::Times;
-  CubicData cubic_data;
-  std::vector<core::Angles3> moments;  // channels:cubic's
   std::optional<KeyStore> store;
   if (stored) store.emplace(c.from.size());
-  Sampler sampler(c, emitter, out, diag, cubic ? &cubic_data : nullptr, channel_spline ? &moments : nullptr);
-  ResampleJob job(c, diag, emitter, stored ? nullptr : &sampler, store ? &*store : nullptr);
+  Sampler sampler(c, emitter, out, diag, curve);
+  ResampleJob job(c, diag, emitter, curve, stored ? nullptr : &sampler, store ? &*store : nullptr);
   const int status = read_records(c, in_fd, out, diag, job.reader(), job);
   if (status != 0) return status;
   if (job.refused()) return fail(1);
@@ -919,12 +896,7 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   // --times without --clamp writes nothing before every listed time is known to lie within the
   // keys' times, which a bad key leaves unknown.
   if (diag.errors() > 0 && !c.keep_going) return fail(1);
-  if (job.keys() < 2) {
-    const std::string where = !c.positional.empty() ? fmt::format("argument {}", c.positional.size())
-                              : !c.input.empty() && c.input != "-" ? c.input : std::string("standard input");
-    diag.error(where, fmt::format("resample needs at least 2 keys, found {}", job.keys()));
-    return fail(1);
-  }
+  if (!enough_keys(c, diag, "resample", job.keys())) return fail(1);
   const Time& t0 = job.first();
   const Time& t1 = job.last();
   if (listed && !c.clamp) {
@@ -941,49 +913,26 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
       sampler.set_last(t0, t1);
     }
     const std::size_t n = store->size();
-    // The keys again, in order, from their numbers as read.
+    // The keys again, in order, from their numbers as read, with the sign step's choice.
     double numbers[16];
-    core::Quaternion previous;
     auto key_at = [&](std::size_t k) {
       Key key;
       store->numbers(k, numbers);
       key.rotation = *decode_orientation(c, numbers, c.policy);
       std::copy(numbers, numbers + c.from.size(), key.numbers.begin());
-      key.q = key.rotation.q();
-      if (k > 0) key.q = core::choose_sign(previous, key.q, c.long_way);
-      previous = key.q;
+      key.q = store->negated(k) ? -key.rotation.q() : key.rotation.q();
       key.time = job.scale().apply(store->time(k));
       return key;
     };
-    if (cubic) {
-      cubic_data.centre = c.method == core::Method::Cubic ? 0 : 0.5;
-      cubic_data.offsets.resize(n);
-      cubic_data.r.resize(n - 1);
-      cubic_data.w.resize(n);
-      core::Quaternion q_before;
-      for (std::size_t k = 0; k < n; ++k) {
+    if (curve.lookahead() == 0) {
+      const bool solved = curve.solve(n, [&](std::size_t k) {
         const Key key = key_at(k);
-        cubic_data.offsets[k] = offset(key.time, t0);
-        if (k > 0) cubic_data.r[k - 1] = core::to_rotation_vector(core::conjugate(q_before) * key.q);
-        q_before = key.q;
-      }
-      if (!core::cubic_rates(cubic_data.r, cubic_data.offsets, cubic_data.w, cubic_data.centre)) {
+        return core::CurveKey{key.q, {key.numbers[0], key.numbers[1], key.numbers[2]}, offset(key.time, t0)};
+      });
+      if (!solved) {
         diag.error(input_name(c), kCubicUnsolved);
-        emitter.finish();
-        return conclude(out, diag, 1);
+        return fail(1);
       }
-      cubic_data.offsets = {};
-    }
-    if (channel_spline) {
-      std::vector<double> offsets(n);
-      std::vector<core::Angles3> values(n);
-      for (std::size_t k = 0; k < n; ++k) {
-        const Key key = key_at(k);
-        offsets[k] = offset(key.time, t0);
-        values[k] = {key.numbers[0], key.numbers[1], key.numbers[2]};
-      }
-      moments.resize(n);
-      core::natural_spline_moments(offsets, values, moments);
     }
     bool going = true;
     for (std::size_t k = 0; k < n && going; ++k) going = sampler.push(key_at(k));

@@ -50,31 +50,6 @@ ChannelPoint ChannelSegment::at(double tau) const {
   return p;
 }
 
-ChannelCurve::ChannelCurve(std::vector<double> times, std::vector<Angles3> keys, bool cubic)
-    : times_(std::move(times)), keys_(std::move(keys)), moments_(keys_.size(), Angles3{0, 0, 0}) {
-  if (cubic) natural_spline_moments(times_, keys_, moments_);
-}
-
-ChannelPoint ChannelCurve::at(double t, long* key) const {
-  const std::size_t n = keys_.size();
-  // The segment that starts at or before t (the last one for t at or past the last key).
-  const std::size_t i = t <= times_[0] ? 0
-                        : std::min<std::size_t>(static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) -
-                                                                         times_.begin()) - 1,
-                                                n - 2);
-  const ChannelSegment segment(keys_[i], keys_[i + 1], times_[i + 1] - times_[i], moments_[i], moments_[i + 1]);
-  if (key) *key = -1;
-  if (t >= times_[n - 1]) {
-    if (key) *key = static_cast<long>(n - 1);
-    ChannelPoint p = segment.at(times_[n - 1] - times_[i]);
-    p.value = keys_[n - 1];
-    return p;
-  }
-  const double tau = std::max(0.0, t - times_[i]);
-  if (tau == 0 && key) *key = static_cast<long>(i);
-  return segment.at(tau);
-}
-
 EulerRates euler_rates(const EulerSequence& seq, const Angles3& angles, const Angles3& rates,
                        const Angles3& accelerations) {
   // The factors in the order they multiply (see the header).

@@ -64,19 +64,6 @@ class ChannelSegment {
   double h_ = 1;
 };
 
-// The channels through all the keys (interp): times strictly increasing, at least two keys.
-class ChannelCurve {
- public:
-  ChannelCurve(std::vector<double> times, std::vector<Angles3> keys, bool cubic);
-  // At time t (clamped to [t_0, t_n]). At a key's time exactly, *key is set to its index (else
-  // to -1) and the values are the key's own.
-  ChannelPoint at(double t, long* key = nullptr) const;
-
- private:
-  std::vector<double> times_;
-  std::vector<Angles3> keys_, moments_;
-};
-
 // World velocity w, body velocity W, world acceleration dw/dt, body acceleration dW/dt, in
 // radians per unit of time (and per unit squared); the members of the rates branch's core::Rates.
 struct EulerRates {

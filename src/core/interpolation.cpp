@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <numbers>
 #include <type_traits>
+#include <vector>
 
 #include "core/axis_angle.hpp"
 #include "core/jet.hpp"
@@ -720,12 +721,6 @@ Quaternion CubicSegment::at(double tau) const {
   return middle * from_rotvec(m);
 }
 
-Quaternion choose_sign(const Quaternion& previous, const Quaternion& q, bool long_way, bool* half_turn) {
-  const double d = dot(previous, q);
-  if (half_turn) *half_turn = d == 0;
-  return (long_way ? d > 0 : d < 0) ? -q : q;
-}
-
 Quaternion CubicSegment::at(double tau, RateOrder order, Rates& rates) const {
   rates = Rates{};
   const Quaternion q = at(tau);
@@ -744,90 +739,6 @@ Quaternion CubicSegment::at(double tau, RateOrder order, Rates& rates) const {
   const Vec3 body_acceleration = order == RateOrder::Acceleration ? add(apply_j(e, d2), nonlinear(e, d1)) : Vec3{0, 0, 0};
   rates = rates_from_body(q, body, body_acceleration);
   return q;
-}
-
-Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> times, Method method, bool long_way)
-    : keys_(std::move(keys)), times_(std::move(times)), method_(method) {
-  for (std::size_t i = 1; i < keys_.size(); ++i) {
-    bool half_turn = false;
-    keys_[i] = choose_sign(keys_[i - 1], keys_[i], long_way, &half_turn);
-    if (half_turn) half_turns_.push_back(i);
-  }
-  if (method_ == Method::Cubic) prepare_cubic(0);
-  if (method_ == Method::CubicSymmetric) prepare_cubic(0.5);
-}
-
-void Interpolator::prepare_cubic(double centre) {
-  const std::size_t n = keys_.size() - 1;  // segments
-  std::vector<Vec3> r(n), w(n + 1);
-  for (std::size_t k = 0; k < n; ++k) r[k] = to_rotation_vector(conjugate(keys_[k]) * keys_[k + 1]);
-  solved_ = cubic_rates(r, times_, w, centre);
-  cubic_.reserve(n);
-  for (std::size_t k = 0; k < n; ++k)
-    cubic_.emplace_back(keys_[k], r[k], times_[k + 1] - times_[k], w[k], w[k + 1], centre);
-}
-
-const Segment& Interpolator::segment(std::size_t i) const {
-  if (made_segment_ != i) {
-    const std::size_t n = keys_.size();
-    segment_ = Segment(method_, i > 0 ? &keys_[i - 1] : nullptr, keys_[i], keys_[i + 1], i + 2 < n ? &keys_[i + 2] : nullptr,
-                       i > 0 ? times_[i] - times_[i - 1] : 0, times_[i + 1] - times_[i],
-                       i + 2 < n ? times_[i + 2] - times_[i + 1] : 0);
-    made_segment_ = i;
-  }
-  return segment_;
-}
-
-std::size_t Interpolator::find(double t) const {
-  // Samples mostly come in order: try the last segment (and the next) before searching.
-  const std::size_t n = keys_.size();
-  std::size_t i = last_segment_;
-  if (!(i + 1 < n && times_[i] <= t && t < times_[i + 1])) {
-    if (i + 2 < n && times_[i + 1] <= t && t < times_[i + 2]) {
-      ++i;
-    } else {
-      const auto it = std::upper_bound(times_.begin(), times_.end(), t);
-      i = static_cast<std::size_t>(it - times_.begin()) - 1;
-    }
-    last_segment_ = i;
-  }
-  return i;
-}
-
-Quaternion Interpolator::at(double t, long* key) const {
-  if (key) *key = -1;
-  const std::size_t n = keys_.size();
-  if (t <= times_[0] || t >= times_[n - 1]) {
-    const std::size_t k = t <= times_[0] ? 0 : n - 1;
-    if (key) *key = static_cast<long>(k);
-    return keys_[k];
-  }
-  const std::size_t i = find(t);
-  if (t == times_[i]) {
-    if (key) *key = static_cast<long>(i);
-    return keys_[i];
-  }
-  const double h = times_[i + 1] - times_[i];
-  const double tau = t - times_[i];
-  if (method_ == Method::Cubic || method_ == Method::CubicSymmetric) return cubic_[i].at(tau);
-  return segment(i).at(tau / h);
-}
-
-Quaternion Interpolator::at(double t, RateOrder order, Rates& rates, long* key) const {
-  rates = Rates{};
-  const std::size_t n = keys_.size();
-  // Outside the keys' times the end key is held: no motion.
-  if (order == RateOrder::None || t < times_[0] || t > times_[n - 1]) return at(t, key);
-  // At a key: the key itself, and the rates of the segment that starts there (at the last key,
-  // of the one that ends there). Elsewhere the segment's rotation, the same as at()'s.
-  const std::size_t i = t >= times_[n - 1] ? n - 2 : find(t);
-  const bool on_key = t == times_[i] || t >= times_[n - 1];
-  if (key) *key = on_key ? static_cast<long>(t >= times_[n - 1] ? n - 1 : i) : -1;
-  const double h = times_[i + 1] - times_[i];
-  const double tau = std::min(t - times_[i], h);
-  const bool cubic = method_ == Method::Cubic || method_ == Method::CubicSymmetric;
-  const Quaternion q = cubic ? cubic_[i].at(tau, order, rates) : segment(i).at(tau / h, order, rates);
-  return on_key ? keys_[t >= times_[n - 1] ? n - 1 : i] : q;
 }
 
 }  // namespace rotconv::core

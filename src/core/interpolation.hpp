@@ -48,23 +48,18 @@
 #include <array>
 #include <cstddef>
 #include <span>
-#include <vector>
 
 #include "core/quaternion.hpp"
 #include "core/rates.hpp"
 
 namespace rotconv::core {
 
-// ChannelsLinear and ChannelsCubic interpolate the numbers of an Euler form, not quaternions
-// (core/channels.hpp): Segment and Interpolator do not take them.
+// The methods (core/curve.hpp makes a curve of each). ChannelsLinear and ChannelsCubic
+// interpolate the numbers of an Euler form, not quaternions (core/channels.hpp): Segment does
+// not take them.
 enum class Method { Slerp, Nlerp, Squad, Bezier, Cubic, CubicSymmetric, ChannelsLinear, ChannelsCubic };
 
 inline bool channels(Method m) { return m == Method::ChannelsLinear || m == Method::ChannelsCubic; }
-
-// The sign step of the quaternion methods: q or -q, whichever is nearer `previous` (q . previous
-// >= 0), or farther with long_way. Keys exactly a half turn apart (q . previous = 0) have no
-// nearer or farther sign: q is kept as given, and *half_turn (if given) says so.
-Quaternion choose_sign(const Quaternion& previous, const Quaternion& q, bool long_way, bool* half_turn = nullptr);
 
 // log and exp of unit quaternions (half-angle vectors); log of a quaternion with w < 0 has
 // |log| > pi/2 (the rotation the long way round).
@@ -116,7 +111,7 @@ class Segment {
 
 // The cubic spline's key rates (rad per time unit, body frame): r[k] is the rotation vector of
 // q_k^-1 q_k+1 (k < n), times[k] the key times (n + 1 of them), w the n + 1 rates, solved in
-// place. centre as for Interpolator: 0 is scipy's cubic, 1/2 cubic:symmetric. False if they
+// place. centre: 0 is scipy's cubic, 1/2 cubic:symmetric. False if they
 // do not settle (large rotations between keys whose time steps differ by orders of magnitude
 // can make the iteration diverge): then there is no spline to sample.
 [[nodiscard]] bool cubic_rates(std::span<const Vec3> r, std::span<const double> times, std::span<Vec3> w, double centre);
@@ -130,45 +125,6 @@ struct CubicSegment {
   Quaternion at(double tau) const;
   // The same rotation and its rates up to `order` (the others 0), radians per time unit.
   Quaternion at(double tau, RateOrder order, Rates& rates) const;
-};
-
-class Interpolator {
- public:
-  // keys: unit quaternions; times strictly increasing; at least two keys.
-  Interpolator(std::vector<Quaternion> keys, std::vector<double> times, Method method, bool long_way);
-
-  // The rotation at time t (clamped to [t_0, t_n]). If t is a key's time exactly, *key is set
-  // to that key's index (else to -1) and the key itself is returned.
-  Quaternion at(double t, long* key = nullptr) const;
-  // The same, and the curve's rates at t (core/rates.hpp) up to `order` (the others 0), in
-  // radians per time unit. At a key the rates are those of the segment that starts there (at
-  // the last key, of the one that ends there): for slerp and nlerp, which are only C0 there,
-  // that is the key rule of shared/CLI.md; squad's and bezier's accelerations jump there too.
-  // Outside [t_0, t_n] (the end key held) they are 0.
-  Quaternion at(double t, RateOrder order, Rates& rates, long* key = nullptr) const;
-  // False if the method is cubic and its key rates did not settle (see cubic_rates).
-  bool solved() const { return solved_; }
-  // The keys i (> 0) that are exactly a half turn from key i - 1 (see choose_sign).
-  const std::vector<std::size_t>& half_turns() const { return half_turns_; }
-
- private:
-  // centre 0: each segment's cubic about its start (scipy's); 1/2: about its midpoint.
-  void prepare_cubic(double centre);
-  // The segment i with t_i <= t < t_i+1, for t inside (t_0, t_n).
-  std::size_t find(double t) const;
-  const Segment& segment(std::size_t i) const;
-
-  // Where the last sample fell, to start the next search there, and that segment's curve:
-  // at() changes them, so one Interpolator must not be shared between threads.
-  mutable std::size_t last_segment_ = 0;
-  mutable std::size_t made_segment_ = static_cast<std::size_t>(-1);
-  mutable Segment segment_;
-  std::vector<Quaternion> keys_;  // with the signs chosen
-  std::vector<double> times_;
-  Method method_;
-  bool solved_ = true;
-  std::vector<std::size_t> half_turns_;
-  std::vector<CubicSegment> cubic_;
 };
 
 }  // namespace rotconv::core

@@ -9,6 +9,7 @@
 
 #include "core/axis_angle.hpp"
 #include "core/frame.hpp"
+#include "core/curve.hpp"
 #include "core/interpolation.hpp"
 #include "support.hpp"
 

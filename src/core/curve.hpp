@@ -1,0 +1,146 @@
+// The sequence engine: one curve through keys at increasing times, whatever the method, for
+// interp (keys at u = k / (K - 1)) and resample (keys at their times) alike.
+//
+// A Curve is made by its method (make_curve, the method factory: slerp, nlerp, squad, bezier,
+// cubic, cubic:symmetric, channels:linear, channels:cubic; the maths of each is in
+// core/interpolation.hpp and core/channels.hpp). It is sampled a segment at a time: segment i
+// (key i to key i + 1, tau = t - t_i in [0, h_i]) is made from the keys around it, and gives the
+// value and its derivatives at tau (CurvePoint). The methods whose segment needs only the keys
+// next to it stream: lookahead() keys past the segment's end (1: slerp, nlerp, channels:linear;
+// 2: squad and bezier, whose segment also needs the key before), so a sampler holds a window
+// of four keys. The splines (cubic, cubic:symmetric, channels:cubic) tie every segment to every
+// key: lookahead() is 0 and solve() is given all the keys once, before any segment is made.
+//
+// The quaternion methods' sign step is here alone (sign_key): each key's q or -q, whichever is
+// nearer the key before (the shorter way, Shoemake 1985), or farther with long_way.
+//
+// A new method: a Method (interpolation.hpp), its segment's maths, and its case in make_curve,
+// CurveSegment's constructor and CurveSegment::at (curve.cpp).
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "core/channels.hpp"
+#include "core/interpolation.hpp"
+#include "core/rates.hpp"
+
+namespace rotconv::core {
+
+// A key as a curve takes it.
+struct CurveKey {
+  Quaternion q;         // quaternion methods: the rotation, its sign chosen (sign_key)
+  Angles3 channels{};   // channel methods: the Euler form's numbers as read
+  double time = 0;      // strictly increasing from key to key
+};
+
+// The curve at one time: the rotation (quaternion methods) or the channels' values with their
+// first and second derivatives (channel methods), and the quaternion methods' rates up to the
+// order asked (the others 0), in radians per unit of time.
+struct CurvePoint {
+  Quaternion q;
+  ChannelPoint channels;
+  Rates rates;
+};
+
+// One segment's curve, key i to key i + 1, as its method makes it.
+class CurveSegment {
+ public:
+  CurveSegment() = default;
+  // The curve at tau = t - t_i, 0 <= tau <= h_i; at tau = 0 the key's own values (channels).
+  CurvePoint at(double tau, RateOrder order) const;
+  double duration() const { return h_; }
+
+ private:
+  friend class Curve;
+  enum class Kind { Arc, Cubic, Channels };
+  Kind kind_ = Kind::Arc;
+  double h_ = 1;
+  Segment arc_;            // slerp, nlerp, squad, bezier
+  CubicSegment cubic_;     // cubic, cubic:symmetric
+  ChannelSegment channel_; // channels:linear, channels:cubic
+};
+
+class Curve {
+ public:
+  // Keys past a segment's end that its curve needs (the one before it too for 2), or 0: every
+  // key, given to solve() first.
+  std::size_t lookahead() const { return lookahead_; }
+  bool channels() const { return core::channels(method_); }
+  Method method() const { return method_; }
+
+  // The sign step of the quaternion methods, the one place it is made: q or -q, whichever is
+  // nearer the key before's signed q (q . before >= 0), or farther with long_way; the first key
+  // (before null) and the channel methods' keys keep q. Keys exactly a half turn apart
+  // (q . before = 0) have no nearer or farther sign: q is kept as given, and *half_turn (if
+  // given) says so. *negated (if given): whether -q was taken.
+  Quaternion sign_key(const Quaternion* before, const Quaternion& q, bool* half_turn = nullptr,
+                      bool* negated = nullptr) const;
+
+  // The splines: key(k) for k = 0 .. n - 1 in order (signs chosen, times from the first key),
+  // n >= 2; keeps what each segment needs of them (the cubic's rotation vectors and key rates,
+  // the channel spline's moments). False if the cubic's key rates do not settle (cubic_rates).
+  bool solve(std::size_t n, const std::function<CurveKey(std::size_t)>& key);
+
+  // Segment i from its keys: before = key i - 1 (null at the first), from = key i, to = key i + 1,
+  // after = key i + 2 (null at the last). The splines use solve()'s data of segment i.
+  CurveSegment segment(std::size_t i, const CurveKey* before, const CurveKey& from, const CurveKey& to,
+                       const CurveKey* after) const;
+
+ private:
+  friend Curve make_curve(Method method, bool long_way);
+  Method method_ = Method::Slerp;
+  bool long_way_ = false;
+  std::size_t lookahead_ = 1;
+  double centre_ = 0;            // cubic: 0, cubic:symmetric: 1/2
+  std::vector<Vec3> r_, w_;      // cubic: each segment's rotation vector, each key's rate
+  std::vector<Angles3> moments_; // channels:cubic: each key's second derivatives
+};
+
+// The method factory.
+Curve make_curve(Method method, bool long_way);
+
+// A curve with all its keys in memory, sampled at any time (interp, and the tests).
+class Interpolator {
+ public:
+  // keys: unit quaternions (signs as given: chosen here) and, for the channel methods, their
+  // numbers; times strictly increasing; at least two keys.
+  Interpolator(std::vector<Quaternion> keys, std::vector<double> times, Method method, bool long_way,
+               std::vector<Angles3> channels = {});
+
+  // The rotation at time t (clamped to [t_0, t_n]). If t is a key's time exactly, *key is set
+  // to that key's index (else to -1) and the key itself is returned.
+  Quaternion at(double t, long* key = nullptr) const;
+  // The same, and the curve's rates at t up to `order` (the others 0), in radians per time
+  // unit. At a key the rates are those of the segment that starts there (at the last key, of
+  // the one that ends there): for slerp and nlerp, which are only C0 there, that is the key rule
+  // of shared/CLI.md; squad's and bezier's accelerations jump there too. Outside [t_0, t_n]
+  // (the end key held) they are 0.
+  Quaternion at(double t, RateOrder order, Rates& rates, long* key = nullptr) const;
+  // The channel methods: the channels at t (clamped), their derivatives those of the segment
+  // that starts at or before t (at or past the last key, of the last segment); at a key's time
+  // *key is its index and the values are the key's own.
+  ChannelPoint channels_at(double t, long* key = nullptr) const;
+  // False if the method is cubic and its key rates did not settle (see cubic_rates).
+  bool solved() const { return solved_; }
+  // The keys i (> 0) that are exactly a half turn from key i - 1 (see Curve::sign_key).
+  const std::vector<std::size_t>& half_turns() const { return half_turns_; }
+
+ private:
+  // The segment i with t_i <= t < t_i+1, for t inside (t_0, t_n).
+  std::size_t find(double t) const;
+  const CurveSegment& segment(std::size_t i) const;
+
+  // Where the last sample fell, to start the next search there, and that segment's curve:
+  // at() changes them, so one Interpolator must not be shared between threads.
+  mutable std::size_t last_segment_ = 0;
+  mutable std::size_t made_segment_ = static_cast<std::size_t>(-1);
+  mutable CurveSegment segment_;
+  std::vector<CurveKey> keys_;  // with the signs chosen
+  Curve curve_;
+  bool solved_ = true;
+  std::vector<std::size_t> half_turns_;
+};
+
+}  // namespace rotconv::core
