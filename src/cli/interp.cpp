@@ -141,13 +141,14 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     if (key >= 0) {  // the key as it was read
       rotation = keys[static_cast<std::size_t>(key)];
     } else if (!channels) {
-      rotation = {q, core::to_matrix(q), {0, 0, 0}};
-      if (translated) {  // a matrix4's translation moves linearly from key to key
-        const std::size_t i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), at) - times.begin()) - 1;
-        const double u = (at - times[i]) / (times[i + 1] - times[i]);
-        for (int k = 0; k < 3; ++k)
-          rotation.translation[k] = (1 - u) * keys[i].translation[k] + u * keys[i + 1].translation[k];
+      // A matrix4's translation moves linearly from key to key: the segment's u is needed.
+      std::size_t i = 0;
+      double u = 0;
+      if (translated) {
+        i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), at) - times.begin()) - 1;
+        u = (at - times[i]) / (times[i + 1] - times[i]);
       }
+      rotation = core::sample_rotation(q, keys[i], keys[i + 1], u, translated);
     }
     ++sample;
     const double* as_read = key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data()

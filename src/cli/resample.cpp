@@ -529,11 +529,8 @@ class Sampler {
           advance();
           continue;
         }
-        core::Rotation rotation{p.q, core::to_matrix(p.q), {0, 0, 0}};
-        if (c_.from.kind == core::FormKind::Matrix4)  // a matrix4's translation moves linearly from key to key
-          for (int k = 0; k < 3; ++k)
-            rotation.translation[k] = (1 - u) * a.rotation.translation[k] + u * b.rotation.translation[k];
-        put(s, rotation, nullptr, b.decimals, &p.rates);
+        put(s, core::sample_rotation(p.q, a.rotation, b.rotation, u, c_.from.kind == core::FormKind::Matrix4), nullptr,
+            b.decimals, &p.rates);
       }
       advance();
     }

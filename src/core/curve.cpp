@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "core/axis_angle.hpp"
+#include "core/matrix.hpp"
 
 namespace rotconv::core {
 
@@ -89,6 +90,13 @@ CurveSegment Curve::segment(std::size_t i, const CurveKey* before, const CurveKe
       break;
   }
   return s;
+}
+
+Rotation sample_rotation(const Quaternion& q, const Rotation& a, const Rotation& b, double u, bool translated) {
+  Rotation r{q, to_matrix(q), {0, 0, 0}};
+  if (translated)
+    for (int k = 0; k < 3; ++k) r.translation[k] = (1 - u) * a.translation[k] + u * b.translation[k];
+  return r;
 }
 
 CurvePoint CurveSegment::at(double tau, RateOrder order) const {

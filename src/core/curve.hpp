@@ -101,6 +101,10 @@ class Curve {
 // The method factory.
 Curve make_curve(Method method, bool long_way);
 
+// A sample's rotation: the curve's q between keys a and b, at u = tau / h of the segment; with
+// `translated` (matrix4 keys) the translation moves linearly from a's to b's.
+Rotation sample_rotation(const Quaternion& q, const Rotation& a, const Rotation& b, double u, bool translated);
+
 // A curve with all its keys in memory, sampled at any time (interp, and the tests).
 class Interpolator {
  public:
