@@ -1,6 +1,8 @@
 #include "io/writer.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <unordered_set>
 
 namespace rotconv::io {
@@ -50,6 +52,29 @@ void write_numbers(const OutRecord& r, const OutputSpec& spec, Output& out, char
 // quoted, so that the output reads back field for field.
 constexpr std::string_view kSplitting = ",\"\r\n \t\v\f;#[](){}";
 
+// Whether a field holds one of kSplitting: a table look-up a byte (std::string_view's
+// find_first_of calls memchr over the set for every byte).
+bool needs_quotes(std::string_view f) {
+  static constexpr auto kSplits = [] {
+    std::array<bool, 256> t{};
+    for (char c : kSplitting) t[static_cast<unsigned char>(c)] = true;
+    return t;
+  }();
+  for (char c : f)
+    if (kSplits[static_cast<unsigned char>(c)]) return true;
+  return false;
+}
+
+// The first line end ('\r' or '\n') in s, or npos: two memchr scans of the whole text rather
+// than one memchr a byte.
+std::size_t find_line_end(std::string_view s) {
+  const void* nl = std::memchr(s.data(), '\n', s.size());
+  const std::size_t end = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - s.data()) : s.size();
+  const void* cr = std::memchr(s.data(), '\r', end);
+  if (cr) return static_cast<std::size_t>(static_cast<const char*>(cr) - s.data());
+  return nl ? end : std::string_view::npos;
+}
+
 void put_quoted(Output& out, std::string_view f) {
   out.put('"');
   for (char c : f) {
@@ -69,7 +94,7 @@ class TextWriter final : public Writer {
     // Passed-through fields as written, quoted where they hold a separator (or are empty), as
     // in CSV: "a, b" 180 0 0 reads back as the three numbers after one field.
     for (std::string_view f : r.fields) {
-      if (f.empty() || f.find_first_of(kSplitting) != std::string_view::npos)
+      if (f.empty() || needs_quotes(f))
         put_quoted(out_, f);
       else
         out_.put(f);
@@ -89,7 +114,7 @@ class TextWriter final : public Writer {
 // other character its own reader would split at or skip (white space, ';', '#', brackets), so
 // that its CSV reads back field for field.
 void put_csv_field(Output& out, std::string_view f) {
-  if (f.find_first_of(kSplitting) == std::string_view::npos)
+  if (!needs_quotes(f))
     out.put(f);
   else
     put_quoted(out, f);
@@ -148,36 +173,62 @@ class CsvWriter final : public Writer {
 
 // ---------------------------------------------------------------------------------------- json
 
-void put_json_string(Output& out, std::string_view s) {
-  out.put('"');
+// Writes s as a JSON string at p (room for 6 bytes a byte of s, and 2): RFC 8259's escapes,
+// and \u00XX for the other control characters. The end.
+char* json_string_at(char* p, std::string_view s) {
+  static const char hex[] = "0123456789abcdef";
+  *p++ = '"';
   for (char ch : s) {
     const unsigned char c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') {
-      out.put('\\');
-      out.put(ch);
-    } else if (c < 0x20) {
-      static const char hex[] = "0123456789abcdef";
-      switch (c) {
-        case '\n': out.put("\\n"); break;
-        case '\t': out.put("\\t"); break;
-        case '\r': out.put("\\r"); break;
-        default: {
-          const char esc[] = {'\\', 'u', '0', '0', hex[c >> 4], hex[c & 15]};
-          out.put(std::string_view(esc, 6));
-        }
-      }
-    } else {
-      out.put(ch);
+    if (c >= 0x20 && c != '"' && c != '\\') {
+      *p++ = ch;
+      continue;
+    }
+    *p++ = '\\';
+    switch (c) {
+      case '"':
+      case '\\': *p++ = ch; break;
+      case '\n': *p++ = 'n'; break;
+      case '\t': *p++ = 't'; break;
+      case '\r': *p++ = 'r'; break;
+      default:
+        *p++ = 'u';
+        *p++ = '0';
+        *p++ = '0';
+        *p++ = hex[c >> 4];
+        *p++ = hex[c & 15];
     }
   }
-  out.put('"');
+  *p++ = '"';
+  return p;
 }
+
+}  // namespace
+
+void put_json_string(Output& out, std::string_view s) {
+  // Straight into the output's buffer, in pieces it has room for.
+  constexpr std::size_t kPiece = 4096;
+  if (s.size() <= kPiece) {
+    out.commit(json_string_at(out.reserve(6 * s.size() + 2), s));
+    return;
+  }
+  std::string text = json_string(s);
+  out.put(text);
+}
+
+std::string json_string(std::string_view s) {
+  std::string text(6 * s.size() + 2, '\0');
+  text.resize(static_cast<std::size_t>(json_string_at(text.data(), s) - text.data()));
+  return text;
+}
+
+namespace {
 
 // One member of a record object: the column it comes from, or for the Euler layout the
 // sequences under it.
 struct JsonEntry {
   std::size_t column;                                      // index into spec.columns
-  std::vector<std::pair<std::string, std::size_t>> euler;  // key, column index
+  std::vector<std::pair<std::string, std::size_t>> euler;  // "key": (as written), column index
 };
 
 class JsonWriter final : public Writer {
@@ -195,11 +246,20 @@ class JsonWriter final : public Writer {
         same = entries_.end() - 1;
       }
       if (column.layout == core::Layout::Euler) {
-        const std::string key = column.form.euler_key();
+        const std::string key = json_string(column.form.euler_key()) + ':';
         if (std::none_of(same->euler.begin(), same->euler.end(), [&](const auto& k) { return k.first == key; }))
           same->euler.emplace_back(key, f);
       }
     }
+    auto add = [&](std::vector<Member>& to, Member::Kind kind, std::size_t entry, std::string_view key) {
+      to.push_back({kind, entry, key, json_string(key) + ':'});
+    };
+    if (spec_.index != IndexKind::None) add(members_, Member::Index, 0, spec_.index == IndexKind::U ? "u" : "t");
+    for (std::size_t e = 0; e < entries_.size(); ++e) add(members_, Member::Entry, e, spec_.columns[entries_[e].column].key);
+    if (angles_) add(members_, Member::Units, 0, "units");
+    units_ = json_string(unit_name(spec_.unit));
+    add(with_fields_, Member::Fields, 0, "fields");
+    with_fields_.insert(with_fields_.end(), members_.begin(), members_.end());
   }
 
   void write(const OutRecord& r) override {
@@ -209,24 +269,20 @@ class JsonWriter final : public Writer {
     ++count_;
     out_.put('{');
     first_ = true;
-    // rotconv's members, in their order: "fields", the index, each entry, "units".
-    members_.clear();
-    if (!r.fields.empty()) members_.push_back({Member::Fields, 0, "fields"});
-    if (spec_.index != IndexKind::None) members_.push_back({Member::Index, 0, spec_.index == IndexKind::U ? "u" : "t"});
-    for (std::size_t e = 0; e < entries_.size(); ++e)
-      members_.push_back({Member::Entry, e, spec_.columns[entries_[e].column].key});
-    if (angles_) members_.push_back({Member::Units, 0, "units"});
+    // rotconv's members, in their order: "fields" (if the record has any), the index, each
+    // entry, "units".
+    const std::vector<Member>& members = r.fields.empty() ? members_ : with_fields_;
     if (r.members.empty()) {
-      for (const Member& m : members_) member(r, m);
+      for (const Member& m : members) member(r, m);
     } else {
       // The input object's members in their places, those rotconv writes replaced (like jq's
       // `. + {...}`), then rotconv's others.
-      written_.assign(members_.size(), false);
+      written_.assign(members.size(), false);
       for (const JsonMember& carried : r.members) {
         std::size_t k = 0;
-        while (k < members_.size() && members_[k].key != carried.key) ++k;
-        if (k < members_.size()) {
-          if (!written_[k]) member(r, members_[k]);
+        while (k < members.size() && members[k].key != carried.key) ++k;
+        if (k < members.size()) {
+          if (!written_[k]) member(r, members[k]);
           written_[k] = true;
           continue;
         }
@@ -239,15 +295,15 @@ class JsonWriter final : public Writer {
         // One record a line: the line ends of a member written over several lines (outside
         // its strings, which cannot hold them) become spaces.
         std::string_view text = carried.text;
-        for (std::size_t nl; (nl = text.find_first_of("\r\n")) != std::string_view::npos;) {
+        for (std::size_t nl; (nl = find_line_end(text)) != std::string_view::npos;) {
           out_.put(text.substr(0, nl));
           out_.put(' ');
           text.remove_prefix(nl + 1);
         }
         out_.put(text);
       }
-      for (std::size_t k = 0; k < members_.size(); ++k)
-        if (!written_[k]) member(r, members_[k]);
+      for (std::size_t k = 0; k < members.size(); ++k)
+        if (!written_[k]) member(r, members[k]);
     }
     out_.put('}');
     if (lines_) out_.put('\n');
@@ -263,17 +319,13 @@ class JsonWriter final : public Writer {
     enum Kind { Fields, Index, Entry, Units } kind;
     std::size_t entry;
     std::string_view key;
+    std::string head;  // "key": as written
   };
 
-  void key(std::string_view k) {
+  void member(const OutRecord& r, const Member& m) {
     if (!first_) out_.put(',');
     first_ = false;
-    put_json_string(out_, k);
-    out_.put(':');
-  }
-
-  void member(const OutRecord& r, const Member& m) {
-    key(m.key);
+    out_.put(m.head);
     switch (m.kind) {
       case Member::Fields:
         out_.put('[');
@@ -288,7 +340,7 @@ class JsonWriter final : public Writer {
         else out_.put(r.index_text);
         return;
       case Member::Units:
-        put_json_string(out_, unit_name(spec_.unit));
+        out_.put(units_);
         return;
       case Member::Entry:
         break;
@@ -341,8 +393,7 @@ class JsonWriter final : public Writer {
           out_.put('{');
           for (std::size_t k = 0; k < e.euler.size(); ++k) {
             if (k) out_.put(',');
-            put_json_string(out_, e.euler[k].first);
-            out_.put(':');
+            out_.put(e.euler[k].first);
             array(r.numbers[e.euler[k].second].v.data(), 3);
           }
           out_.put('}');
@@ -367,8 +418,10 @@ class JsonWriter final : public Writer {
   Output& out_;
   bool lines_;
   bool first_ = true;
-  std::vector<Member> members_;
+  std::vector<Member> members_;      // rotconv's members of a record without fields
+  std::vector<Member> with_fields_;  // and of one with them
   std::vector<bool> written_;
+  std::string units_;  // "deg" or "rad", as written
   bool angles_ = false;
   long count_ = 0;
   std::vector<JsonEntry> entries_;

@@ -70,5 +70,10 @@ class Writer {
 
 std::unique_ptr<Writer> make_writer(Format format, const OutputSpec& spec, Output& out);
 
+// A JSON string: quoted, with RFC 8259's escapes (\u00XX for the control characters without
+// a short one). Every JSON rotconv writes spells its strings so.
+std::string json_string(std::string_view s);
+void put_json_string(Output& out, std::string_view s);
+
 
 }  // namespace rotconv::io
