@@ -90,7 +90,8 @@ inline std::optional<int> read_all(const Config& c, int in_fd, io::Output& out, 
 // its gimbal-lock warnings or its error, and the output ended. The exit status.
 inline int write_result(io::Output& out, Diagnostics& diag, Emitter& emitter, const core::Quaternion& q,
                         const char* what, double rms = 0) {
-  const auto e = emitter.emit(core::Rotation::from_quaternion(q), {}, 0, {}, nullptr, {}, nullptr, rms);
+  const core::Rotation rotation = core::Rotation::from_quaternion(q);
+  const auto e = emitter.emit({.rotation = rotation, .rms = rms});
   if (e == Emitter::Emitted::Refused) diag.error(what, emitter.refusal());
   if (e == Emitter::Emitted::GimbalLock) emitter.warn(what);
   emitter.finish();

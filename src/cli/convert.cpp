@@ -48,8 +48,9 @@ class ConvertJob {
         }
     if (!ok) return c_.keep_going;
     if (!emitter_.names_sent()) emitter_.set_field_names(reader_.field_names(record_));
-    emitter_.carry(record_.members);
-    if (!written(emitter_.emit(*rotation, record_.passthrough, 0, label), [&] { return where.record(); }))
+    if (!written(emitter_.emit({.rotation = *rotation, .fields = record_.passthrough, .label = label,
+                                .members = record_.members}),
+                 [&] { return where.record(); }))
       return c_.keep_going;
     return !out_.failed();
   }
@@ -66,7 +67,7 @@ class ConvertJob {
     auto rotation = decode_orientation(c_, record_.numbers, policy_);
     if (!rotation) return 0;
     if (!emitter_.names_sent()) emitter_.set_field_names({});
-    if (!written(emitter_.emit(*rotation, {}, 0, {}), [&] { return fmt::format("line {}", number); }))
+    if (!written(emitter_.emit({.rotation = *rotation}), [&] { return fmt::format("line {}", number); }))
       return c_.keep_going ? 1 : -1;
     return out_.failed() ? -1 : 1;
   }

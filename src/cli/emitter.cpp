@@ -25,34 +25,82 @@ std::vector<core::Form> every_form() {
 
 namespace {
 
-// The rates' columns (shared/CLI.md, "Rates for sequences").
-struct RateColumn {
-  const char* key;
-  std::array<const char*, 3> names;
-  bool squared;  // an acceleration: per time squared
+// An output item other than a form, as a column provider: its column, its numbers made from the
+// output record, and what it means when one of them is not finite (the refusal's words). A new
+// output item is an OutputItem::Kind (cli/config.hpp), its -t spelling, and a row here.
+struct Provider {
+  io::Column (*column)(io::IndexKind index);
+  void (*numbers)(const OutputRecord& r, core::AngleUnit unit, core::FormNumbers& n);
+  const char* not_finite;
 };
 
-const RateColumn& rate_column(OutputItem::Kind kind) {
-  static const RateColumn kVelocity{"angvel", {"wx", "wy", "wz"}, false};
-  static const RateColumn kBodyVelocity{"angvel:body", {"Wx", "Wy", "Wz"}, false};
-  static const RateColumn kAcceleration{"angacc", {"dwx", "dwy", "dwz"}, true};
-  static const RateColumn kBodyAcceleration{"angacc:body", {"dWx", "dWy", "dWz"}, true};
+// The rates' columns (shared/CLI.md, "Rates for sequences"): per second (resample) or per unit of
+// u (interp), squared for an acceleration.
+io::Column rate_column(const char* key, std::vector<std::string> names, bool squared, io::IndexKind index) {
+  std::string per = std::string(index == io::IndexKind::U ? "/u" : "/s") + (squared ? "^2" : "");
+  return io::Column::value(core::Layout::Array, key, std::move(names), true, std::move(per));
+}
+
+// A vector of the record's rates, radians per time unit, in the output's unit (zeros without
+// rates).
+template <core::Vec3 core::Rates::*Member>
+void rate_numbers(const OutputRecord& r, core::AngleUnit unit, core::FormNumbers& n) {
+  n.n = 3;
+  const core::Vec3 v = r.rates ? r.rates->*Member : core::Vec3{0, 0, 0};
+  for (std::size_t k = 0; k < 3; ++k) n.v[k] = core::from_radians(v[k], unit);
+}
+
+constexpr const char* kVelocityNotFinite =
+    "the angular velocity is not finite (beyond the doubles: above 1.8e308 per time unit)";
+constexpr const char* kAccelerationNotFinite =
+    "the angular acceleration is not finite (beyond the doubles: above 1.8e308 per time unit squared)";
+
+const Provider& provider(OutputItem::Kind kind) {
+  static const Provider kAngle{
+      [](io::IndexKind) { return io::Column::value(core::Layout::Scalar, "angle", {"rotation_angle"}, true); },
+      [](const OutputRecord& r, core::AngleUnit unit, core::FormNumbers& n) {
+        n.n = 1;
+        n.v[0] = core::from_radians(core::rotation_angle(r.rotation.q()), unit);
+      },
+      "the rotation's angle is not finite"};
+  static const Provider kVector{
+      [](io::IndexKind) { return io::Column::value(core::Layout::Array, "vector", {"vx", "vy", "vz"}, false); },
+      [](const OutputRecord& r, core::AngleUnit, core::FormNumbers& n) {
+        n.n = 3;
+        const core::Vec3 v = r.vector ? *r.vector : core::Vec3{0, 0, 0};
+        std::copy(v.begin(), v.end(), n.v.begin());
+      },
+      "the rotated vector is not finite (beyond the doubles: |v| > 1.8e308)"};
+  static const Provider kRms{
+      [](io::IndexKind) { return io::Column::value(core::Layout::Scalar, "rms", {"rms"}, false); },
+      [](const OutputRecord& r, core::AngleUnit, core::FormNumbers& n) {
+        n.n = 1;
+        n.v[0] = r.rms;
+      },
+      "the RMS of |b - R a| is not finite (beyond the doubles: above 1.8e308)"};
+  static const Provider kVelocity{
+      [](io::IndexKind i) { return rate_column("angvel", {"wx", "wy", "wz"}, false, i); },
+      rate_numbers<&core::Rates::velocity>, kVelocityNotFinite};
+  static const Provider kBodyVelocity{
+      [](io::IndexKind i) { return rate_column("angvel:body", {"Wx", "Wy", "Wz"}, false, i); },
+      rate_numbers<&core::Rates::body_velocity>, kVelocityNotFinite};
+  static const Provider kAcceleration{
+      [](io::IndexKind i) { return rate_column("angacc", {"dwx", "dwy", "dwz"}, true, i); },
+      rate_numbers<&core::Rates::acceleration>, kAccelerationNotFinite};
+  static const Provider kBodyAcceleration{
+      [](io::IndexKind i) { return rate_column("angacc:body", {"dWx", "dWy", "dWz"}, true, i); },
+      rate_numbers<&core::Rates::body_acceleration>, kAccelerationNotFinite};
   switch (kind) {
+    case OutputItem::Kind::Form:  // the forms are made by core::FormMaker, not here
+    case OutputItem::Kind::Angle: return kAngle;
+    case OutputItem::Kind::Vector: return kVector;
+    case OutputItem::Kind::Rms: return kRms;
+    case OutputItem::Kind::Velocity: return kVelocity;
     case OutputItem::Kind::BodyVelocity: return kBodyVelocity;
     case OutputItem::Kind::Acceleration: return kAcceleration;
     case OutputItem::Kind::BodyAcceleration: return kBodyAcceleration;
-    default: return kVelocity;
   }
-}
-
-// The vector of `rates` an output item writes.
-const core::Vec3& rate_of(const core::Rates& rates, OutputItem::Kind kind) {
-  switch (kind) {
-    case OutputItem::Kind::BodyVelocity: return rates.body_velocity;
-    case OutputItem::Kind::Acceleration: return rates.acceleration;
-    case OutputItem::Kind::BodyAcceleration: return rates.body_acceleration;
-    default: return rates.velocity;
-  }
+  return kAngle;
 }
 
 std::vector<core::Form> forms_of(const std::vector<OutputItem>& items) {
@@ -72,39 +120,13 @@ Emitter::Emitter(const Config& c, io::Output& out, Diagnostics& diag, const std:
     for (const core::Form& f : maker_.forms()) items_.push_back({OutputItem::Kind::Form, f});
   int form = 0;
   for (const OutputItem& item : items_) {
-    switch (item.kind) {
-      case OutputItem::Kind::Form:
-        spec_.columns.push_back(io::Column::of(item.form));
-        form_of_item_.push_back(form++);
-        break;
-      case OutputItem::Kind::Angle:
-        spec_.columns.push_back(io::Column::value(core::Layout::Scalar, "angle", {"rotation_angle"}, true));
-        form_of_item_.push_back(-1);
-        pseudo_ = true;
-        break;
-      case OutputItem::Kind::Vector:
-        spec_.columns.push_back(io::Column::value(core::Layout::Array, "vector", {"vx", "vy", "vz"}, false));
-        form_of_item_.push_back(-1);
-        pseudo_ = true;
-        break;
-      case OutputItem::Kind::Rms:
-        spec_.columns.push_back(io::Column::value(core::Layout::Scalar, "rms", {"rms"}, false));
-        form_of_item_.push_back(-1);
-        pseudo_ = true;
-        break;
-      case OutputItem::Kind::Velocity:
-      case OutputItem::Kind::BodyVelocity:
-      case OutputItem::Kind::Acceleration:
-      case OutputItem::Kind::BodyAcceleration: {
-        const RateColumn& r = rate_column(item.kind);
-        // Per second (resample) or per unit of u (interp).
-        const std::string per = std::string(index == io::IndexKind::U ? "/u" : "/s") + (r.squared ? "^2" : "");
-        spec_.columns.push_back(
-            io::Column::value(core::Layout::Array, r.key, {r.names[0], r.names[1], r.names[2]}, true, per));
-        form_of_item_.push_back(-1);
-        pseudo_ = true;
-        break;
-      }
+    if (item.kind == OutputItem::Kind::Form) {
+      spec_.columns.push_back(io::Column::of(item.form));
+      form_of_item_.push_back(form++);
+    } else {
+      spec_.columns.push_back(provider(item.kind).column(index));
+      form_of_item_.push_back(-1);
+      pseudo_ = true;
     }
   }
   rate_order_ = cli::rate_order(items_);
@@ -127,9 +149,8 @@ void Emitter::continue_after_records() {
   writer_->continue_after_records();
 }
 
-Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
-                               std::string_view label, const double* as_read, std::string_view index_text,
-                               const core::Vec3* vector, double rms, const core::Rates* rates) {
+Emitter::Emitted Emitter::emit(const OutputRecord& record) {
+  const core::Rotation& rotation = record.rotation;
   continued_ = maker_.has_previous();
   maker_.make(rotation, numbers_.data());
   refusal_ = nullptr;
@@ -138,45 +159,28 @@ Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const s
       refusal_ = n.failure;
       return Emitted::Refused;
     }
-  if (as_read && c_.transform.identity()) {  // the numbers read say the rotation before the transform
+  if (record.as_read && c_.transform.identity()) {  // the numbers read say the rotation before the transform
     const bool channels = core::channels(c_.method) && c_.from.kind == core::FormKind::Euler;
     for (std::size_t f = 0; f < maker_.forms().size(); ++f) {
       const core::Form& form = maker_.forms()[f];
-      if (channels && form.same_angles(c_.from)) write_channels(numbers_[f], as_read);
-      else if (form == c_.from) keep_as_read(form, numbers_[f], as_read);
+      if (channels && form.same_angles(c_.from)) write_channels(numbers_[f], record.as_read);
+      else if (form == c_.from) keep_as_read(form, numbers_[f], record.as_read);
     }
   }
   io::OutRecord r;
-  r.fields = fields;
-  r.index = index;
-  r.index_text = index_text;
-  r.members = members_;
-  members_ = {};
+  r.fields = record.fields;
+  r.index = record.index;
+  r.index_text = record.index_text;
+  r.members = record.members;
   r.numbers = numbers_.data();
   if (pseudo_) {
     for (std::size_t i = 0; i < items_.size(); ++i) {
-      core::FormNumbers& n = item_numbers_[i];
-      if (form_of_item_[i] >= 0) {
-        n = numbers_[static_cast<std::size_t>(form_of_item_[i])];
-      } else if (items_[i].kind == OutputItem::Kind::Angle) {
-        n.n = 1;
-        n.v[0] = core::from_radians(core::rotation_angle(rotation.q()), c_.out_unit);
-      } else if (items_[i].kind == OutputItem::Kind::Rms) {
-        n.n = 1;
-        n.v[0] = rms;
-      } else if (items_[i].kind == OutputItem::Kind::Vector) {
-        n.n = 3;
-        const core::Vec3 v = vector ? *vector : core::Vec3{0, 0, 0};
-        std::copy(v.begin(), v.end(), n.v.begin());
-      } else {  // a rate, radians per time unit to the output's unit
-        n.n = 3;
-        const core::Vec3 v = rates ? rate_of(*rates, items_[i].kind) : core::Vec3{0, 0, 0};
-        for (std::size_t k = 0; k < 3; ++k) n.v[k] = core::from_radians(v[k], c_.out_unit);
-      }
+      if (form_of_item_[i] >= 0) item_numbers_[i] = numbers_[static_cast<std::size_t>(form_of_item_[i])];
+      else provider(items_[i].kind).numbers(record, c_.out_unit, item_numbers_[i]);
     }
     r.numbers = item_numbers_.data();
   }
-  r.label = label;
+  r.label = record.label;
   // The one check of every number written, whatever the command and the format: a result
   // beyond the doubles (an overflow: every input number is finite) is refused, never written as
   // inf or nan (which no reader takes, and JSON cannot hold).
@@ -197,24 +201,12 @@ const char* Emitter::not_finite(const io::OutRecord& r, const core::Rotation& ro
   for (std::size_t i = 0; i < items_.size(); ++i) {
     const core::FormNumbers& n = r.numbers[i];
     if (std::all_of(n.v.begin(), n.v.begin() + n.n, [](double x) { return std::isfinite(x); })) continue;
-    switch (items_[i].kind) {
-      case OutputItem::Kind::Form: {
-        const core::Vec3& t = rotation.translation;
-        if (items_[i].form.kind == core::FormKind::Matrix4 &&
-            !(std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2])))
-          return "the result's translation is not finite (beyond the doubles: |t| > 1.8e308)";
-        return "the result's rotation is not finite (beyond the doubles)";
-      }
-      case OutputItem::Kind::Vector: return "the rotated vector is not finite (beyond the doubles: |v| > 1.8e308)";
-      case OutputItem::Kind::Angle: return "the rotation's angle is not finite";
-      case OutputItem::Kind::Rms: return "the RMS of |b - R a| is not finite (beyond the doubles: above 1.8e308)";
-      case OutputItem::Kind::Velocity:
-      case OutputItem::Kind::BodyVelocity:
-        return "the angular velocity is not finite (beyond the doubles: above 1.8e308 per time unit)";
-      case OutputItem::Kind::Acceleration:
-      case OutputItem::Kind::BodyAcceleration:
-        return "the angular acceleration is not finite (beyond the doubles: above 1.8e308 per time unit squared)";
-    }
+    if (items_[i].kind != OutputItem::Kind::Form) return provider(items_[i].kind).not_finite;
+    const core::Vec3& t = rotation.translation;
+    if (items_[i].form.kind == core::FormKind::Matrix4 &&
+        !(std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2])))
+      return "the result's translation is not finite (beyond the doubles: |t| > 1.8e308)";
+    return "the result's rotation is not finite (beyond the doubles)";
   }
   return nullptr;
 }

@@ -29,6 +29,32 @@ inline core::Rates channel_rates(const Config& c, const core::ChannelPoint& poin
   return c.transform.apply(core::Rates{e.velocity, e.body_velocity, e.acceleration, e.body_acceleration});
 }
 
+// One output record, as a command builds it: the rotation, and what the output items other than
+// forms read (each item is a column provider, emitter.cpp's `provider`: its columns, its numbers
+// from this record, what a number of it that is not finite means).
+struct OutputRecord {
+  const core::Rotation& rotation;
+  std::span<const std::string_view> fields = {};  // passed through unchanged
+  double index = 0;                               // interp's u, resample's t
+  std::string_view index_text = {};               // if not empty, written for the index (resample's t, exactly)
+  std::string_view label = {};                    // a pretty block's heading ("line 3")
+  // The input form's numbers of a key: an output in the input's own form that says the same (up
+  // to whole turns of Euler angles) is written as those numbers, exactly. With a channel method
+  // (--method channels:*), the channels' values at the sample: an output of the input's Euler
+  // angles is those values, in the output's unit, as they are (not wrapped, not made
+  // continuous), whenever no frame change is asked for.
+  const double* as_read = nullptr;
+  const core::Vec3* vector = nullptr;  // -t vector: apply's rotated vector
+  double rms = 0;                      // align's, in JSON
+  // -t angvel and the like: the rates of the curve the rotation lies on, radians per time unit,
+  // in the output's frames as the rotation is (cli/transform.hpp maps those of a curve made in
+  // the input's); their absence writes zeros.
+  const core::Rates* rates = nullptr;
+  // JSON input and output: the input object's members, carried (those rotconv writes replaced
+  // in place, the others as written).
+  std::span<const io::JsonMember> members = {};
+};
+
 class Emitter {
  public:
   // items empty: every form.
@@ -57,23 +83,15 @@ class Emitter {
   // Every number any command writes passes this check, in every output form and format.
   enum class Emitted { Written, GimbalLock, Refused };
 
-  // Writes one record (`vector`: apply's rotated vector, for -t vector; `rms`: align's; `rates`:
-  // the rates of the curve the rotation lies on, radians per time unit, in the output's frames as
-  // the rotation is (cli/transform.hpp maps those of a curve made in the input's), for -t angvel
-  // and the like; their absence writes zeros). With
-  // `as_read` (the input form's numbers of a key), an output in the input's own form that says
-  // the same (up to whole turns of Euler angles) is written as those numbers, exactly. With a
-  // channel method (--method channels:*), `as_read` is the channels' values at the sample, and
-  // an output of the input's Euler angles is those values, in the output's unit, as they are
-  // (not wrapped, not made continuous), whenever no frame change is asked for.
-  // `index_text`, if not empty, is written for the index (resample's times, written exactly).
+  // Writes one record (see OutputRecord).
+  Emitted emit(const OutputRecord& record);
+  // The same, its parts as parameters (the sequence commands' call sites).
   Emitted emit(const core::Rotation& rotation, std::span<const std::string_view> fields, double index,
-            std::string_view label, const double* as_read = nullptr, std::string_view index_text = {},
-            const core::Vec3* vector = nullptr, double rms = 0, const core::Rates* rates = nullptr);
+               std::string_view label, const double* as_read = nullptr, std::string_view index_text = {},
+               const core::Vec3* vector = nullptr, double rms = 0, const core::Rates* rates = nullptr) {
+    return emit(OutputRecord{rotation, fields, index, index_text, label, as_read, vector, rms, rates, {}});
+  }
   const char* refusal() const { return refusal_; }
-  // JSON input and output: the next record's object carries these members of its input object
-  // (those rotconv writes replaced in place, the others as written).
-  void carry(std::span<const io::JsonMember> members) { members_ = members; }
   // The gimbal-lock warnings of the record just written.
   void warn(const std::string& where);
 
@@ -85,7 +103,6 @@ class Emitter {
   void keep_as_read(const core::Form& form, core::FormNumbers& n, const double* as_read) const;
   void write_channels(core::FormNumbers& n, const double* values) const;
 
-  std::span<const io::JsonMember> members_;
   const Config& c_;
   io::Output& out_;
   Diagnostics& diag_;
@@ -94,8 +111,8 @@ class Emitter {
   io::OutputSpec spec_;
   std::unique_ptr<io::Writer> writer_;
   std::vector<core::FormNumbers> numbers_;  // the forms', as maker_ makes them
-  // With pseudo-forms among the outputs: each output's maker_ form (-1: a pseudo-form), and the
-  // numbers in the outputs' order.
+  // With pseudo-forms among the outputs: each output's maker_ form (-1: a pseudo-form, which its
+  // provider fills), and the numbers in the outputs' order.
   std::vector<OutputItem> items_;
   std::vector<int> form_of_item_;
   std::vector<core::FormNumbers> item_numbers_;

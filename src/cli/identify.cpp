@@ -46,6 +46,7 @@
 #include "core/algebra.hpp"
 #include "core/identify.hpp"
 #include "io/number.hpp"
+#include "io/writer.hpp"
 
 namespace rotconv::cli {
 
@@ -194,30 +195,56 @@ void sort_scored(std::vector<Scored>& s, const std::vector<std::vector<core::Rea
   });
 }
 
-void write_text(io::Output& out, const std::vector<Scored>& shown,
-                const std::vector<std::vector<core::Reading>>& groups, const Config& c, const RecordReader& reader,
-                bool orthonormalize) {
-  for (std::size_t i = 0; i < shown.size() && i < kShownGroups; ++i) {
+// One line of the output: a group of readings that explains the data (or comes closest).
+struct Row {
+  std::string command;                   // its best spelling's command line
+  double worst = 0;                      // the largest error over the records, radians
+  std::size_t records = 0;
+  std::size_t spellings = 0;             // in the group, this one included
+  std::vector<std::string> equivalents;  // the group's other spellings' command lines (JSON only)
+  bool fits = false;
+};
+
+std::vector<Row> rows_of(const std::vector<Scored>& shown, const std::vector<std::vector<core::Reading>>& groups,
+                         const Config& c, const RecordReader& reader, bool orthonormalize, std::size_t records,
+                         bool fits, std::size_t most, bool equivalents) {
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < shown.size() && i < most; ++i) {
     const auto& g = groups[shown[i].group];
-    out.put(fmt::format("{:.3g}  {}  # {} equivalent spelling{}\n", shown[i].worst,
-                        command_line(g[0], c, reader, orthonormalize), g.size(), g.size() == 1 ? "" : "s"));
+    Row row{command_line(g[0], c, reader, orthonormalize), shown[i].worst, records, g.size(), {}, fits};
+    for (std::size_t k = 1; equivalents && k < g.size(); ++k)
+      row.equivalents.push_back(command_line(g[k], c, reader, orthonormalize));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+void write_text(io::Output& out, const std::vector<Row>& rows) {
+  for (const Row& row : rows) {
+    out.put(fmt::format("{:.3g}  {}  # {} equivalent spelling{}\n", row.worst, row.command, row.spellings,
+                        row.spellings == 1 ? "" : "s"));
   }
 }
 
-void write_json(io::Output& out, const std::vector<Scored>& shown,
-                const std::vector<std::vector<core::Reading>>& groups, const Config& c, const RecordReader& reader,
-                bool orthonormalize, std::size_t records, bool fits) {
-  out.put('[');
-  for (std::size_t i = 0; i < shown.size(); ++i) {
-    const auto& g = groups[shown[i].group];
-    out.put(fmt::format("{}{{\"command\": \"{}\", \"worst_error\": {}, \"records\": {}, \"equivalents\": [",
-                        i ? ",\n " : "", command_line(g[0], c, reader, orthonormalize),
-                        io::number_string(shown[i].worst, c.number), records));
-    for (std::size_t k = 1; k < g.size(); ++k)
-      out.put(fmt::format("{}\"{}\"", k == 1 ? "" : ", ", command_line(g[k], c, reader, orthonormalize)));
-    out.put(fmt::format("], \"fits\": {}}}", fits ? "true" : "false"));
+// The JSON members of a row, in their order: each a column of io::JsonRows.
+using JsonColumn = void (*)(io::JsonRows& json, const Row& row, const Config& c);
+constexpr JsonColumn kJsonColumns[] = {
+    [](io::JsonRows& json, const Row& row, const Config&) { json.string("command", row.command); },
+    [](io::JsonRows& json, const Row& row, const Config& c) { json.number("worst_error", row.worst, c.number); },
+    [](io::JsonRows& json, const Row& row, const Config&) {
+      json.integer("records", static_cast<long long>(row.records));
+    },
+    [](io::JsonRows& json, const Row& row, const Config&) { json.strings("equivalents", row.equivalents); },
+    [](io::JsonRows& json, const Row& row, const Config&) { json.boolean("fits", row.fits); },
+};
+
+void write_json(io::Output& out, const std::vector<Row>& rows, const Config& c) {
+  io::JsonRows json(out);
+  for (const Row& row : rows) {
+    json.row();
+    for (JsonColumn column : kJsonColumns) column(json, row, c);
   }
-  out.put("]\n");
+  json.finish();
 }
 
 int run_identify(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
@@ -262,12 +289,12 @@ int run_identify(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   sort_scored(alive, groups);
   if (!fits) alive.resize(std::min(alive.size(), kClosest));
   if (c.format == io::Format::Json) {
-    write_json(out, alive, groups, c, job.reader(), orthonormalize, samples.size(), fits);
+    write_json(out, rows_of(alive, groups, c, job.reader(), orthonormalize, samples.size(), fits, alive.size(), true), c);
   } else {
     if (!fits)
       out.put(fmt::format("# no reading explains the data within {} rad; the {} closest:\n",
                           io::number_string(c.fit_tolerance, {}), alive.size()));
-    write_text(out, alive, groups, c, job.reader(), orthonormalize);
+    write_text(out, rows_of(alive, groups, c, job.reader(), orthonormalize, samples.size(), fits, kShownGroups, false));
     if (fits && alive.size() > kShownGroups)
       out.put(fmt::format("# and {} more (--format json lists them all)\n", alive.size() - kShownGroups));
     if (fits && alive.size() > 1)

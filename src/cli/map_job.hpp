@@ -54,8 +54,8 @@ class MapJob {
     if (!mapper_.map(record_, reader_, where, diag_, m)) return c_.keep_going;
     if (m.skip) return true;
     if (!emitter_.names_sent()) emitter_.set_field_names(reader_.field_names(record_));
-    emitter_.carry(record_.members);
-    const auto e = emitter_.emit(m.rotation, record_.passthrough, 0, label, nullptr, {}, &m.vector);
+    const auto e = emitter_.emit({.rotation = m.rotation, .fields = record_.passthrough, .label = label,
+                                  .vector = &m.vector, .members = record_.members});
     if (e == Emitter::Emitted::Refused) {
       diag_.error(where.record(), emitter_.refusal());
       return c_.keep_going;

@@ -30,7 +30,8 @@ int run_random(const Config& c, int, io::Output& out, Diagnostics& diag) {
   }
   core::Xoshiro256StarStar generator(seed);
   for (std::uint64_t k = 0; k < c.count && !out.failed(); ++k) {
-    const auto e = emitter.emit(core::Rotation::from_quaternion(core::random_rotation(generator)), {}, 0, {});
+    const core::Rotation rotation = core::Rotation::from_quaternion(core::random_rotation(generator));
+    const auto e = emitter.emit({.rotation = rotation});
     if (e == Emitter::Emitted::Refused) {
       diag.error(fmt::format("rotation {}", k + 1), emitter.refusal());
       if (!c.keep_going) break;

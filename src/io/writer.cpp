@@ -222,6 +222,50 @@ std::string json_string(std::string_view s) {
   return text;
 }
 
+void JsonRows::row() {
+  out_.put(rows_++ == 0 ? "[{" : "},\n {");
+  first_ = true;
+}
+
+void JsonRows::key(std::string_view k) {
+  if (!first_) out_.put(", ");
+  first_ = false;
+  put_json_string(out_, k);
+  out_.put(": ");
+}
+
+void JsonRows::string(std::string_view k, std::string_view value) {
+  key(k);
+  put_json_string(out_, value);
+}
+
+void JsonRows::number(std::string_view k, double value, const NumberFormat& format) {
+  key(k);
+  out_.commit(format_number(out_.reserve(kNumberRoom), value, format));
+}
+
+void JsonRows::integer(std::string_view k, long long value) {
+  key(k);
+  out_.put(std::to_string(value));
+}
+
+void JsonRows::strings(std::string_view k, std::span<const std::string> values) {
+  key(k);
+  out_.put('[');
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) out_.put(", ");
+    put_json_string(out_, values[i]);
+  }
+  out_.put(']');
+}
+
+void JsonRows::boolean(std::string_view k, bool value) {
+  key(k);
+  out_.put(value ? "true" : "false");
+}
+
+void JsonRows::finish() { out_.put(rows_ == 0 ? "[]\n" : "}]\n"); }
+
 namespace {
 
 // One member of a record object: the column it comes from, or for the Euler layout the

@@ -75,5 +75,29 @@ std::unique_ptr<Writer> make_writer(Format format, const OutputSpec& spec, Outpu
 std::string json_string(std::string_view s);
 void put_json_string(Output& out, std::string_view s);
 
+// Rows of named values that are not rotations (identify's readings), as one JSON array of
+// objects, ", " and ": " between their parts and a row a line:
+//   [{"key": "text", "key": 1.5, "key": ["a", "b"], "key": true},
+//    {...}]
+class JsonRows {
+ public:
+  explicit JsonRows(Output& out) : out_(out) {}
+  // Starts a row (the one before ends).
+  void row();
+  void string(std::string_view key, std::string_view value);
+  void number(std::string_view key, double value, const NumberFormat& format);
+  void integer(std::string_view key, long long value);
+  void strings(std::string_view key, std::span<const std::string> values);
+  void boolean(std::string_view key, bool value);
+  // Ends the last row and the array.
+  void finish();
+
+ private:
+  void key(std::string_view k);
+  Output& out_;
+  long rows_ = 0;
+  bool first_ = true;  // no member of the row yet
+};
+
 
 }  // namespace rotconv::io
