@@ -24,6 +24,7 @@ add_library(rotconv_core STATIC
   src/core/axis_angle.cpp
   src/core/euler.cpp
   src/core/form.cpp
+  src/core/form_table.cpp
   src/core/interpolation.cpp
   src/core/channels.cpp
   src/core/decimal.cpp

@@ -139,7 +139,7 @@ Emitter::Emitted Emitter::emit(const core::Rotation& rotation, std::span<const s
       return Emitted::Refused;
     }
   if (as_read && c_.transform.identity()) {  // the numbers read say the rotation before the transform
-    const bool channels = core::channels(c_.method) && c_.from.kind == core::FormKind::Euler;
+    const bool channels = core::channels(c_.method);  // same_angles: Euler forms alone
     for (std::size_t f = 0; f < maker_.forms().size(); ++f) {
       const core::Form& form = maker_.forms()[f];
       if (channels && form.same_angles(c_.from)) write_channels(numbers_[f], as_read);
@@ -200,7 +200,7 @@ const char* Emitter::not_finite(const io::OutRecord& r, const core::Rotation& ro
     switch (items_[i].kind) {
       case OutputItem::Kind::Form: {
         const core::Vec3& t = rotation.translation;
-        if (items_[i].form.kind == core::FormKind::Matrix4 &&
+        if (items_[i].form.descriptor().translation != 0 &&
             !(std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2])))
           return "the result's translation is not finite (beyond the doubles: |t| > 1.8e308)";
         return "the result's rotation is not finite (beyond the doubles)";
@@ -242,11 +242,11 @@ void Emitter::set_input_names(const std::string& time, const std::vector<std::st
 void Emitter::keep_as_read(const core::Form& form, core::FormNumbers& n, const double* as_read) const {
   if (c_.policy.unit != c_.out_unit && form.has_angles()) return;  // the numbers read are in other units
   // Euler angles may differ by whole turns (continuity adds them); anything else must agree.
-  const bool angles = form.kind == core::FormKind::Euler;
+  const core::FormDescriptor& d = form.descriptor();
   const double turn = c_.out_unit == core::AngleUnit::Degrees ? 360.0 : 2 * 3.14159265358979323846;
   double out[16];
   for (int i = 0; i < n.n; ++i) {
-    const double wraps = angles ? std::nearbyint((n.v[i] - as_read[i]) / turn) : 0;
+    const double wraps = d.turn(i) ? std::nearbyint((n.v[i] - as_read[i]) / turn) : 0;
     const double candidate = as_read[i] + wraps * turn;
     if (!(std::fabs(candidate - n.v[i]) <= core::kSameAsRead * std::max(1.0, std::fabs(n.v[i])))) return;
     out[i] = candidate;

@@ -126,10 +126,8 @@ CLI::Option* option(CLI::App* app, const char* names, std::string& value, const 
 
 void add_common(CLI::App* app, Options& raw, bool sequence) {
   app->set_help_flag("-h,--help", "Print this help and exit");
-  option(app, "-f,--from", raw.from,
-         "Form of the input (required): quat, quat:xyzw, euler:SEQ, euler:unity, euler:unreal, rpy, ypr, axisangle, "
-         "rotvec, mrp, gibbs, matrix, matrix:col, matrix4, matrix4:col",
-         "FORM");
+  const std::string from_help = "Form of the input (required): " + core::form_list();
+  option(app, "-f,--from", raw.from, from_help.c_str(), "FORM");
   option(app, "-t,--to", raw.to,
          sequence ? "Forms to write, comma-separated (default: the input's form); also angvel, angvel:body, "
                     "angacc, angacc:body: the curve's angular velocity and acceleration, world or body frame"
@@ -432,8 +430,8 @@ std::optional<std::string> build_sequence(const Options& raw, Config& c) {
   if (core::channels(c.method)) {
     if (c.from.kind != core::FormKind::Euler)
       return fmt::format("--method {}: interpolates each Euler angle as a number of its own, so it needs an Euler "
-                         "input form (euler:SEQ, rpy, ypr, euler:unity or euler:unreal), not -f {}",
-                         raw.method, c.from.name());
+                         "input form ({}), not -f {}",
+                         raw.method, core::form_list(core::FormKind::Euler), c.from.name());
     if (raw.long_way)
       return fmt::format("--method {} and --long-way: the channels go from key to key as the angles are written, "
                          "with no choice of q or -q to make (keys 0 and 270 turn three quarters)",

@@ -117,15 +117,7 @@ void RecordReader::set_json() {
 RecordReader::RecordReader(const Config& c, Diagnostics& diag, bool timed)
     : c_(&c), diag_(&diag), timed_(timed), extra_(timed || !c.weight_col.empty()), schema_(schema_of(c)) {
   if (!schema_.single()) return;
-  const core::Form& form = schema_.slots[0].form;
-  if (form.kind == core::FormKind::Quaternion)
-    names_ = form.scalar_last ? std::vector<std::string_view>{"x", "y", "z", "w"}
-                              : std::vector<std::string_view>{"w", "x", "y", "z"};
-  else if (form.kind == core::FormKind::Euler &&
-           (form.alias == core::EulerAlias::Rpy || form.alias == core::EulerAlias::Unreal))
-    names_ = {"roll", "pitch", "yaw"};
-  else if (form.kind == core::FormKind::Euler && form.alias == core::EulerAlias::Ypr)
-    names_ = {"yaw", "pitch", "roll"};
+  names_ = core::words(schema_.slots[0].form.descriptor().by_name);  // NAME=NUMBER (the form table)
 }
 
 void RecordReader::set_columns(const std::vector<std::string>* header, long line) {
@@ -290,17 +282,9 @@ bool RecordReader::parse_json(const io::Field* fields, std::size_t count, const 
         const Slot& slot = schema_.slots[s];
         if (slot.kind != Slot::Kind::Rotation) continue;
         double* n = r.numbers + schema_.offset(s);
-        switch (slot.form.kind) {
-          case core::FormKind::Euler:
-          case core::FormKind::RotationVector:
-            for (int k = 0; k < 3; ++k) n[k] *= scale;
-            break;
-          case core::FormKind::AxisAngle:
-            n[3] *= scale;
-            break;
-          default:
-            break;
-        }
+        const core::FormDescriptor& d = slot.form.descriptor();  // its angles (the form table)
+        for (int k = 0; k < d.size; ++k)
+          if (d.angle(k)) n[k] *= scale;
       }
     }
   }
@@ -333,8 +317,8 @@ int RecordReader::read_named(const io::Field* fields, const std::size_t* at, std
   const std::string form = schema_.describe();
   if (names_.empty()) {
     diag_->error(where.field(at[first]),
-                 fmt::format("{} takes no numbers by name, found {} (quat and quat:xyzw take w x y z; rpy, ypr and "
-                             "euler:unreal roll pitch yaw)", form, io::quote(fields[at[first]].text)));
+                 fmt::format("{} takes no numbers by name, found {} ({})", form, io::quote(fields[at[first]].text),
+                             core::named_forms()));
     return -1;
   }
   const std::string list = fmt::format("{}", fmt::join(names_, " "));

@@ -33,6 +33,8 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -56,17 +58,7 @@ enum class EulerAlias { None, Rpy, Ypr, Unity, Unreal };
 //   Matrix      rows of rows                       Scalar  one number
 enum class Layout { Quaternion, Euler, AxisAngle, Array, Matrix, Scalar };
 
-// What every form of a kind shares: one row of the table in form.cpp, the one place a form's
-// traits are written. A new form is a row there and its two conversions, not a writer change.
-struct FormInfo {
-  FormKind kind;
-  const char* json_key;    // its member of a JSON record
-  int size;                // how many numbers
-  bool angles;             // whether any of them is an angle (so that units matter)
-  bool from_quaternion;    // written from the rotation's quaternion (else from its matrix)
-  Layout layout;
-};
-const FormInfo& info(FormKind kind);
+struct FormDescriptor;
 
 struct Form {
   FormKind kind = FormKind::Quaternion;
@@ -75,6 +67,9 @@ struct Form {
   EulerSequence sequence;     // euler, rpy, ypr, euler:unity, euler:unreal
   EulerAlias alias = EulerAlias::None;
 
+  // Its row of the form table (core/form_table.cpp): everything about the form but its
+  // sequence.
+  const FormDescriptor& descriptor() const;
   // How many numbers the form takes.
   int size() const;
   // Whether any of its numbers is an angle (so that units matter).
@@ -108,8 +103,18 @@ struct Form {
 
 Result<Form> parse_form(std::string_view text);
 
-// Every spelling parse_form accepts (for --help, completions and their tests).
+// Every spelling parse_form accepts (for --list-forms, completions and their tests): each row's,
+// in the table's order, then the families' (euler:ZYX, euler:zyx, ...).
 std::vector<std::string> form_spellings();
+// The forms for help and messages: "quat, quat:xyzw, euler:SEQ, euler:unity, ..., matrix4:col"
+// (each kind's own spellings before its aliases: euler:SEQ, euler:unity, euler:unreal, rpy, ypr).
+std::string form_list();
+// The forms of one kind in the table's order, joined "a, b, c or d" (Euler: "euler:SEQ, rpy,
+// ypr, euler:unity or euler:unreal").
+std::string form_list(FormKind kind);
+// Which forms take their numbers by name (NAME=NUMBER, JSON members), for a message: "quat and
+// quat:xyzw take w x y z; rpy, ypr and euler:unreal roll pitch yaw".
+std::string named_forms();
 
 // A rotation as both a unit quaternion and a matrix, each computed from the input by its most
 // accurate route (so that exact input gives exact matrix entries, and a quaternion need not be
@@ -219,6 +224,103 @@ class FormMaker {
   bool has_previous_ = false;
   Quaternion previous_q_;
   std::vector<Angles3> previous_euler_;
+  std::vector<const FormDescriptor*> rows_;
 };
+
+// ---------------------------------------------------------------------------------------------
+// The form table (core/form_table.cpp): one FormDescriptor a form, the one place where a form is
+// written down. Parsing (parse_form, form_spellings, form_list), the CSV, NAME= and JSON names of
+// its numbers, the units rescale of a JSON record's "units", the writers' layout and the
+// conversions all read it. A new form is a row there and its decode and encode; nothing else.
+//
+// A form whose numbers are more than a rotation fits a row as it is: a pose of 7 numbers
+// "x y z qw qx qy qz" is size 7, its translation mask 0b0000111 says which numbers are the
+// translation (not rotated by a frame change, not rescaled by "units", never wrapped), its angle
+// mask 0 (or an Euler pose's three angle bits), its names the seven CSV, NAME= and JSON names,
+// its JSON ways the members "position" (an array of 3 at number 0) and "orientation" (4 at 3),
+// its decode a Rotation with its translation (as matrix4's is), its encode the numbers of
+// Rotation::translation and of the quaternion. (matrix4 is such a form already: its translation
+// mask names m03 m13 m23.) Only a new Layout, if a pose is to be written in its own JSON shape,
+// would touch the writers.
+
+// One member of a JSON object that holds a form's numbers ({"w": 1, "x": 0, ...}, at a record's
+// root or under the form's member, "quat"; {"axis": [..], "angle": a}): its name, the first of
+// the form's numbers it holds, and how many (1: a number; more: an array of them).
+struct JsonMember {
+  const char* name = nullptr;  // nullptr: the form's own key (euler:ZYX's "ZYX", rpy's "rpy")
+  int first = 0;
+  int count = 1;
+};
+
+// One way of writing a form as members of an object (w x y z; roll pitch yaw; "ZYX": [..]).
+struct JsonWay {
+  std::array<JsonMember, 4> members{};
+  int count = 0;
+};
+
+// What a form's encode reads beside the rotation.
+struct EncodeContext {
+  const Rotation* rotation;
+  Quaternion q;           // the rotation's quaternion, the sign chosen (canonical or continuous)
+  AngleUnit unit;         // of the angles written
+  bool unwrap = false;    // continuous with the previous record (continuity, and there is one)
+  Angles3* previous;      // the form's own memory of the previous record (Euler: its angles)
+};
+
+using Decode = Result<Rotation> (*)(const Form& form, const double* numbers, const InputPolicy& policy);
+using Encode = void (*)(const Form& form, const EncodeContext& context, FormNumbers& out);
+
+struct FormDescriptor {
+  // The form: its canonical spelling (a family's pattern: "euler:SEQ"), its other spellings, and
+  // the Form it parses to.
+  const char* name;
+  std::array<const char*, 2> also;  // nullptr where there are fewer
+  FormKind kind;
+  bool scalar_last = false;
+  bool column_major = false;
+  EulerAlias alias = EulerAlias::None;
+  EulerSequence sequence = {};  // an Euler form's, but a family's (where the spelling says it)
+  // A family of forms (euler:SEQ: 24 of them, one a sequence): parse reads its spellings (and
+  // says what is wrong with a near miss), spellings lists them. nullptr for a single form.
+  Result<Form> (*parse)(std::string_view text) = nullptr;
+  void (*spellings)(std::vector<std::string>& out) = nullptr;
+  const char* prefix = nullptr;  // a family's spellings begin so ("euler"), or are it alone
+
+  // Its numbers: how many, and a bit each (bit n: number n) for what they are.
+  int size;
+  std::uint32_t angles;       // angles: the angle unit applies (--in-units, a JSON record's "units")
+  std::uint32_t turns;        // angles that may differ by whole turns and say the same rotation
+  std::uint32_t translation;  // a translation (matrix4's last column)
+  // Their names, space-separated, in the numbers' order: in a CSV header ("SEQ" stands for a
+  // family's sequence: ZYX_1 ZYX_2 ZYX_3), and as NAME=NUMBER (nullptr: not by name).
+  const char* csv_names;
+  const char* by_name;
+
+  // JSON: its member of a record, the key under it of an Euler form (nullptr: the sequence's
+  // name), its layout in JSON and pretty output, and the objects of bare members it may be
+  // written as (the first is how a Quaternion or AxisAngle layout writes it).
+  const char* json_key;
+  const char* euler_key;
+  Layout layout;
+  std::array<JsonWay, 2> json_ways;
+  int json_way_count;
+
+  // The maths: encode reads the quaternion (else the matrix); decode makes the rotation.
+  bool from_quaternion;
+  Decode decode;
+  Encode encode;
+
+  // Whether number n is an angle, a translation, an angle up to whole turns.
+  bool angle(int n) const { return (angles >> n & 1u) != 0; }
+  bool turn(int n) const { return (turns >> n & 1u) != 0; }
+  // The Form it is (a family's: with its default sequence).
+  Form form() const;
+};
+
+// Every row, in the table's order.
+std::span<const FormDescriptor> form_table();
+
+// The words of a space-separated list (a row's names).
+std::vector<std::string_view> words(const char* list);
 
 }  // namespace rotconv::core

@@ -261,33 +261,21 @@ SlotPlan plan_slot(const JsonSlot& s) {
       p.flatten = true;
       break;
     case JsonSlot::Kind::Rotation: {
+      // The form's member and its ways with bare members, from the form table.
       const core::Form& f = s.form;
-      p.key = core::info(f.kind).json_key;
+      const core::FormDescriptor& d = f.descriptor();
+      p.key = d.json_key;
       p.size = f.size();
-      switch (f.kind) {
-        case core::FormKind::Quaternion: {
-          const int w = f.scalar_last ? 3 : 0, x = f.scalar_last ? 0 : 1;
-          p.alternatives.push_back({{number("w", w), number("x", x), number("y", x + 1), number("z", x + 2)}, true});
-          break;
+      for (int w = 0; w < d.json_way_count; ++w) {
+        Alternative a{{}, true};
+        for (int m = 0; m < d.json_ways[w].count; ++m) {
+          const core::JsonMember& jm = d.json_ways[w].members[m];
+          a.members.push_back({jm.name ? jm.name : f.euler_key(), jm.count, jm.count > 1, jm.first});
         }
-        case core::FormKind::Euler:
-          p.alternatives.push_back({{BareMember{f.euler_key(), 3, true, 0}}, true});
-          if (f.alias == core::EulerAlias::Rpy || f.alias == core::EulerAlias::Unreal)
-            p.alternatives.push_back({{number("roll", 0), number("pitch", 1), number("yaw", 2)}, true});
-          if (f.alias == core::EulerAlias::Ypr)
-            p.alternatives.push_back({{number("yaw", 0), number("pitch", 1), number("roll", 2)}, true});
-          break;
-        case core::FormKind::AxisAngle:
-          p.alternatives.push_back({{BareMember{"axis", 3, true, 0}, number("angle", 3)}, true});
-          break;
-        case core::FormKind::Matrix:
-        case core::FormKind::Matrix4:
-          p.matrix = true;
-          p.rows = f.kind == core::FormKind::Matrix ? 3 : 4;
-          break;
-        default:
-          break;
+        p.alternatives.push_back(std::move(a));
       }
+      p.matrix = d.layout == core::Layout::Matrix;
+      while (p.matrix && p.rows * p.rows < p.size) ++p.rows;  // rows of rows: 3 or 4
       break;
     }
   }

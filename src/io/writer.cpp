@@ -297,28 +297,23 @@ class JsonWriter final : public Writer {
       const Column& column = spec_.columns[e.column];
       const double* v = r.numbers[e.column].v.data();
       switch (column.layout) {
-        case core::Layout::Quaternion: {
-          const bool last = column.form.scalar_last;
-          const double w = last ? v[3] : v[0];
-          const double* xyz = last ? v : v + 1;
-          out_.put("{\"w\":");
-          number(w);
-          out_.put(",\"x\":");
-          number(xyz[0]);
-          out_.put(",\"y\":");
-          number(xyz[1]);
-          out_.put(",\"z\":");
-          number(xyz[2]);
+        case core::Layout::Quaternion:
+        case core::Layout::AxisAngle: {
+          // An object of the form's members, as the form table's first JSON way names them
+          // (plain names: no escaping).
+          const core::JsonWay& way = column.form.descriptor().json_ways[0];
+          out_.put('{');
+          for (int k = 0; k < way.count; ++k) {
+            const core::JsonMember& jm = way.members[static_cast<std::size_t>(k)];
+            out_.put(k ? ",\"" : "\"");
+            out_.put(jm.name);
+            out_.put("\":");
+            if (jm.count > 1) array(v + jm.first, jm.count);
+            else number(v[jm.first]);
+          }
           out_.put('}');
           break;
         }
-        case core::Layout::AxisAngle:
-          out_.put("{\"axis\":");
-          array(v, 3);
-          out_.put(",\"angle\":");
-          number(v[3]);
-          out_.put('}');
-          break;
         case core::Layout::Array:
           array(v, r.numbers[e.column].n);
           break;
@@ -412,7 +407,7 @@ class PrettyWriter final : public Writer {
       const int count = r.numbers[f].n;
       switch (column.layout) {
         case core::Layout::Quaternion:
-          rows.emplace_back(form.scalar_last ? "quat:xyzw (x y z w)" : "quat (w x y z)", join(v, 4));
+          rows.emplace_back(form.name() + " (" + form.descriptor().by_name + ")", join(v, 4));  // quat (w x y z)
           break;
         case core::Layout::AxisAngle:
           rows.emplace_back(column.key, "axis " + join(v, 3) + "  angle " + num(v[3]) + " " + unit_name(spec_.unit));
@@ -554,12 +549,12 @@ std::unique_ptr<Writer> make_writer(Format format, const OutputSpec& spec, Outpu
 }
 
 Column Column::of(const core::Form& form) {
-  const core::FormInfo& info = core::info(form.kind);
+  const core::FormDescriptor& info = form.descriptor();
   Column c;
   c.layout = info.layout;
   c.key = info.json_key;
   c.names = form.column_names();
-  c.angles = info.angles;
+  c.angles = info.angles != 0;
   c.form = form;
   return c;
 }
