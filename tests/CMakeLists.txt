@@ -8,6 +8,7 @@ add_executable(rotconv_tests
   core/test_quaternion_matrix.cpp
   core/test_euler.cpp
   core/test_roundtrip.cpp
+  core/test_forms.cpp
   core/test_reference.cpp
   core/test_interpolation.cpp
   core/test_channels.cpp
@@ -31,7 +32,7 @@ target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURR
 target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
 
 # One ctest entry per doctest test suite, so the summary names what failed.
-foreach(suite angles quaternion_matrix euler roundtrip reference interpolation channels rates decimal frame rodrigues algebra number tokenizer writer json_input input_buffer records runner identify roles)
+foreach(suite angles quaternion_matrix euler roundtrip forms reference interpolation channels rates decimal frame rodrigues algebra number tokenizer writer json_input input_buffer records runner identify roles)
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 
