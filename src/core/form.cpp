@@ -5,34 +5,6 @@
 
 namespace rotconv::core {
 
-namespace {
-
-// The row of each Form, by its kind and variant (alias, scalar_last, column_major), made from the
-// table once.
-constexpr std::size_t kKinds = static_cast<std::size_t>(FormKind::Gibbs) + 1;
-constexpr std::size_t kAliases = static_cast<std::size_t>(EulerAlias::Unreal) + 1;
-
-std::size_t variant_index(FormKind kind, EulerAlias alias, bool scalar_last, bool column_major) {
-  return ((static_cast<std::size_t>(kind) * kAliases + static_cast<std::size_t>(alias)) * 2 + scalar_last) * 2 +
-         column_major;
-}
-
-struct RowIndex {
-  std::array<const FormDescriptor*, kKinds * kAliases * 4> rows{};
-  RowIndex() {
-    for (const FormDescriptor& d : form_table())
-      rows[variant_index(d.kind, d.alias, d.scalar_last, d.column_major)] = &d;
-  }
-};
-
-}  // namespace
-
-const FormDescriptor& Form::descriptor() const {
-  static const RowIndex index;
-  const FormDescriptor* d = index.rows[variant_index(kind, alias, scalar_last, column_major)];
-  return d ? *d : form_table()[0];  // every Form parse_form makes has its row
-}
-
 Form FormDescriptor::form() const {
   Form f;
   f.kind = kind;
@@ -55,10 +27,6 @@ std::vector<std::string_view> words(const char* list) {
   }
   return v;
 }
-
-int Form::size() const { return descriptor().size; }
-
-bool Form::has_angles() const { return descriptor().angles != 0; }
 
 std::string Form::euler_key() const {
   const FormDescriptor& d = descriptor();

@@ -323,4 +323,19 @@ std::span<const FormDescriptor> form_table();
 // The words of a space-separated list (a row's names).
 std::vector<std::string_view> words(const char* list);
 
+// The row of each Form by its kind and variant (alias, scalar_last, column_major), made from the
+// table (form_table.cpp); inline, for Form::size() is asked for several times a record.
+constexpr std::size_t form_variant(FormKind kind, EulerAlias alias, bool scalar_last, bool column_major) {
+  return ((static_cast<std::size_t>(kind) * (static_cast<std::size_t>(EulerAlias::Unreal) + 1) +
+           static_cast<std::size_t>(alias)) * 2 + scalar_last) * 2 + column_major;
+}
+inline constexpr std::size_t kFormVariants = form_variant(FormKind::Gibbs, EulerAlias::Unreal, true, true) + 1;
+extern const std::array<const FormDescriptor*, kFormVariants> kFormRows;
+
+inline const FormDescriptor& Form::descriptor() const {
+  return *kFormRows[form_variant(kind, alias, scalar_last, column_major)];
+}
+inline int Form::size() const { return descriptor().size; }
+inline bool Form::has_angles() const { return descriptor().angles != 0; }
+
 }  // namespace rotconv::core

@@ -249,7 +249,7 @@ using A = EulerAlias;
 
 // The table's order is --list-forms' (form_spellings) and the Euler forms' in messages;
 // form_list() lists each kind's own spellings before its aliases.
-const FormDescriptor kTable[] = {
+constexpr FormDescriptor kTable[] = {
     {.name = "quat", .also = {"quat:wxyz"}, .kind = K::Quaternion,
      .size = 4, .angles = 0, .turns = 0, .translation = 0,
      .csv_names = "qw qx qy qz", .by_name = "w x y z",
@@ -347,5 +347,13 @@ const FormDescriptor kTable[] = {
 }  // namespace
 
 std::span<const FormDescriptor> form_table() { return kTable; }
+
+constinit const std::array<const FormDescriptor*, kFormVariants> kFormRows = [] {
+  std::array<const FormDescriptor*, kFormVariants> rows{};
+  for (const FormDescriptor& d : kTable) rows[form_variant(d.kind, d.alias, d.scalar_last, d.column_major)] = &d;
+  for (auto& row : rows)
+    if (!row) row = &kTable[0];  // no Form parse_form makes
+  return rows;
+}();
 
 }  // namespace rotconv::core

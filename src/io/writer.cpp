@@ -305,9 +305,11 @@ class JsonWriter final : public Writer {
           out_.put('{');
           for (int k = 0; k < way.count; ++k) {
             const core::JsonMember& jm = way.members[static_cast<std::size_t>(k)];
-            out_.put(k ? ",\"" : "\"");
-            out_.put(jm.name);
-            out_.put("\":");
+            if (k) out_.put(',');
+            out_.put('"');
+            out_.put(std::string_view(jm.name));
+            out_.put('"');
+            out_.put(':');
             if (jm.count > 1) array(v + jm.first, jm.count);
             else number(v[jm.first]);
           }
