@@ -53,6 +53,8 @@ target_link_libraries(rotconv_io PUBLIC rotconv_core PRIVATE fmt::fmt-header-onl
 # Everything but main(), so that tests can link the pipeline too.
 add_library(rotconv_cli STATIC
   src/cli/option_groups.cpp
+  src/cli/option_table.cpp
+  src/cli/generate.cpp
   src/cli/options.cpp
   src/cli/commands.cpp
   src/cli/diagnostics.cpp

@@ -53,12 +53,6 @@ int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   return write_result(out, diag, emitter, r->rotation, "the rotation", r->rms);
 }
 
-void add_align_options(CLI::App* app, Options& raw) {
-  add_common(app, raw, false);
-  set_to_default(app, "quat");
-  app->get_option("-f")->description("Not taken: align reads pairs of vectors, not rotations");
-  add_weight_option(app, raw, "pair");
-}
 
 std::optional<std::string> configure_align(const Options& raw, Config& c) {
   if (!raw.from.empty())
@@ -78,7 +72,6 @@ const CommandSpec kAlignCommand = {
     "The rotation R that best maps each record's vector a onto its b (least squares: Wahba's problem)",
     "align [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
     "Usage: rotconv align [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
-    add_align_options,
     configure_align,
     run_align,
 };

@@ -45,15 +45,6 @@ int run_apply(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   return run_each_record(c, in_fd, out, diag, job);
 }
 
-void add_apply_options(CLI::App* app, Options& raw) {
-  add_common(app, raw, false);
-  app->get_option("-t")->description(
-      "What to write, comma-separated, in that order (default: vector, the rotated vector; also forms of the "
-      "rotation, angle)");
-  option(app, "--vector", raw.vector, "The vector for every record (else each record holds x y z after the rotation)",
-         "X,Y,Z");
-  app->add_flag("--direction", raw.direction, "A matrix4 turns the vector without adding its translation");
-}
 
 std::optional<std::string> configure_apply(const Options& raw, Config& c) {
   if (auto err = one_form(raw, c, "apply")) return err;
@@ -79,7 +70,6 @@ const CommandSpec kApplyCommand = {
     "apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options]\n"
     "                    [NUMBER...]",
     "Usage: rotconv apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options] [NUMBER...]",
-    add_apply_options,
     configure_apply,
     run_apply,
 };

@@ -97,10 +97,4 @@ inline int write_result(io::Output& out, Diagnostics& diag, Emitter& emitter, co
   return conclude(out, diag, e == Emitter::Emitted::Refused ? 1 : 0);
 }
 
-// The weight column's option, as mean and align take it.
-inline void add_weight_option(CLI::App* app, Options& raw, const char* of) {
-  option(app, "--weight-col", raw.weight_col,
-         fmt::format("The field holding each {}'s weight, at least 0 (default: all 1)", of).c_str(), "N|NAME");
-}
-
 }  // namespace rotconv::cli

@@ -4,8 +4,6 @@
 // `rotconv --list-commands`, which the docs and completion tests read.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <optional>
 #include <span>
 #include <string>
@@ -25,13 +23,14 @@ struct CommandSpec {
   const char* description;  // the first line of its own --help
   const char* usage;        // its usage after "rotconv ", as the top-level help lists it
   const char* help_usage;   // the Usage: line(s) of its own --help
-  // Adds its options (the shared groups it takes, then its own).
-  void (*add_options)(CLI::App* app, Options& raw);
+  // Its options are the rows of the option table (cli/option_table.hpp) that name it.
   // Validates its own options into c (after the shared ones); a message on error.
   std::optional<std::string> (*configure)(const Options& raw, Config& c);
   // Runs on a validated Config: records from in_fd (unless positional), results to out,
   // messages to diag. Returns the exit status.
   int (*run)(const Config& c, int in_fd, io::Output& out, Diagnostics& diag);
+  // The end of its --help (nullptr: where the man page is).
+  const char* footer = nullptr;
 };
 
 // Every command, in the order the help lists them; the first is the default command.

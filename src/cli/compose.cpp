@@ -71,17 +71,6 @@ int run_compose(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
   return run_each_record(c, in_fd, out, diag, job);
 }
 
-void add_compose_options(CLI::App* app, Options& raw) {
-  add_common(app, raw, false);
-  set_to_default(app, "the first input form");
-  option(app, "--left", raw.left, "A fixed rotation multiplied on the left of every product: 'FORM N N ...'",
-         "'FORM N...'")
-      ->each([&raw](const std::string&) { raw.left_given = true; });
-  option(app, "--right", raw.right, "A fixed rotation multiplied on the right of every product: 'FORM N N ...'",
-         "'FORM N...'")
-      ->each([&raw](const std::string&) { raw.right_given = true; });
-  app->add_flag("--running", raw.running, "Write the cumulative product R_1 R_2 ... R_k of the records so far");
-}
 
 std::optional<std::string> configure_compose(const Options& raw, Config& c) {
   if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
@@ -106,7 +95,6 @@ const CommandSpec kComposeCommand = {
     "                    [--running] [options] [NUMBER...]",
     "Usage: rotconv compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
     "                       [--running] [options] [NUMBER...]",
-    add_compose_options,
     configure_compose,
     run_compose,
 };

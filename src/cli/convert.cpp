@@ -109,11 +109,6 @@ int run_convert(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
   return run_each_record(c, in_fd, out, diag, job);
 }
 
-void add_convert_options(CLI::App* app, Options& raw) {
-  add_common(app, raw, false);
-  option(app, "-j,--threads", raw.threads,
-         "Convert a regular file's records on N threads, 1 to 64 (0: one per core); the output is the same", "N");
-}
 
 std::optional<std::string> configure_convert(const Options& raw, Config& c) {
   if (auto err = one_form(raw, c, "convert")) return err;
@@ -134,7 +129,6 @@ const CommandSpec kConvertCommand = {
     "Convert each record from one form to others",
     "[convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
     "Usage: rotconv [convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
-    add_convert_options,
     configure_convert,
     run_convert,
 };

@@ -72,12 +72,6 @@ int run_diff(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   return run_each_record(c, in_fd, out, diag, job);
 }
 
-void add_diff_options(CLI::App* app, Options& raw) {
-  add_common(app, raw, false);
-  set_to_default(app, "the input form");
-  app->add_flag("--consecutive", raw.consecutive,
-                "One rotation a record: write the difference from the previous record to this one");
-}
 
 std::optional<std::string> configure_diff(const Options& raw, Config& c) {
   c.consecutive = raw.consecutive;
@@ -99,7 +93,6 @@ const CommandSpec kDiffCommand = {
     "The difference d = a^-1 b of each record's two rotations (a d = b), or of consecutive records",
     "diff -f FORM[,FORM] [-t FORM|angle[,...]] [--consecutive] [options] [NUMBER...]",
     "Usage: rotconv diff -f FORM[,FORM] [-t FORM|angle[,...]] [--consecutive] [options] [NUMBER...]",
-    add_diff_options,
     configure_diff,
     run_diff,
 };

@@ -286,44 +286,6 @@ int run_identify(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   return conclude(out, diag, fits ? 0 : 1);
 }
 
-void add_identify_options(CLI::App* app, Options& raw) {
-  app->set_help_flag("-h,--help", "Print this help and exit");
-  option(app, "-f,--from", raw.from,
-         "Family of the unknown numbers (required): euler (3), quat (4), axisangle (4), rotvec (3), matrix (9)",
-         "FAMILY");
-  option(app, "-k,--known", raw.known, "Form of the known rotation that follows them in each record (required)",
-         "FORM");
-  app->add_flag("--frames", raw.frames,
-                "Also try each reading under the 48 changes of axes (--in-frame T --out-frame FLU)");
-  option(app, "--tolerance", raw.tolerance,
-         "Largest worst error (radians) of a reading that explains the data (default 1e-3); also bounds how far "
-         "from orthonormal a matrix may be",
-         "X");
-  app->add_flag("--orthonormalize", raw.orthonormalize,
-                "Replace each known matrix by the nearest rotation instead of rejecting it");
-  option(app, "--format", raw.format, "Output format: text (default) or json", "FMT");
-  option(app, "--in-units", raw.in_units, "Angle unit of the known side: deg (default) or rad", "UNIT");
-  option(app, "-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given",
-         "FILE");
-  option(app, "--cols", raw.cols,
-         "Fields holding the unknown numbers, then the known ones: 1-based numbers, ranges "
-         "(2-5) or header names",
-         "LIST");
-  option(app, "--delimiter", raw.delimiter,
-         "What separates the fields of input lines: auto (default), comma, semicolon, tab, space, any", "D");
-  app->add_flag("-q,--quiet", raw.quiet, "Do not warn (a header with no record after it)");
-  app->add_flag("--keep-going", raw.keep_going, "Report each bad record, skip it and go on (exit status 1 at the end)");
-  app->footer(
-      "\nOutput (text): one line per group of equivalent readings that explains every record, best first:\n"
-      "  WORST_ERROR  COMMAND  # N equivalent spellings\n"
-      "WORST_ERROR is the largest angle of R_reading R_known^T over the records (radians); COMMAND reads the\n"
-      "unknown numbers of the same records that way and writes the known form; N counts the spellings of\n"
-      "the same function of the numbers. A last '#' line says when several groups fit. When none fits, the\n"
-      "5 closest are listed under a line saying so and the exit status is 1. COMMAND's --cols are those of a\n"
-      "file of the same records (NUMBERs given as arguments: put them in one, a record a line).\n"
-      "--format json: [{\"command\", \"worst_error\", \"records\", \"equivalents\", \"fits\"}, ...].\n\n"
-      "Forms, formats, conventions and examples: man rotconv");
-}
 
 std::optional<std::string> configure_identify(const Options& raw, Config& c) {
   constexpr const char* kFamilies = "euler, quat, axisangle, rotvec or matrix";
@@ -366,9 +328,17 @@ const CommandSpec kIdentifyCommand = {
     "rotation that follows them",
     "identify -f FAMILY -k FORM [--frames] [--tolerance X] [--format text|json] [options] [NUMBER...]",
     "Usage: rotconv identify -f FAMILY -k FORM [--frames] [--tolerance X] [--format text|json] [options] [NUMBER...]",
-    add_identify_options,
     configure_identify,
     run_identify,
+    "\nOutput (text): one line per group of equivalent readings that explains every record, best first:\n"
+    "  WORST_ERROR  COMMAND  # N equivalent spellings\n"
+    "WORST_ERROR is the largest angle of R_reading R_known^T over the records (radians); COMMAND reads the\n"
+    "unknown numbers of the same records that way and writes the known form; N counts the spellings of\n"
+    "the same function of the numbers. A last '#' line says when several groups fit. When none fits, the\n"
+    "5 closest are listed under a line saying so and the exit status is 1. COMMAND's --cols are those of a\n"
+    "file of the same records (NUMBERs given as arguments: put them in one, a record a line).\n"
+    "--format json: [{\"command\", \"worst_error\", \"records\", \"equivalents\", \"fits\"}, ...].\n\n"
+    "Forms, formats, conventions and examples: man rotconv",
 };
 
 }  // namespace rotconv::cli

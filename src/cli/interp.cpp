@@ -189,10 +189,6 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   return conclude(out, diag, 0);
 }
 
-void add_interp_options(CLI::App* app, Options& raw) {
-  add_common(app, raw, true);
-  add_sequence(app, raw, false);
-}
 
 }  // namespace
 
@@ -204,7 +200,6 @@ const CommandSpec kInterpCommand = {
     "interp    -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M] [NUMBER...]",
     "Usage: rotconv interp -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M]\n"
     "                      [options] [NUMBER...]",
-    add_interp_options,
     build_sequence,
     run_interp,
 };

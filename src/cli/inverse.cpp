@@ -43,10 +43,6 @@ int run_inverse(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
   return run_each_record(c, in_fd, out, diag, job);
 }
 
-void add_inverse_options(CLI::App* app, Options& raw) {
-  add_common(app, raw, false);
-  set_to_default(app, "the input form");
-}
 
 std::optional<std::string> configure_inverse(const Options& raw, Config& c) {
   if (auto err = one_form(raw, c, "inverse")) return err;
@@ -63,7 +59,6 @@ const CommandSpec kInverseCommand = {
     "Invert each record's rotation: R^-1 = R^T; a matrix4's inverse transform",
     "inverse -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
     "Usage: rotconv inverse -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
-    add_inverse_options,
     configure_inverse,
     run_inverse,
 };

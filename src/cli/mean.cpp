@@ -27,11 +27,6 @@ int run_mean(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   return write_result(out, diag, emitter, m->mean, "the mean");
 }
 
-void add_mean_options(CLI::App* app, Options& raw) {
-  add_common(app, raw, false);
-  set_to_default(app, "the input form");
-  add_weight_option(app, raw, "record");
-}
 
 std::optional<std::string> configure_mean(const Options& raw, Config& c) {
   if (auto err = one_form(raw, c, "mean")) return err;
@@ -48,7 +43,6 @@ const CommandSpec kMeanCommand = {
     "The weighted mean of all the records' rotations: the chordal L2 mean (Markley et al. 2007)",
     "mean -f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
     "Usage: rotconv mean -f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
-    add_mean_options,
     configure_mean,
     run_mean,
 };

@@ -14,9 +14,6 @@ namespace rotconv::cli {
 
 namespace {
 
-const char* const kFooter = "\nForms, formats, conventions and examples: man rotconv";
-
-
 // The words an option takes, each with its value: one table per option, from which both the
 // parsing and the message that lists the choices come. (CLI11's CheckedTransformer does the same
 // but words its message its own way, prefixed "--format: ", and the messages are part of the
@@ -26,6 +23,7 @@ struct Choice {
   const char* word;
   T value;
   bool listed = true;
+  const char* about = "";  // what it means, for completions
 };
 
 constexpr Choice<io::Format> kFormats[] = {{"text", io::Format::Text},
@@ -42,16 +40,31 @@ constexpr Choice<io::Delimiter> kDelimiters[] = {{"auto", io::Delimiter::Auto}, 
                                                  {"space", io::Delimiter::Space}, {"any", io::Delimiter::Any}};
 constexpr Choice<Config::InputFormat> kInputFormats[] = {
     {"auto", Config::InputFormat::Auto}, {"text", Config::InputFormat::Text}, {"json", Config::InputFormat::Json}};
-constexpr Choice<core::Method> kMethods[] = {{"slerp", core::Method::Slerp},
-                                             {"nlerp", core::Method::Nlerp},
-                                             {"squad", core::Method::Squad},
-                                             {"bezier", core::Method::Bezier},
-                                             {"cubic", core::Method::Cubic},
-                                             {"cubic:symmetric", core::Method::CubicSymmetric},
-                                             {"channels:linear", core::Method::ChannelsLinear},
-                                             {"channels:cubic", core::Method::ChannelsCubic}};
+constexpr Choice<core::Method> kMethods[] = {
+    {"slerp", core::Method::Slerp, true, "great arc, constant angular speed (default)"},
+    {"nlerp", core::Method::Nlerp, true, "normalized linear"},
+    {"squad", core::Method::Squad, true, "Shoemake's spherical quadrangle"},
+    {"bezier", core::Method::Bezier, true, "Shoemake's quaternion Bezier curves"},
+    {"cubic", core::Method::Cubic, true, "C2 rotation spline, as scipy RotationSpline"},
+    {"cubic:symmetric", core::Method::CubicSymmetric, true, "C2 rotation spline, symmetric under reversal"},
+    {"channels:linear", core::Method::ChannelsLinear, true, "each Euler angle linearly, as a number"},
+    {"channels:cubic", core::Method::ChannelsCubic, true, "each Euler angle by a natural cubic spline"}};
 // --time-unit: the power of ten of a second that the keys' times count.
-constexpr Choice<int> kTimeUnits[] = {{"s", 0}, {"ms", 3}, {"us", 6}, {"ns", 9}};
+constexpr Choice<int> kTimeUnits[] = {
+    {"s", 0, true, "seconds (default)"}, {"ms", 3, true, "milliseconds"}, {"us", 6, true, "microseconds"},
+    {"ns", 9, true, "nanoseconds"}};
+
+// The listed words of a table (for completions).
+template <auto& Table>
+std::span<const Word> listed_words() {
+  static const std::vector<Word> words = [] {
+    std::vector<Word> w;
+    for (const auto& c : Table)
+      if (c.listed) w.push_back({c.word, c.about});
+    return w;
+  }();
+  return words;
+}
 
 // The value of `text` in the table, or the message "NAME TEXT: expected a, b or c" (TEXT
 // quoted where it needs to be, given `quote`).
@@ -120,112 +133,12 @@ std::optional<std::string> number_list(const char* name, const std::string& text
 
 }  // namespace
 
-CLI::Option* option(CLI::App* app, const char* names, std::string& value, const char* help, const char* type) {
-  return app->add_option(names, value, help)->type_name(type)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-}
-
-void add_common(CLI::App* app, Options& raw, bool sequence) {
-  app->set_help_flag("-h,--help", "Print this help and exit");
-  option(app, "-f,--from", raw.from,
-         "Form of the input (required): quat, quat:xyzw, euler:SEQ, euler:unity, euler:unreal, rpy, ypr, axisangle, "
-         "rotvec, mrp, gibbs, matrix, matrix:col, matrix4, matrix4:col",
-         "FORM");
-  option(app, "-t,--to", raw.to,
-         sequence ? "Forms to write, comma-separated (default: the input's form); also angvel, angvel:body, "
-                    "angacc, angacc:body: the curve's angular velocity and acceleration, world or body frame"
-                  : "Forms to write, comma-separated, in that order (default: every form, pretty)",
-         "FORM[,FORM...]");
-  option(app, "-i,--input", raw.input, "Read records from FILE ('-': standard input) when no NUMBERs are given",
-         "FILE");
-  option(app, "--input-format", raw.input_format,
-         "How the input is read: auto (default: JSON if it starts with '{', or '[' then '{'), text, json",
-         "FMT");
-  option(app, "--cols", raw.cols,
-         sequence ? "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; no other field "
-                    "passes through. JSON input: the member PATH (pose.orientation)"
-                  : "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; other fields pass "
-                    "through. JSON input: the member PATH (pose.orientation)",
-         "LIST");
-  option(app, "--delimiter", raw.delimiter,
-         "What separates the fields of input lines: auto (default: the first line's comma or semicolon "
-         "alone, else any), comma, semicolon, tab, space, any (white space, commas and semicolons)",
-         "D");
-  option(app, "--format", raw.format, "Output format: text, pretty, csv, json, jsonl", "FMT");
-  app->add_flag("--no-header", raw.no_header, "Omit the CSV header row");
-  option(app, "--units", raw.units, "Angle unit of input and output: deg (default) or rad (or degrees, radians)",
-         "UNIT");
-  option(app, "--in-units", raw.in_units, "Angle unit of the input alone", "UNIT");
-  option(app, "--out-units", raw.out_units, "Angle unit of the output alone", "UNIT");
-  option(app, "--in-frame", raw.in_frame,
-         "Frames the input is written in, world/body (a plain FRAME is both): three letters for +x +y +z "
-         "from F/B L/R U/D (E/W/N/S for world frames), e.g. FLU, NED, or flu, enu, ned, frd, opencv, opengl, "
-         "gltf, unity, unreal, or a system's pair: ros (enu/flu), px4 (ned/frd); with --out-frame",
-         "FRAME[/BODY]")
-      ->each([&raw](const std::string&) { raw.in_frame_given = true; });
-  option(app, "--out-frame", raw.out_frame, "Frames to re-express every rotation in (R_out = M_w R M_b^T); with --in-frame",
-         "FRAME[/BODY]")
-      ->each([&raw](const std::string&) { raw.out_frame_given = true; });
-  option(app, "--precision", raw.precision, "Significant digits of output numbers, 1 to 17 (default 15)", "N");
-  app->add_flag("--lossless", raw.lossless, "Write the shortest text that reads back to the same double");
-  if (sequence) {
-    app->add_flag("--unwrap", raw.unwrap, "Continuous Euler angles and quaternion signs (the default here)");
-    app->add_flag("--no-unwrap", raw.no_unwrap, "Canonical Euler angles and quaternion signs instead");
-  } else {
-    app->add_flag("--unwrap", raw.unwrap,
-                  "Make each record's Euler angles (and quaternion sign) the equivalent nearest the previous record's");
-    app->add_flag("--no-unwrap", raw.no_unwrap, "Canonical angles and signs (the default)");
-  }
-  app->add_flag("-q,--quiet", raw.quiet, "Do not warn (gimbal lock, a header with no record after it)");
-  app->add_flag("--keep-going", raw.keep_going, "Report each bad record, skip it and go on (exit status 1 at the end)");
-  app->add_flag("--strict", raw.strict, "A quaternion (or axis) whose norm is not 1 within the tolerance is an error");
-  option(app, "--tolerance", raw.tolerance,
-         "Largest |R^T R - I| of an input matrix, and |norm - 1| under --strict (default 1e-6)", "X");
-  app->add_flag("--orthonormalize", raw.orthonormalize,
-                "Replace each input matrix by the nearest rotation instead of rejecting it");
-  app->footer(kFooter);
-}
-
-void set_to_default(CLI::App* app, const char* what) {
-  app->get_option("-t")->description(fmt::format("Forms to write, comma-separated, in that order (default: {}); "
-                                                 "angle: the rotation's angle",
-                                                 what));
-}
-
-void add_sequence(CLI::App* app, Options& raw, bool timed) {
-  option(app, "--method", raw.method,
-         "Interpolation: slerp (default), nlerp, squad, bezier, cubic, cubic:symmetric; channels:linear, "
-         "channels:cubic (Euler input: each angle as a number, linear or a natural cubic spline)",
-         "M");
-  app->add_flag("--long-way", raw.long_way,
-                "Go the long way round between keys (q or -q, whichever is farther; not for channels:*)");
-  if (!timed) {
-    option(app, "--steps", raw.steps, "Write N samples evenly over u = 0..1, both ends included (N >= 2)", "N");
-    option(app, "--at", raw.at, "Write samples at these u values in [0, 1], comma-separated", "U[,U...]");
-  } else {
-    option(app, "--fps", raw.fps, "Samples at t0, t0 + 1/F, ... up to the last key", "F");
-    option(app, "--dt", raw.dt, "Samples at t0, t0 + S, ... up to the last key", "S");
-    option(app, "--count", raw.count, "N samples evenly from the first key to the last, both included (N >= 2)", "N");
-    option(app, "--times", raw.times, "Samples at these times, comma-separated", "T[,T...]");
-    option(app, "--key-fps", raw.key_fps,
-           "The keys' times are frame numbers at F per second: --fps, --dt and --times are then in seconds, and "
-           "the output's times are frames at --fps, numbered on from the first key's (else seconds)",
-           "F");
-    option(app, "--start-frame", raw.start_frame,
-           "With --key-fps and --fps: the first output frame's number (default: the first key's frame number)",
-           "N");
-    option(app, "--time-unit", raw.time_unit,
-           "What the keys' times count: s (default), ms, us or ns; --fps and --dt stay per second and in "
-           "seconds, --times is in the keys' unit, rates are per second",
-           "UNIT");
-    option(app, "--max-samples", raw.max_samples,
-           "The most samples between two keys (default 100000000): more is refused before the first is written",
-           "N");
-    app->add_flag("--clamp", raw.clamp, "Times outside the keys' span take the end keys instead of being an error");
-    option(app, "--time-col", raw.time_col, "The field holding the time: a 1-based number or a header name "
-                                            "(default: the first)",
-           "N|NAME");
-  }
-}
+std::span<const Word> format_words() { return listed_words<kFormats>(); }
+std::span<const Word> unit_words() { return listed_words<kUnits>(); }
+std::span<const Word> delimiter_words() { return listed_words<kDelimiters>(); }
+std::span<const Word> input_format_words() { return listed_words<kInputFormats>(); }
+std::span<const Word> method_words() { return listed_words<kMethods>(); }
+std::span<const Word> time_unit_words() { return listed_words<kTimeUnits>(); }
 
 std::optional<std::string> whole_u64(const char* name, const std::string& text, std::uint64_t lo, std::uint64_t hi,
                                      std::uint64_t& n) {

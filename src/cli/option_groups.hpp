@@ -1,11 +1,11 @@
-// The options commands share, in groups, and the parsing of their values into a Config. Each
-// command (cli/command.hpp) adds the groups it takes and its own options.
+// The values of the options as written (Options), and their parsing into a Config: the shared
+// options' (build_common, build_sequence) and helpers for each command's own. The options
+// themselves are declared in the option table (cli/option_table.hpp).
 #pragma once
-
-#include <CLI/CLI.hpp>
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,21 +34,23 @@ struct Options {
   bool frames = false;
 };
 
-// An option with a value, taken as written (the last one wins when given twice).
-CLI::Option* option(CLI::App* app, const char* names, std::string& value, const char* help, const char* type);
+// A word an option's value may be (or a pseudo-form of -t), and what it means (for completions).
+struct Word {
+  std::string_view word;
+  std::string_view about = {};
+};
 
-// The options of every command that reads and writes rotations (sequence: interp and resample,
-// whose defaults differ).
-void add_common(CLI::App* app, Options& raw, bool sequence);
-// interp and resample: the method and where to sample (timed: resample's).
-void add_sequence(CLI::App* app, Options& raw, bool timed);
+// The listed words of the options that take one of a few (the same tables parse them).
+std::span<const Word> format_words();        // --format
+std::span<const Word> unit_words();          // --units, --in-units, --out-units
+std::span<const Word> delimiter_words();     // --delimiter
+std::span<const Word> input_format_words();  // --input-format
+std::span<const Word> method_words();        // --method
+std::span<const Word> time_unit_words();     // --time-unit
 
-// Sets the help line of -t: what it writes when not given.
-void set_to_default(CLI::App* app, const char* what);
-
-// The validated values of add_common's options (c.command already set). A message on error.
+// The validated values of the shared options (c.command already set). A message on error.
 std::optional<std::string> build_common(const Options& raw, Config& c);
-// The validated values of add_sequence's options.
+// The validated values of interp's and resample's options.
 std::optional<std::string> build_sequence(const Options& raw, Config& c);
 
 // The error of a -f list (-f quat,quat) given to a command that reads one rotation a record.

@@ -8,6 +8,8 @@
 
 #include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
+#include "cli/generate.hpp"
+#include "cli/option_table.hpp"
 #include "core/form.hpp"
 #include "io/number.hpp"
 #include "io/tokenizer.hpp"
@@ -15,6 +17,28 @@
 namespace rotconv::cli {
 
 namespace {
+
+const char* const kFooter = "\nForms, formats, conventions and examples: man rotconv";
+
+// The command's rows of the option table as CLI11 options (each value taken as written, the last
+// one winning when given twice), in the table's order: the order of its --help.
+void add_options(CLI::App* app, Options& raw, const CommandSpec& spec) {
+  for (const OptionSpec& o : option_table()) {
+    if (o.commands == kTopLevel || !takes(o.commands, spec.id)) continue;
+    const char* help = help_for(o, spec.id);
+    if (o.text != nullptr) {
+      CLI::Option* option = app->add_option(o.names, raw.*o.text, help)
+                                ->type_name(o.value)
+                                ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+      if (o.given != nullptr) option->each([&raw, given = o.given](const std::string&) { raw.*given = true; });
+    } else if (o.flag != nullptr) {
+      app->add_flag(o.names, raw.*o.flag, help);
+    } else {
+      app->set_help_flag(o.names, help);
+    }
+  }
+  app->footer(spec.footer != nullptr ? spec.footer : kFooter);
+}
 
 // The top-level help: the usage lines and the command list come from the registry.
 std::string top_help() {
@@ -189,6 +213,19 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     return outcome;
   }
   const std::string_view first = args[1];
+  // rotconv --generate WHAT: a completion script or the man page's OPTIONS (cli/generate.hpp).
+  if (first == "--generate" || first.starts_with("--generate=")) {
+    const bool glued = first.size() > 10;
+    std::optional<std::string> text;
+    if (args.size() == (glued ? 2u : 3u)) text = generate(glued ? first.substr(11) : std::string_view(args[2]));
+    if (!text) {
+      outcome.status = 2;
+      outcome.err = fmt::format("--generate WHAT: WHAT is one of {}", kGenerateWhat);
+      return outcome;
+    }
+    outcome.out = std::move(*text);
+    return outcome;
+  }
   if (auto answer = top_level_answer(first)) {
     outcome.out = std::move(*answer);
     return outcome;
@@ -212,7 +249,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   app.require_subcommand(1);
   Options raw;
   CLI::App* target = app.add_subcommand(std::string(spec.name), spec.description);
-  spec.add_options(target, raw);
+  add_options(target, raw, spec);
   target->allow_extras();
   std::vector<std::string> wrapped, after_dashes;
   if (auto err = protect_numbers(args, target, defaulted, wrapped, after_dashes)) {

@@ -41,13 +41,6 @@ int run_random(const Config& c, int, io::Output& out, Diagnostics& diag) {
   return conclude(out, diag, 0);
 }
 
-void add_random_options(CLI::App* app, Options& raw) {
-  add_common(app, raw, false);
-  set_to_default(app, "quat");
-  app->get_option("-f")->description("Not taken: random reads nothing");
-  option(app, "-n,--count", raw.count_n, "How many rotations (default 1)", "N");
-  option(app, "--seed", raw.seed, "The generator's seed, 0 to 2^64-1: the same rotations on every machine", "S");
-}
 
 std::optional<std::string> configure_random(const Options& raw, Config& c) {
   if (!raw.from.empty()) return "-f " + quote_value(raw.from) + ": random reads nothing: -t names the forms to write";
@@ -74,7 +67,6 @@ const CommandSpec kRandomCommand = {
     "Draw rotations uniformly at random (Haar measure; Shoemake's method), reproducibly with --seed",
     "random [-n N] [--seed S] [-t FORM[,FORM...]] [options]",
     "Usage: rotconv random [-n N] [--seed S] [-t FORM[,FORM...]] [options]",
-    add_random_options,
     configure_random,
     run_random,
 };

@@ -991,10 +991,6 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
   return conclude(out, diag, diag.errors() > 0 ? 1 : 0);
 }
 
-void add_resample_options(CLI::App* app, Options& raw) {
-  add_common(app, raw, true);
-  add_sequence(app, raw, true);
-}
 
 }  // namespace
 
@@ -1008,7 +1004,6 @@ const CommandSpec kResampleCommand = {
     "Usage: rotconv resample -f FORM [-t FORM[,FORM...]]\n"
     "                        (--fps F | --dt S | --count N | --times T[,T...]) [--method M]\n"
     "                        [options] [NUMBER...]",
-    add_resample_options,
     build_sequence,
     run_resample,
 };

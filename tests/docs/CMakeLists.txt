@@ -14,6 +14,7 @@ set(docs_tests
   completion_bash     # bash, with bash-completion and without
   completion_zsh      # zsh, compinit in a pseudo terminal
   completion_fish     # fish, complete -C
+  generated           # completions/ and the man page's OPTIONS are what rotconv --generate writes
   parallel            # the README's GNU parallel recipes write what one process writes
 )
 foreach(t ${docs_tests})

@@ -75,7 +75,7 @@ constexpr unsigned kSequences = bit(Command::Interp) | bit(Command::Resample);
 constexpr unsigned kPerRecord =
     bit(Command::Convert) | bit(Command::Compose) | bit(Command::Inverse) | bit(Command::Apply) | bit(Command::Diff);
 constexpr unsigned kReducers = bit(Command::Mean) | bit(Command::Align);
-// Those with the shared options (add_common): all but identify.
+// Those with the shared options (kRotationCommands in cli/option_table.hpp): all but identify.
 constexpr unsigned kCommon = kSequences | kPerRecord | kReducers | bit(Command::Random);
 constexpr unsigned kReading = kCommon & ~bit(Command::Random);
 constexpr unsigned kIdentify = bit(Command::Identify);
