@@ -43,6 +43,9 @@ add_library(rotconv_io STATIC
   src/io/tokenizer.cpp
   src/io/input_buffer.cpp
   src/io/reader.cpp
+  src/io/record_source.cpp
+  src/io/text_source.cpp
+  src/io/json_source.cpp
   src/io/output.cpp
   src/io/writer.cpp
   src/io/json_input.cpp
@@ -57,6 +60,8 @@ add_library(rotconv_cli STATIC
   src/cli/commands.cpp
   src/cli/diagnostics.cpp
   src/cli/records.cpp
+  src/cli/record_loops.cpp
+  src/cli/runner.cpp
   src/cli/emitter.cpp
   src/cli/convert.cpp
   src/cli/interp.cpp

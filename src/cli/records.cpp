@@ -482,66 +482,6 @@ bool RecordReader::number(const io::Field* fields, std::size_t f, const Location
   return false;
 }
 
-LineTrouble line_trouble(std::string_view line, bool first_of_input) {
-  constexpr const char* kIconv = "rotconv reads UTF-8 (or ASCII): convert it first, e.g. iconv -f UTF-16 -t UTF-8";
-  if (first_of_input && line.size() >= 2 &&
-      (line.substr(0, 2) == "\xFF\xFE" || line.substr(0, 2) == "\xFE\xFF"))
-    return {fmt::format("the input is UTF-16: it starts with the byte order mark {}, as PowerShell's > and Out-File "
-                        "write; {}",
-                        line[0] == '\xFF' ? "FF FE" : "FE FF", kIconv),
-            true};
-  if (std::memchr(line.data(), '\0', line.size())) {
-    // UTF-16 text of ASCII characters: a NUL at every other byte, and only there.
-    std::size_t nul[2] = {0, 0}, bytes[2] = {0, 0};
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      ++bytes[i % 2];
-      if (line[i] == '\0') ++nul[i % 2];
-    }
-    for (int parity = 0; parity < 2; ++parity)
-      if (line.size() >= 2 && nul[parity] == bytes[parity] && nul[1 - parity] == 0)
-        return {fmt::format("NUL bytes between the characters: the input looks like UTF-16 (as PowerShell's > "
-                            "writes); {}",
-                            kIconv),
-                true};
-    return {fmt::format("the line holds NUL bytes (binary data, not text), the first at byte {}",
-                        static_cast<const char*>(std::memchr(line.data(), '\0', line.size())) - line.data() + 1),
-            false};
-  }
-  // A carriage return with more of the line after it (outside quotes and comments): lines that
-  // end in CR alone run together into one.
-  for (std::size_t at = line.find('\r'); at != std::string_view::npos; at = line.find('\r', at + 1)) {
-    bool quoted = false;
-    for (std::size_t i = 0; i < at; ++i) {
-      if (line[i] == '"') quoted = !quoted;
-      if (line[i] == '#' && !quoted) return {};
-    }
-    if (quoted) continue;
-    if (line.find_first_not_of("\r \t", at) == std::string_view::npos) break;
-    return {"a carriage return (CR) inside the line: the input's lines seem to end in CR alone (as classic Mac OS "
-            "and some exports write them), and rotconv's end in LF or CR LF; convert them first, e.g. tr '\\r' "
-            "'\\n'",
-            false};
-  }
-  return {};
-}
-
-std::optional<io::Delimiter> excel_separator(std::string_view line, std::string& error) {
-  std::string_view t = line;
-  if (t.size() >= 2 && t.front() == '"' && t.back() == '"') t = t.substr(1, t.size() - 2);
-  if (t.size() != 5 || t.substr(0, 4) != "sep=") return std::nullopt;
-  switch (t[4]) {
-    case ',': return io::Delimiter::Comma;
-    case ';': return io::Delimiter::Semicolon;
-    case '\t': return io::Delimiter::Tab;
-    case ' ': return io::Delimiter::Space;
-    default:
-      error = fmt::format("{}: a delimiter declaration (as Excel writes) of a separator rotconv does not split at; "
-                          "its fields are separated by commas, semicolons, tabs or spaces",
-                          io::quote(line));
-      return std::nullopt;
-  }
-}
-
 core::Result<core::Rotation> decode_rotation(const Config& c, const core::Form& form, const double* numbers,
                                              const core::InputPolicy& policy, core::Role role) {
   auto rotation = core::rotation_from_numbers(form, numbers, policy);
@@ -645,11 +585,11 @@ io::JsonQuery json_query(const Config& c) {
 InputStart start_input(const Config& c, int fd) {
   InputStart start{io::InputBuffer(fd, std::size_t{1} << 18, io::JsonRecordStream::kPadding)};
   if (c.input_format != Config::InputFormat::Auto) {
-    start.json = c.input_format == Config::InputFormat::Json;
+    start.format = c.input_format == Config::InputFormat::Json ? io::InputFormat::Json : io::InputFormat::Text;
     return start;
   }
   const io::Sniffed sniffed = io::sniff_input(start.bytes);
-  start.json = sniffed.json;
+  start.format = sniffed.json ? io::InputFormat::Json : io::InputFormat::Text;
   start.blank_lines = sniffed.blank_lines;
   return start;
 }

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstring>
+#include <memory>
 #include <new>
 #include <optional>
 #include <span>
@@ -22,6 +23,7 @@
 #include "io/output.hpp"
 #include "io/json_input.hpp"
 #include "io/reader.hpp"
+#include "io/record_source.hpp"
 #include "io/tokenizer.hpp"
 
 namespace rotconv::cli {
@@ -190,185 +192,68 @@ std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPoli
 std::optional<core::Vec3> vector_of(const Config& c, const Record& r, const RecordReader& reader,
                                     const Location& where, Diagnostics& diag, std::size_t slot);
 
-// What is wrong with a line as text, before it is split: a UTF-16 input (a byte order mark FF FE
-// or FE FF at its start, or NUL bytes between its characters: PowerShell's > writes UTF-16), NUL
-// bytes (binary data: never a header), a carriage return inside the line (line ends of CR
-// alone, as classic Mac OS wrote them). `what` is empty for a good line; `stop` says the whole
-// input is unreadable (UTF-16), so that --keep-going does not report every line of it.
-struct LineTrouble {
-  std::string what;
-  bool stop = false;
-};
-LineTrouble line_trouble(std::string_view line, bool first_of_input);
-
-// Excel's first line "sep=X" (X one character; the line may be quoted, "sep=;"): the delimiter it
-// declares (Comma, Semicolon, Tab, Space), or a message for any other X. Nothing for a line that
-// is not such a declaration.
-std::optional<io::Delimiter> excel_separator(std::string_view line, std::string& error);
-
-// What a Job offers the loops below:
-//   bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view label)
-//     one record's fields; false to stop;
-//   int fast(std::string_view line, long number)
-//     a line, before it is split: 0 if not taken (the general way follows), 1 taken, -1 taken
-//     and stop.
-
-// The lines of a file, one at a time: comments and blank lines, the header on the first line
-// with fields, the fast path, the split into fields.
-template <class Job>
-class LineLoop {
+// Where the loops below hand each record (a command's Job, through RecordSinkOf): one virtual
+// call a record, nothing next to the work of one (the loops are compiled once, in
+// cli/record_loops.cpp, not for each Job).
+class RecordSink {
  public:
-  LineLoop(const Config& c, Diagnostics& diag, RecordReader& reader, Job& job)
-      : c_(c), diag_(diag), reader_(reader), job_(job) {}
+  // One record's fields; false to stop.
+  virtual bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view label) = 0;
+  // A line, before it is split: 0 if not taken (the general way follows), 1 taken, -1 taken
+  // and stop.
+  virtual int fast(std::string_view line, long number) = 0;
 
-  // Skips the header detection (the worker threads see only lines after the first).
-  void set_started() { first_ = false; }
-  bool started() const { return !first_; }
+ protected:
+  ~RecordSink() = default;
+};
 
-  // False to stop.
-  bool line(std::string_view line, long number) {
-    if (!first_) {
-      const int taken = job_.fast(line, number);
-      if (taken != 0) {
-        records_ = true;
-        return taken > 0;
-      }
-    }
-    if (LineTrouble t = line_trouble(line, number == 1); !t.what.empty()) {
-      diag_.error(fmt::format("line {}", number), t.what);
-      return c_.keep_going && !t.stop;
-    }
-    if (number == 1 && first_) {
-      // Excel's "sep=;" before the header: the delimiter, declared (unless --delimiter says).
-      std::string error;
-      if (const auto d = excel_separator(line, error)) {
-        declared_ = *d;
-        return true;
-      }
-      if (!error.empty()) {
-        diag_.error(fmt::format("line {}", number), error);
-        return false;
-      }
-    }
-    auto tok = io::tokenize(line, fields_, scratch_, true, first_ ? io::Delimiter::Any : reader_.delimiter());
-    if (tok.ok && first_ && !fields_.empty()) {
-      // The first line with fields says how every line is split (unless --delimiter or a
-      // "sep=" line did).
-      io::Delimiter d = c_.delimiter;
-      if (d == io::Delimiter::Auto) d = declared_ ? *declared_ : io::detect_delimiter(line);
-      reader_.set_delimiter(d);
-      if (d != io::Delimiter::Any) tok = io::tokenize(line, fields_, scratch_, true, d);
-    }
-    if (!tok.ok) {
-      diag_.error(fmt::format("line {}, field {}", number, tok.field), "a quoted field has no closing quote");
-      return c_.keep_going;
-    }
-    if (fields_.empty()) return true;
-    if (tok.count > fields_.size()) {  // more fields than tokenize keeps
-      reader_.too_many_fields(tok.count, number);
-      return c_.keep_going;
-    }
-    if (first_) {
-      first_ = false;
-      bool header = true;
-      for (const auto& f : fields_) header = header && !io::gives_number(f.text);
-      if (header) {
-        std::vector<std::string> names;
-        for (const auto& f : fields_) names.emplace_back(f.text);
-        reader_.set_columns(&names, number);
-        header_line_ = number;
-        return true;
-      }
-      reader_.set_columns(nullptr);
-    }
-    records_ = true;
-    const Location where{false, number, nullptr, 0};
-    if (c_.format == io::Format::Pretty) label_ = fmt::format("line {}", number);
-    return job_.fields(fields_.data(), fields_.size(), where, std::string_view(label_));
+// A Job (anything with the two calls above) as a RecordSink.
+template <class Job>
+class RecordSinkOf final : public RecordSink {
+ public:
+  explicit RecordSinkOf(Job& job) : job_(job) {}
+  bool fields(const io::Field* fields, std::size_t count, const Location& where, std::string_view label) override {
+    return job_.fields(fields, count, where, label);
   }
+  int fast(std::string_view line, long number) override { return job_.fast(line, number); }
 
-  // After the last line: a header with nothing after it says so (else the run would write
+ private:
+  Job& job_;
+};
+
+// The records of a RecordSource (io/record_source.hpp) to a RecordSink, one at a time: what the
+// source found wrong reported, the header and the first record's layout given to the
+// RecordReader, the fast path (text) handed the lines after the first record.
+class SourceLoop {
+ public:
+  SourceLoop(const Config& c, Diagnostics& diag, RecordReader& reader, RecordSink& sink, io::RecordSource& source);
+  SourceLoop(const SourceLoop&) = delete;
+  SourceLoop& operator=(const SourceLoop&) = delete;
+
+  enum class Step { More, End, Stopped };
+  // The source's next record or problem: More, End (the end of the input) or Stopped (a record
+  // or a problem stopped the run).
+  Step step();
+  // Every record to the end (or a stop); then, as every reading ends, what ended the input,
+  // --cols checked if no line with fields came, and finish(). Returns the exit status so far.
+  int run();
+
+  bool started() const { return source_.started(); }
+
+  // After the last record: a header with nothing after it says so (else the run would write
   // nothing, without a word).
-  void finish() {
-    if (header_line_ > 0 && !records_)
-      diag_.warning(fmt::format("line {}", header_line_),
-                    "read as a header (no field is a number), and no record follows it");
-  }
+  void finish();
 
  private:
   const Config& c_;
   Diagnostics& diag_;
   RecordReader& reader_;
-  Job& job_;
-  std::vector<io::Field> fields_;
-  std::string scratch_;
+  RecordSink& sink_;
+  io::RecordSource& source_;
   std::string label_;
-  bool first_ = true;
-  std::optional<io::Delimiter> declared_;  // by a "sep=" first line
   long header_line_ = 0;  // the header's line, if there is one
-  bool records_ = false;  // a line with fields came after the first
+  bool records_ = false;  // a record came (JSON: or a message)
 };
-
-// The positional NUMBERs as records. An empty field ("1,,2") is a field, reported as any bad
-// number is; an argument with no number at all ("") is reported where it stands, before the
-// record it comes in. Returns the exit status so far (2: a count that is not a multiple of the
-// record's size).
-template <class Job>
-int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, Job& job) {
-  std::vector<io::Field> fields;
-  std::vector<int> arg_of;
-  std::vector<std::pair<std::size_t, int>> empty_args;  // (fields before it, argument)
-  std::vector<io::Field> one;
-  std::vector<std::string> scratches(c.positional.size());
-  for (std::size_t a = 0; a < c.positional.size(); ++a) {
-    io::tokenize(c.positional[a], one, scratches[a], false);
-    if (one.empty()) empty_args.emplace_back(fields.size(), static_cast<int>(a));
-    for (const auto& f : one) {
-      fields.push_back(f);
-      arg_of.push_back(static_cast<int>(a));
-    }
-  }
-  const bool timed = c.command == Command::Resample;
-  const bool weighted = !c.weight_col.empty();
-  const RecordSchema schema = schema_of(c);
-  const std::size_t size = static_cast<std::size_t>(schema.size()) + (timed || weighted ? 1 : 0);
-  if (fields.size() % size != 0) {
-    // "1,,2,3": the empty field is what is wrong, not the count.
-    std::size_t empty = 0, first_empty = fields.size();
-    for (std::size_t f = 0; f < fields.size(); ++f)
-      if (fields[f].text.empty() && !fields[f].quoted && empty++ == 0) first_empty = f;
-    if (empty > 0 && (fields.size() - empty) % size == 0) {
-      diag.error(fmt::format("argument {}", arg_of[first_empty] + 1), "two commas in a row, with no number between them");
-      return 1;
-    }
-    const std::string per = timed      ? fmt::format("a time and {} numbers", size - 1)
-                            : weighted ? fmt::format("{} numbers and a weight", size - 1)
-                                       : fmt::format("{} numbers", size);
-    diag.error(fmt::format("argument {}", c.positional.size()),
-               fmt::format("{} takes {} per record, found {} number{} in all (the last record is incomplete)",
-                           schema.describe(), per, fields.size(), fields.size() == 1 ? "" : "s"));
-    return 2;
-  }
-  reader.set_columns(nullptr);
-  const std::size_t records = fields.size() / size;
-  std::size_t next_empty = 0;
-  // The empty arguments that stand before field `upto`; false to stop.
-  auto report_empty = [&](std::size_t upto) {
-    for (; next_empty < empty_args.size() && empty_args[next_empty].first < upto; ++next_empty) {
-      diag.error(fmt::format("argument {}", empty_args[next_empty].second + 1), "no numbers in this argument");
-      if (!c.keep_going) return false;
-    }
-    return true;
-  };
-  for (std::size_t r = 0; r < records; ++r) {
-    if (!report_empty(r * size + size)) return 0;
-    const Location where{true, 0, &arg_of, r * size};
-    const std::string label = records > 1 && c.format == io::Format::Pretty ? fmt::format("record {}", r + 1) : "";
-    if (!job.fields(fields.data() + r * size, size, where, std::string_view(label))) return 0;
-  }
-  report_empty(fields.size() + 1);
-  return 0;
-}
 
 // The input: -i FILE (opened here, closed with the Input), or the descriptor given.
 class Input {
@@ -393,113 +278,44 @@ std::optional<Input> open_input(const Config& c, int in_fd, Diagnostics& diag);
 // "standard input", or the -i FILE name: where read errors happened.
 std::string input_name(const Config& c);
 
-// What ended the reading of lines, if not the end of the input: a read error, or a line over
-// the longest rotconv takes (line is its number).
+// What ended the reading of the input, if not its end: a read error, or a line over the
+// longest rotconv takes (line is its number).
 void report_input_end(const Config& c, Diagnostics& diag, int read_error, bool too_long, long line);
 
 // The open input's bytes as read so far, and what they say it is: --input-format, or (auto)
 // io::sniff_input's look at the first bytes, which consumes the blank lines before them.
 struct InputStart {
   io::InputBuffer bytes;
-  bool json = false;
+  io::InputFormat format = io::InputFormat::Text;
   long blank_lines = 0;  // lines consumed before the record source's first
 };
 InputStart start_input(const Config& c, int fd);
 
-// Every line of the open input through a LineLoop. Returns the exit status so far.
-template <class Job>
-int read_lines(const Config& c, InputStart start, io::Output& out, Diagnostics& diag, RecordReader& reader,
-               Job& job) {
-  io::LineReader lines(std::move(start.bytes), start.blank_lines);
-  // Flush before each read that may wait: a terminal or a slow pipe sees each result at once.
-  lines.set_refill_hook([](void* o) { static_cast<io::Output*>(o)->flush(); }, &out);
-  LineLoop<Job> loop(c, diag, reader, job);
-  std::string_view line;
-  bool stopped = false;
-  long at = 1;  // the line being read or taken
-  try {
-    for (;;) {
-      at = lines.line_number() + 1;
-      if (!lines.next(line)) break;
-      at = lines.line_number();
-      if (!loop.line(line, at)) {
-        stopped = true;
-        break;
-      }
-    }
-  } catch (const std::bad_alloc&) {  // a line too long for the memory, or too many records kept
-    throw OutOfMemory{fmt::format("line {}", at)};
-  }
-  report_input_end(c, diag, lines.error(), lines.line_too_long(), lines.line_number() + 1);
-  if (!loop.started()) reader.set_columns(nullptr);  // no data: still check --cols
-  if (!stopped) loop.finish();
-  return 0;
-}
-
 // Where a JSON problem is: "line N, column M".
 inline std::string json_place(const io::TextPosition& p) { return fmt::format("line {}, column {}", p.line, p.column); }
 
-// Every record of JSON input through the Job, as LineLoop gives the records of lines: each
-// record's numbers are its fields. Returns the exit status so far.
-template <class Job>
-int read_json(const Config& c, InputStart start, io::Output& out, Diagnostics& diag, RecordReader& reader,
-              Job& job) {
-  io::JsonRecordStream stream(std::move(start.bytes), start.blank_lines, json_query(c));
-  stream.set_refill_hook([](void* o) { static_cast<io::Output*>(o)->flush(); }, &out);
-  reader.set_json();
-  io::JsonRecord record;
-  io::JsonProblem problem;
-  std::vector<io::Field> fields;
-  std::string label;
-  bool records = false;  // a record (or a message) came
-  for (;;) {
-    const auto status = stream.next(record, problem);
-    if (status == io::JsonRecordStream::Status::End) break;
-    if (status != io::JsonRecordStream::Status::Record) {
-      // Text lines in braces ("{1, 0, 0, 0}", as Python prints a set) start like JSON: the
-      // first message of an input taken for JSON by its first byte says so.
-      const bool syntax = problem.what.rfind("not valid JSON", 0) == 0 ||
-                          problem.what.find("is not a JSON value") != std::string::npos;
-      if (!records && syntax && c.input_format == Config::InputFormat::Auto)
-        problem.what += " (the input is read as JSON, as it starts with '{' or '[{'; --input-format text reads "
-                        "it as text lines)";
-      records = true;
-      diag.error(json_place(problem.at), problem.what);
-      if (status == io::JsonRecordStream::Status::Stop || !c.keep_going) break;
-      continue;
-    }
-    records = true;
-    fields.clear();
-    for (std::string_view n : record.numbers) fields.push_back(io::Field{n, false});
-    reader.set_json_record(&record);
-    Location where;
-    where.line = record.at.line;
-    where.json = &record;
-    if (c.format == io::Format::Pretty) label = fmt::format("line {}", record.at.line);
-    const bool go_on = job.fields(fields.data(), fields.size(), where, std::string_view(label));
-    reader.set_json_record(nullptr);
-    if (!go_on) break;
-  }
-  if (stream.error() != 0) diag.error(input_name(c), std::strerror(stream.error()));
-  return 0;
-}
+// The positional NUMBERs as records. An empty field ("1,,2") is a field, reported as any bad
+// number is; an argument with no number at all ("") is reported where it stands, before the
+// record it comes in. Returns the exit status so far (2: a count that is not a multiple of the
+// record's size).
+int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, RecordSink& sink);
 
-// The records of the open input: its lines, or its JSON values. Returns the exit status so far.
-template <class Job>
+// The record source of the open input, by its format (the factory io::make_record_source).
+std::unique_ptr<io::RecordSource> make_source(const Config& c, InputStart start);
+
+// The records of the open input (its lines, or its JSON values) through a SourceLoop. Returns
+// the exit status so far.
 int read_input(const Config& c, InputStart start, io::Output& out, Diagnostics& diag, RecordReader& reader,
-               Job& job) {
-  if (start.json) return read_json(c, std::move(start), out, diag, reader, job);
-  return read_lines(c, std::move(start), out, diag, reader, job);
-}
+               RecordSink& sink);
 
 // Every record: the positional NUMBERs, or else the lines or JSON values of the input (-i FILE
 // or in_fd). Returns the exit status so far.
+int read_records(const Config& c, int in_fd, io::Output& out, Diagnostics& diag, RecordReader& reader,
+                 RecordSink& sink);
 template <class Job>
 int read_records(const Config& c, int in_fd, io::Output& out, Diagnostics& diag, RecordReader& reader, Job& job) {
-  if (!c.positional.empty()) return read_positional(c, diag, reader, job);
-  const auto input = open_input(c, in_fd, diag);
-  if (!input) return 1;
-  return read_input(c, start_input(c, input->fd()), out, diag, reader, job);
+  RecordSinkOf<Job> sink(job);
+  return read_records(c, in_fd, out, diag, reader, static_cast<RecordSink&>(sink));
 }
 
 }  // namespace rotconv::cli

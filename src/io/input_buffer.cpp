@@ -52,6 +52,10 @@ bool InputBuffer::fill() {
     begin_ = 0;
   }
   if (end_ == capacity_) reallocate(capacity_ * 2, padding_);
+  if (fd_ < 0) {  // only the bytes prefilled
+    eof_ = true;
+    return false;
+  }
   if (hook_) hook_(hook_context_);
   const long n = read_some(fd_, buffer_.get() + end_, capacity_ - end_);
   if (n > 0) {

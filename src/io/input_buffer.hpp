@@ -17,7 +17,8 @@ long read_some(int fd, char* at, std::size_t room);
 class InputBuffer {
  public:
   // `padding` bytes past the unread ones are always readable (they hold spaces): simdjson
-  // reads up to SIMDJSON_PADDING bytes past the end of what it parses.
+  // reads up to SIMDJSON_PADDING bytes past the end of what it parses. A negative fd: no
+  // descriptor, only the bytes given to prefill() (a worker thread's chunk).
   explicit InputBuffer(int fd, std::size_t block = std::size_t{1} << 18, std::size_t padding = 0);
 
   // Called before each read(2) that may block, so the caller can flush its output first

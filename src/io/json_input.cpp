@@ -807,7 +807,6 @@ struct JsonRecordStream::Parser {
     }
     return true;
   }
-  std::vector<std::string> extra_path;
 
   std::string missing_path(const std::string& spelled, const char* option) {
     const std::string shown = escaped(spelled);
@@ -940,7 +939,6 @@ JsonRecordStream::JsonRecordStream(InputBuffer in, long lines_before, JsonQuery 
   p.extra_option = query_.extra_option;
   p.extra_default = query_.extra_default;
   p.stamps = query_.stamps;
-  p.extra_path = query_.extra;
   p.extra_spelled = joined(query_.extra, ".");
   auto path_node = [&](const std::vector<std::string>& path) -> Node& {
     Node* n = &p.root;

@@ -33,7 +33,7 @@ bool LineReader::next(std::string_view& line) {
       skip = 0;
     }
     std::size_t first = 0;
-    if (in_.consumed() == 0 && stop >= 3 && std::memcmp(base, "\xEF\xBB\xBF", 3) == 0) first = 3;
+    if (at_start_ && in_.consumed() == 0 && stop >= 3 && std::memcmp(base, "\xEF\xBB\xBF", 3) == 0) first = 3;
     std::size_t last = stop;
     if (last > first && base[last - 1] == '\r') --last;
     line = std::string_view(base + first, last - first);

@@ -16,8 +16,10 @@ class LineReader {
  public:
   explicit LineReader(int fd, std::size_t block = 1 << 18) : LineReader(InputBuffer(fd, block)) {}
   // The lines of `in` from its unread bytes on, the first numbered lines_before + 1 (the blank
-  // lines that sniff_input consumed come before it).
-  explicit LineReader(InputBuffer in, long lines_before = 0) : in_(std::move(in)), line_number_(lines_before) {}
+  // lines that sniff_input consumed come before it). `at_start`: the bytes start the input (a
+  // byte order mark there is not part of the first line).
+  explicit LineReader(InputBuffer in, long lines_before = 0, bool at_start = true)
+      : in_(std::move(in)), line_number_(lines_before), at_start_(at_start) {}
 
   // Called before each read(2) that may block, so the caller can flush its output first
   // (then a terminal or a slow pipe sees each result as soon as its line is complete).
@@ -43,6 +45,7 @@ class LineReader {
   InputBuffer in_;
   std::size_t scanned_ = 0;  // unread bytes known to hold no newline
   long line_number_ = 0;
+  bool at_start_ = true;
   bool too_long_ = false;
 };
 

@@ -1,12 +1,14 @@
 // The record layer of the command line: how lines become records (the separator chosen by the
 // first line, the header, --cols and --time-col, the field-count rule) and what it says about
-// bad ones, driven line by line through LineLoop as read_lines does.
+// bad ones, the lines read by the text record source (io::TextSource) through a SourceLoop as
+// read_input does.
 #include <doctest/doctest.h>
 
 #include <string>
 #include <vector>
 
 #include "cli/records.hpp"
+#include "io/text_source.hpp"
 
 using namespace rotconv;
 using namespace rotconv::cli;
@@ -49,10 +51,15 @@ struct Run {
   std::vector<std::string> lines(const std::vector<std::string>& text) {
     RecordReader reader(c, diag, timed_);
     Job job{*this, reader, {}};
-    LineLoop<Job> loop(c, diag, reader, job);
-    long n = 0;
-    for (const auto& line : text)
-      if (!loop.line(line, ++n)) break;
+    RecordSinkOf<Job> sink(job);
+    std::string bytes;
+    for (const auto& line : text) bytes += line + "\n";
+    io::InputBuffer in(-1);
+    in.prefill(bytes);
+    io::TextSource source(std::move(in), 0, c.delimiter);
+    SourceLoop loop(c, diag, reader, sink, source);
+    while (loop.step() == SourceLoop::Step::More) {
+    }
     loop.finish();
     std::vector<std::string> said;
     for (const auto& m : messages) said.push_back(m.line.substr(9, m.line.size() - 10));

@@ -1,0 +1,59 @@
+// JSON input as a RecordSource: io::JsonRecordStream's records, their numbers as fields.
+#include <vector>
+
+#include "io/json_input.hpp"
+#include "io/record_source.hpp"
+
+namespace rotconv::io {
+
+namespace {
+
+class JsonSource final : public RecordSource {
+ public:
+  JsonSource(InputBuffer in, long lines_before, JsonQuery query)
+      : stream_(std::move(in), lines_before, std::move(query)) {}
+
+  Status next(SourceRecord& record, SourceProblem& problem) override {
+    JsonProblem p;
+    const auto status = stream_.next(record_, p);
+    switch (status) {
+      case JsonRecordStream::Status::End:
+        return Status::End;
+      case JsonRecordStream::Status::Bad:
+      case JsonRecordStream::Status::Stop:
+        problem.at = SourcePlace{p.at.line, 0, p.at.column};
+        problem.what = std::move(p.what);
+        return status == JsonRecordStream::Status::Stop ? Status::Stop : Status::Bad;
+      case JsonRecordStream::Status::Record:
+        break;
+    }
+    fields_.clear();
+    for (std::string_view n : record_.numbers) fields_.push_back(Field{n, false});
+    record.fields = fields_.data();
+    record.count = record.split = fields_.size();
+    record.line = record_.at.line;
+    record.json = &record_;
+    record.first = false;
+    line_ = record_.at.line;
+    return Status::Record;
+  }
+
+  void set_refill_hook(InputBuffer::RefillHook hook, void* context) override { stream_.set_refill_hook(hook, context); }
+  bool json() const override { return true; }
+  long line_at() const override { return line_; }
+  int error() const override { return stream_.error(); }
+
+ private:
+  JsonRecordStream stream_;
+  JsonRecord record_;
+  std::vector<Field> fields_;
+  long line_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<RecordSource> make_json_source(InputBuffer in, long lines_before, const SourceOptions& options) {
+  return std::make_unique<JsonSource>(std::move(in), lines_before, options.json);
+}
+
+}  // namespace rotconv::io

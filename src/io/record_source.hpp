@@ -1,0 +1,107 @@
+// Records in: one interface, io::RecordSource, over every input format, made by one factory
+// (make_record_source) from the one io::InputBuffer that the look at the first bytes
+// (sniff_input) peeked at. Each format is a file of its own: text_source.cpp (text and CSV
+// lines: comments, the "sep=" line, the delimiter rule, the header line, the split into
+// fields) and json_source.cpp (over io::JsonRecordStream). A new format is one such file and
+// one line in make_record_source.
+//
+// A source gives each record's fields (a text line's, or a JSON record's numbers, the time or
+// weight first) with its place, and says what is wrong with the bytes it cannot make a record
+// of. What the fields mean (--cols, the time and weight columns, the field-count rule, numbers
+// by name) is the record decoder's, cli::RecordReader.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "io/input_buffer.hpp"
+#include "io/json_input.hpp"
+#include "io/tokenizer.hpp"
+
+namespace rotconv::io {
+
+// Where a record or a problem is: "line N", "line N, field F" (text), "line N, column M"
+// (JSON).
+struct SourcePlace {
+  long line = 0;
+  long field = 0;   // from 1; 0: the whole line
+  long column = 0;  // from 1; 0: none
+  std::string text() const;
+};
+
+struct SourceRecord {
+  const Field* fields = nullptr;  // text: the line's fields; JSON: the numbers' text (the extra's first)
+  std::size_t count = 0;
+  std::size_t split = 0;          // text: the fields the line has (more than count: more than kMaxFields)
+  long line = 0;
+  const JsonRecord* json = nullptr;  // JSON: the record (its members, its numbers' places)
+  bool first = false;                // text: the first line with fields, and no header before it
+};
+
+struct SourceProblem {
+  SourcePlace at;
+  std::string what;
+};
+
+class RecordSource {
+ public:
+  enum class Status {
+    Record,  // `record` holds the next record (valid until the next call)
+    Header,  // text: the first line with fields holds no number: `record` holds its names
+    Bad,     // bytes that make no record: `problem` says what; the input may be read on
+    Stop,    // the input cannot be read further: `problem` says why
+    Taken,   // the fast path took a line
+    Halt,    // the fast path took a line and said stop
+    End,     // the end of the input, or a read error (error(), too_long())
+  };
+  virtual ~RecordSource() = default;
+
+  // A problem is reported as soon as it is seen: what a Bad skips is read by the next call.
+  virtual Status next(SourceRecord& record, SourceProblem& problem) = 0;
+
+  // Text: each line after the first record, before it is split, goes to `fast` first: 0 if not
+  // taken (then the line is read the general way), 1 taken (next() says Taken), -1 taken and stop
+  // (Halt).
+  using FastLine = int (*)(void* context, std::string_view line, long number);
+  virtual void set_fast(FastLine fast, void* context) {
+    (void)fast;
+    (void)context;
+  }
+  // Called before each read(2) that may block (to flush the output first).
+  virtual void set_refill_hook(InputBuffer::RefillHook hook, void* context) = 0;
+
+  virtual bool json() const { return false; }
+  // Text: how the lines are split (the first line with fields decides, unless --delimiter or a
+  // "sep=" line did); Any until then.
+  virtual Delimiter delimiter() const { return Delimiter::Any; }
+  // Text: whether the first line with fields has come.
+  virtual bool started() const { return true; }
+  // The line being read, or the one last given (for "out of memory" there).
+  virtual long line_at() const = 0;
+  // The errno of a failed read (then next() said End), or 0.
+  virtual int error() const = 0;
+  // A line over the longest read ended the input (text; then next() said End).
+  virtual bool too_long() const { return false; }
+};
+
+// What the input is: --input-format, or what sniff_input saw.
+enum class InputFormat { Text, Json };
+
+struct SourceOptions {
+  Delimiter delimiter = Delimiter::Auto;  // text: --delimiter
+  JsonQuery json;                         // JSON: what a record gives (cli::json_query)
+};
+
+// The records of `in` from its unread bytes on, the first of its lines numbered
+// lines_before + 1 (after the blank lines sniff_input consumed).
+std::unique_ptr<RecordSource> make_record_source(InputFormat format, InputBuffer in, long lines_before,
+                                                 const SourceOptions& options);
+
+// Each format's maker (its own file).
+std::unique_ptr<RecordSource> make_text_source(InputBuffer in, long lines_before, const SourceOptions& options);
+std::unique_ptr<RecordSource> make_json_source(InputBuffer in, long lines_before, const SourceOptions& options);
+
+}  // namespace rotconv::io
