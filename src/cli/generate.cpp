@@ -638,7 +638,7 @@ complete -c rotconv -f
   s += "\n# The options of each command.\n";
   for (const OptionSpec& o : option_table()) {
     if (o.commands == kTopLevel) continue;
-    for (const auto& [help, set] : by(o, [&](Command c) { return std::string(help_for(o, c)); }))
+    for (const auto& [help, set] : by(o, [&](Command c) { return help_for(o, c); }))
       s += fmt::format("complete -c rotconv -n '__rotconv_using {}'{}{} -d '{}'\n", command_list(set, " "),
                        fish_names(o), fish_value(o), fish_quoted(brief(help)));
   }

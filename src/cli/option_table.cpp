@@ -2,6 +2,8 @@
 // --help; the man page's OPTIONS lists the rows by subsection (their commands) in this order too.
 #include "cli/option_table.hpp"
 
+#include "core/form.hpp"
+
 namespace rotconv::cli {
 
 namespace {
@@ -90,8 +92,7 @@ accept, one per line, and exit.)roff"},
 
     // The options of the commands that read or write rotations.
     {.names = "-f,--from", .value = "FORM",
-     .help = "Form of the input (required): quat, quat:xyzw, euler:SEQ, euler:unity, euler:unreal, rpy, ypr, "
-             "axisangle, rotvec, mrp, gibbs, matrix, matrix:col, matrix4, matrix4:col",
+     .help = "Form of the input (required): {forms}",
      .commands = kRotationCommands, .kind = K::Form, .text = &O::from, .variants = kFromVariants,
      .man = R"roff(Form of the input (required): one of the spellings of
 .BR FORMS .
@@ -586,10 +587,16 @@ is required.)roff"},
 
 std::span<const OptionSpec> option_table() { return kOptions; }
 
-const char* help_for(const OptionSpec& o, Command c) {
+std::string help_for(const OptionSpec& o, Command c) {
+  std::string help = o.help;
   for (const HelpVariant& v : o.variants)
-    if (takes(v.commands, c)) return v.help;
-  return o.help;
+    if (takes(v.commands, c)) {
+      help = v.help;
+      break;
+    }
+  constexpr std::string_view kForms = "{forms}";
+  if (const auto at = help.find(kForms); at != std::string::npos) help.replace(at, kForms.size(), core::form_list());
+  return help;
 }
 
 std::span<const Word> extras_for(const OptionSpec& o, Command c) {

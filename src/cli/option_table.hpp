@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -81,8 +82,9 @@ struct OptionSpec {
 // Every option, in the order each command's --help lists them.
 std::span<const OptionSpec> option_table();
 
-// The help line and the pseudo-forms of a row for one command.
-const char* help_for(const OptionSpec& o, Command c);
+// The help line and the pseudo-forms of a row for one command. "{forms}" in a help line is the
+// form table's list (core::form_list()), so a new form needs no edit here.
+std::string help_for(const OptionSpec& o, Command c);
 std::span<const Word> extras_for(const OptionSpec& o, Command c);
 
 // The single names of a row ("-f,--from" -> "-f", "--from").

@@ -25,7 +25,7 @@ const char* const kFooter = "\nForms, formats, conventions and examples: man rot
 void add_options(CLI::App* app, Options& raw, const CommandSpec& spec) {
   for (const OptionSpec& o : option_table()) {
     if (o.commands == kTopLevel || !takes(o.commands, spec.id)) continue;
-    const char* help = help_for(o, spec.id);
+    const std::string help = help_for(o, spec.id);
     if (o.text != nullptr) {
       CLI::Option* option = app->add_option(o.names, raw.*o.text, help)
                                 ->type_name(o.value)
