@@ -103,6 +103,9 @@ add_test(NAME cli/empty_values
 
 # The longest of these start first under ctest -j (a fresh build folder has no timings yet).
 set_tests_properties(cli/bad_record_middle cli/empty_values cli/roundtrip_formats PROPERTIES COST 100)
+# A sweep of the option parser's answers (hundreds of runs that stop before any record is read):
+# not again under the sanitizers, where fuzz_options covers the same parser (.ci/run).
+set_tests_properties(cli/empty_values PROPERTIES LABELS sweep)
 
 # Benchmark tools (tests/bench/run.sh): the floor program, the input generator, and the
 # micro-benchmark of number parsing and formatting (tests/bench/README.md).
