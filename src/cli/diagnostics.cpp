@@ -76,9 +76,11 @@ std::string quote_value(std::string_view value) {
   return fmt::format("'{}'", value);
 }
 
-std::string shown(const core::Error& error) {
-  return io::needs_escape(error.message) ? io::escaped(error.message) : error.message;
+std::string shown(std::string_view message) {
+  return io::needs_escape(message) ? io::escaped(message) : std::string(message);
 }
+
+std::string shown(const core::Error& error) { return shown(error.message); }
 
 int conclude(io::Output& out, Diagnostics& diag, int status) {
   if (out.failed() && out.error() != EPIPE) {

@@ -73,6 +73,8 @@ std::string quote_value(std::string_view value);
 // holds the value's text as it was given: with io::escaped's \xNN for the bytes that could act
 // on a terminal, when it has any.
 std::string shown(const core::Error& error);
+// The same for any message text (the net under every usage message).
+std::string shown(std::string_view message);
 
 // A usage error found only once the input is seen (exit status 2).
 struct UsageError {

@@ -277,8 +277,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     return outcome;
   } catch (const CLI::ParseError& e) {
     outcome.status = 2;
-    outcome.err = e.what();  // CLI11's words, which may hold an argument's bytes
-    if (io::needs_escape(outcome.err)) outcome.err = io::escaped(outcome.err);
+    outcome.err = e.what();  // CLI11's words, which may hold an argument's bytes: escaped by run_command_line
     return outcome;
   }
 

@@ -10,7 +10,6 @@
 #include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/options.hpp"
-#include "io/number.hpp"
 #include "io/output.hpp"
 
 namespace rotconv::cli {
@@ -67,8 +66,7 @@ int run_command_line(int argc, const char* const* argv, int in_fd, int out_fd, i
     if (!outcome.err.empty()) {
       // Each message escapes the arguments it shows; this is the net under them all, so that no
       // byte from the command line reaches the terminal raw.
-      const std::string said = io::needs_escape(outcome.err) ? io::escaped(outcome.err) : outcome.err;
-      put(err_fd, "rotconv: error: " + said + "\n");
+      put(err_fd, "rotconv: error: " + shown(outcome.err) + "\n");
     }
     return outcome.status;
   }
