@@ -6,7 +6,8 @@
 # (for the user) sudo that log their arguments, in front of links to every other program on
 # PATH (so cmake and g++ are the real ones, and a real sudo is hidden). Nothing is installed
 # and the network is not used; the build and the conversion are real (the first case builds
-# the rotconv target from scratch, the others relink it).
+# the rotconv target from scratch, the others relink it; .ci/run lets that build use ccache,
+# filled by its own release build, through CMAKE_CXX_COMPILER_LAUNCHER).
 # Usage: check_readme_quickstart.sh ROTCONV REPO_ROOT
 source "$(dirname "$0")/lib.sh"
 need_program cmake cmake
@@ -27,7 +28,10 @@ first=$(head -n 1 <<<"$block")
 second=$(sed -n 2p <<<"$block")
 [[ $second == ".ci/run" ]] || fail "README.md: the quick start's second command is '$second', not '.ci/run'"
 
-work=$(mktemp -d) || die "mktemp failed"
+# The copy lives in the build folder, beside the build that runs this test: the two trees then
+# sit at the same depth under the repository, so a compiler cache whose base is the repository
+# (CCACHE_BASEDIR, as .ci/run sets it) sees the same relative paths in both builds.
+work=$(mktemp -d "$(dirname "$ROTCONV")/quickstart.XXXXXX") || die "mktemp failed"
 trap 'rm -rf "$work"' EXIT
 
 # The source tree as a user would have it (no build folder).
