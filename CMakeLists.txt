@@ -70,6 +70,7 @@ add_library(rotconv_cli STATIC
   src/cli/convert.cpp
   src/cli/interp.cpp
   src/cli/resample.cpp
+  src/cli/sequence.cpp
   src/cli/compose.cpp
   src/cli/inverse.cpp
   src/cli/apply.cpp

@@ -6,6 +6,7 @@
 #include "cli/command.hpp"
 #include "cli/emitter.hpp"
 #include "cli/records.hpp"
+#include "cli/sequence.hpp"
 #include "io/number.hpp"
 #include "core/channels.hpp"
 #include "core/curve.hpp"
@@ -89,21 +90,27 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     }
   }
 
-  // The curve (core/curve.hpp): of the quaternions, or of the channels (the keys' numbers as
-  // read).
-  const bool channels = core::channels(c.method);
-  std::vector<core::Quaternion> qs;
-  std::vector<core::Angles3> values;
+  // The curve through the keys (core::CurveSampler, resample's too): of the quaternions, or of
+  // the channels (the keys' numbers as read).
+  core::CurveSampler sampler(c.method, c.long_way, c.from.kind == core::FormKind::Matrix4);
+  std::vector<std::size_t> half_turns;
   for (std::size_t k = 0; k < keys.size(); ++k) {
-    qs.push_back(keys[k].q());
-    if (channels) values.push_back({job.numbers()[k][0], job.numbers()[k][1], job.numbers()[k][2]});
+    core::SampleKey key;
+    bool half_turn = false;
+    key.curve.q = sampler.curve().sign_key(k > 0 ? &sampler.key(k - 1).curve.q : nullptr, keys[k].q(), &half_turn);
+    key.curve.time = times[k];
+    const std::array<double, 16>& numbers = job.numbers()[k];
+    key.curve.channels = {numbers[0], numbers[1], numbers[2]};
+    key.rotation = keys[k];
+    key.numbers = numbers;
+    sampler.push(std::move(key));
+    if (half_turn) half_turns.push_back(k);
   }
-  const core::Interpolator interpolator(std::move(qs), times, c.method, c.long_way, std::move(values));
-  if (!interpolator.solved()) {
+  if (sampler.curve().lookahead() == 0 && !sampler.solve()) {
     diag.error(input_name(c), kCubicUnsolved);
     return fail();
   }
-  for (std::size_t k : interpolator.half_turns()) warn_half_turn(c, diag, job.places()[k], job.places()[k - 1]);
+  for (std::size_t k : half_turns) warn_half_turn(c, diag, job.places()[k], job.places()[k - 1]);
 
   // A generated u within rounding of a key's u is that key's (k / (N - 1) may miss it by an
   // ulp), so the key itself is written there.
@@ -111,59 +118,29 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     const auto it = std::lower_bound(times.begin(), times.end(), t - slack);
     return it != times.end() && std::fabs(*it - t) <= slack ? *it : t;
   };
-  const bool translated = c.from.kind == core::FormKind::Matrix4;
+  const bool channels = sampler.channels();
   const core::RateOrder order = emitter.rate_order();
-  long sample = 0;
+  SampleWriter writer(c, emitter, out, diag, "u");
   auto write = [&](double t) {
-    if (c.sample_limit >= 0 && sample >= c.sample_limit) return false;
-    long key = -1;
-    const double at = std::clamp(t, t0, t1);  // --clamp: the end keys (and no motion)
-    core::Rates rates;
-    core::Rotation rotation;
-    core::Angles3 channel_values{};
-    core::Quaternion q;
+    if (writer.full()) return false;
+    core::SamplePoint p = sampler.at(t, order);  // --clamp: the end keys (and no motion)
     if (channels) {
-      const core::ChannelPoint point = interpolator.channels_at(at, &key);
-      channel_values = point.value;
-      if (order != core::RateOrder::None && at == t) rates = channel_rates(c, point);
-      if (key < 0) {
-        auto r = decode_orientation(c, channel_values.data(), c.policy);
+      if (order != core::RateOrder::None && std::clamp(t, t0, t1) == t) p.rates = channel_rates(c, p.channels);
+      if (p.key < 0) {
+        auto r = writer.decode_channels(p.channels.value);
         if (!r) {  // keys near the largest doubles can take the spline beyond them
-          ++sample;
-          diag.error(fmt::format("sample {} (u {})", sample, io::number_string(t, c.number)), kChannelsNotFinite);
+          writer.count();
+          diag.error(writer.where(t, {}), kChannelsNotFinite);
           return c.keep_going;
         }
-        rotation = *r;
+        p.rotation = *r;
       }
-    } else {
-      q = order == core::RateOrder::None ? interpolator.at(at, &key) : interpolator.at(t, order, rates, &key);
     }
-    if (key >= 0) {  // the key as it was read
-      rotation = keys[static_cast<std::size_t>(key)];
-    } else if (!channels) {
-      // A matrix4's translation moves linearly from key to key: the segment's u is needed.
-      std::size_t i = 0;
-      double u = 0;
-      if (translated) {
-        i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), at) - times.begin()) - 1;
-        u = (at - times[i]) / (times[i + 1] - times[i]);
-      }
-      rotation = core::sample_rotation(q, keys[i], keys[i + 1], u, translated);
-    }
-    ++sample;
-    const double* as_read = key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data()
-                            : channels ? channel_values.data()
+    // At a key: the key as it was read.
+    const double* as_read = p.key >= 0 ? sampler.key(static_cast<std::size_t>(p.key)).numbers.data()
+                            : channels ? p.channels.value.data()
                                        : nullptr;
-    const auto e = emitter.emit(rotation, {}, t, {}, as_read, {}, nullptr, 0, &rates);
-    if (e != Emitter::Emitted::Written) {
-      const std::string where = fmt::format("sample {} (u {})", sample, io::number_string(t, c.number));
-      if (e == Emitter::Emitted::GimbalLock) emitter.warn(where);
-      if (e == Emitter::Emitted::Refused) {
-        diag.error(where, emitter.refusal());
-        if (!c.keep_going) return false;
-      }
-    }
-    return !out.failed();
+    return writer.write(p.rotation, t, {}, as_read, &p.rates);
   };
   if (c.sampling == Config::Sampling::At) {
     for (double t : listed)

@@ -17,6 +17,7 @@
 #include "cli/command.hpp"
 #include "cli/emitter.hpp"
 #include "cli/records.hpp"
+#include "cli/sequence.hpp"
 #include "core/axis_angle.hpp"
 #include "core/channels.hpp"
 #include "core/decimal.hpp"
@@ -26,30 +27,6 @@
 #include "io/number.hpp"
 
 namespace rotconv::cli {
-
-const char* const kCubicUnsolved =
-    "the cubic spline has no solution for these keys (its key rates do not settle: large rotations between keys "
-    "whose time steps differ greatly); slerp, squad or bezier interpolate them";
-
-const char* const kChannelsNotFinite =
-    "the channels' values here are not finite numbers (the spline through these keys goes beyond the largest "
-    "double)";
-
-bool enough_keys(const Config& c, Diagnostics& diag, std::string_view command, std::size_t keys) {
-  if (keys >= 2) return true;
-  const std::string where = !c.positional.empty() ? fmt::format("argument {}", c.positional.size())
-                            : !c.input.empty() && c.input != "-" ? c.input : std::string("standard input");
-  diag.error(where, fmt::format("{} needs at least 2 keys, found {}", command, keys));
-  return false;
-}
-
-void warn_half_turn(const Config& c, Diagnostics& diag, const std::string& where, const std::string& previous) {
-  diag.warning(where,
-               fmt::format("this key and the one before it ({}) are exactly a half turn apart (q . q_prev = 0): "
-                           "neither way round is {}, and the way taken is that of the keys' own signs",
-                           previous, c.long_way ? "longer" : "shorter"),
-               "half-turn");
-}
 
 namespace {
 
@@ -215,7 +192,7 @@ Time listed_time(const Config& c, std::size_t i) {
   return t;
 }
 
-// A key in the window.
+// A key as read, for the sampler.
 struct Key {
   core::Rotation rotation;        // as read
   std::array<double, 16> numbers{};  // the form's numbers as read
@@ -310,13 +287,13 @@ struct Held {
 class Sampler {
  public:
   // curve: the method's (a spline's solved before its first key is pushed).
-  Sampler(const Config& c, Emitter& emitter, io::Output& out, Diagnostics& diag, const core::Curve& curve)
-      : c_(c), emitter_(emitter), out_(out), diag_(diag), curve_(curve),
+  Sampler(const Config& c, Emitter& emitter, io::Output& out, Diagnostics& diag, core::CurveSampler& curve)
+      : c_(c), writer_(c, emitter, out, diag, "t"), diag_(diag), curve_(curve),
         channels_(curve.channels()), order_(emitter.rate_order()),
         rate_scale_(frame_grid(c) ? c.step : units_per_second(c)) {
     grid_ = c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt ||
             c.sampling == Config::Sampling::Count;
-    lookahead_ = std::max<std::size_t>(curve.lookahead(), 1);  // a spline's segment: its two keys, once solved
+    lookahead_ = std::max<std::size_t>(curve.curve().lookahead(), 1);  // a spline's segment: its two keys, once solved
     precision_ = c.number.lossless ? 17 : c.number.precision;
     if (!grid_) {
       for (std::size_t i = 0; i < c.at.size(); ++i) {
@@ -347,16 +324,18 @@ class Sampler {
     key.offset = offset(key.time, t0_);
     decimals_ = std::max(decimals_, key.time.exact ? key.time.decimals : 0);
     key.decimals = decimals_;
-    window_.push_back(std::move(key));
+    times_.push_back({key.time, key.offset, key.decimals});
+    curve_.push({{key.q, {key.numbers[0], key.numbers[1], key.numbers[2]}, key.offset}, key.rotation, key.numbers});
     ++count_keys_;
     // Segment s needs keys s .. s + lookahead (s - 1 is kept for squad and bezier).
     while (!stopped_ && next_segment_ + lookahead_ < count_keys_) segment(next_segment_++);
     // The samples at the key where the next segment starts need no more keys: written now,
     // before any bad key after it. (Not so their rates: those of the segment that starts there.)
     if (order_ == core::RateOrder::None && count_keys_ >= 2 && next_segment_ < count_keys_) {
-      const Key& k = at(next_segment_);
+      const KeyTime& k = at(next_segment_);
+      const core::SampleKey& next = curve_.key(next_segment_);
       while (!stopped_ && has_sample() && snaps(current(), k)) {
-        put(current(), k.rotation, k.numbers.data(), k.decimals);
+        put(current(), next.rotation, next.numbers.data(), k.decimals);
         advance();
       }
     }
@@ -368,7 +347,8 @@ class Sampler {
   void finish() {
     while (!stopped_ && next_segment_ + 1 < count_keys_) segment(next_segment_++);
     if (stopped_) return;
-    const Key& last = at(count_keys_ - 1);
+    const KeyTime& last = at(count_keys_ - 1);
+    const core::SampleKey& last_key = curve_.key(count_keys_ - 1);
     while (!stopped_ && has_sample()) {
       const Sample s = current();
       const int cmp = compare(s.time, last.time);
@@ -377,10 +357,10 @@ class Sampler {
       // At the last key, the rates of the segment that ends there; beyond it (--clamp), none.
       core::Rates rates;
       if (order_ != core::RateOrder::None && (cmp <= 0 || snaps(s, last))) {
-        const core::CurvePoint p = last_segment_.at(last_segment_.duration(), order_);
+        const core::SamplePoint p = curve_.at_key(count_keys_ - 1, order_);
         rates = channels_ ? channel_rates(c_, p.channels) : p.rates;
       }
-      put(s, last.rotation, last.numbers.data(), last.decimals, &rates);
+      put(s, last_key.rotation, last_key.numbers.data(), last.decimals, &rates);
       advance();
       if (grid_ && cmp >= 0) break;
     }
@@ -416,7 +396,13 @@ class Sampler {
     }
   }
 
-  const Key& at(std::size_t k) const { return window_[k - base_]; }
+  // A key's time, its offset from the first key's, and the most decimals of the keys up to it.
+  struct KeyTime {
+    Time time;
+    double offset = 0;
+    int decimals = 0;
+  };
+  const KeyTime& at(std::size_t k) const { return times_[k - base_]; }
 
   bool has_sample() const {
     if (!grid_) return next_listed_ < listed_.size();
@@ -459,7 +445,7 @@ class Sampler {
 
   // Whether a grid sample is taken for the key at time t: exactly there, or (grid times) within
   // a kSampleSnapParts-th of a step of it.
-  bool snaps(const Sample& s, const Key& key) const {
+  bool snaps(const Sample& s, const KeyTime& key) const {
     const Time& t = key.time;
     if (!grid_) return compare(s.time, t) == 0;
     if (s.time.exact && t.exact && exact_) {
@@ -476,49 +462,33 @@ class Sampler {
     return std::fabs(s.time.approx() - t.approx()) <= slack;
   }
 
-  // Segment i: key i to key i + 1; `ended`: there are no more keys.
+  // Segment i: key i to key i + 1, its samples.
   void segment(std::size_t i) {
-    const Key& a = at(i);
-    const Key& b = at(i + 1);
-    const Key* before = i > 0 ? &at(i - 1) : nullptr;
-    const Key* after = i + 2 < count_keys_ ? &at(i + 2) : nullptr;
+    const KeyTime& a = at(i);
+    const KeyTime& b = at(i + 1);
+    const core::SampleKey& key = curve_.key(i);
     if (i == 0) {  // --times before the first key (--clamp): the first key
       while (!stopped_ && !grid_ && has_sample() && compare(current().time, a.time) < 0) {
-        put(current(), a.rotation, a.numbers.data(), a.decimals);
+        put(current(), key.rotation, key.numbers.data(), a.decimals);
         advance();
       }
     }
-    // The segment's curve, made when a sample first needs it.
-    bool made = false;
-    core::CurveSegment curve;
-    const double h = b.offset - a.offset;
-    auto make = [&]() -> const core::CurveSegment& {
-      if (!made) {
-        const core::CurveKey kb = before ? curve_key(*before) : core::CurveKey{}, ka = curve_key(a), kc = curve_key(b),
-                             kd = after ? curve_key(*after) : core::CurveKey{};
-        curve = curve_.segment(i, before ? &kb : nullptr, ka, kc, after ? &kd : nullptr);
-        made = true;
-      }
-      return curve;
-    };
     while (!stopped_ && has_sample()) {
       const Sample s = current();
       if (compare(s.time, b.time) >= 0 || (grid_ && snaps(s, b))) break;
       if (snaps(s, a)) {
         core::Rates rates;
         if (order_ != core::RateOrder::None) {  // the rates of the segment that starts at the key
-          const core::CurvePoint p = make().at(0, order_);
+          const core::SamplePoint p = curve_.at_key(i, order_);
           rates = channels_ ? channel_rates(c_, p.channels) : p.rates;
         }
-        put(s, a.rotation, a.numbers.data(), b.decimals, &rates);
+        put(s, key.rotation, key.numbers.data(), b.decimals, &rates);
       } else {
-        const double tau = std::clamp(s.offset - a.offset, 0.0, h);
-        const double u = tau / h;
-        const core::CurvePoint p = make().at(tau, order_);
+        const core::SamplePoint p = curve_.between(i, s.offset - a.offset, order_);
         if (channels_) {
           const core::Rates rates = order_ != core::RateOrder::None ? channel_rates(c_, p.channels) : core::Rates{};
           const core::Angles3 values = p.channels.value;
-          auto rotation = decode_orientation(c_, values.data(), c_.policy);
+          auto rotation = writer_.decode_channels(values);
           if (rotation) {
             put(s, *rotation, values.data(), b.decimals, &rates);
           } else {  // keys near the largest doubles can take the spline beyond them
@@ -529,24 +499,18 @@ class Sampler {
           advance();
           continue;
         }
-        put(s, core::sample_rotation(p.q, a.rotation, b.rotation, u, c_.from.kind == core::FormKind::Matrix4), nullptr,
-            b.decimals, &p.rates);
+        put(s, p.rotation, nullptr, b.decimals, &p.rates);
       }
       advance();
     }
-    // The curve, for the rates at the last key's samples should this be the last segment.
-    if (order_ != core::RateOrder::None) last_segment_ = make();
+    // The curve made, for the rates at the last key's samples should this be the last segment.
+    if (order_ != core::RateOrder::None) curve_.segment(i);
     // Keep keys i .. i + 2 (the next segment's before, from, to, after).
-    while (base_ + 1 < i + 1 && !window_.empty()) {
-      window_.pop_front();
+    curve_.forget_before(i);
+    while (base_ < i && !times_.empty()) {
+      times_.pop_front();
       ++base_;
     }
-  }
-
-  // A key as the curve takes it: its signed quaternion, its numbers (the channels), its time
-  // from the first key's.
-  core::CurveKey curve_key(const Key& k) const {
-    return {k.q, {k.numbers[0], k.numbers[1], k.numbers[2]}, k.offset};
   }
 
   // One sample, with the rotation of a key (as_read: its numbers as read) or an interpolated one
@@ -592,31 +556,15 @@ class Sampler {
 
   void write(const core::Rotation& rotation, const double* as_read, const std::string& text,
              const core::Rates* rates) {
-    if (c_.sample_limit >= 0 && written_ >= c_.sample_limit) {
-      stopped_ = true;
-      return;
-    }
-    ++written_;
-    const auto e = emitter_.emit(rotation, {}, 0, {}, as_read, text, nullptr, 0, rates);
-    if (e != Emitter::Emitted::Written) {
-      const std::string where = fmt::format("sample {} (t {})", written_, text);
-      if (e == Emitter::Emitted::GimbalLock) emitter_.warn(where);
-      if (e == Emitter::Emitted::Refused) {
-        diag_.error(where, emitter_.refusal());
-        if (!c_.keep_going) stopped_ = true;
-      }
-    }
-    if (out_.failed()) stopped_ = true;
+    if (!writer_.write(rotation, 0, text, as_read, rates)) stopped_ = true;
   }
 
   const Config& c_;
-  Emitter& emitter_;
-  io::Output& out_;
+  SampleWriter writer_;
   Diagnostics& diag_;
-  const core::Curve& curve_;
+  core::CurveSampler& curve_;     // the keys of the window (all of them, stored), the segments
   bool channels_;
   core::RateOrder order_;         // the rates wanted
-  core::CurveSegment last_segment_;  // with rates: the last segment made, for the rates at its end
   double rate_scale_ = 1;  // the sampled times' units a second (--time-unit; output frames with --key-fps)
   bool grid_ = false;
   std::size_t lookahead_ = 1;
@@ -631,12 +579,11 @@ class Sampler {
   std::size_t next_listed_ = 0;
   std::vector<Held> held_;      // --times, in the list's order
   std::size_t released_ = 0;
-  std::deque<Key> window_;
-  std::size_t base_ = 0;        // the key index of window_.front()
+  std::deque<KeyTime> times_;   // the window's keys' times
+  std::size_t base_ = 0;        // the key index of times_.front()
   std::size_t count_keys_ = 0;
   std::size_t next_segment_ = 0;
   int decimals_ = 0;
-  long written_ = 0;
   bool stopped_ = false;
 };
 
@@ -878,14 +825,14 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     emitter.finish();
     return conclude(out, diag, status);
   };
-  core::Curve curve = core::make_curve(c.method, c.long_way);
+  core::CurveSampler curve(c.method, c.long_way, c.from.kind == core::FormKind::Matrix4);
   // The splines (lookahead 0) and --count need every key before the first sample.
-  const bool stored = curve.lookahead() == 0 || c.sampling == Config::Sampling::Count;
+  const bool stored = curve.curve().lookahead() == 0 || c.sampling == Config::Sampling::Count;
   const bool listed = c.sampling == Config::Sampling::Times;
   std::optional<KeyStore> store;
   if (stored) store.emplace(c.from.size());
   Sampler sampler(c, emitter, out, diag, curve);
-  ResampleJob job(c, diag, emitter, curve, stored ? nullptr : &sampler, store ? &*store : nullptr);
+  ResampleJob job(c, diag, emitter, curve.curve(), stored ? nullptr : &sampler, store ? &*store : nullptr);
   const int status = read_records(c, in_fd, out, diag, job.reader(), job);
   if (status != 0) return status;
   if (job.refused()) return fail(1);
@@ -921,7 +868,7 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
       key.time = job.scale().apply(store->time(k));
       return key;
     };
-    if (curve.lookahead() == 0) {
+    if (curve.curve().lookahead() == 0) {
       const bool solved = curve.solve(n, [&](std::size_t k) {
         const Key key = key_at(k);
         return core::CurveKey{key.q, {key.numbers[0], key.numbers[1], key.numbers[2]}, offset(key.time, t0)};

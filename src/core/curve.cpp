@@ -109,94 +109,149 @@ CurvePoint CurveSegment::at(double tau, RateOrder order) const {
   return p;
 }
 
-Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> times, Method method, bool long_way,
-                           std::vector<Angles3> channels)
-    : curve_(make_curve(method, long_way)) {
-  keys_.resize(keys.size());
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    bool half_turn = false;
-    keys_[i].q = curve_.sign_key(i > 0 ? &keys_[i - 1].q : nullptr, keys[i], &half_turn);
-    keys_[i].time = times[i];
-    if (i < channels.size()) keys_[i].channels = channels[i];
-    if (half_turn) half_turns_.push_back(i);
+CurveSampler::CurveSampler(Method method, bool long_way, bool translated)
+    : curve_(make_curve(method, long_way)), translated_(translated) {}
+
+void CurveSampler::push(SampleKey key) { keys_.push_back(std::move(key)); }
+
+void CurveSampler::forget_before(std::size_t k) {
+  while (base_ < k && !keys_.empty()) {
+    keys_.pop_front();
+    ++base_;
   }
-  if (curve_.lookahead() == 0) solved_ = curve_.solve(keys_.size(), [&](std::size_t k) { return keys_[k]; });
 }
 
-const CurveSegment& Interpolator::segment(std::size_t i) const {
-  if (made_segment_ != i) {
-    const std::size_t n = keys_.size();
-    segment_ = curve_.segment(i, i > 0 ? &keys_[i - 1] : nullptr, keys_[i], keys_[i + 1], i + 2 < n ? &keys_[i + 2] : nullptr);
-    made_segment_ = i;
+bool CurveSampler::solve() {
+  return curve_.solve(size(), [&](std::size_t k) { return key(k).curve; });
+}
+
+const CurveSegment& CurveSampler::segment(std::size_t i) {
+  if (made_ != i) {
+    const std::size_t n = size();
+    segment_ = curve_.segment(i, i > 0 ? &key(i - 1).curve : nullptr, key(i).curve, key(i + 1).curve,
+                              i + 2 < n ? &key(i + 2).curve : nullptr);
+    made_ = i;
   }
   return segment_;
 }
 
-std::size_t Interpolator::find(double t) const {
+SamplePoint CurveSampler::between(std::size_t i, double tau, RateOrder order) {
+  const CurveSegment& s = segment(i);
+  const double h = s.duration();
+  tau = std::clamp(tau, 0.0, h);
+  const CurvePoint c = s.at(tau, order);
+  SamplePoint p;
+  if (channels()) {
+    p.channels = c.channels;
+  } else {
+    p.rotation = sample_rotation(c.q, key(i).rotation, key(i + 1).rotation, tau / h, translated_);
+    p.rates = c.rates;
+  }
+  return p;
+}
+
+SamplePoint CurveSampler::at_key(std::size_t k, RateOrder order) {
+  SamplePoint p;
+  p.key = static_cast<long>(k);
+  p.rotation = key(k).rotation;
+  if (order != RateOrder::None) {
+    const bool last = k + 1 >= size();
+    const CurveSegment& s = segment(last ? k - 1 : k);
+    const CurvePoint c = s.at(last ? s.duration() : 0, order);
+    p.channels = c.channels;
+    p.rates = c.rates;
+  }
+  return p;
+}
+
+std::size_t CurveSampler::find(double t) {
   // Samples mostly come in order: try the last segment (and the next) before searching.
-  const std::size_t n = keys_.size();
-  auto time = [&](std::size_t k) { return keys_[k].time; };
+  const std::size_t n = size();
   std::size_t i = last_segment_;
   if (!(i + 1 < n && time(i) <= t && t < time(i + 1))) {
     if (i + 2 < n && time(i + 1) <= t && t < time(i + 2)) {
       ++i;
     } else {
-      const auto it = std::upper_bound(keys_.begin(), keys_.end(), t, [](double x, const CurveKey& k) { return x < k.time; });
-      i = static_cast<std::size_t>(it - keys_.begin()) - 1;
+      const auto it = std::upper_bound(keys_.begin(), keys_.end(), t,
+                                       [](double x, const SampleKey& k) { return x < k.curve.time; });
+      i = base_ + static_cast<std::size_t>(it - keys_.begin()) - 1;
     }
     last_segment_ = i;
   }
   return i;
 }
 
+SamplePoint CurveSampler::at(double t, RateOrder order) {
+  const std::size_t n = size();
+  const double first = time(0), last = time(n - 1);
+  if (channels()) {
+    const double c = std::clamp(t, first, last);
+    // The segment that starts at or before c (the last one for c at the last key).
+    const std::size_t i = c <= first ? 0 : std::min(find(c), n - 2);
+    const CurveSegment& s = segment(i);
+    SamplePoint p;
+    if (c >= last) {
+      p.key = static_cast<long>(n - 1);
+      p.channels = s.at(last - time(i), RateOrder::None).channels;
+      p.channels.value = key(n - 1).curve.channels;
+    } else {
+      const double tau = std::max(0.0, c - time(i));
+      if (tau == 0) p.key = static_cast<long>(i);
+      p.channels = s.at(tau, RateOrder::None).channels;
+    }
+    if (p.key >= 0) p.rotation = key(static_cast<std::size_t>(p.key)).rotation;
+    return p;
+  }
+  // Outside the keys' times the end key is held: no motion.
+  if (t <= first || t >= last) {
+    if (order == RateOrder::None || t < first || t > last) {
+      SamplePoint p;
+      p.key = static_cast<long>(t <= first ? 0 : n - 1);
+      p.rotation = key(static_cast<std::size_t>(p.key)).rotation;
+      return p;
+    }
+  }
+  // At a key: the key itself, and the rates of the segment that starts there (at the last key,
+  // of the one that ends there). Elsewhere the segment's rotation.
+  const std::size_t i = t >= last ? n - 2 : find(t);
+  if (t >= last) return at_key(n - 1, order);
+  if (t == time(i)) return at_key(i, order);
+  return between(i, t - time(i), order);
+}
+
+Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> times, Method method, bool long_way,
+                           std::vector<Angles3> channels)
+    : sampler_(method, long_way, false) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    bool half_turn = false;
+    SampleKey k;
+    k.curve.q = sampler_.curve().sign_key(i > 0 ? &sampler_.key(i - 1).curve.q : nullptr, keys[i], &half_turn);
+    k.curve.time = times[i];
+    if (i < channels.size()) k.curve.channels = channels[i];
+    k.rotation = Rotation::from_quaternion(k.curve.q);
+    sampler_.push(std::move(k));
+    if (half_turn) half_turns_.push_back(i);
+  }
+  if (sampler_.curve().lookahead() == 0) solved_ = sampler_.solve();
+}
+
 Quaternion Interpolator::at(double t, long* key) const {
-  if (key) *key = -1;
-  const std::size_t n = keys_.size();
-  if (t <= keys_[0].time || t >= keys_[n - 1].time) {
-    const std::size_t k = t <= keys_[0].time ? 0 : n - 1;
-    if (key) *key = static_cast<long>(k);
-    return keys_[k].q;
-  }
-  const std::size_t i = find(t);
-  if (t == keys_[i].time) {
-    if (key) *key = static_cast<long>(i);
-    return keys_[i].q;
-  }
-  return segment(i).at(t - keys_[i].time, RateOrder::None).q;
+  const SamplePoint p = sampler_.at(t, RateOrder::None);
+  if (key) *key = p.key;
+  return p.key >= 0 ? sampler_.key(static_cast<std::size_t>(p.key)).curve.q : p.rotation.q();
 }
 
 Quaternion Interpolator::at(double t, RateOrder order, Rates& rates, long* key) const {
-  rates = Rates{};
-  const std::size_t n = keys_.size();
-  const double last = keys_[n - 1].time;
-  // Outside the keys' times the end key is held: no motion.
-  if (order == RateOrder::None || t < keys_[0].time || t > last) return at(t, key);
-  // At a key: the key itself, and the rates of the segment that starts there (at the last key,
-  // of the one that ends there). Elsewhere the segment's rotation, the same as at()'s.
-  const std::size_t i = t >= last ? n - 2 : find(t);
-  const bool on_key = t == keys_[i].time || t >= last;
-  if (key) *key = on_key ? static_cast<long>(t >= last ? n - 1 : i) : -1;
-  const CurveSegment& s = segment(i);
-  const CurvePoint p = s.at(std::min(t - keys_[i].time, s.duration()), order);
+  const SamplePoint p = sampler_.at(t, order);
   rates = p.rates;
-  return on_key ? keys_[t >= last ? n - 1 : i].q : p.q;
+  if (key) *key = p.key;
+  return p.key >= 0 ? sampler_.key(static_cast<std::size_t>(p.key)).curve.q : p.rotation.q();
 }
 
 ChannelPoint Interpolator::channels_at(double t, long* key) const {
-  const std::size_t n = keys_.size();
-  // The segment that starts at or before t (the last one for t at or past the last key).
-  const std::size_t i = t <= keys_[0].time ? 0 : std::min(find(t), n - 2);
-  const CurveSegment& s = segment(i);
-  if (key) *key = -1;
-  if (t >= keys_[n - 1].time) {
-    if (key) *key = static_cast<long>(n - 1);
-    ChannelPoint p = s.at(keys_[n - 1].time - keys_[i].time, RateOrder::None).channels;
-    p.value = keys_[n - 1].channels;
-    return p;
-  }
-  const double tau = std::max(0.0, t - keys_[i].time);
-  if (tau == 0 && key) *key = static_cast<long>(i);
-  return s.at(tau, RateOrder::None).channels;
+  const SamplePoint p = sampler_.at(t, RateOrder::None);
+  if (key) *key = p.key;
+  return p.channels;
 }
 
 }  // namespace rotconv::core

@@ -18,7 +18,9 @@
 // CurveSegment's constructor and CurveSegment::at (curve.cpp).
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <vector>
 
@@ -105,6 +107,80 @@ Curve make_curve(Method method, bool long_way);
 // `translated` (matrix4 keys) the translation moves linearly from a's to b's.
 Rotation sample_rotation(const Quaternion& q, const Rotation& a, const Rotation& b, double u, bool translated);
 
+// A key as the sampler keeps it: the curve's key, and what a sample at the key writes (its
+// rotation and its form's numbers, as read).
+struct SampleKey {
+  CurveKey curve;
+  Rotation rotation;
+  std::array<double, 16> numbers{};
+};
+
+// One sample of the curve. At a key (key >= 0): that key's rotation as read (no interpolation:
+// its numbers are written as read). Between keys: the curve's rotation (quaternion methods; a
+// matrix4's translation moved linearly) or the channels' values (channel methods: their
+// rotation is the caller's to decode). The rates up to the order asked: the quaternion methods'
+// in `rates`, the channel methods' derivatives in `channels`.
+struct SamplePoint {
+  Rotation rotation;
+  ChannelPoint channels;
+  Rates rates;
+  long key = -1;
+};
+
+// The one sampler of a curve, for interp (keys at u = k / (K - 1), every key held, sampled at any
+// u) and resample (keys at their times, streamed through a window where the method allows):
+// the keys in time order (signs chosen, Curve::sign_key), each segment made once from the keys
+// around it, and the samples of it (at a key: the key itself; between: the curve, with a
+// matrix4's translation).
+class CurveSampler {
+ public:
+  // translated: the keys are matrix4s (their translations are interpolated linearly).
+  CurveSampler(Method method, bool long_way, bool translated);
+
+  const Curve& curve() const { return curve_; }
+  bool channels() const { return curve_.channels(); }
+
+  // The next key (times strictly increasing).
+  void push(SampleKey key);
+  // The keys pushed so far, and key k of them (k not forgotten).
+  std::size_t size() const { return base_ + keys_.size(); }
+  const SampleKey& key(std::size_t k) const { return keys_[k - base_]; }
+  double time(std::size_t k) const { return key(k).curve.time; }
+  // Streaming: the keys before k are no longer needed.
+  void forget_before(std::size_t k);
+  // The splines (lookahead 0): solve for what each segment needs (Curve::solve), from the keys
+  // held, or from the n keys `key` gives before any is pushed.
+  bool solve();
+  bool solve(std::size_t n, const std::function<CurveKey(std::size_t)>& key) { return curve_.solve(n, key); }
+
+  // Segment i (key i to key i + 1), made once (the last made is kept), from the keys around it
+  // (its `after`, key i + 2, if pushed: a streaming caller makes it once the curve's lookahead
+  // keys are in, or the keys have ended).
+  const CurveSegment& segment(std::size_t i);
+  // Segment i's sample at tau = t - t_i (clamped to [0, h_i]).
+  SamplePoint between(std::size_t i, double tau, RateOrder order);
+  // The sample at key k: the key, with the rates of the segment that starts there (at the last
+  // key pushed, of the one that ends there).
+  SamplePoint at_key(std::size_t k, RateOrder order);
+
+  // Every key held (interp): the segment i with t_i <= t < t_i+1, for t inside (t_0, t_n).
+  std::size_t find(double t);
+  // Every key held: the sample at time t, clamped to [t_0, t_n] (the end key held, no motion).
+  // At a key's time exactly, that key (its rates those of the segment that starts there; at the
+  // last key, of the one that ends there). The channel methods: the segment that starts at or
+  // before t (at or past the last key, the last segment), its derivatives at t.
+  SamplePoint at(double t, RateOrder order);
+
+ private:
+  Curve curve_;
+  bool translated_;
+  std::deque<SampleKey> keys_;
+  std::size_t base_ = 0;  // the index of keys_.front()
+  std::size_t made_ = static_cast<std::size_t>(-1);
+  CurveSegment segment_;
+  std::size_t last_segment_ = 0;  // find(): where the last sample fell
+};
+
 // A curve with all its keys in memory, sampled at any time (interp, and the tests).
 class Interpolator {
  public:
@@ -132,17 +208,9 @@ class Interpolator {
   const std::vector<std::size_t>& half_turns() const { return half_turns_; }
 
  private:
-  // The segment i with t_i <= t < t_i+1, for t inside (t_0, t_n).
-  std::size_t find(double t) const;
-  const CurveSegment& segment(std::size_t i) const;
-
-  // Where the last sample fell, to start the next search there, and that segment's curve:
-  // at() changes them, so one Interpolator must not be shared between threads.
-  mutable std::size_t last_segment_ = 0;
-  mutable std::size_t made_segment_ = static_cast<std::size_t>(-1);
-  mutable CurveSegment segment_;
-  std::vector<CurveKey> keys_;  // with the signs chosen
-  Curve curve_;
+  // The keys (signs chosen) and the segment last made: at() changes it, so one Interpolator
+  // must not be shared between threads.
+  mutable CurveSampler sampler_;
   bool solved_ = true;
   std::vector<std::size_t> half_turns_;
 };
