@@ -95,15 +95,10 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   core::CurveSampler sampler(c.method, c.long_way, c.from.kind == core::FormKind::Matrix4);
   std::vector<std::size_t> half_turns;
   for (std::size_t k = 0; k < keys.size(); ++k) {
-    core::SampleKey key;
     bool half_turn = false;
-    key.curve.q = sampler.curve().sign_key(k > 0 ? &sampler.key(k - 1).curve.q : nullptr, keys[k].q(), &half_turn);
-    key.curve.time = times[k];
+    const core::Quaternion q = sampler.curve().sign_key(k > 0 ? &sampler.key(k - 1).curve.q : nullptr, keys[k].q(), &half_turn);
     const std::array<double, 16>& numbers = job.numbers()[k];
-    key.curve.channels = {numbers[0], numbers[1], numbers[2]};
-    key.rotation = keys[k];
-    key.numbers = numbers;
-    sampler.push(std::move(key));
+    sampler.push({q, {numbers[0], numbers[1], numbers[2]}, times[k]}, keys[k], numbers);
     if (half_turn) half_turns.push_back(k);
   }
   if (sampler.curve().lookahead() == 0 && !sampler.solve()) {

@@ -25,6 +25,7 @@
 #include "core/sampling.hpp"
 #include "core/tolerances.hpp"
 #include "io/number.hpp"
+#include "io/tokenizer.hpp"
 
 namespace rotconv::cli {
 
@@ -36,6 +37,10 @@ struct Time {
   core::Rational r;
   int decimals = 0;  // as written (exact decimals only)
   mutable double value = std::nan("");  // the double; for exact times made once, when first asked
+  // An exact time's value is r correctly rounded, read from the time's text (not made by
+  // approx()): two such doubles that differ order their times the same way (rounding keeps
+  // order), with no exact comparison.
+  bool rounded = false;
 
   double approx() const {
     if (std::isnan(value)) value = core::to_double(r);
@@ -50,12 +55,16 @@ Time time_from_text(std::string_view text, double value) {
     t.exact = true;
     t.r = core::to_rational(*d);
     t.decimals = d->decimals;
+    t.rounded = true;
   }
   return t;
 }
 
 int compare(const Time& a, const Time& b) {
-  if (a.exact && b.exact) return core::compare(a.r, b.r);
+  if (a.exact && b.exact) {
+    if (a.rounded && b.rounded && a.value != b.value) return a.value < b.value ? -1 : 1;
+    return core::compare(a.r, b.r);
+  }
   const double x = a.approx(), y = b.approx();
   return x < y ? -1 : x > y ? 1 : 0;
 }
@@ -64,7 +73,13 @@ int compare(const Time& a, const Time& b) {
 // every digit in the interpolation.
 double offset(const Time& t, const Time& t0) {
   if (t.exact && t0.exact) {
-    if (t0.r.num == 0) return core::to_double(t.r);  // keys from 0: t itself, correctly rounded either way
+    if (t0.r.num == 0) {  // keys from 0: t itself, correctly rounded either way
+      // As read (from_chars): the same double as to_double's of a decimal of a 64-bit mantissa
+      // (-0 aside).
+      constexpr core::Int128 k64 = core::Int128(1) << 64;
+      if (t.rounded && t.r.num != 0 && t.decimals <= 19 && t.r.num < k64 && t.r.num > -k64) return t.value;
+      return core::to_double(t.r);
+    }
     if (const auto d = core::subtract(t.r, t0.r)) return core::to_double(*d);
   }
   return t.approx() - t0.approx();
@@ -198,8 +213,6 @@ struct Key {
   std::array<double, 16> numbers{};  // the form's numbers as read
   core::Quaternion q;             // sign chosen against the previous key
   Time time;
-  double offset = 0;              // time - t0
-  int decimals = 0;               // the most decimals of the keys up to this one
 };
 
 // Storage in fixed chunks: no doubling peak, no copying as it grows.
@@ -316,16 +329,16 @@ class Sampler {
     if (exact_) step_exact_ = exact_->step();
     last_ = t1;
     step_ = (t1.approx() - t0.approx()) / static_cast<double>(c_.steps - 1);
+    current_.reset();
   }
 
   // The next key; false to stop (the output failed or the sample limit was reached).
-  bool push(Key key) {
+  bool push(const Key& key) {
     if (count_keys_ == 0) start(key);
-    key.offset = offset(key.time, t0_);
+    const double since = offset(key.time, t0_);
     decimals_ = std::max(decimals_, key.time.exact ? key.time.decimals : 0);
-    key.decimals = decimals_;
-    times_.push_back({key.time, key.offset, key.decimals});
-    curve_.push({{key.q, {key.numbers[0], key.numbers[1], key.numbers[2]}, key.offset}, key.rotation, key.numbers});
+    times_.push_back({key.time, since, decimals_});
+    curve_.push({key.q, {key.numbers[0], key.numbers[1], key.numbers[2]}, since}, key.rotation, key.numbers);
     ++count_keys_;
     // Segment s needs keys s .. s + lookahead (s - 1 is kept for squad and bezier).
     while (!stopped_ && next_segment_ + lookahead_ < count_keys_) segment(next_segment_++);
@@ -388,6 +401,7 @@ class Sampler {
  private:
   void start(const Key& first) {
     t0_ = first.time;
+    current_.reset();
     if (c_.sampling == Config::Sampling::Fps || c_.sampling == Config::Sampling::Dt) {
       const GridStep step = grid_step(c_);
       step_ = step.value;
@@ -407,38 +421,51 @@ class Sampler {
   bool has_sample() const {
     if (!grid_) return next_listed_ < listed_.size();
     if (count_ >= 0 && k_ >= count_) return false;
-    return !(exact_ && !exact_->at(k_));
+    if (!exact_ || current_) return true;
+    const auto t = exact_->at(k_);  // none past the 128-bit times: the grid ends there
+    if (!t) return false;
+    current_ = grid_sample(*t);      // for current()
+    return true;
   }
 
-  Sample current() const {
+  // The next sample (made once: the loops ask for it several times).
+  const Sample& current() const {
+    if (!current_) current_ = make_current();
+    return *current_;
+  }
+  Sample make_current() const {
     if (!grid_) {
       Sample s = listed_[next_listed_];
       s.offset = offset(s.time, t0_);
       return s;
     }
+    if (exact_) return grid_sample(*exact_->at(k_));
     Sample s;
-    if (exact_) {
-      s.time.exact = true;
-      s.time.r = *exact_->at(k_);
-      s.offset = exact_->offset(k_);
-    } else {
-      // Doubles, as before exact times: t0 + k/F (or k dt), afresh each time so that no error
-      // accumulates; --count's last sample is the last key.
-      const double kd = static_cast<double>(k_), t0 = t0_.approx();
-      double t;
-      if (count_ >= 0)
-        t = k_ == count_ - 1 ? last_.approx() : t0 + (last_.approx() - t0) * kd / static_cast<double>(count_ - 1);
-      else if (frame_grid(c_))
-        t = t0 + kd;
-      else  // k 10^e / F or k S 10^e, as one product and one quotient
-        t = c_.sampling == Config::Sampling::Fps ? t0 + kd * units_per_second(c_) / c_.step
-                                                 : t0 + kd * (c_.step * units_per_second(c_));
-      s.time.value = t;
-      s.offset = t - t0;
-    }
+    // Doubles, as before exact times: t0 + k/F (or k dt), afresh each time so that no error
+    // accumulates; --count's last sample is the last key.
+    const double kd = static_cast<double>(k_), t0 = t0_.approx();
+    double t;
+    if (count_ >= 0)
+      t = k_ == count_ - 1 ? last_.approx() : t0 + (last_.approx() - t0) * kd / static_cast<double>(count_ - 1);
+    else if (frame_grid(c_))
+      t = t0 + kd;
+    else  // k 10^e / F or k S 10^e, as one product and one quotient
+      t = c_.sampling == Config::Sampling::Fps ? t0 + kd * units_per_second(c_) / c_.step
+                                               : t0 + kd * (c_.step * units_per_second(c_));
+    s.time.value = t;
+    s.offset = t - t0;
+    return s;
+  }
+  // The exact grid's sample k_ at time t.
+  Sample grid_sample(const core::Rational& t) const {
+    Sample s;
+    s.time.exact = true;
+    s.time.r = t;
+    s.offset = exact_->offset(k_);
     return s;
   }
   void advance() {
+    current_.reset();
     if (grid_) ++k_;
     else ++next_listed_;
   }
@@ -453,13 +480,27 @@ class Sampler {
       // an ulp or two of the exact ones) before the exact test.
       const double gap = std::fabs(s.offset - key.offset);
       const double margin = core::kOffsetRounding * std::max(std::fabs(s.offset), std::fabs(key.offset));
-      if (gap > 2 * step_ / static_cast<double>(core::kSampleSnapParts) + margin) return false;
+      const double window = step_ / static_cast<double>(core::kSampleSnapParts);
+      if (gap > 2 * window + margin) return false;
+      // Likewise a sample on the key, or next to it (a key time written as 0.70000000000000007).
+      if (gap + margin < window / 2) return true;
       return core::snaps(s.time.r, t.r, *step_exact_);
     }
     const double step = count_ >= 0 ? (last_.approx() - t0_.approx()) / static_cast<double>(count_ - 1) : step_;
     const double slack = std::max(step / static_cast<double>(core::kSampleSnapParts),
                                   core::kTimeRounding * std::max(std::fabs(t0_.approx()), std::fabs(t.approx())));
     return std::fabs(s.time.approx() - t.approx()) <= slack;
+  }
+
+  // Whether the sample is before the key: told by their offsets from t0 (within an ulp or two
+  // of the exact ones) where they are more than that apart.
+  bool before(const Sample& s, const KeyTime& key) const {
+    if (s.time.exact && key.time.exact) {
+      const double margin = core::kOffsetRounding * std::max(std::fabs(s.offset), std::fabs(key.offset));
+      if (key.offset - s.offset > margin) return true;
+      if (s.offset - key.offset > margin) return false;
+    }
+    return compare(s.time, key.time) < 0;
   }
 
   // Segment i: key i to key i + 1, its samples.
@@ -475,7 +516,7 @@ class Sampler {
     }
     while (!stopped_ && has_sample()) {
       const Sample s = current();
-      if (compare(s.time, b.time) >= 0 || (grid_ && snaps(s, b))) break;
+      if ((grid_ && snaps(s, b)) || !before(s, b)) break;
       if (snaps(s, a)) {
         core::Rates rates;
         if (order_ != core::RateOrder::None) {  // the rates of the segment that starts at the key
@@ -575,6 +616,7 @@ class Sampler {
   std::optional<core::Rational> step_exact_;
   long count_ = -1;  // --count: the number of samples
   long k_ = 0;       // the next grid sample
+  mutable std::optional<Sample> current_;  // current(), until advance()
   std::vector<Sample> listed_;  // --times, in time order
   std::size_t next_listed_ = 0;
   std::vector<Held> held_;      // --times, in the list's order
@@ -625,7 +667,7 @@ class SampleGuard {
         return std::lower_bound(listed_.begin(), listed_.end(), t, [](const Time& x, const Time& y) { return compare(x, y) < 0; });
       };
       n = static_cast<double>(first_at(b) - first_at(a));
-    } else if (offset(b, a) / step_value_ < limit * (1 - 1e-9) - 1) {
+    } else if (clearly_within(a, b, limit) || offset(b, a) / step_value_ < limit * (1 - 1e-9) - 1) {
       return std::nullopt;  // clearly within (most segments): no exact count needed
     } else if (const auto exact = exact_count(t0, a, b)) {
       n = *exact;
@@ -657,6 +699,14 @@ class SampleGuard {
   }
 
  private:
+  // Times as read whose doubles (each within half an ulp) are less than half the limit's steps
+  // apart, by a margin far above their rounding: no exact difference needed.
+  bool clearly_within(const Time& a, const Time& b, double limit) const {
+    if (!a.rounded || !b.rounded) return false;
+    const double margin = 1e-12 * std::max(std::fabs(a.value), std::fabs(b.value));
+    return (b.value - a.value + margin) / step_value_ < limit / 2 - 1;
+  }
+
   // ceil((b - t0) / s) - ceil((a - t0) / s) exactly, where it fits.
   std::optional<double> exact_count(const Time& t0, const Time& a, const Time& b) const {
     if (!step_ || !t0.exact || !a.exact || !b.exact) return std::nullopt;
@@ -705,7 +755,12 @@ class ResampleJob {
   ResampleJob(const Config& c, Diagnostics& diag, Emitter& emitter, const core::Curve& curve, Sampler* sampler,
               KeyStore* store)
       : c_(c), diag_(diag), reader_(c, diag, true), emitter_(emitter), curve_(curve), sampler_(sampler), store_(store),
-        scale_(c), guard_(c) {}
+        scale_(c), guard_(c) {
+    fast_ok_ = c.cols.empty() && c.time_col.empty() && !io::reference_paths();
+    // Only the trigonometry the outputs need (the curve needs the quaternion).
+    policy_.need_matrix = core::needs(emitter.forms()).matrix;
+    policy_.need_quaternion = true;
+  }
 
   RecordReader& reader() { return reader_; }
   std::size_t keys() const { return keys_; }
@@ -720,7 +775,37 @@ class ResampleJob {
       named_ = true;
     }
     if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
-    auto rotation = rotation_of(c_, c_.policy, record_, reader_, where, diag_);
+    return key(where);
+  }
+
+  // The common key without the field bookkeeping: a line of exactly a time and the form's
+  // numbers, after the first record. Anything unusual goes the general way, which says what is
+  // wrong.
+  int fast(std::string_view line, long number) {
+    const std::size_t n = static_cast<std::size_t>(c_.from.size()) + 1;
+    const std::size_t expected = reader_.expected_fields();
+    double numbers[kMaxRecordNumbers + 1];
+    if (!fast_ok_ || !named_ || n > kMaxRecordNumbers + 1 || (expected != 0 && expected != n) ||
+        !io::simple_numbers(line, static_cast<int>(n), numbers, reader_.delimiter()))
+      return 0;
+    // The time's text: the first field, a number (so no blank or separator inside).
+    std::size_t start = 0, end = 0;
+    while (line[start] == ' ' || line[start] == '\t') ++start;
+    for (end = start; end < line.size(); ++end)
+      if (line[end] == ' ' || line[end] == '\t' || line[end] == ',' || line[end] == ';') break;
+    record_.time_text = line.substr(start, end - start);
+    record_.time = numbers[0];
+    std::copy(numbers + 1, numbers + n, record_.numbers);
+    record_.named = false;
+    record_.stamp = false;
+    Location where;
+    where.line = number;
+    return key(where) ? 1 : -1;
+  }
+
+  // A key read (its record parsed into record_).
+  bool key(const Location& where) {
+    auto rotation = rotation_of(c_, policy_, record_, reader_, where, diag_);
     if (!rotation) return c_.keep_going;
     if (record_.stamp && c_.time_exponent != 0) {  // a stamp counts seconds, whatever the column's unit
       diag_.error(where.record(), fmt::format("the time is a ROS stamp, in seconds: --time-unit {} does not apply to it "
@@ -732,14 +817,14 @@ class ResampleJob {
     if (keys_ > 0 && compare(read, last_read_) <= 0) {
       diag_.error(where.record(), fmt::format("time {} is not after the previous key's ({}, {}): times must increase",
                                               time_text(read, c_.number), time_text(last_read_, c_.number),
-                                              previous_where_));
+                                              previous_where()));
       return c_.keep_going;
     }
     if (keys_ == 0) scale_.set_first(read);
     const Time t = scale_.apply(read);
     if (keys_ > 0 && c_.sampling != Config::Sampling::Count)
       if (const auto n = guard_.too_many(first_, last_, t)) {
-        diag_.error(where.record(), guard_.message(*n, last_read_, previous_where_, read));
+        diag_.error(where.record(), guard_.message(*n, last_read_, previous_where(), read));
         refused_ = true;
         return false;
       }
@@ -749,9 +834,11 @@ class ResampleJob {
     // The sign step, here for every path (the stored keys keep its choice).
     bool half_turn = false, negated = false;
     const core::Quaternion q = curve_.sign_key(keys_ > 0 ? &previous_q_ : nullptr, rotation->q(), &half_turn, &negated);
-    if (half_turn) warn_half_turn(c_, diag_, where.record(), previous_where_);
+    if (half_turn) warn_half_turn(c_, diag_, where.record(), previous_where());
     previous_q_ = q;
-    previous_where_ = where.record();
+    // Where it was read, the text made only for a message (a line's from its number).
+    previous_line_ = where.positional || where.json ? -1 : where.line;
+    if (previous_line_ < 0) previous_where_ = where.record();
     ++keys_;
     if (store_) {
       store_->push(record_.numbers, read, negated);
@@ -769,7 +856,6 @@ class ResampleJob {
     }
     return true;
   }
-  int fast(std::string_view, long) { return 0; }
 
   // --count, once every key is read: the first segment that gets too many samples is said
   // (true), before any is written.
@@ -807,7 +893,13 @@ class ResampleJob {
   Time first_, last_;  // in the unit the samples are taken in
   Time last_read_;     // as written
   core::Quaternion previous_q_;
+  long previous_line_ = -1;     // the previous key's line, or -1: its place is previous_where_
   std::string previous_where_;
+  std::string previous_where() const {
+    return previous_line_ >= 0 ? fmt::format("line {}", previous_line_) : previous_where_;
+  }
+  bool fast_ok_ = false;
+  core::InputPolicy policy_ = c_.policy;
   SampleGuard guard_;
   std::vector<std::string> places_;  // --count beyond the limit: where each key was read
   bool stopped_ = false;

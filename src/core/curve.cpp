@@ -112,12 +112,13 @@ CurvePoint CurveSegment::at(double tau, RateOrder order) const {
 CurveSampler::CurveSampler(Method method, bool long_way, bool translated)
     : curve_(make_curve(method, long_way)), translated_(translated) {}
 
-void CurveSampler::push(SampleKey key) { keys_.push_back(std::move(key)); }
-
 void CurveSampler::forget_before(std::size_t k) {
-  while (base_ < k && !keys_.empty()) {
-    keys_.pop_front();
-    ++base_;
+  forgotten_ = std::max(forgotten_, std::min(k - std::min(k, base_), keys_.size()));
+  // The few keys still needed move to the front once many are forgotten.
+  if (forgotten_ >= 64 && forgotten_ * 2 >= keys_.size()) {
+    keys_.erase(keys_.begin(), keys_.begin() + static_cast<std::ptrdiff_t>(forgotten_));
+    base_ += forgotten_;
+    forgotten_ = 0;
   }
 }
 
@@ -224,12 +225,11 @@ Interpolator::Interpolator(std::vector<Quaternion> keys, std::vector<double> tim
     : sampler_(method, long_way, false) {
   for (std::size_t i = 0; i < keys.size(); ++i) {
     bool half_turn = false;
-    SampleKey k;
-    k.curve.q = sampler_.curve().sign_key(i > 0 ? &sampler_.key(i - 1).curve.q : nullptr, keys[i], &half_turn);
-    k.curve.time = times[i];
-    if (i < channels.size()) k.curve.channels = channels[i];
-    k.rotation = Rotation::from_quaternion(k.curve.q);
-    sampler_.push(std::move(k));
+    CurveKey k;
+    k.q = sampler_.curve().sign_key(i > 0 ? &sampler_.key(i - 1).curve.q : nullptr, keys[i], &half_turn);
+    k.time = times[i];
+    if (i < channels.size()) k.channels = channels[i];
+    sampler_.push(k, Rotation::from_quaternion(k.q), {});
     if (half_turn) half_turns_.push_back(i);
   }
   if (sampler_.curve().lookahead() == 0) solved_ = sampler_.solve();

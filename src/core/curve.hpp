@@ -20,7 +20,6 @@
 
 #include <array>
 #include <cstddef>
-#include <deque>
 #include <functional>
 #include <vector>
 
@@ -141,7 +140,9 @@ class CurveSampler {
   bool channels() const { return curve_.channels(); }
 
   // The next key (times strictly increasing).
-  void push(SampleKey key);
+  void push(const CurveKey& curve, const Rotation& rotation, const std::array<double, 16>& numbers) {
+    keys_.push_back(SampleKey{curve, rotation, numbers});
+  }
   // The keys pushed so far, and key k of them (k not forgotten).
   std::size_t size() const { return base_ + keys_.size(); }
   const SampleKey& key(std::size_t k) const { return keys_[k - base_]; }
@@ -174,8 +175,9 @@ class CurveSampler {
  private:
   Curve curve_;
   bool translated_;
-  std::deque<SampleKey> keys_;
-  std::size_t base_ = 0;  // the index of keys_.front()
+  std::vector<SampleKey> keys_;  // from key base_ (a window moved up now and then: no node a key)
+  std::size_t base_ = 0;         // the index of keys_.front()
+  std::size_t forgotten_ = 0;    // keys before base_ + forgotten_ are no longer needed
   std::size_t made_ = static_cast<std::size_t>(-1);
   CurveSegment segment_;
   std::size_t last_segment_ = 0;  // find(): where the last sample fell

@@ -81,14 +81,20 @@ std::optional<Decimal> parse_decimal(std::string_view text) {
   bool negative = false;
   if (i < n && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
   Int128 mantissa = 0;
+  std::uint64_t low = 0;  // the mantissa while it has at most 19 digits (10^19 < 2^64): cheaper sums
   int digits = 0;       // significant digits in the mantissa (leading zeros not counted)
   int fraction = 0;     // digits after the point
   bool any = false;
   auto digit = [&](char ch) {
     any = true;
-    if (mantissa == 0 && ch == '0') return true;
+    if (digits == 0 && ch == '0') return true;
     if (++digits > kMaxDigits) return false;
-    mantissa = mantissa * 10 + (ch - '0');
+    if (digits <= 19) {
+      low = low * 10 + static_cast<std::uint64_t>(ch - '0');
+    } else {
+      if (digits == 20) mantissa = low;
+      mantissa = mantissa * 10 + (ch - '0');
+    }
     return true;
   };
   for (; i < n && text[i] >= '0' && text[i] <= '9'; ++i)
@@ -100,6 +106,7 @@ std::optional<Decimal> parse_decimal(std::string_view text) {
     }
   }
   if (!any) return std::nullopt;
+  if (digits <= 19) mantissa = low;
   long exponent = 0;
   if (i < n && (text[i] == 'e' || text[i] == 'E')) {
     ++i;
