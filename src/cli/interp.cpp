@@ -1,4 +1,5 @@
-// interp (resample is cli/resample.cpp).
+// interp: keys at u = k / (K - 1), sampled at --steps or --at by the one sampler
+// (core::CurveSampler; resample is cli/resample.cpp).
 #include <algorithm>
 #include <array>
 #include <cmath>

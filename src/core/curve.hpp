@@ -11,6 +11,9 @@
 // of four keys. The splines (cubic, cubic:symmetric, channels:cubic) tie every segment to every
 // key: lookahead() is 0 and solve() is given all the keys once, before any segment is made.
 //
+// CurveSampler, below, is the one sampler of interp and resample: the keys (a window, or all),
+// each segment made once, a sample at a key (the key as read) or between keys.
+//
 // The quaternion methods' sign step is here alone (sign_key): each key's q or -q, whichever is
 // nearer the key before (the shorter way, Shoemake 1985), or farther with long_way.
 //

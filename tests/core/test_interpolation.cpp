@@ -508,4 +508,48 @@ TEST_SUITE("rates") {
       }
     }
   }
+  TEST_CASE("the one sampler: streamed through a window of keys it gives the samples it gives holding them all") {
+    std::mt19937_64 rng(25);
+    for (Method m : {Method::Slerp, Method::Nlerp, Method::Squad, Method::Bezier}) {
+      const KeySet s = random_keys(rng, 200);  // past the window's moves (every 64 keys)
+      CurveSampler held(m, false, true), window(m, false, true);
+      auto key_of = [&](CurveSampler& c, std::size_t k) {
+        const Quaternion q = c.curve().sign_key(k > 0 ? &c.key(k - 1).curve.q : nullptr, s.keys[k]);
+        const double t = static_cast<double>(k);  // a matrix4's translation: (k, -k, 2k)
+        c.push({q, {}, s.times[k]}, Rotation::from_quaternion(q, {t, -t, 2 * t}), {});
+      };
+      for (std::size_t k = 0; k < s.keys.size(); ++k) key_of(held, k);
+      std::size_t next = 0;
+      auto segment = [&](std::size_t i) {
+        for (double f : {0.0, 0.25, 0.5, 0.999}) {
+          const double tau = f * (s.times[i + 1] - s.times[i]);
+          const SamplePoint a = window.between(i, tau, RateOrder::None);
+          const SamplePoint b = f == 0 ? held.at_key(i, RateOrder::None) : held.between(i, tau, RateOrder::None);
+          if (f == 0) {  // at the key: the key as read, from either
+            CHECK(window.at_key(i, RateOrder::None).rotation.q() == b.rotation.q());
+            CHECK(b.key == static_cast<long>(i));
+            continue;
+          }
+          CHECK(b.key == -1);
+          CHECK(a.rotation.q() == b.rotation.q());
+          // At that time, held finds the segment (t_i + tau - t_i is tau give or take an ulp).
+          const SamplePoint c = held.at(s.times[i] + tau, RateOrder::None);
+          CHECK(c.key == -1);
+          CHECK(rotation_distance(c.rotation.q(), a.rotation.q()) < 1e-12);
+          for (int c = 0; c < 3; ++c) CHECK(a.rotation.translation[c] == b.rotation.translation[c]);
+          // The translation moves linearly from key to key.
+          CHECK(a.rotation.translation[0] == doctest::Approx(static_cast<double>(i) + tau / (s.times[i + 1] - s.times[i])));
+        }
+        window.forget_before(i);
+      };
+      for (std::size_t k = 0; k < s.keys.size(); ++k) {
+        key_of(window, k);
+        while (next + window.curve().lookahead() < window.size()) segment(next++);
+      }
+      while (next + 1 < window.size()) segment(next++);
+      CHECK(next == s.keys.size() - 1);
+      // The last key: the key itself, from either.
+      CHECK(window.at_key(next, RateOrder::None).rotation.q() == held.at(s.times.back(), RateOrder::None).rotation.q());
+    }
+  }
 }
