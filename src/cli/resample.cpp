@@ -71,7 +71,10 @@ int compare(const Time& a, const Time& b) {
 
 // t - t0 as a double: the exact difference where both are exact, so that epoch times keep
 // every digit in the interpolation.
-double offset(const Time& t, const Time& t0) {
+// *sure (if given): whether it is the exact difference's double (within an ulp of it), not the
+// difference of the doubles.
+double offset(const Time& t, const Time& t0, bool* sure = nullptr) {
+  if (sure) *sure = t.exact && t0.exact;
   if (t.exact && t0.exact) {
     if (t0.r.num == 0) {  // keys from 0: t itself, correctly rounded either way
       // As read (from_chars): the same double as to_double's of a decimal of a 64-bit mantissa
@@ -82,6 +85,7 @@ double offset(const Time& t, const Time& t0) {
     }
     if (const auto d = core::subtract(t.r, t0.r)) return core::to_double(*d);
   }
+  if (sure) *sure = false;
   return t.approx() - t0.approx();
 }
 
@@ -282,6 +286,7 @@ class KeyStore {
 struct Sample {
   Time time;
   double offset = 0;
+  bool sure = false;  // offset is the exact offset's double
   std::size_t order = 0;  // --times: the place in the list
 };
 
@@ -335,9 +340,10 @@ class Sampler {
   // The next key; false to stop (the output failed or the sample limit was reached).
   bool push(const Key& key) {
     if (count_keys_ == 0) start(key);
-    const double since = offset(key.time, t0_);
+    bool sure = false;
+    const double since = offset(key.time, t0_, &sure);
     decimals_ = std::max(decimals_, key.time.exact ? key.time.decimals : 0);
-    times_.push_back({key.time, since, decimals_});
+    times_.push_back({key.time, since, decimals_, sure});
     curve_.push({key.q, {key.numbers[0], key.numbers[1], key.numbers[2]}, since}, key.rotation, key.numbers);
     ++count_keys_;
     // Segment s needs keys s .. s + lookahead (s - 1 is kept for squad and bezier).
@@ -415,6 +421,7 @@ class Sampler {
     Time time;
     double offset = 0;
     int decimals = 0;
+    bool sure = false;  // offset is the exact offset's double
   };
   const KeyTime& at(std::size_t k) const { return times_[k - base_]; }
 
@@ -436,7 +443,7 @@ class Sampler {
   Sample make_current() const {
     if (!grid_) {
       Sample s = listed_[next_listed_];
-      s.offset = offset(s.time, t0_);
+      s.offset = offset(s.time, t0_, &s.sure);
       return s;
     }
     if (exact_) return grid_sample(*exact_->at(k_));
@@ -462,6 +469,7 @@ class Sampler {
     s.time.exact = true;
     s.time.r = t;
     s.offset = exact_->offset(k_);
+    s.sure = true;
     return s;
   }
   void advance() {
@@ -483,7 +491,7 @@ class Sampler {
       const double window = step_ / static_cast<double>(core::kSampleSnapParts);
       if (gap > 2 * window + margin) return false;
       // Likewise a sample on the key, or next to it (a key time written as 0.70000000000000007).
-      if (gap + margin < window / 2) return true;
+      if (s.sure && key.sure && gap + margin < window / 2) return true;
       return core::snaps(s.time.r, t.r, *step_exact_);
     }
     const double step = count_ >= 0 ? (last_.approx() - t0_.approx()) / static_cast<double>(count_ - 1) : step_;
@@ -495,7 +503,7 @@ class Sampler {
   // Whether the sample is before the key: told by their offsets from t0 (within an ulp or two
   // of the exact ones) where they are more than that apart.
   bool before(const Sample& s, const KeyTime& key) const {
-    if (s.time.exact && key.time.exact) {
+    if (s.sure && key.sure) {
       const double margin = core::kOffsetRounding * std::max(std::fabs(s.offset), std::fabs(key.offset));
       if (key.offset - s.offset > margin) return true;
       if (s.offset - key.offset > margin) return false;
