@@ -24,9 +24,10 @@ class KeyJob {
       : c_(c), diag_(diag), reader_(c, diag, false), emitter_(emitter) {}
 
   RecordReader& reader() { return reader_; }
-  std::vector<core::Rotation>& keys() { return keys_; }
-  // Each key's numbers as read, to write the key exactly as it came where that fits.
-  const std::vector<std::array<double, 16>>& numbers() const { return numbers_; }
+  // The keys as the sampler takes them: each key's rotation and numbers as read (to write the
+  // key exactly as it came where that fits), its quaternion (its sign not yet chosen) and its
+  // numbers as the channels; the times are the caller's.
+  std::vector<core::SampleKey>& keys() { return keys_; }
   // Where each key was read ("line 3", "argument 4").
   const std::vector<std::string>& places() const { return places_; }
 
@@ -39,9 +40,11 @@ class KeyJob {
     if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
     auto rotation = rotation_of(c_, c_.policy, record_, reader_, where, diag_);
     if (!rotation) return c_.keep_going;
-    keys_.push_back(*rotation);
-    numbers_.emplace_back();
-    std::copy(record_.numbers, record_.numbers + c_.from.size(), numbers_.back().begin());
+    core::SampleKey& key = keys_.emplace_back();
+    key.rotation = *rotation;
+    std::copy(record_.numbers, record_.numbers + c_.from.size(), key.numbers.begin());
+    key.curve.q = rotation->q();
+    key.curve.channels = {key.numbers[0], key.numbers[1], key.numbers[2]};
     places_.push_back(where.record());
     return true;
   }
@@ -53,8 +56,7 @@ class KeyJob {
   RecordReader reader_;
   Emitter& emitter_;
   Record record_;
-  std::vector<core::Rotation> keys_;
-  std::vector<std::array<double, 16>> numbers_;
+  std::vector<core::SampleKey> keys_;
   std::vector<std::string> places_;
   bool named_ = false;
 };
@@ -70,7 +72,7 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     return conclude(out, diag, 1);
   };
   const int status = read_records(c, in_fd, out, diag, job.reader(), job);
-  std::vector<core::Rotation>& keys = job.keys();
+  std::vector<core::SampleKey>& keys = job.keys();
   if (status != 0) return status;
   if (diag.errors() > 0 && !c.keep_going) return fail();
   if (!enough_keys(c, diag, "interp", keys.size())) return fail();
@@ -97,11 +99,11 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   std::vector<std::size_t> half_turns;
   for (std::size_t k = 0; k < keys.size(); ++k) {
     bool half_turn = false;
-    const core::Quaternion q = sampler.curve().sign_key(k > 0 ? &sampler.key(k - 1).curve.q : nullptr, keys[k].q(), &half_turn);
-    const std::array<double, 16>& numbers = job.numbers()[k];
-    sampler.push({q, {numbers[0], numbers[1], numbers[2]}, times[k]}, keys[k], numbers);
+    keys[k].curve.q = sampler.curve().sign_key(k > 0 ? &keys[k - 1].curve.q : nullptr, keys[k].curve.q, &half_turn);
+    keys[k].curve.time = times[k];
     if (half_turn) half_turns.push_back(k);
   }
+  sampler.adopt(std::move(keys));
   if (sampler.curve().lookahead() == 0 && !sampler.solve()) {
     diag.error(input_name(c), kCubicUnsolved);
     return fail();

@@ -24,6 +24,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/channels.hpp"
@@ -146,6 +147,8 @@ class CurveSampler {
   void push(const CurveKey& curve, const Rotation& rotation, const std::array<double, 16>& numbers) {
     keys_.push_back(SampleKey{curve, rotation, numbers});
   }
+  // Every key at once, in time order (signs chosen), before any other.
+  void adopt(std::vector<SampleKey> keys) { keys_ = std::move(keys); }
   // The keys pushed so far, and key k of them (k not forgotten).
   std::size_t size() const { return base_ + keys_.size(); }
   const SampleKey& key(std::size_t k) const { return keys_[k - base_]; }
