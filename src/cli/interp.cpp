@@ -1,4 +1,5 @@
-// interp (resample is cli/resample.cpp).
+// interp: keys at u = k / (K - 1), sampled at --steps or --at by the one sampler
+// (core::CurveSampler; resample is cli/resample.cpp).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -6,6 +7,7 @@
 #include "cli/command.hpp"
 #include "cli/emitter.hpp"
 #include "cli/records.hpp"
+#include "cli/sequence.hpp"
 #include "io/number.hpp"
 #include "core/channels.hpp"
 #include "core/curve.hpp"
@@ -22,9 +24,10 @@ class KeyJob {
       : c_(c), diag_(diag), reader_(c, diag, false), emitter_(emitter) {}
 
   RecordReader& reader() { return reader_; }
-  std::vector<core::Rotation>& keys() { return keys_; }
-  // Each key's numbers as read, to write the key exactly as it came where that fits.
-  const std::vector<std::array<double, 16>>& numbers() const { return numbers_; }
+  // The keys as the sampler takes them: each key's rotation and numbers as read (to write the
+  // key exactly as it came where that fits), its quaternion (its sign not yet chosen) and its
+  // numbers as the channels; the times are the caller's.
+  std::vector<core::SampleKey>& keys() { return keys_; }
   // Where each key was read ("line 3", "argument 4").
   const std::vector<std::string>& places() const { return places_; }
 
@@ -37,9 +40,11 @@ class KeyJob {
     if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
     auto rotation = rotation_of(c_, c_.policy, record_, reader_, where, diag_);
     if (!rotation) return c_.keep_going;
-    keys_.push_back(*rotation);
-    numbers_.emplace_back();
-    std::copy(record_.numbers, record_.numbers + c_.from.size(), numbers_.back().begin());
+    core::SampleKey& key = keys_.emplace_back();
+    key.rotation = *rotation;
+    std::copy(record_.numbers, record_.numbers + c_.from.size(), key.numbers.begin());
+    key.curve.q = rotation->q();
+    key.curve.channels = {key.numbers[0], key.numbers[1], key.numbers[2]};
     places_.push_back(where.record());
     return true;
   }
@@ -51,8 +56,7 @@ class KeyJob {
   RecordReader reader_;
   Emitter& emitter_;
   Record record_;
-  std::vector<core::Rotation> keys_;
-  std::vector<std::array<double, 16>> numbers_;
+  std::vector<core::SampleKey> keys_;
   std::vector<std::string> places_;
   bool named_ = false;
 };
@@ -68,7 +72,7 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     return conclude(out, diag, 1);
   };
   const int status = read_records(c, in_fd, out, diag, job.reader(), job);
-  std::vector<core::Rotation>& keys = job.keys();
+  std::vector<core::SampleKey>& keys = job.keys();
   if (status != 0) return status;
   if (diag.errors() > 0 && !c.keep_going) return fail();
   if (!enough_keys(c, diag, "interp", keys.size())) return fail();
@@ -89,21 +93,22 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     }
   }
 
-  // The curve (core/curve.hpp): of the quaternions, or of the channels (the keys' numbers as
-  // read).
-  const bool channels = core::channels(c.method);
-  std::vector<core::Quaternion> qs;
-  std::vector<core::Angles3> values;
+  // The curve through the keys (core::CurveSampler, resample's too): of the quaternions, or of
+  // the channels (the keys' numbers as read).
+  core::CurveSampler sampler(c.method, c.long_way, c.from.kind == core::FormKind::Matrix4);
+  std::vector<std::size_t> half_turns;
   for (std::size_t k = 0; k < keys.size(); ++k) {
-    qs.push_back(keys[k].q());
-    if (channels) values.push_back({job.numbers()[k][0], job.numbers()[k][1], job.numbers()[k][2]});
+    bool half_turn = false;
+    keys[k].curve.q = sampler.curve().sign_key(k > 0 ? &keys[k - 1].curve.q : nullptr, keys[k].curve.q, &half_turn);
+    keys[k].curve.time = times[k];
+    if (half_turn) half_turns.push_back(k);
   }
-  const core::Interpolator interpolator(std::move(qs), times, c.method, c.long_way, std::move(values));
-  if (!interpolator.solved()) {
+  sampler.adopt(std::move(keys));
+  if (sampler.curve().lookahead() == 0 && !sampler.solve()) {
     diag.error(input_name(c), kCubicUnsolved);
     return fail();
   }
-  for (std::size_t k : interpolator.half_turns()) warn_half_turn(c, diag, job.places()[k], job.places()[k - 1]);
+  for (std::size_t k : half_turns) warn_half_turn(c, diag, job.places()[k], job.places()[k - 1]);
 
   // A generated u within rounding of a key's u is that key's (k / (N - 1) may miss it by an
   // ulp), so the key itself is written there.
@@ -111,59 +116,29 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     const auto it = std::lower_bound(times.begin(), times.end(), t - slack);
     return it != times.end() && std::fabs(*it - t) <= slack ? *it : t;
   };
-  const bool translated = c.from.kind == core::FormKind::Matrix4;
+  const bool channels = sampler.channels();
   const core::RateOrder order = emitter.rate_order();
-  long sample = 0;
+  SampleWriter writer(c, emitter, out, diag, "u");
   auto write = [&](double t) {
-    if (c.sample_limit >= 0 && sample >= c.sample_limit) return false;
-    long key = -1;
-    const double at = std::clamp(t, t0, t1);  // --clamp: the end keys (and no motion)
-    core::Rates rates;
-    core::Rotation rotation;
-    core::Angles3 channel_values{};
-    core::Quaternion q;
+    if (writer.full()) return false;
+    core::SamplePoint p = sampler.at(t, order);  // --clamp: the end keys (and no motion)
     if (channels) {
-      const core::ChannelPoint point = interpolator.channels_at(at, &key);
-      channel_values = point.value;
-      if (order != core::RateOrder::None && at == t) rates = channel_rates(c, point);
-      if (key < 0) {
-        auto r = decode_orientation(c, channel_values.data(), c.policy);
+      if (order != core::RateOrder::None && std::clamp(t, t0, t1) == t) p.rates = channel_rates(c, p.channels);
+      if (p.key < 0) {
+        auto r = writer.decode_channels(p.channels.value);
         if (!r) {  // keys near the largest doubles can take the spline beyond them
-          ++sample;
-          diag.error(fmt::format("sample {} (u {})", sample, io::number_string(t, c.number)), kChannelsNotFinite);
+          writer.count();
+          diag.error(writer.where(t, {}), kChannelsNotFinite);
           return c.keep_going;
         }
-        rotation = *r;
+        p.rotation = *r;
       }
-    } else {
-      q = order == core::RateOrder::None ? interpolator.at(at, &key) : interpolator.at(t, order, rates, &key);
     }
-    if (key >= 0) {  // the key as it was read
-      rotation = keys[static_cast<std::size_t>(key)];
-    } else if (!channels) {
-      // A matrix4's translation moves linearly from key to key: the segment's u is needed.
-      std::size_t i = 0;
-      double u = 0;
-      if (translated) {
-        i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), at) - times.begin()) - 1;
-        u = (at - times[i]) / (times[i + 1] - times[i]);
-      }
-      rotation = core::sample_rotation(q, keys[i], keys[i + 1], u, translated);
-    }
-    ++sample;
-    const double* as_read = key >= 0 ? job.numbers()[static_cast<std::size_t>(key)].data()
-                            : channels ? channel_values.data()
+    // At a key: the key as it was read.
+    const double* as_read = p.key >= 0 ? sampler.key(static_cast<std::size_t>(p.key)).numbers.data()
+                            : channels ? p.channels.value.data()
                                        : nullptr;
-    const auto e = emitter.emit(rotation, {}, t, {}, as_read, {}, nullptr, 0, &rates);
-    if (e != Emitter::Emitted::Written) {
-      const std::string where = fmt::format("sample {} (u {})", sample, io::number_string(t, c.number));
-      if (e == Emitter::Emitted::GimbalLock) emitter.warn(where);
-      if (e == Emitter::Emitted::Refused) {
-        diag.error(where, emitter.refusal());
-        if (!c.keep_going) return false;
-      }
-    }
-    return !out.failed();
+    return writer.write(p.rotation, t, {}, as_read, &p.rates);
   };
   if (c.sampling == Config::Sampling::At) {
     for (double t : listed)

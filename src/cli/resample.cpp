@@ -17,6 +17,7 @@
 #include "cli/command.hpp"
 #include "cli/emitter.hpp"
 #include "cli/records.hpp"
+#include "cli/sequence.hpp"
 #include "core/axis_angle.hpp"
 #include "core/channels.hpp"
 #include "core/decimal.hpp"
@@ -24,32 +25,9 @@
 #include "core/sampling.hpp"
 #include "core/tolerances.hpp"
 #include "io/number.hpp"
+#include "io/tokenizer.hpp"
 
 namespace rotconv::cli {
-
-const char* const kCubicUnsolved =
-    "the cubic spline has no solution for these keys (its key rates do not settle: large rotations between keys "
-    "whose time steps differ greatly); slerp, squad or bezier interpolate them";
-
-const char* const kChannelsNotFinite =
-    "the channels' values here are not finite numbers (the spline through these keys goes beyond the largest "
-    "double)";
-
-bool enough_keys(const Config& c, Diagnostics& diag, std::string_view command, std::size_t keys) {
-  if (keys >= 2) return true;
-  const std::string where = !c.positional.empty() ? fmt::format("argument {}", c.positional.size())
-                            : !c.input.empty() && c.input != "-" ? c.input : std::string("standard input");
-  diag.error(where, fmt::format("{} needs at least 2 keys, found {}", command, keys));
-  return false;
-}
-
-void warn_half_turn(const Config& c, Diagnostics& diag, const std::string& where, const std::string& previous) {
-  diag.warning(where,
-               fmt::format("this key and the one before it ({}) are exactly a half turn apart (q . q_prev = 0): "
-                           "neither way round is {}, and the way taken is that of the keys' own signs",
-                           previous, c.long_way ? "longer" : "shorter"),
-               "half-turn");
-}
 
 namespace {
 
@@ -59,6 +37,10 @@ struct Time {
   core::Rational r;
   int decimals = 0;  // as written (exact decimals only)
   mutable double value = std::nan("");  // the double; for exact times made once, when first asked
+  // An exact time's value is r correctly rounded, read from the time's text (not made by
+  // approx()): two such doubles that differ order their times the same way (rounding keeps
+  // order), with no exact comparison.
+  bool rounded = false;
 
   double approx() const {
     if (std::isnan(value)) value = core::to_double(r);
@@ -73,23 +55,37 @@ Time time_from_text(std::string_view text, double value) {
     t.exact = true;
     t.r = core::to_rational(*d);
     t.decimals = d->decimals;
+    t.rounded = true;
   }
   return t;
 }
 
 int compare(const Time& a, const Time& b) {
-  if (a.exact && b.exact) return core::compare(a.r, b.r);
+  if (a.exact && b.exact) {
+    if (a.rounded && b.rounded && a.value != b.value) return a.value < b.value ? -1 : 1;
+    return core::compare(a.r, b.r);
+  }
   const double x = a.approx(), y = b.approx();
   return x < y ? -1 : x > y ? 1 : 0;
 }
 
 // t - t0 as a double: the exact difference where both are exact, so that epoch times keep
 // every digit in the interpolation.
-double offset(const Time& t, const Time& t0) {
+// *sure (if given): whether it is the exact difference's double (within an ulp of it), not the
+// difference of the doubles.
+double offset(const Time& t, const Time& t0, bool* sure = nullptr) {
+  if (sure) *sure = t.exact && t0.exact;
   if (t.exact && t0.exact) {
-    if (t0.r.num == 0) return core::to_double(t.r);  // keys from 0: t itself, correctly rounded either way
+    if (t0.r.num == 0) {  // keys from 0: t itself, correctly rounded either way
+      // As read (from_chars): the same double as to_double's of a decimal of a 64-bit mantissa
+      // (-0 aside).
+      constexpr core::Int128 k64 = core::Int128(1) << 64;
+      if (t.rounded && t.r.num != 0 && t.decimals <= 19 && t.r.num < k64 && t.r.num > -k64) return t.value;
+      return core::to_double(t.r);
+    }
     if (const auto d = core::subtract(t.r, t0.r)) return core::to_double(*d);
   }
+  if (sure) *sure = false;
   return t.approx() - t0.approx();
 }
 
@@ -215,14 +211,12 @@ Time listed_time(const Config& c, std::size_t i) {
   return t;
 }
 
-// A key in the window.
+// A key as read, for the sampler.
 struct Key {
   core::Rotation rotation;        // as read
   std::array<double, 16> numbers{};  // the form's numbers as read
   core::Quaternion q;             // sign chosen against the previous key
   Time time;
-  double offset = 0;              // time - t0
-  int decimals = 0;               // the most decimals of the keys up to this one
 };
 
 // Storage in fixed chunks: no doubling peak, no copying as it grows.
@@ -292,6 +286,7 @@ class KeyStore {
 struct Sample {
   Time time;
   double offset = 0;
+  bool sure = false;  // offset is the exact offset's double
   std::size_t order = 0;  // --times: the place in the list
 };
 
@@ -310,13 +305,13 @@ struct Held {
 class Sampler {
  public:
   // curve: the method's (a spline's solved before its first key is pushed).
-  Sampler(const Config& c, Emitter& emitter, io::Output& out, Diagnostics& diag, const core::Curve& curve)
-      : c_(c), emitter_(emitter), out_(out), diag_(diag), curve_(curve),
+  Sampler(const Config& c, Emitter& emitter, io::Output& out, Diagnostics& diag, core::CurveSampler& curve)
+      : c_(c), writer_(c, emitter, out, diag, "t"), diag_(diag), curve_(curve),
         channels_(curve.channels()), order_(emitter.rate_order()),
         rate_scale_(frame_grid(c) ? c.step : units_per_second(c)) {
     grid_ = c.sampling == Config::Sampling::Fps || c.sampling == Config::Sampling::Dt ||
             c.sampling == Config::Sampling::Count;
-    lookahead_ = std::max<std::size_t>(curve.lookahead(), 1);  // a spline's segment: its two keys, once solved
+    lookahead_ = std::max<std::size_t>(curve.curve().lookahead(), 1);  // a spline's segment: its two keys, once solved
     precision_ = c.number.lossless ? 17 : c.number.precision;
     if (!grid_) {
       for (std::size_t i = 0; i < c.at.size(); ++i) {
@@ -339,24 +334,27 @@ class Sampler {
     if (exact_) step_exact_ = exact_->step();
     last_ = t1;
     step_ = (t1.approx() - t0.approx()) / static_cast<double>(c_.steps - 1);
+    current_.reset();
   }
 
   // The next key; false to stop (the output failed or the sample limit was reached).
-  bool push(Key key) {
+  bool push(const Key& key) {
     if (count_keys_ == 0) start(key);
-    key.offset = offset(key.time, t0_);
+    bool sure = false;
+    const double since = offset(key.time, t0_, &sure);
     decimals_ = std::max(decimals_, key.time.exact ? key.time.decimals : 0);
-    key.decimals = decimals_;
-    window_.push_back(std::move(key));
+    times_.push_back({key.time, since, decimals_, sure});
+    curve_.push({key.q, {key.numbers[0], key.numbers[1], key.numbers[2]}, since}, key.rotation, key.numbers);
     ++count_keys_;
     // Segment s needs keys s .. s + lookahead (s - 1 is kept for squad and bezier).
     while (!stopped_ && next_segment_ + lookahead_ < count_keys_) segment(next_segment_++);
     // The samples at the key where the next segment starts need no more keys: written now,
     // before any bad key after it. (Not so their rates: those of the segment that starts there.)
     if (order_ == core::RateOrder::None && count_keys_ >= 2 && next_segment_ < count_keys_) {
-      const Key& k = at(next_segment_);
+      const KeyTime& k = at(next_segment_);
+      const core::SampleKey& next = curve_.key(next_segment_);
       while (!stopped_ && has_sample() && snaps(current(), k)) {
-        put(current(), k.rotation, k.numbers.data(), k.decimals);
+        put(current(), next.rotation, next.numbers.data(), k.decimals);
         advance();
       }
     }
@@ -368,7 +366,8 @@ class Sampler {
   void finish() {
     while (!stopped_ && next_segment_ + 1 < count_keys_) segment(next_segment_++);
     if (stopped_) return;
-    const Key& last = at(count_keys_ - 1);
+    const KeyTime& last = at(count_keys_ - 1);
+    const core::SampleKey& last_key = curve_.key(count_keys_ - 1);
     while (!stopped_ && has_sample()) {
       const Sample s = current();
       const int cmp = compare(s.time, last.time);
@@ -377,10 +376,10 @@ class Sampler {
       // At the last key, the rates of the segment that ends there; beyond it (--clamp), none.
       core::Rates rates;
       if (order_ != core::RateOrder::None && (cmp <= 0 || snaps(s, last))) {
-        const core::CurvePoint p = last_segment_.at(last_segment_.duration(), order_);
+        const core::SamplePoint p = curve_.at_key(count_keys_ - 1, order_);
         rates = channels_ ? channel_rates(c_, p.channels) : p.rates;
       }
-      put(s, last.rotation, last.numbers.data(), last.decimals, &rates);
+      put(s, last_key.rotation, last_key.numbers.data(), last.decimals, &rates);
       advance();
       if (grid_ && cmp >= 0) break;
     }
@@ -408,6 +407,7 @@ class Sampler {
  private:
   void start(const Key& first) {
     t0_ = first.time;
+    current_.reset();
     if (c_.sampling == Config::Sampling::Fps || c_.sampling == Config::Sampling::Dt) {
       const GridStep step = grid_step(c_);
       step_ = step.value;
@@ -416,50 +416,71 @@ class Sampler {
     }
   }
 
-  const Key& at(std::size_t k) const { return window_[k - base_]; }
+  // A key's time, its offset from the first key's, and the most decimals of the keys up to it.
+  struct KeyTime {
+    Time time;
+    double offset = 0;
+    int decimals = 0;
+    bool sure = false;  // offset is the exact offset's double
+  };
+  const KeyTime& at(std::size_t k) const { return times_[k - base_]; }
 
   bool has_sample() const {
     if (!grid_) return next_listed_ < listed_.size();
     if (count_ >= 0 && k_ >= count_) return false;
-    return !(exact_ && !exact_->at(k_));
+    if (!exact_ || current_) return true;
+    const auto t = exact_->at(k_);  // none past the 128-bit times: the grid ends there
+    if (!t) return false;
+    current_ = grid_sample(*t);      // for current()
+    return true;
   }
 
-  Sample current() const {
+  // The next sample (made once: the loops ask for it several times).
+  const Sample& current() const {
+    if (!current_) current_ = make_current();
+    return *current_;
+  }
+  Sample make_current() const {
     if (!grid_) {
       Sample s = listed_[next_listed_];
-      s.offset = offset(s.time, t0_);
+      s.offset = offset(s.time, t0_, &s.sure);
       return s;
     }
+    if (exact_) return grid_sample(*exact_->at(k_));
     Sample s;
-    if (exact_) {
-      s.time.exact = true;
-      s.time.r = *exact_->at(k_);
-      s.offset = exact_->offset(k_);
-    } else {
-      // Doubles, as before exact times: t0 + k/F (or k dt), afresh each time so that no error
-      // accumulates; --count's last sample is the last key.
-      const double kd = static_cast<double>(k_), t0 = t0_.approx();
-      double t;
-      if (count_ >= 0)
-        t = k_ == count_ - 1 ? last_.approx() : t0 + (last_.approx() - t0) * kd / static_cast<double>(count_ - 1);
-      else if (frame_grid(c_))
-        t = t0 + kd;
-      else  // k 10^e / F or k S 10^e, as one product and one quotient
-        t = c_.sampling == Config::Sampling::Fps ? t0 + kd * units_per_second(c_) / c_.step
-                                                 : t0 + kd * (c_.step * units_per_second(c_));
-      s.time.value = t;
-      s.offset = t - t0;
-    }
+    // Doubles, as before exact times: t0 + k/F (or k dt), afresh each time so that no error
+    // accumulates; --count's last sample is the last key.
+    const double kd = static_cast<double>(k_), t0 = t0_.approx();
+    double t;
+    if (count_ >= 0)
+      t = k_ == count_ - 1 ? last_.approx() : t0 + (last_.approx() - t0) * kd / static_cast<double>(count_ - 1);
+    else if (frame_grid(c_))
+      t = t0 + kd;
+    else  // k 10^e / F or k S 10^e, as one product and one quotient
+      t = c_.sampling == Config::Sampling::Fps ? t0 + kd * units_per_second(c_) / c_.step
+                                               : t0 + kd * (c_.step * units_per_second(c_));
+    s.time.value = t;
+    s.offset = t - t0;
+    return s;
+  }
+  // The exact grid's sample k_ at time t.
+  Sample grid_sample(const core::Rational& t) const {
+    Sample s;
+    s.time.exact = true;
+    s.time.r = t;
+    s.offset = exact_->offset(k_);
+    s.sure = true;
     return s;
   }
   void advance() {
+    current_.reset();
     if (grid_) ++k_;
     else ++next_listed_;
   }
 
   // Whether a grid sample is taken for the key at time t: exactly there, or (grid times) within
   // a kSampleSnapParts-th of a step of it.
-  bool snaps(const Sample& s, const Key& key) const {
+  bool snaps(const Sample& s, const KeyTime& key) const {
     const Time& t = key.time;
     if (!grid_) return compare(s.time, t) == 0;
     if (s.time.exact && t.exact && exact_) {
@@ -467,7 +488,10 @@ class Sampler {
       // an ulp or two of the exact ones) before the exact test.
       const double gap = std::fabs(s.offset - key.offset);
       const double margin = core::kOffsetRounding * std::max(std::fabs(s.offset), std::fabs(key.offset));
-      if (gap > 2 * step_ / static_cast<double>(core::kSampleSnapParts) + margin) return false;
+      const double window = step_ / static_cast<double>(core::kSampleSnapParts);
+      if (gap > 2 * window + margin) return false;
+      // Likewise a sample on the key, or next to it (a key time written as 0.70000000000000007).
+      if (s.sure && key.sure && gap + margin < window / 2) return true;
       return core::snaps(s.time.r, t.r, *step_exact_);
     }
     const double step = count_ >= 0 ? (last_.approx() - t0_.approx()) / static_cast<double>(count_ - 1) : step_;
@@ -476,49 +500,44 @@ class Sampler {
     return std::fabs(s.time.approx() - t.approx()) <= slack;
   }
 
-  // Segment i: key i to key i + 1; `ended`: there are no more keys.
+  // Whether the sample is before the key: told by their offsets from t0 (within an ulp or two
+  // of the exact ones) where they are more than that apart.
+  bool before(const Sample& s, const KeyTime& key) const {
+    if (s.sure && key.sure) {
+      const double margin = core::kOffsetRounding * std::max(std::fabs(s.offset), std::fabs(key.offset));
+      if (key.offset - s.offset > margin) return true;
+      if (s.offset - key.offset > margin) return false;
+    }
+    return compare(s.time, key.time) < 0;
+  }
+
+  // Segment i: key i to key i + 1, its samples.
   void segment(std::size_t i) {
-    const Key& a = at(i);
-    const Key& b = at(i + 1);
-    const Key* before = i > 0 ? &at(i - 1) : nullptr;
-    const Key* after = i + 2 < count_keys_ ? &at(i + 2) : nullptr;
+    const KeyTime& a = at(i);
+    const KeyTime& b = at(i + 1);
+    const core::SampleKey& key = curve_.key(i);
     if (i == 0) {  // --times before the first key (--clamp): the first key
       while (!stopped_ && !grid_ && has_sample() && compare(current().time, a.time) < 0) {
-        put(current(), a.rotation, a.numbers.data(), a.decimals);
+        put(current(), key.rotation, key.numbers.data(), a.decimals);
         advance();
       }
     }
-    // The segment's curve, made when a sample first needs it.
-    bool made = false;
-    core::CurveSegment curve;
-    const double h = b.offset - a.offset;
-    auto make = [&]() -> const core::CurveSegment& {
-      if (!made) {
-        const core::CurveKey kb = before ? curve_key(*before) : core::CurveKey{}, ka = curve_key(a), kc = curve_key(b),
-                             kd = after ? curve_key(*after) : core::CurveKey{};
-        curve = curve_.segment(i, before ? &kb : nullptr, ka, kc, after ? &kd : nullptr);
-        made = true;
-      }
-      return curve;
-    };
     while (!stopped_ && has_sample()) {
       const Sample s = current();
-      if (compare(s.time, b.time) >= 0 || (grid_ && snaps(s, b))) break;
+      if ((grid_ && snaps(s, b)) || !before(s, b)) break;
       if (snaps(s, a)) {
         core::Rates rates;
         if (order_ != core::RateOrder::None) {  // the rates of the segment that starts at the key
-          const core::CurvePoint p = make().at(0, order_);
+          const core::SamplePoint p = curve_.at_key(i, order_);
           rates = channels_ ? channel_rates(c_, p.channels) : p.rates;
         }
-        put(s, a.rotation, a.numbers.data(), b.decimals, &rates);
+        put(s, key.rotation, key.numbers.data(), b.decimals, &rates);
       } else {
-        const double tau = std::clamp(s.offset - a.offset, 0.0, h);
-        const double u = tau / h;
-        const core::CurvePoint p = make().at(tau, order_);
+        const core::SamplePoint p = curve_.between(i, s.offset - a.offset, order_);
         if (channels_) {
           const core::Rates rates = order_ != core::RateOrder::None ? channel_rates(c_, p.channels) : core::Rates{};
           const core::Angles3 values = p.channels.value;
-          auto rotation = decode_orientation(c_, values.data(), c_.policy);
+          auto rotation = writer_.decode_channels(values);
           if (rotation) {
             put(s, *rotation, values.data(), b.decimals, &rates);
           } else {  // keys near the largest doubles can take the spline beyond them
@@ -529,24 +548,18 @@ class Sampler {
           advance();
           continue;
         }
-        put(s, core::sample_rotation(p.q, a.rotation, b.rotation, u, c_.from.kind == core::FormKind::Matrix4), nullptr,
-            b.decimals, &p.rates);
+        put(s, p.rotation, nullptr, b.decimals, &p.rates);
       }
       advance();
     }
-    // The curve, for the rates at the last key's samples should this be the last segment.
-    if (order_ != core::RateOrder::None) last_segment_ = make();
+    // The curve made, for the rates at the last key's samples should this be the last segment.
+    if (order_ != core::RateOrder::None) curve_.segment(i);
     // Keep keys i .. i + 2 (the next segment's before, from, to, after).
-    while (base_ + 1 < i + 1 && !window_.empty()) {
-      window_.pop_front();
+    curve_.forget_before(i);
+    while (base_ < i && !times_.empty()) {
+      times_.pop_front();
       ++base_;
     }
-  }
-
-  // A key as the curve takes it: its signed quaternion, its numbers (the channels), its time
-  // from the first key's.
-  core::CurveKey curve_key(const Key& k) const {
-    return {k.q, {k.numbers[0], k.numbers[1], k.numbers[2]}, k.offset};
   }
 
   // One sample, with the rotation of a key (as_read: its numbers as read) or an interpolated one
@@ -592,31 +605,15 @@ class Sampler {
 
   void write(const core::Rotation& rotation, const double* as_read, const std::string& text,
              const core::Rates* rates) {
-    if (c_.sample_limit >= 0 && written_ >= c_.sample_limit) {
-      stopped_ = true;
-      return;
-    }
-    ++written_;
-    const auto e = emitter_.emit(rotation, {}, 0, {}, as_read, text, nullptr, 0, rates);
-    if (e != Emitter::Emitted::Written) {
-      const std::string where = fmt::format("sample {} (t {})", written_, text);
-      if (e == Emitter::Emitted::GimbalLock) emitter_.warn(where);
-      if (e == Emitter::Emitted::Refused) {
-        diag_.error(where, emitter_.refusal());
-        if (!c_.keep_going) stopped_ = true;
-      }
-    }
-    if (out_.failed()) stopped_ = true;
+    if (!writer_.write(rotation, 0, text, as_read, rates)) stopped_ = true;
   }
 
   const Config& c_;
-  Emitter& emitter_;
-  io::Output& out_;
+  SampleWriter writer_;
   Diagnostics& diag_;
-  const core::Curve& curve_;
+  core::CurveSampler& curve_;     // the keys of the window (all of them, stored), the segments
   bool channels_;
   core::RateOrder order_;         // the rates wanted
-  core::CurveSegment last_segment_;  // with rates: the last segment made, for the rates at its end
   double rate_scale_ = 1;  // the sampled times' units a second (--time-unit; output frames with --key-fps)
   bool grid_ = false;
   std::size_t lookahead_ = 1;
@@ -627,16 +624,16 @@ class Sampler {
   std::optional<core::Rational> step_exact_;
   long count_ = -1;  // --count: the number of samples
   long k_ = 0;       // the next grid sample
+  mutable std::optional<Sample> current_;  // current(), until advance()
   std::vector<Sample> listed_;  // --times, in time order
   std::size_t next_listed_ = 0;
   std::vector<Held> held_;      // --times, in the list's order
   std::size_t released_ = 0;
-  std::deque<Key> window_;
-  std::size_t base_ = 0;        // the key index of window_.front()
+  std::deque<KeyTime> times_;   // the window's keys' times
+  std::size_t base_ = 0;        // the key index of times_.front()
   std::size_t count_keys_ = 0;
   std::size_t next_segment_ = 0;
   int decimals_ = 0;
-  long written_ = 0;
   bool stopped_ = false;
 };
 
@@ -678,7 +675,7 @@ class SampleGuard {
         return std::lower_bound(listed_.begin(), listed_.end(), t, [](const Time& x, const Time& y) { return compare(x, y) < 0; });
       };
       n = static_cast<double>(first_at(b) - first_at(a));
-    } else if (offset(b, a) / step_value_ < limit * (1 - 1e-9) - 1) {
+    } else if (clearly_within(a, b, limit) || offset(b, a) / step_value_ < limit * (1 - 1e-9) - 1) {
       return std::nullopt;  // clearly within (most segments): no exact count needed
     } else if (const auto exact = exact_count(t0, a, b)) {
       n = *exact;
@@ -710,6 +707,14 @@ class SampleGuard {
   }
 
  private:
+  // Times as read whose doubles (each within half an ulp) are less than half the limit's steps
+  // apart, by a margin far above their rounding: no exact difference needed.
+  bool clearly_within(const Time& a, const Time& b, double limit) const {
+    if (!a.rounded || !b.rounded) return false;
+    const double margin = 1e-12 * std::max(std::fabs(a.value), std::fabs(b.value));
+    return (b.value - a.value + margin) / step_value_ < limit / 2 - 1;
+  }
+
   // ceil((b - t0) / s) - ceil((a - t0) / s) exactly, where it fits.
   std::optional<double> exact_count(const Time& t0, const Time& a, const Time& b) const {
     if (!step_ || !t0.exact || !a.exact || !b.exact) return std::nullopt;
@@ -758,7 +763,12 @@ class ResampleJob {
   ResampleJob(const Config& c, Diagnostics& diag, Emitter& emitter, const core::Curve& curve, Sampler* sampler,
               KeyStore* store)
       : c_(c), diag_(diag), reader_(c, diag, true), emitter_(emitter), curve_(curve), sampler_(sampler), store_(store),
-        scale_(c), guard_(c) {}
+        scale_(c), guard_(c) {
+    fast_ok_ = c.cols.empty() && c.time_col.empty() && !io::reference_paths();
+    // Only the trigonometry the outputs need (the curve needs the quaternion).
+    policy_.need_matrix = core::needs(emitter.forms()).matrix;
+    policy_.need_quaternion = true;
+  }
 
   RecordReader& reader() { return reader_; }
   std::size_t keys() const { return keys_; }
@@ -773,7 +783,37 @@ class ResampleJob {
       named_ = true;
     }
     if (!reader_.parse(fields, count, where, record_)) return c_.keep_going;
-    auto rotation = rotation_of(c_, c_.policy, record_, reader_, where, diag_);
+    return key(where);
+  }
+
+  // The common key without the field bookkeeping: a line of exactly a time and the form's
+  // numbers, after the first record. Anything unusual goes the general way, which says what is
+  // wrong.
+  int fast(std::string_view line, long number) {
+    const std::size_t n = static_cast<std::size_t>(c_.from.size()) + 1;
+    const std::size_t expected = reader_.expected_fields();
+    double numbers[kMaxRecordNumbers + 1];
+    if (!fast_ok_ || !named_ || n > kMaxRecordNumbers + 1 || (expected != 0 && expected != n) ||
+        !io::simple_numbers(line, static_cast<int>(n), numbers, reader_.delimiter()))
+      return 0;
+    // The time's text: the first field, a number (so no blank or separator inside).
+    std::size_t start = 0, end = 0;
+    while (line[start] == ' ' || line[start] == '\t') ++start;
+    for (end = start; end < line.size(); ++end)
+      if (line[end] == ' ' || line[end] == '\t' || line[end] == ',' || line[end] == ';') break;
+    record_.time_text = line.substr(start, end - start);
+    record_.time = numbers[0];
+    std::copy(numbers + 1, numbers + n, record_.numbers);
+    record_.named = false;
+    record_.stamp = false;
+    Location where;
+    where.line = number;
+    return key(where) ? 1 : -1;
+  }
+
+  // A key read (its record parsed into record_).
+  bool key(const Location& where) {
+    auto rotation = rotation_of(c_, policy_, record_, reader_, where, diag_);
     if (!rotation) return c_.keep_going;
     if (record_.stamp && c_.time_exponent != 0) {  // a stamp counts seconds, whatever the column's unit
       diag_.error(where.record(), fmt::format("the time is a ROS stamp, in seconds: --time-unit {} does not apply to it "
@@ -785,14 +825,14 @@ class ResampleJob {
     if (keys_ > 0 && compare(read, last_read_) <= 0) {
       diag_.error(where.record(), fmt::format("time {} is not after the previous key's ({}, {}): times must increase",
                                               time_text(read, c_.number), time_text(last_read_, c_.number),
-                                              previous_where_));
+                                              previous_where()));
       return c_.keep_going;
     }
     if (keys_ == 0) scale_.set_first(read);
     const Time t = scale_.apply(read);
     if (keys_ > 0 && c_.sampling != Config::Sampling::Count)
       if (const auto n = guard_.too_many(first_, last_, t)) {
-        diag_.error(where.record(), guard_.message(*n, last_read_, previous_where_, read));
+        diag_.error(where.record(), guard_.message(*n, last_read_, previous_where(), read));
         refused_ = true;
         return false;
       }
@@ -802,9 +842,11 @@ class ResampleJob {
     // The sign step, here for every path (the stored keys keep its choice).
     bool half_turn = false, negated = false;
     const core::Quaternion q = curve_.sign_key(keys_ > 0 ? &previous_q_ : nullptr, rotation->q(), &half_turn, &negated);
-    if (half_turn) warn_half_turn(c_, diag_, where.record(), previous_where_);
+    if (half_turn) warn_half_turn(c_, diag_, where.record(), previous_where());
     previous_q_ = q;
-    previous_where_ = where.record();
+    // Where it was read, the text made only for a message (a line's from its number).
+    previous_line_ = where.positional || where.json ? -1 : where.line;
+    if (previous_line_ < 0) previous_where_ = where.record();
     ++keys_;
     if (store_) {
       store_->push(record_.numbers, read, negated);
@@ -822,7 +864,6 @@ class ResampleJob {
     }
     return true;
   }
-  int fast(std::string_view, long) { return 0; }
 
   // --count, once every key is read: the first segment that gets too many samples is said
   // (true), before any is written.
@@ -860,7 +901,13 @@ class ResampleJob {
   Time first_, last_;  // in the unit the samples are taken in
   Time last_read_;     // as written
   core::Quaternion previous_q_;
+  long previous_line_ = -1;     // the previous key's line, or -1: its place is previous_where_
   std::string previous_where_;
+  std::string previous_where() const {
+    return previous_line_ >= 0 ? fmt::format("line {}", previous_line_) : previous_where_;
+  }
+  bool fast_ok_ = false;
+  core::InputPolicy policy_ = c_.policy;
   SampleGuard guard_;
   std::vector<std::string> places_;  // --count beyond the limit: where each key was read
   bool stopped_ = false;
@@ -878,14 +925,14 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
     emitter.finish();
     return conclude(out, diag, status);
   };
-  core::Curve curve = core::make_curve(c.method, c.long_way);
+  core::CurveSampler curve(c.method, c.long_way, c.from.kind == core::FormKind::Matrix4);
   // The splines (lookahead 0) and --count need every key before the first sample.
-  const bool stored = curve.lookahead() == 0 || c.sampling == Config::Sampling::Count;
+  const bool stored = curve.curve().lookahead() == 0 || c.sampling == Config::Sampling::Count;
   const bool listed = c.sampling == Config::Sampling::Times;
   std::optional<KeyStore> store;
   if (stored) store.emplace(c.from.size());
   Sampler sampler(c, emitter, out, diag, curve);
-  ResampleJob job(c, diag, emitter, curve, stored ? nullptr : &sampler, store ? &*store : nullptr);
+  ResampleJob job(c, diag, emitter, curve.curve(), stored ? nullptr : &sampler, store ? &*store : nullptr);
   const int status = read_records(c, in_fd, out, diag, job.reader(), job);
   if (status != 0) return status;
   if (job.refused()) return fail(1);
@@ -921,7 +968,7 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
       key.time = job.scale().apply(store->time(k));
       return key;
     };
-    if (curve.lookahead() == 0) {
+    if (curve.curve().lookahead() == 0) {
       const bool solved = curve.solve(n, [&](std::size_t k) {
         const Key key = key_at(k);
         return core::CurveKey{key.q, {key.numbers[0], key.numbers[1], key.numbers[2]}, offset(key.time, t0)};
