@@ -66,14 +66,15 @@ std::optional<std::string> configure_align(const Options& raw, Config& c) {
 }  // namespace
 
 const CommandSpec kAlignCommand = {
-    "align",
-    Command::Align,
-    "one rotation: the best fit of R a to b over pairs of vectors (Wahba)",
-    "The rotation R that best maps each record's vector a onto its b (least squares: Wahba's problem)",
-    "align [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
-    "Usage: rotconv align [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
-    configure_align,
-    run_align,
+    .name = "align",
+    .id = Command::Align,
+    .summary = "one rotation: the best fit of R a to b over pairs of vectors (Wahba)",
+    .description = "The rotation R that best maps each record's vector a onto its b (least squares: Wahba's problem)",
+    .usage = "align [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
+    .help_usage = "Usage: rotconv align [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
+    .configure = configure_align,
+    .run = run_align,
+    .reads_form = false,
 };
 
 }  // namespace rotconv::cli

@@ -47,7 +47,6 @@ int run_apply(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 
 
 std::optional<std::string> configure_apply(const Options& raw, Config& c) {
-  if (auto err = one_form(raw, c, "apply")) return err;
   if (c.to.empty()) c.to.push_back({OutputItem::Kind::Vector, {}});
   c.direction = raw.direction;
   if (!raw.vector.empty()) {
@@ -63,15 +62,16 @@ std::optional<std::string> configure_apply(const Options& raw, Config& c) {
 }  // namespace
 
 const CommandSpec kApplyCommand = {
-    "apply",
-    Command::Apply,
-    "each record's rotation applied to a vector: R v",
-    "Rotate a vector by each record's rotation: R v (a matrix4 adds its translation)",
-    "apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options]\n"
+    .name = "apply",
+    .id = Command::Apply,
+    .summary = "each record's rotation applied to a vector: R v",
+    .description = "Rotate a vector by each record's rotation: R v (a matrix4 adds its translation)",
+    .usage = "apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options]\n"
     "                    [NUMBER...]",
-    "Usage: rotconv apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options] [NUMBER...]",
-    configure_apply,
-    run_apply,
+    .help_usage = "Usage: rotconv apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options] [NUMBER...]",
+    .configure = configure_apply,
+    .run = run_apply,
+    .writes_vector = true,
 };
 
 }  // namespace rotconv::cli

@@ -31,6 +31,21 @@ struct CommandSpec {
   int (*run)(const Config& c, int in_fd, io::Output& out, Diagnostics& diag);
   // The end of its --help (nullptr: where the man page is).
   const char* footer = nullptr;
+
+  // What the shared options mean for it (build_common reads these, never the command's id).
+  // -f names the forms of the rotations a record starts with (false: random makes its rotations,
+  // align reads vectors, identify's -f is a family its configure reads).
+  bool reads_form = true;
+  // How many rotations -f may name: one, or several (compose, diff: their configure says how many).
+  enum class Rotations { One, Several } rotations = Rotations::One;
+  // A sequence (interp, resample): -t takes its curve's rates, --unwrap is the default.
+  bool sequence = false;
+  // -t vector: apply's rotated vector.
+  bool writes_vector = false;
+  // The format when neither --format nor -t is given (convert: every form, pretty).
+  io::Format bare_format = io::Format::Text;
+  // A sequence's ways of choosing the samples, for "say where to sample: ..." when none is given.
+  const char* sample_choices = nullptr;
 };
 
 // Every command, in the order the help lists them; the first is the default command.

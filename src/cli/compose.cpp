@@ -95,16 +95,17 @@ std::optional<std::string> configure_compose(const Options& raw, Config& c) {
 }  // namespace
 
 const CommandSpec kComposeCommand = {
-    "compose",
-    Command::Compose,
-    "the product of each record's rotations (-f A,B,...)",
-    "Compose rotations: the product R1 R2 ... Rn of each record's, as matrices on column vectors",
-    "compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
+    .name = "compose",
+    .id = Command::Compose,
+    .summary = "the product of each record's rotations (-f A,B,...)",
+    .description = "Compose rotations: the product R1 R2 ... Rn of each record's, as matrices on column vectors",
+    .usage = "compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
     "                    [--running] [options] [NUMBER...]",
-    "Usage: rotconv compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
+    .help_usage = "Usage: rotconv compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
     "                       [--running] [options] [NUMBER...]",
-    configure_compose,
-    run_compose,
+    .configure = configure_compose,
+    .run = run_compose,
+    .rotations = CommandSpec::Rotations::Several,
 };
 
 }  // namespace rotconv::cli

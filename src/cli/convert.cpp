@@ -112,7 +112,6 @@ int run_convert(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
 
 
 std::optional<std::string> configure_convert(const Options& raw, Config& c) {
-  if (auto err = one_form(raw, c, "convert")) return err;
   if (!raw.threads.empty()) {
     long n = 1;
     if (auto err = whole("--threads", raw.threads, 0, 64, n)) return err;
@@ -124,14 +123,15 @@ std::optional<std::string> configure_convert(const Options& raw, Config& c) {
 }  // namespace
 
 const CommandSpec kConvertCommand = {
-    "convert",
-    Command::Convert,
-    "convert each record (the default command)",
-    "Convert each record from one form to others",
-    "[convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
-    "Usage: rotconv [convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
-    configure_convert,
-    run_convert,
+    .name = "convert",
+    .id = Command::Convert,
+    .summary = "convert each record (the default command)",
+    .description = "Convert each record from one form to others",
+    .usage = "[convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
+    .help_usage = "Usage: rotconv [convert] -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
+    .configure = configure_convert,
+    .run = run_convert,
+    .bare_format = io::Format::Pretty,
 };
 
 }  // namespace rotconv::cli

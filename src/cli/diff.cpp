@@ -87,14 +87,15 @@ std::optional<std::string> configure_diff(const Options& raw, Config& c) {
 }  // namespace
 
 const CommandSpec kDiffCommand = {
-    "diff",
-    Command::Diff,
-    "the rotation from a to b of each record's two: a^-1 b (or --consecutive)",
-    "The difference d = a^-1 b of each record's two rotations (a d = b), or of consecutive records",
-    "diff -f FORM[,FORM] [-t FORM|angle[,...]] [--consecutive] [options] [NUMBER...]",
-    "Usage: rotconv diff -f FORM[,FORM] [-t FORM|angle[,...]] [--consecutive] [options] [NUMBER...]",
-    configure_diff,
-    run_diff,
+    .name = "diff",
+    .id = Command::Diff,
+    .summary = "the rotation from a to b of each record's two: a^-1 b (or --consecutive)",
+    .description = "The difference d = a^-1 b of each record's two rotations (a d = b), or of consecutive records",
+    .usage = "diff -f FORM[,FORM] [-t FORM|angle[,...]] [--consecutive] [options] [NUMBER...]",
+    .help_usage = "Usage: rotconv diff -f FORM[,FORM] [-t FORM|angle[,...]] [--consecutive] [options] [NUMBER...]",
+    .configure = configure_diff,
+    .run = run_diff,
+    .rotations = CommandSpec::Rotations::Several,
 };
 
 }  // namespace rotconv::cli

@@ -348,16 +348,16 @@ std::optional<std::string> configure_identify(const Options& raw, Config& c) {
 }  // namespace
 
 const CommandSpec kIdentifyCommand = {
-    "identify",
-    Command::Identify,
-    "which convention are these numbers in? (every reading, against known rotations)",
-    "Which convention the numbers of each record are in: every reading of the family, scored against the known "
+    .name = "identify",
+    .id = Command::Identify,
+    .summary = "which convention are these numbers in? (every reading, against known rotations)",
+    .description = "Which convention the numbers of each record are in: every reading of the family, scored against the known "
     "rotation that follows them",
-    "identify -f FAMILY -k FORM [--frames] [--tolerance X] [--format text|json] [options] [NUMBER...]",
-    "Usage: rotconv identify -f FAMILY -k FORM [--frames] [--tolerance X] [--format text|json] [options] [NUMBER...]",
-    configure_identify,
-    run_identify,
-    "\nOutput (text): one line per group of equivalent readings that explains every record, best first:\n"
+    .usage = "identify -f FAMILY -k FORM [--frames] [--tolerance X] [--format text|json] [options] [NUMBER...]",
+    .help_usage = "Usage: rotconv identify -f FAMILY -k FORM [--frames] [--tolerance X] [--format text|json] [options] [NUMBER...]",
+    .configure = configure_identify,
+    .run = run_identify,
+    .footer = "\nOutput (text): one line per group of equivalent readings that explains every record, best first:\n"
     "  WORST_ERROR  COMMAND  # N equivalent spellings\n"
     "WORST_ERROR is the largest angle of R_reading R_known^T over the records (radians); COMMAND reads the\n"
     "unknown numbers of the same records that way and writes the known form; N counts the spellings of\n"
@@ -366,6 +366,7 @@ const CommandSpec kIdentifyCommand = {
     "file of the same records (NUMBERs given as arguments: put them in one, a record a line).\n"
     "--format json: [{\"command\", \"worst_error\", \"records\", \"equivalents\", \"fits\"}, ...].\n\n"
     "Forms, formats, conventions and examples: man rotconv",
+    .reads_form = false,
 };
 
 }  // namespace rotconv::cli

@@ -183,15 +183,17 @@ int run_interp(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 }  // namespace
 
 const CommandSpec kInterpCommand = {
-    "interp",
-    Command::Interp,
-    "interpolate between keys spaced evenly over u = 0..1",
-    "Interpolate between keys spaced evenly over u = 0..1",
-    "interp    -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M] [NUMBER...]",
-    "Usage: rotconv interp -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M]\n"
+    .name = "interp",
+    .id = Command::Interp,
+    .summary = "interpolate between keys spaced evenly over u = 0..1",
+    .description = "Interpolate between keys spaced evenly over u = 0..1",
+    .usage = "interp    -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M] [NUMBER...]",
+    .help_usage = "Usage: rotconv interp -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M]\n"
     "                      [options] [NUMBER...]",
-    build_sequence,
-    run_interp,
+    .configure = [](const Options& raw, Config& c) { return build_sequence(raw, kInterpCommand, c); },
+    .run = run_interp,
+    .sequence = true,
+    .sample_choices = "--steps N or --at U,...",
 };
 
 }  // namespace rotconv::cli

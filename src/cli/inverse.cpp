@@ -44,8 +44,7 @@ int run_inverse(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
 }
 
 
-std::optional<std::string> configure_inverse(const Options& raw, Config& c) {
-  if (auto err = one_form(raw, c, "inverse")) return err;
+std::optional<std::string> configure_inverse(const Options&, Config& c) {
   if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   return std::nullopt;
 }
@@ -53,14 +52,14 @@ std::optional<std::string> configure_inverse(const Options& raw, Config& c) {
 }  // namespace
 
 const CommandSpec kInverseCommand = {
-    "inverse",
-    Command::Inverse,
-    "the inverse of each record's rotation (of a matrix4: the inverse transform)",
-    "Invert each record's rotation: R^-1 = R^T; a matrix4's inverse transform",
-    "inverse -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
-    "Usage: rotconv inverse -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
-    configure_inverse,
-    run_inverse,
+    .name = "inverse",
+    .id = Command::Inverse,
+    .summary = "the inverse of each record's rotation (of a matrix4: the inverse transform)",
+    .description = "Invert each record's rotation: R^-1 = R^T; a matrix4's inverse transform",
+    .usage = "inverse -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
+    .help_usage = "Usage: rotconv inverse -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
+    .configure = configure_inverse,
+    .run = run_inverse,
 };
 
 }  // namespace rotconv::cli

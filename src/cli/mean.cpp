@@ -28,8 +28,7 @@ int run_mean(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 }
 
 
-std::optional<std::string> configure_mean(const Options& raw, Config& c) {
-  if (auto err = one_form(raw, c, "mean")) return err;
+std::optional<std::string> configure_mean(const Options&, Config& c) {
   if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   return std::nullopt;
 }
@@ -37,14 +36,14 @@ std::optional<std::string> configure_mean(const Options& raw, Config& c) {
 }  // namespace
 
 const CommandSpec kMeanCommand = {
-    "mean",
-    Command::Mean,
-    "one rotation: the weighted mean of all the records' (Markley's)",
-    "The weighted mean of all the records' rotations: the chordal L2 mean (Markley et al. 2007)",
-    "mean -f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
-    "Usage: rotconv mean -f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
-    configure_mean,
-    run_mean,
+    .name = "mean",
+    .id = Command::Mean,
+    .summary = "one rotation: the weighted mean of all the records' (Markley's)",
+    .description = "The weighted mean of all the records' rotations: the chordal L2 mean (Markley et al. 2007)",
+    .usage = "mean -f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
+    .help_usage = "Usage: rotconv mean -f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
+    .configure = configure_mean,
+    .run = run_mean,
 };
 
 }  // namespace rotconv::cli

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/records.hpp"
 #include "core/form.hpp"
@@ -199,13 +200,9 @@ std::optional<std::string> build_frames(const Options& raw, Config& c) {
 
 }  // namespace
 
-std::optional<std::string> build_common(const Options& raw, Config& c) {
-  const bool sequence = c.command == Command::Interp || c.command == Command::Resample;
-  // random makes its rotations and align reads vectors: no input form (-f is not theirs);
-  // identify's -f is a family, not a form (its configure reads it).
-  const bool reads_rotations =
-      c.command != Command::Random && c.command != Command::Align && c.command != Command::Identify;
-  if (reads_rotations) {
+std::optional<std::string> build_common(const Options& raw, const CommandSpec& spec, Config& c) {
+  const bool sequence = spec.sequence;
+  if (spec.reads_form) {
     if (raw.from.empty()) return "-f/--from is missing: name the input's form, e.g. -f quat or -f euler:ZYX";
     // -f FORM, or -f FORM,FORM,... for the commands that take several rotations a record (each
     // command's configure says how many it takes).
@@ -233,7 +230,7 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
         continue;
       }
       if (name == "vector") {
-        if (c.command != Command::Apply)
+        if (!spec.writes_vector)
           return "-t " + quote_value(raw.to) + ": only apply writes a vector (-t vector: the rotated vector)";
         c.to.push_back({OutputItem::Kind::Vector, {}});
         continue;
@@ -245,7 +242,7 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
   }
   const std::string& f = raw.format;
   if (f.empty()) {
-    c.format = (c.to.empty() && c.command == Command::Convert) ? io::Format::Pretty : io::Format::Text;
+    c.format = c.to.empty() ? spec.bare_format : io::Format::Text;
   } else if (auto err = choose("--format", f, kFormats, c.format)) {
     return err;
   }
@@ -292,6 +289,9 @@ std::optional<std::string> build_common(const Options& raw, Config& c) {
   c.cols = raw.cols;
   c.time_col = raw.time_col;
   c.weight_col = raw.weight_col;
+  // The commands that read one rotation a record (after every other shared option's check).
+  if (spec.reads_form && spec.rotations == CommandSpec::Rotations::One && c.schema.slots.size() > 1)
+    return fmt::format("-f {}: {} reads one rotation a record: give one form", quote_value(raw.from), spec.name);
   return std::nullopt;
 }
 
@@ -332,13 +332,7 @@ std::optional<std::string> vector_option(const char* name, const std::string& te
   return std::nullopt;
 }
 
-std::optional<std::string> one_form(const Options& raw, const Config& c, std::string_view command) {
-  if (c.schema.slots.size() <= 1) return std::nullopt;
-  return fmt::format("-f {}: {} reads one rotation a record: give one form", quote_value(raw.from), command);
-}
-
-std::optional<std::string> build_sequence(const Options& raw, Config& c) {
-  if (auto err = one_form(raw, c, c.command == Command::Resample ? "resample" : "interp")) return err;
+std::optional<std::string> build_sequence(const Options& raw, const CommandSpec& spec, Config& c) {
   c.method = core::Method::Slerp;
   if (!raw.method.empty())
     if (auto err = choose("--method", raw.method, kMethods, c.method)) return err;
@@ -382,8 +376,7 @@ std::optional<std::string> build_sequence(const Options& raw, Config& c) {
                                     std::pair{"--count", &raw.count}, std::pair{"--times", &raw.times}})
     if (!value->empty()) given.emplace_back(name);
   if (given.empty())
-    return c.command == Command::Resample ? "say where to sample: --fps F, --dt S, --count N or --times T,..."
-                                          : "say where to sample: --steps N or --at U,...";
+    return fmt::format("say where to sample: {}", spec.sample_choices);
   if (given.size() > 1) return given[0] + " and " + given[1] + " both choose the samples: give one";
   if (!raw.steps.empty()) {
     c.sampling = Config::Sampling::Steps;

@@ -48,13 +48,13 @@ std::span<const Word> input_format_words();  // --input-format
 std::span<const Word> method_words();        // --method
 std::span<const Word> time_unit_words();     // --time-unit
 
-// The validated values of the shared options (c.command already set). A message on error.
-std::optional<std::string> build_common(const Options& raw, Config& c);
-// The validated values of interp's and resample's options.
-std::optional<std::string> build_sequence(const Options& raw, Config& c);
+struct CommandSpec;
 
-// The error of a -f list (-f quat,quat) given to a command that reads one rotation a record.
-std::optional<std::string> one_form(const Options& raw, const Config& c, std::string_view command);
+// The validated values of the shared options, as the command's traits (cli/command.hpp) say they
+// apply to it. A message on error.
+std::optional<std::string> build_common(const Options& raw, const CommandSpec& spec, Config& c);
+// The validated values of interp's and resample's options.
+std::optional<std::string> build_sequence(const Options& raw, const CommandSpec& spec, Config& c);
 
 // A fixed rotation given as 'FORM N N ...' (compose --left/--right), in the input's units and
 // frames, re-expressed in the output's by its role (--left a world-relative turn, --right a

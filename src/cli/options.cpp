@@ -299,7 +299,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     c.positional.push_back(a);
   }
   c.positional.insert(c.positional.end(), after_dashes.begin(), after_dashes.end());
-  auto err = build_common(raw, c);
+  auto err = build_common(raw, spec, c);
   if (!err) err = spec.configure(raw, c);
   if (!err) err = check_record_source(raw, c);
   if (err) {

@@ -62,14 +62,15 @@ std::optional<std::string> configure_random(const Options& raw, Config& c) {
 }  // namespace
 
 const CommandSpec kRandomCommand = {
-    "random",
-    Command::Random,
-    "rotations drawn uniformly (-n N, --seed S)",
-    "Draw rotations uniformly at random (Haar measure; Shoemake's method), reproducibly with --seed",
-    "random [-n N] [--seed S] [-t FORM[,FORM...]] [options]",
-    "Usage: rotconv random [-n N] [--seed S] [-t FORM[,FORM...]] [options]",
-    configure_random,
-    run_random,
+    .name = "random",
+    .id = Command::Random,
+    .summary = "rotations drawn uniformly (-n N, --seed S)",
+    .description = "Draw rotations uniformly at random (Haar measure; Shoemake's method), reproducibly with --seed",
+    .usage = "random [-n N] [--seed S] [-t FORM[,FORM...]] [options]",
+    .help_usage = "Usage: rotconv random [-n N] [--seed S] [-t FORM[,FORM...]] [options]",
+    .configure = configure_random,
+    .run = run_random,
+    .reads_form = false,
 };
 
 }  // namespace rotconv::cli

@@ -946,17 +946,19 @@ int run_resample(const Config& c, int in_fd, io::Output& out, Diagnostics& diag)
 }  // namespace
 
 const CommandSpec kResampleCommand = {
-    "resample",
-    Command::Resample,
-    "resample timed keys (time, then rotation) at new times",
-    "Resample keys given as a time, then a rotation",
-    "resample  -f FORM [-t FORM[,FORM...]] (--fps F | --dt S | --count N | --times T[,T...])\n"
+    .name = "resample",
+    .id = Command::Resample,
+    .summary = "resample timed keys (time, then rotation) at new times",
+    .description = "Resample keys given as a time, then a rotation",
+    .usage = "resample  -f FORM [-t FORM[,FORM...]] (--fps F | --dt S | --count N | --times T[,T...])\n"
     "                    [--method M] [NUMBER...]",
-    "Usage: rotconv resample -f FORM [-t FORM[,FORM...]]\n"
+    .help_usage = "Usage: rotconv resample -f FORM [-t FORM[,FORM...]]\n"
     "                        (--fps F | --dt S | --count N | --times T[,T...]) [--method M]\n"
     "                        [options] [NUMBER...]",
-    build_sequence,
-    run_resample,
+    .configure = [](const Options& raw, Config& c) { return build_sequence(raw, kResampleCommand, c); },
+    .run = run_resample,
+    .sequence = true,
+    .sample_choices = "--fps F, --dt S, --count N or --times T,...",
 };
 
 }  // namespace rotconv::cli
