@@ -66,9 +66,7 @@ const CommandSpec kApplyCommand = {
     .id = Command::Apply,
     .summary = "each record's rotation applied to a vector: R v",
     .description = "Rotate a vector by each record's rotation: R v (a matrix4 adds its translation)",
-    .usage = "apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options]\n"
-    "                    [NUMBER...]",
-    .help_usage = "Usage: rotconv apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options] [NUMBER...]",
+    .usage = "-f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options]^[NUMBER...]",
     .configure = configure_apply,
     .run = run_apply,
     .writes_vector = true,

@@ -21,8 +21,12 @@ struct CommandSpec {
   Command id;
   const char* summary;      // its line in the top-level help's command list
   const char* description;  // the first line of its own --help
-  const char* usage;        // its usage after "rotconv ", as the top-level help lists it
-  const char* help_usage;   // the Usage: line(s) of its own --help
+  // Its usage after "rotconv NAME", written once for both places that show it (usage_lines):
+  // the top-level help's list and its own --help's Usage: line(s). Marks say where the lines of
+  // each break (a line's continuation is indented under the first word after the name): "\n" in
+  // both, '~' in its --help alone, '^' in the list alone (each a space where it does not break);
+  // {...} is in its --help alone.
+  const char* usage;
   // Its options are the rows of the option table (cli/option_table.hpp) that name it.
   // Validates its own options into c (after the shared ones); a message on error.
   std::optional<std::string> (*configure)(const Options& raw, Config& c);
@@ -52,6 +56,12 @@ struct CommandSpec {
 std::span<const CommandSpec* const> commands();
 const CommandSpec* find_command(std::string_view name);
 const CommandSpec& command_spec(Command id);
+
+// A command's usage lines (without the last newline): as the top-level help lists them
+// ("  rotconv NAME      ...", the names in a column), or as its --help's "Usage: rotconv NAME ...".
+// The default command's name is in brackets ([convert]).
+enum class UsageFor { List, Help };
+std::string usage_lines(const CommandSpec& spec, UsageFor where);
 
 // Each command file's spec (listed in commands.cpp).
 extern const CommandSpec kConvertCommand;

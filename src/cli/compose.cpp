@@ -99,10 +99,7 @@ const CommandSpec kComposeCommand = {
     .id = Command::Compose,
     .summary = "the product of each record's rotations (-f A,B,...)",
     .description = "Compose rotations: the product R1 R2 ... Rn of each record's, as matrices on column vectors",
-    .usage = "compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
-    "                    [--running] [options] [NUMBER...]",
-    .help_usage = "Usage: rotconv compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
-    "                       [--running] [options] [NUMBER...]",
+    .usage = "-f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n[--running] [options] [NUMBER...]",
     .configure = configure_compose,
     .run = run_compose,
     .rotations = CommandSpec::Rotations::Several,

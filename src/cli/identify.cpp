@@ -353,8 +353,7 @@ const CommandSpec kIdentifyCommand = {
     .summary = "which convention are these numbers in? (every reading, against known rotations)",
     .description = "Which convention the numbers of each record are in: every reading of the family, scored against the known "
     "rotation that follows them",
-    .usage = "identify -f FAMILY -k FORM [--frames] [--tolerance X] [--format text|json] [options] [NUMBER...]",
-    .help_usage = "Usage: rotconv identify -f FAMILY -k FORM [--frames] [--tolerance X] [--format text|json] [options] [NUMBER...]",
+    .usage = "-f FAMILY -k FORM [--frames] [--tolerance X] [--format text|json] [options] [NUMBER...]",
     .configure = configure_identify,
     .run = run_identify,
     .footer = "\nOutput (text): one line per group of equivalent readings that explains every record, best first:\n"

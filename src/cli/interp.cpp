@@ -187,9 +187,7 @@ const CommandSpec kInterpCommand = {
     .id = Command::Interp,
     .summary = "interpolate between keys spaced evenly over u = 0..1",
     .description = "Interpolate between keys spaced evenly over u = 0..1",
-    .usage = "interp    -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M] [NUMBER...]",
-    .help_usage = "Usage: rotconv interp -f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M]\n"
-    "                      [options] [NUMBER...]",
+    .usage = "-f FORM [-t FORM[,FORM...]] (--steps N | --at U[,U...]) [--method M]{~[options]} [NUMBER...]",
     .configure = [](const Options& raw, Config& c) { return build_sequence(raw, kInterpCommand, c); },
     .run = run_interp,
     .sequence = true,

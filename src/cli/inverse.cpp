@@ -56,8 +56,7 @@ const CommandSpec kInverseCommand = {
     .id = Command::Inverse,
     .summary = "the inverse of each record's rotation (of a matrix4: the inverse transform)",
     .description = "Invert each record's rotation: R^-1 = R^T; a matrix4's inverse transform",
-    .usage = "inverse -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
-    .help_usage = "Usage: rotconv inverse -f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
+    .usage = "-f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
     .configure = configure_inverse,
     .run = run_inverse,
 };

@@ -40,8 +40,7 @@ const CommandSpec kMeanCommand = {
     .id = Command::Mean,
     .summary = "one rotation: the weighted mean of all the records' (Markley's)",
     .description = "The weighted mean of all the records' rotations: the chordal L2 mean (Markley et al. 2007)",
-    .usage = "mean -f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
-    .help_usage = "Usage: rotconv mean -f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
+    .usage = "-f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
     .configure = configure_mean,
     .run = run_mean,
 };

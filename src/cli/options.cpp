@@ -46,13 +46,7 @@ std::string top_help() {
       "rotconv: convert 3D rotations between forms, and interpolate between them\n"
       "\n"
       "Usage:\n";
-  // The command names in a column (a usage's continuation lines are indented to match).
-  for (const CommandSpec* c : commands()) {
-    const std::string_view usage = c->usage;
-    const std::size_t space = usage.find(' ');
-    const std::string_view rest = usage.substr(space + 1);
-    text += fmt::format("  rotconv {:<9} {}\n", usage.substr(0, space), rest.substr(rest.find_first_not_of(' ')));
-  }
+  for (const CommandSpec* c : commands()) text += usage_lines(*c, UsageFor::List) + '\n';
   text +=
       "  rotconv --help | --version | --list-forms | --list-commands\n"
       "\n"
@@ -196,7 +190,7 @@ std::string command_help(CLI::App* target, const CommandSpec& spec) {
   std::string text = target->help("rotconv");
   const std::size_t at = text.find("Usage:");
   const std::size_t line_end = text.find('\n', at);
-  if (at != std::string::npos && line_end != std::string::npos) text.replace(at, line_end - at, spec.help_usage);
+  if (at != std::string::npos && line_end != std::string::npos) text.replace(at, line_end - at, usage_lines(spec, UsageFor::Help));
   return text;
 }
 

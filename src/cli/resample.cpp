@@ -950,11 +950,7 @@ const CommandSpec kResampleCommand = {
     .id = Command::Resample,
     .summary = "resample timed keys (time, then rotation) at new times",
     .description = "Resample keys given as a time, then a rotation",
-    .usage = "resample  -f FORM [-t FORM[,FORM...]] (--fps F | --dt S | --count N | --times T[,T...])\n"
-    "                    [--method M] [NUMBER...]",
-    .help_usage = "Usage: rotconv resample -f FORM [-t FORM[,FORM...]]\n"
-    "                        (--fps F | --dt S | --count N | --times T[,T...]) [--method M]\n"
-    "                        [options] [NUMBER...]",
+    .usage = "-f FORM [-t FORM[,FORM...]]~(--fps F | --dt S | --count N | --times T[,T...])^[--method M]{~[options]} [NUMBER...]",
     .configure = [](const Options& raw, Config& c) { return build_sequence(raw, kResampleCommand, c); },
     .run = run_resample,
     .sequence = true,
