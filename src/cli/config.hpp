@@ -12,6 +12,7 @@
 #include "core/interpolation.hpp"
 #include "core/rates.hpp"
 #include "io/tokenizer.hpp"
+#include "cli/command_options.hpp"
 #include "cli/transform.hpp"
 #include "io/writer.hpp"
 
@@ -101,10 +102,9 @@ inline core::RateOrder rate_order(const std::vector<OutputItem>& items) {
   return order;
 }
 
-// resample's limit of samples between two keys unless --max-samples is given (CLI.md, "Times").
-inline constexpr long kDefaultMaxSamples = 100'000'000;
-
-struct Config {
+// The shared options' values, and each command's own (cli/command_options.hpp): its configure
+// fills its part, its run reads it.
+struct Config : SequenceConfig, ComposeConfig, ApplyConfig, DiffConfig, RandomConfig, IdentifyConfig {
   Command command = Command::Convert;
   core::Form from;         // the input form (of the first rotation, if a record holds several)
   RecordSchema schema;     // a record's numbers: one rotation in `from` unless the command says otherwise
@@ -131,52 +131,6 @@ struct Config {
   std::string cols;      // --cols, as written
   std::string time_col;  // --time-col, as written (resample)
   std::string weight_col;  // --weight-col, as written (mean, align)
-
-  // interp and resample
-  core::Method method = core::Method::Slerp;
-  bool long_way = false;
-  enum class Sampling { None, Steps, At, Fps, Dt, Count, Times } sampling = Sampling::None;
-  long steps = 0;              // --steps, --count
-  double step = 0;             // --fps (as a rate) or --dt
-  std::string step_text;       // --fps or --dt as written
-  std::vector<double> at;      // --at, --times
-  std::vector<std::string> at_text;  // --times as written, item by item
-  bool clamp = false;
-  // resample --key-fps: the keys' times are frame numbers at this rate (0: times in seconds),
-  // as written in key_fps_text.
-  double key_fps = 0;
-  std::string key_fps_text;
-  // resample --start-frame (with --key-fps and --fps): the first output frame's number, as
-  // written (empty: the first key's frame number).
-  double start_frame = 0;
-  std::string start_frame_text;
-  // resample --time-unit: the keys' times count 10^-time_exponent seconds (s 0, ms 3, us 6,
-  // ns 9); time_unit_given: said on the command line (the sample guard's hint is for when not).
-  int time_exponent = 0;
-  bool time_unit_given = false;
-  // resample --max-samples: the most samples one segment (key to key) may get before the run is
-  // refused (resample.cpp's SampleGuard).
-  long max_samples = kDefaultMaxSamples;
-
-  // compose, apply, diff
-  std::optional<core::Rotation> left, right;  // compose --left, --right
-  bool running = false;                       // compose --running
-  std::optional<core::Vec3> vector;           // apply --vector
-  bool direction = false;                     // apply --direction
-  bool consecutive = false;                   // diff --consecutive
-  std::uint64_t count = 1;                    // random -n
-  std::uint64_t seed = 0;                     // random --seed
-  bool seeded = false;
-
-  // identify: the family of the unknown numbers (the first slot), whether to try the 48 frames,
-  // the largest worst error (radians) of a reading that explains the data.
-  core::Family family = core::Family::Euler;
-  bool frames = false;
-  double fit_tolerance = core::kIdentifyDefaultTolerance;
-
-  // Not an option: the most samples interp and resample write (negative: no limit). The fuzz
-  // targets set it, so that an input asking for 10^12 samples does not look like a hang.
-  long sample_limit = -1;
 };
 
 }  // namespace rotconv::cli

@@ -14,24 +14,15 @@
 
 namespace rotconv::cli {
 
-// Option values as written; numbers are parsed by rotconv's own number parser, so their
+// Option values as written: the shared options', and each command's own part
+// (cli/command_options.hpp). Numbers are parsed by rotconv's own number parser, so their
 // messages and spellings are those of the data.
-struct Options {
+struct Options : SequenceOptions, ComposeOptions, ApplyOptions, DiffOptions, RandomOptions, IdentifyOptions {
   std::string from, to, input, input_format, cols, time_col, delimiter, format, units, in_units, out_units;
   std::string precision, tolerance, threads, in_frame, out_frame, weight_col;
   bool in_frame_given = false, out_frame_given = false;  // (an empty value is not no value)
-  bool left_given = false, right_given = false;
   bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
   bool keep_going = false, strict = false, orthonormalize = false;
-  // interp and resample
-  std::string method, at, times, steps, count, fps, dt, key_fps, time_unit, max_samples, start_frame;
-  bool long_way = false, clamp = false;
-  // the algebra commands
-  std::string left, right, vector, count_n, seed;
-  bool running = false, direction = false, consecutive = false;
-  // identify
-  std::string known;
-  bool frames = false;
 };
 
 // A word an option's value may be (or a pseudo-form of -t), and what it means (for completions).
