@@ -57,11 +57,14 @@ int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 std::optional<std::string> configure_align(const Options& raw, Config& c) {
   if (!raw.from.empty())
     return "-f " + quote_value(raw.from) + ": align reads pairs of vectors (a x y z, then b x y z), not rotations";
-  c.schema.slots = {{Slot::Kind::Vector, core::Role::BodyVector, {}}, {Slot::Kind::Vector, core::Role::WorldVector, {}}};
   c.from = *core::parse_form("quat");
   if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   return std::nullopt;
 }
+
+// Pairs of vectors: a in the body's axes, b in the world's.
+constexpr CommandSpec::Operand kAlignOperands[] = {{Slot::Kind::Vector, core::Role::BodyVector},
+                                                   {Slot::Kind::Vector, core::Role::WorldVector}};
 
 }  // namespace
 
@@ -74,6 +77,7 @@ const CommandSpec kAlignCommand = {
     .configure = configure_align,
     .run = run_align,
     .reads_form = false,
+    .operands = kAlignOperands,
 };
 
 }  // namespace rotconv::cli

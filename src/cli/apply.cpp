@@ -53,11 +53,13 @@ std::optional<std::string> configure_apply(const Options& raw, Config& c) {
     core::Vec3 v;
     if (auto err = vector_option("--vector", raw.vector, v)) return err;
     c.vector = v;
-  } else {
-    c.schema.slots.push_back({Slot::Kind::Vector, core::Role::BodyVector, {}});
+    c.schema.slots.pop_back();  // not the record's
   }
   return std::nullopt;
 }
+
+// A rotation, then the vector it turns (unless --vector gives it), in the body's axes.
+constexpr CommandSpec::Operand kApplyOperands[] = {{Slot::Kind::Vector, core::Role::BodyVector}};
 
 }  // namespace
 
@@ -69,6 +71,7 @@ const CommandSpec kApplyCommand = {
     .usage = "-f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options]^[NUMBER...]",
     .configure = configure_apply,
     .run = run_apply,
+    .operands = kApplyOperands,
     .writes_vector = true,
 };
 

@@ -42,6 +42,16 @@ struct CommandSpec {
   bool reads_form = true;
   // How many rotations -f may name: one, or several (compose, diff: their configure says how many).
   enum class Rotations { One, Several } rotations = Rotations::One;
+  // The role (cli/transform.hpp) of each rotation -f names after the first (compose: R2 ... Rn
+  // turn the body in its own axes); the first is an orientation.
+  core::Role later_rotations = core::Role::Orientation;
+  // The slots a record holds after those rotations, each with its role (apply: the vector; align:
+  // a, then b). identify states its schema in its configure (its sizes follow -f and -k).
+  struct Operand {
+    Slot::Kind kind;
+    core::Role role;
+  };
+  std::span<const Operand> operands = {};
   // A sequence (interp, resample): -t takes its curve's rates, --unwrap is the default.
   bool sequence = false;
   // -t vector: apply's rotated vector.

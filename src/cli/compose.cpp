@@ -83,8 +83,6 @@ int run_compose(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
 std::optional<std::string> configure_compose(const Options& raw, Config& c) {
   if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   c.running = raw.running;
-  // The roles (cli/transform.hpp): R1 is the orientation, R2 ... Rn turn the body in its own axes.
-  for (std::size_t s = 1; s < c.schema.slots.size(); ++s) c.schema.slots[s].role = core::Role::BodyRelative;
   if (raw.left_given)
     if (auto err = fixed_rotation("--left", raw.left, c, core::Role::WorldRelative, c.left)) return err;
   if (raw.right_given)
@@ -103,6 +101,8 @@ const CommandSpec kComposeCommand = {
     .configure = configure_compose,
     .run = run_compose,
     .rotations = CommandSpec::Rotations::Several,
+    // The roles (cli/transform.hpp): R1 is the orientation, R2 ... Rn turn the body in its own axes.
+    .later_rotations = core::Role::BodyRelative,
 };
 
 }  // namespace rotconv::cli

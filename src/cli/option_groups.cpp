@@ -211,10 +211,12 @@ std::optional<std::string> build_common(const Options& raw, const CommandSpec& s
       if (name.empty()) return "-f " + quote_value(raw.from) + ": an empty form name";
       auto from = core::parse_form(name);
       if (!from) return "-f " + quote_value(raw.from) + ": " + shown(from.error());
-      c.schema.slots.push_back({Slot::Kind::Rotation, core::Role::Orientation, *from});
+      const core::Role role = c.schema.slots.empty() ? core::Role::Orientation : spec.later_rotations;
+      c.schema.slots.push_back({Slot::Kind::Rotation, role, *from});
     }
     c.from = c.schema.slots[0].form;
   }
+  for (const CommandSpec::Operand& o : spec.operands) c.schema.slots.push_back({o.kind, o.role, {}});
   if (!raw.to.empty()) {
     for (const std::string_view name : list_items(raw.to)) {
       if (name.empty()) return "-t " + quote_value(raw.to) + ": an empty form name";
@@ -290,7 +292,8 @@ std::optional<std::string> build_common(const Options& raw, const CommandSpec& s
   c.time_col = raw.time_col;
   c.weight_col = raw.weight_col;
   // The commands that read one rotation a record (after every other shared option's check).
-  if (spec.reads_form && spec.rotations == CommandSpec::Rotations::One && c.schema.slots.size() > 1)
+  if (spec.reads_form && spec.rotations == CommandSpec::Rotations::One &&
+      c.schema.slots.size() > spec.operands.size() + 1)
     return fmt::format("-f {}: {} reads one rotation a record: give one form", quote_value(raw.from), spec.name);
   return std::nullopt;
 }
