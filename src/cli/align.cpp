@@ -58,7 +58,6 @@ std::optional<std::string> configure_align(const Options& raw, Config& c) {
   if (!raw.from.empty())
     return "-f " + quote_value(raw.from) + ": align reads pairs of vectors (a x y z, then b x y z), not rotations";
   c.from = *core::parse_form("quat");
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   return std::nullopt;
 }
 

@@ -47,7 +47,6 @@ int run_apply(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 
 
 std::optional<std::string> configure_apply(const Options& raw, Config& c) {
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Vector, {}});
   c.direction = raw.direction;
   if (!raw.vector.empty()) {
     core::Vec3 v;
@@ -73,6 +72,7 @@ const CommandSpec kApplyCommand = {
     .run = run_apply,
     .operands = kApplyOperands,
     .writes_vector = true,
+    .default_output = CommandSpec::Output::Vector,
 };
 
 }  // namespace rotconv::cli

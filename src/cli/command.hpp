@@ -28,7 +28,8 @@ struct CommandSpec {
   // {...} is in its --help alone.
   const char* usage;
   // Its options are the rows of the option table (cli/option_table.hpp) that name it.
-  // Validates its own options into c (after the shared ones); a message on error.
+  // Validates its own options into c (after the shared ones); a message on error. nullptr: it has
+  // none.
   std::optional<std::string> (*configure)(const Options& raw, Config& c);
   // Runs on a validated Config: records from in_fd (unless positional), results to out,
   // messages to diag. Returns the exit status.
@@ -56,6 +57,9 @@ struct CommandSpec {
   bool sequence = false;
   // -t vector: apply's rotated vector.
   bool writes_vector = false;
+  // What -t is when not given: the input's form (the first rotation's; random's and align's is
+  // quat), every form (convert; identify writes its own rows), or apply's rotated vector.
+  enum class Output { InputForm, Every, Vector } default_output = Output::InputForm;
   // The format when neither --format nor -t is given (convert: every form, pretty).
   io::Format bare_format = io::Format::Text;
   // A sequence's ways of choosing the samples, for "say where to sample: ..." when none is given.

@@ -81,7 +81,6 @@ int run_compose(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
 
 
 std::optional<std::string> configure_compose(const Options& raw, Config& c) {
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   c.running = raw.running;
   if (raw.left_given)
     if (auto err = fixed_rotation("--left", raw.left, c, core::Role::WorldRelative, c.left)) return err;

@@ -130,6 +130,7 @@ const CommandSpec kConvertCommand = {
     .usage = "-f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
     .configure = configure_convert,
     .run = run_convert,
+    .default_output = CommandSpec::Output::Every,
     .bare_format = io::Format::Pretty,
 };
 

@@ -80,7 +80,6 @@ std::optional<std::string> configure_diff(const Options& raw, Config& c) {
                        c.consecutive ? "one rotation a record with --consecutive" : "two rotations a record",
                        c.consecutive ? "" : " for both, or -f FORM,FORM");
   if (!c.consecutive && c.schema.slots.size() == 1) c.schema.slots.push_back(c.schema.slots[0]);
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   return std::nullopt;
 }
 

@@ -366,6 +366,7 @@ const CommandSpec kIdentifyCommand = {
     "--format json: [{\"command\", \"worst_error\", \"records\", \"equivalents\", \"fits\"}, ...].\n\n"
     "Forms, formats, conventions and examples: man rotconv",
     .reads_form = false,
+    .default_output = CommandSpec::Output::Every,
 };
 
 }  // namespace rotconv::cli

@@ -43,12 +43,6 @@ int run_inverse(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
   return run_each_record(c, in_fd, out, diag, job);
 }
 
-
-std::optional<std::string> configure_inverse(const Options&, Config& c) {
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
-  return std::nullopt;
-}
-
 }  // namespace
 
 const CommandSpec kInverseCommand = {
@@ -57,7 +51,7 @@ const CommandSpec kInverseCommand = {
     .summary = "the inverse of each record's rotation (of a matrix4: the inverse transform)",
     .description = "Invert each record's rotation: R^-1 = R^T; a matrix4's inverse transform",
     .usage = "-f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
-    .configure = configure_inverse,
+    .configure = nullptr,  // no options of its own
     .run = run_inverse,
 };
 

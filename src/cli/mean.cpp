@@ -27,12 +27,6 @@ int run_mean(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
   return write_result(out, diag, emitter, m->mean, "the mean");
 }
 
-
-std::optional<std::string> configure_mean(const Options&, Config& c) {
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
-  return std::nullopt;
-}
-
 }  // namespace
 
 const CommandSpec kMeanCommand = {
@@ -41,7 +35,7 @@ const CommandSpec kMeanCommand = {
     .summary = "one rotation: the weighted mean of all the records' (Markley's)",
     .description = "The weighted mean of all the records' rotations: the chordal L2 mean (Markley et al. 2007)",
     .usage = "-f FORM [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
-    .configure = configure_mean,
+    .configure = nullptr,  // no options of its own
     .run = run_mean,
 };
 

@@ -298,6 +298,14 @@ std::optional<std::string> build_common(const Options& raw, const CommandSpec& s
   return std::nullopt;
 }
 
+void default_output(const CommandSpec& spec, Config& c) {
+  if (!c.to.empty() || spec.default_output == CommandSpec::Output::Every) return;
+  if (spec.default_output == CommandSpec::Output::Vector)
+    c.to.push_back({OutputItem::Kind::Vector, {}});
+  else
+    c.to.push_back({OutputItem::Kind::Form, c.from});
+}
+
 std::optional<std::string> fixed_rotation(const char* name, const std::string& text, const Config& c,
                                           core::Role role, std::optional<core::Rotation>& out) {
   const std::string_view t = io::trim_blanks(text);

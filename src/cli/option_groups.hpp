@@ -44,6 +44,8 @@ struct CommandSpec;
 // The validated values of the shared options, as the command's traits (cli/command.hpp) say they
 // apply to it. A message on error.
 std::optional<std::string> build_common(const Options& raw, const CommandSpec& spec, Config& c);
+// -t's default, when it was not given (after the command's configure, which may set c.from).
+void default_output(const CommandSpec& spec, Config& c);
 // The validated values of interp's and resample's options.
 std::optional<std::string> build_sequence(const Options& raw, const CommandSpec& spec, Config& c);
 

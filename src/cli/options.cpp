@@ -294,7 +294,8 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   }
   c.positional.insert(c.positional.end(), after_dashes.begin(), after_dashes.end());
   auto err = build_common(raw, spec, c);
-  if (!err) err = spec.configure(raw, c);
+  if (!err && spec.configure != nullptr) err = spec.configure(raw, c);
+  if (!err) default_output(spec, c);
   if (!err) err = check_record_source(raw, c);
   if (err) {
     outcome.status = 2;

@@ -48,7 +48,6 @@ std::optional<std::string> configure_random(const Options& raw, Config& c) {
   if (!raw.input.empty() || !c.positional.empty())
     return "random reads no records: -n N says how many rotations to draw";
   c.from = *core::parse_form("quat");
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   c.count = 1;
   if (!raw.count_n.empty())
     if (auto err = whole_u64("-n", raw.count_n, 0, kMostRotations, c.count)) return err;
