@@ -57,23 +57,26 @@ int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 std::optional<std::string> configure_align(const Options& raw, Config& c) {
   if (!raw.from.empty())
     return "-f " + quote_value(raw.from) + ": align reads pairs of vectors (a x y z, then b x y z), not rotations";
-  c.schema.slots = {{Slot::Kind::Vector, core::Role::BodyVector, {}}, {Slot::Kind::Vector, core::Role::WorldVector, {}}};
   c.from = *core::parse_form("quat");
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   return std::nullopt;
 }
+
+// Pairs of vectors: a in the body's axes, b in the world's.
+constexpr CommandSpec::Operand kAlignOperands[] = {{Slot::Kind::Vector, core::Role::BodyVector},
+                                                   {Slot::Kind::Vector, core::Role::WorldVector}};
 
 }  // namespace
 
 const CommandSpec kAlignCommand = {
-    "align",
-    Command::Align,
-    "one rotation: the best fit of R a to b over pairs of vectors (Wahba)",
-    "The rotation R that best maps each record's vector a onto its b (least squares: Wahba's problem)",
-    "align [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
-    "Usage: rotconv align [-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
-    configure_align,
-    run_align,
+    .name = "align",
+    .id = Command::Align,
+    .summary = "one rotation: the best fit of R a to b over pairs of vectors (Wahba)",
+    .description = "The rotation R that best maps each record's vector a onto its b (least squares: Wahba's problem)",
+    .usage = "[-t FORM[,FORM...]] [--weight-col N|NAME] [options] [NUMBER...]",
+    .configure = configure_align,
+    .run = run_align,
+    .reads_form = false,
+    .operands = kAlignOperands,
 };
 
 }  // namespace rotconv::cli

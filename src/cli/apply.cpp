@@ -47,31 +47,32 @@ int run_apply(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 
 
 std::optional<std::string> configure_apply(const Options& raw, Config& c) {
-  if (auto err = one_form(raw, c, "apply")) return err;
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Vector, {}});
   c.direction = raw.direction;
   if (!raw.vector.empty()) {
     core::Vec3 v;
     if (auto err = vector_option("--vector", raw.vector, v)) return err;
     c.vector = v;
-  } else {
-    c.schema.slots.push_back({Slot::Kind::Vector, core::Role::BodyVector, {}});
+    c.schema.slots.pop_back();  // not the record's
   }
   return std::nullopt;
 }
 
+// A rotation, then the vector it turns (unless --vector gives it), in the body's axes.
+constexpr CommandSpec::Operand kApplyOperands[] = {{Slot::Kind::Vector, core::Role::BodyVector}};
+
 }  // namespace
 
 const CommandSpec kApplyCommand = {
-    "apply",
-    Command::Apply,
-    "each record's rotation applied to a vector: R v",
-    "Rotate a vector by each record's rotation: R v (a matrix4 adds its translation)",
-    "apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options]\n"
-    "                    [NUMBER...]",
-    "Usage: rotconv apply -f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options] [NUMBER...]",
-    configure_apply,
-    run_apply,
+    .name = "apply",
+    .id = Command::Apply,
+    .summary = "each record's rotation applied to a vector: R v",
+    .description = "Rotate a vector by each record's rotation: R v (a matrix4 adds its translation)",
+    .usage = "-f FORM [-t vector[,FORM...]] [--vector X,Y,Z] [--direction] [options]^[NUMBER...]",
+    .configure = configure_apply,
+    .run = run_apply,
+    .operands = kApplyOperands,
+    .writes_vector = true,
+    .default_output = CommandSpec::Output::Vector,
 };
 
 }  // namespace rotconv::cli

@@ -81,10 +81,7 @@ int run_compose(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
 
 
 std::optional<std::string> configure_compose(const Options& raw, Config& c) {
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   c.running = raw.running;
-  // The roles (cli/transform.hpp): R1 is the orientation, R2 ... Rn turn the body in its own axes.
-  for (std::size_t s = 1; s < c.schema.slots.size(); ++s) c.schema.slots[s].role = core::Role::BodyRelative;
   if (raw.left_given)
     if (auto err = fixed_rotation("--left", raw.left, c, core::Role::WorldRelative, c.left)) return err;
   if (raw.right_given)
@@ -95,16 +92,16 @@ std::optional<std::string> configure_compose(const Options& raw, Config& c) {
 }  // namespace
 
 const CommandSpec kComposeCommand = {
-    "compose",
-    Command::Compose,
-    "the product of each record's rotations (-f A,B,...)",
-    "Compose rotations: the product R1 R2 ... Rn of each record's, as matrices on column vectors",
-    "compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
-    "                    [--running] [options] [NUMBER...]",
-    "Usage: rotconv compose -f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n"
-    "                       [--running] [options] [NUMBER...]",
-    configure_compose,
-    run_compose,
+    .name = "compose",
+    .id = Command::Compose,
+    .summary = "the product of each record's rotations (-f A,B,...)",
+    .description = "Compose rotations: the product R1 R2 ... Rn of each record's, as matrices on column vectors",
+    .usage = "-f FORM[,FORM...] [-t FORM[,FORM...]] [--left 'FORM N...'] [--right 'FORM N...']\n[--running] [options] [NUMBER...]",
+    .configure = configure_compose,
+    .run = run_compose,
+    .rotations = CommandSpec::Rotations::Several,
+    // The roles (cli/transform.hpp): R1 is the orientation, R2 ... Rn turn the body in its own axes.
+    .later_rotations = core::Role::BodyRelative,
 };
 
 }  // namespace rotconv::cli

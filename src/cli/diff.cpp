@@ -80,21 +80,20 @@ std::optional<std::string> configure_diff(const Options& raw, Config& c) {
                        c.consecutive ? "one rotation a record with --consecutive" : "two rotations a record",
                        c.consecutive ? "" : " for both, or -f FORM,FORM");
   if (!c.consecutive && c.schema.slots.size() == 1) c.schema.slots.push_back(c.schema.slots[0]);
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   return std::nullopt;
 }
 
 }  // namespace
 
 const CommandSpec kDiffCommand = {
-    "diff",
-    Command::Diff,
-    "the rotation from a to b of each record's two: a^-1 b (or --consecutive)",
-    "The difference d = a^-1 b of each record's two rotations (a d = b), or of consecutive records",
-    "diff -f FORM[,FORM] [-t FORM|angle[,...]] [--consecutive] [options] [NUMBER...]",
-    "Usage: rotconv diff -f FORM[,FORM] [-t FORM|angle[,...]] [--consecutive] [options] [NUMBER...]",
-    configure_diff,
-    run_diff,
+    .name = "diff",
+    .id = Command::Diff,
+    .summary = "the rotation from a to b of each record's two: a^-1 b (or --consecutive)",
+    .description = "The difference d = a^-1 b of each record's two rotations (a d = b), or of consecutive records",
+    .usage = "-f FORM[,FORM] [-t FORM|angle[,...]] [--consecutive] [options] [NUMBER...]",
+    .configure = configure_diff,
+    .run = run_diff,
+    .rotations = CommandSpec::Rotations::Several,
 };
 
 }  // namespace rotconv::cli

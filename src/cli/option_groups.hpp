@@ -14,24 +14,15 @@
 
 namespace rotconv::cli {
 
-// Option values as written; numbers are parsed by rotconv's own number parser, so their
+// Option values as written: the shared options', and each command's own part
+// (cli/command_options.hpp). Numbers are parsed by rotconv's own number parser, so their
 // messages and spellings are those of the data.
-struct Options {
+struct Options : SequenceOptions, ComposeOptions, ApplyOptions, DiffOptions, RandomOptions, IdentifyOptions {
   std::string from, to, input, input_format, cols, time_col, delimiter, format, units, in_units, out_units;
   std::string precision, tolerance, threads, in_frame, out_frame, weight_col;
   bool in_frame_given = false, out_frame_given = false;  // (an empty value is not no value)
-  bool left_given = false, right_given = false;
   bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
   bool keep_going = false, strict = false, orthonormalize = false;
-  // interp and resample
-  std::string method, at, times, steps, count, fps, dt, key_fps, time_unit, max_samples, start_frame;
-  bool long_way = false, clamp = false;
-  // the algebra commands
-  std::string left, right, vector, count_n, seed;
-  bool running = false, direction = false, consecutive = false;
-  // identify
-  std::string known;
-  bool frames = false;
 };
 
 // A word an option's value may be (or a pseudo-form of -t), and what it means (for completions).
@@ -48,13 +39,15 @@ std::span<const Word> input_format_words();  // --input-format
 std::span<const Word> method_words();        // --method
 std::span<const Word> time_unit_words();     // --time-unit
 
-// The validated values of the shared options (c.command already set). A message on error.
-std::optional<std::string> build_common(const Options& raw, Config& c);
-// The validated values of interp's and resample's options.
-std::optional<std::string> build_sequence(const Options& raw, Config& c);
+struct CommandSpec;
 
-// The error of a -f list (-f quat,quat) given to a command that reads one rotation a record.
-std::optional<std::string> one_form(const Options& raw, const Config& c, std::string_view command);
+// The validated values of the shared options, as the command's traits (cli/command.hpp) say they
+// apply to it. A message on error.
+std::optional<std::string> build_common(const Options& raw, const CommandSpec& spec, Config& c);
+// -t's default, when it was not given (after the command's configure, which may set c.from).
+void default_output(const CommandSpec& spec, Config& c);
+// The validated values of interp's and resample's options.
+std::optional<std::string> build_sequence(const Options& raw, const CommandSpec& spec, Config& c);
 
 // A fixed rotation given as 'FORM N N ...' (compose --left/--right), in the input's units and
 // frames, re-expressed in the output's by its role (--left a world-relative turn, --right a

@@ -48,7 +48,6 @@ std::optional<std::string> configure_random(const Options& raw, Config& c) {
   if (!raw.input.empty() || !c.positional.empty())
     return "random reads no records: -n N says how many rotations to draw";
   c.from = *core::parse_form("quat");
-  if (c.to.empty()) c.to.push_back({OutputItem::Kind::Form, c.from});
   c.count = 1;
   if (!raw.count_n.empty())
     if (auto err = whole_u64("-n", raw.count_n, 0, kMostRotations, c.count)) return err;
@@ -62,14 +61,14 @@ std::optional<std::string> configure_random(const Options& raw, Config& c) {
 }  // namespace
 
 const CommandSpec kRandomCommand = {
-    "random",
-    Command::Random,
-    "rotations drawn uniformly (-n N, --seed S)",
-    "Draw rotations uniformly at random (Haar measure; Shoemake's method), reproducibly with --seed",
-    "random [-n N] [--seed S] [-t FORM[,FORM...]] [options]",
-    "Usage: rotconv random [-n N] [--seed S] [-t FORM[,FORM...]] [options]",
-    configure_random,
-    run_random,
+    .name = "random",
+    .id = Command::Random,
+    .summary = "rotations drawn uniformly (-n N, --seed S)",
+    .description = "Draw rotations uniformly at random (Haar measure; Shoemake's method), reproducibly with --seed",
+    .usage = "[-n N] [--seed S] [-t FORM[,FORM...]] [options]",
+    .configure = configure_random,
+    .run = run_random,
+    .reads_form = false,
 };
 
 }  // namespace rotconv::cli
