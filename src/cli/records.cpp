@@ -259,14 +259,23 @@ bool RecordReader::parse_json(const io::Field* fields, std::size_t count, const 
     diag_->error(where.record(), fmt::format("{} numbers where {} were expected", count, schema_.size() + base));
     return false;
   }
+  // The numbers as the walk parsed them (NaN: no double holds it, said from its text here).
+  const double* values = json_record_ && json_record_->values.size() == count ? json_record_->values.data() : nullptr;
+  auto value = [&](std::size_t f, double& v) {
+    if (values && !std::isnan(values[f])) {
+      v = values[f];
+      return true;
+    }
+    return number(fields, f, where, v);
+  };
   for (std::size_t f = base; f < count; ++f)
-    if (!number(fields, f, where, r.numbers[f - base])) return false;
+    if (!value(f, r.numbers[f - base])) return false;
   if (timed_) {
-    if (!number(fields, 0, where, r.time)) return false;
+    if (!value(0, r.time)) return false;
     r.time_text = fields[0].text;
     r.stamp = json_record_ && json_record_->stamp;
   } else if (extra_) {
-    if (!number(fields, 0, where, r.weight)) return false;
+    if (!value(0, r.weight)) return false;
     if (!(r.weight >= 0) || !std::isfinite(r.weight)) {
       diag_->error(where.field(0), fmt::format("a weight must be a finite number, at least 0, found {}", fields[0].text));
       return false;

@@ -6,7 +6,9 @@
 #include <array>
 #include <cerrno>
 #include <cstdint>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -148,6 +150,20 @@ std::size_t control_in_string_at(std::string_view s) {
     }
   }
   return s.size();
+}
+
+// Whether a JSON number's text (not empty) has at most 19 significant digits (its mantissa's
+// digits from the first that is not 0): at once where it has at most 19 characters besides its
+// sign and the point of a "0." or "D.", else by counting.
+bool few_digits(std::string_view t) {
+  const std::size_t sign = t[0] == '-' ? 1 : 0;
+  const std::size_t point = t.size() > sign + 1 && t[sign + 1] == '.' ? 1 : 0;
+  if (t.size() - sign - point <= 19) return true;
+  std::size_t i = 0, n = t.size();
+  while (i < n && (t[i] == '-' || t[i] == '0' || t[i] == '.')) ++i;
+  std::size_t digits = 0;
+  for (; i < n && t[i] != 'e' && t[i] != 'E'; ++i) digits += t[i] != '.';
+  return digits <= 19;
 }
 
 }  // namespace
@@ -303,6 +319,7 @@ struct JsonRecordStream::Parser {
   struct SlotState {
     std::vector<std::string_view> numbers;
     std::vector<std::size_t> offsets;
+    std::vector<double> values;
     bool from_key = false;       // read from the form's own member (then bare members beside it are not)
     bool reading_key = false;    // reading that member now
     std::size_t key_offset = 0;
@@ -314,6 +331,7 @@ struct JsonRecordStream::Parser {
   std::vector<SlotState> state;
   std::string_view extra_text;
   std::size_t extra_offset = 0;
+  double extra_value = 0;
   bool extra_seen = false;
   bool stamps = false;       // the extra (the time) may be a ROS stamp
   bool extra_stamp = false;  // it was: extra_text is stamp_text
@@ -386,7 +404,13 @@ struct JsonRecordStream::Parser {
     }
   };
 
-  bool number(od::value& v, const Name& name, std::string_view& text, std::size_t& at) {
+  // Its value is parsed here, once: by simdjson (its exact parse of a JSON number, which checks
+  // JSON's grammar as it goes) for up to 19 significant digits, else (and where simdjson gives
+  // no finite double: 1e400, or a number it refuses) the text is checked by JSON's grammar and
+  // read by io::parse_number; a JSON number that no double holds gets NaN (the record's decoder
+  // says what is wrong with it, from its text). simdjson 3.0.1 (Debian 12's) misreads some
+  // longer ones: -0.0098350832335944016156 as -0.00061171119673962581.
+  bool number(od::value& v, const Name& name, std::string_view& text, std::size_t& at, double& value) {
     const std::string_view token = v.raw_json_token();
     at = offset(token);
     last = at;
@@ -395,7 +419,12 @@ struct JsonRecordStream::Parser {
     if (t != od::json_type::number)
       return fail(at, fmt::format("{} must be a number, found {}", name.str(), type_name(t)));
     text = trim(token);
+    if (few_digits(text) && !v.get_double().get(value) && std::isfinite(value)) {
+      value += 0.0;  // no -0 inside (as io::parse_number)
+      return true;
+    }
     if (!is_json_number(text)) return fail(at, fmt::format("{}: {} is not a valid JSON number", name.str(), quote(text)));
+    if (parse_number(text, value) != NumberError::None) value = std::numeric_limits<double>::quiet_NaN();
     return true;
   }
 
@@ -472,10 +501,12 @@ struct JsonRecordStream::Parser {
       }
       std::string_view text;
       std::size_t number_at = 0;
-      if (!number(x, Name{name, n + 1}, text, number_at)) return false;
+      double value = 0;
+      if (!number(x, Name{name, n + 1}, text, number_at, value)) return false;
       if (n < count) {
         state[s].numbers[first + n] = text;
         state[s].offsets[first + n] = number_at;
+        state[s].values[first + n] = value;
       }
       ++n;
     }
@@ -516,11 +547,13 @@ struct JsonRecordStream::Parser {
             if (auto e = cell.get(y)) return fail(e);
             std::string_view text;
             std::size_t number_at = 0;
-            if (!number(y, Name{name, col + 1, row + 1}, text, number_at)) return false;
+            double value = 0;
+            if (!number(y, Name{name, col + 1, row + 1}, text, number_at, value)) return false;
             if (col < p.rows) {
               const int index = p.slot.form.column_major ? col * p.rows + row : row * p.rows + col;
               state[s].numbers[index] = text;
               state[s].offsets[index] = number_at;
+              state[s].values[index] = value;
             }
             ++col;
           }
@@ -532,10 +565,12 @@ struct JsonRecordStream::Parser {
           flat = true;
           std::string_view text;
           std::size_t number_at = 0;
-          if (!number(x, Name{name, n + 1}, text, number_at)) return false;
+          double value = 0;
+          if (!number(x, Name{name, n + 1}, text, number_at, value)) return false;
           if (n < p.size) {
             state[s].numbers[n] = text;
             state[s].offsets[n] = number_at;
+            state[s].values[n] = value;
           }
           ++n;
         }
@@ -566,7 +601,7 @@ struct JsonRecordStream::Parser {
       int filled = 0;
       return numbers_array(v, m.shown, s, m.first, m.count, filled, false);
     }
-    return number(v, Name{m.shown}, state[s].numbers[m.first], state[s].offsets[m.first]);
+    return number(v, Name{m.shown}, st.numbers[m.first], st.offsets[m.first], st.values[m.first]);
   }
 
   // The place of the key of the member whose value is v: back from the value over blanks, ':'
@@ -594,7 +629,8 @@ struct JsonRecordStream::Parser {
       const std::size_t key_at = key_offset(x);
       std::string_view text;
       std::size_t number_at = 0;
-      if (RosStampReader::is_stamp_member(key) && !number(x, Name{dq(key)}, text, number_at)) return false;
+      double value = 0;  // the stamp's members are read by their text
+      if (RosStampReader::is_stamp_member(key) && !number(x, Name{dq(key)}, text, number_at, value)) return false;
       switch (reader.member(key, text, problem)) {
         case RosStampReader::Fault::None: break;
         case RosStampReader::Fault::Name: return fail(key_at, problem);
@@ -603,6 +639,7 @@ struct JsonRecordStream::Parser {
     }
     if (!reader.finish(stamp_text, problem)) return fail(at, problem);
     extra_text = stamp_text;
+    if (parse_number(stamp_text, extra_value) != NumberError::None) extra_value = std::numeric_limits<double>::quiet_NaN();
     extra_offset = at;
     extra_stamp = true;
     return true;
@@ -699,7 +736,7 @@ struct JsonRecordStream::Parser {
         if (stamps && t != od::json_type::number)
           return fail(at, fmt::format("{} must be a number or a ROS stamp ({{\"sec\": S, \"nanosec\": N}}), found {}",
                                       name, type_name(t)));
-        return number(v, Name{name}, extra_text, extra_offset);
+        return number(v, Name{name}, extra_text, extra_offset, extra_value);
       }
       case Capture::Kind::Units: {
         if (unit) return fail(key_at, "member \"units\" appears twice");
@@ -837,13 +874,16 @@ struct JsonRecordStream::Parser {
     if (!ok || !finish_record()) return false;
     r.numbers.clear();
     r.offsets.clear();
+    r.values.clear();
     if (!extra_option.empty()) {
       r.numbers.push_back(extra_text);
       r.offsets.push_back(extra_offset);
+      r.values.push_back(extra_value);
     }
     for (const auto& st : state) {
       r.numbers.insert(r.numbers.end(), st.numbers.begin(), st.numbers.end());
       r.offsets.insert(r.offsets.end(), st.offsets.begin(), st.offsets.end());
+      r.values.insert(r.values.end(), st.values.begin(), st.values.end());
     }
     r.unit = unit;
     r.stamp = extra_stamp;
@@ -948,6 +988,7 @@ JsonRecordStream::JsonRecordStream(InputBuffer in, long lines_before, JsonQuery 
     Parser::SlotState st;
     st.numbers.resize(static_cast<std::size_t>(plan.size));
     st.offsets.resize(static_cast<std::size_t>(plan.size));
+    st.values.resize(static_cast<std::size_t>(plan.size));
     for (const auto& a : plan.alternatives) st.seen.emplace_back(a.members.size(), false);
     p.state.push_back(std::move(st));
     // The members that read the slot from an object: its own member, its bare members.
@@ -976,13 +1017,15 @@ JsonRecordStream::JsonRecordStream(InputBuffer in, long lines_before, JsonQuery 
 JsonRecordStream::~JsonRecordStream() = default;
 
 void JsonRecordStream::advance(std::size_t n) {
-  const std::string_view bytes(in_.data(), n);
-  const std::size_t last_nl = bytes.rfind('\n');
-  if (last_nl == std::string_view::npos) {
+  // memrchr, not a loop a byte: most records hold no line end.
+  const char* bytes = in_.data();
+  const void* last_nl = n > 0 ? ::memrchr(bytes, '\n', n) : nullptr;
+  if (!last_nl) {
     position_.column += static_cast<long>(n);
   } else {
-    position_.line += static_cast<long>(std::count(bytes.begin(), bytes.end(), '\n'));
-    position_.column = static_cast<long>(n - last_nl);
+    const std::size_t last = static_cast<std::size_t>(static_cast<const char*>(last_nl) - bytes);
+    position_.line += static_cast<long>(std::count(bytes, bytes + last + 1, '\n'));
+    position_.column = static_cast<long>(n - last);
   }
   in_.consume(n);
 }

@@ -90,6 +90,9 @@ struct JsonRecord {
   // is the record's text at its offset, but a ROS stamp's (`stamp`).
   std::vector<std::string_view> numbers;
   std::vector<std::size_t> offsets;  // of each number, in bytes from the record's start
+  // The value of each number, parsed once (by the walk); NaN for a JSON number that no double
+  // holds (1e400: io::parse_number of its text says what is wrong).
+  std::vector<double> values;
   // The extra was a ROS stamp object (at offsets[0]): numbers[0] is its exact seconds,
   // S.NNNNNNNNN (io::stamp_seconds), not text of the record (valid until the next record).
   bool stamp = false;

@@ -8,7 +8,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <bit>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -16,6 +19,7 @@
 
 #include "cli/temp_file.hpp"
 #include "io/json_input.hpp"
+#include "io/number.hpp"
 #include "io/ros_stamp.hpp"
 
 using namespace rotconv;
@@ -83,6 +87,12 @@ Read read_all(int fd, std::string prefix = {}, JsonQuery query = quat_query()) {
       // its object's).
       if (k == 0 && r.stamp) CHECK(r.text[r.offsets[k]] == '{');
       else CHECK(r.text.substr(r.offsets[k], r.numbers[k].size()) == r.numbers[k]);
+      // Its value is what io::parse_number makes of its text, to the bit (NaN where it makes
+      // none), whichever parser the walk used.
+      REQUIRE(r.values.size() == r.numbers.size());
+      double v = 0;
+      if (parse_number(r.numbers[k], v) == NumberError::None) CHECK(std::bit_cast<std::uint64_t>(r.values[k]) == std::bit_cast<std::uint64_t>(v));
+      else CHECK(std::isnan(r.values[k]));
     }
     out.numbers.push_back(n);
     out.number_at.push_back(at);
@@ -482,4 +492,28 @@ TEST_SUITE("json_input") {
                             "Infinity", "-Infinity", " 1", "1 ", "--1", "1.5.5", "1e5e5", "1,5", "٣"})
       CHECK_MESSAGE(!is_json_number(bad), bad);
   }
+}
+
+TEST_CASE("json input: numbers parsed once, as io::parse_number parses their text") {
+  // Beside the digits the benchmark writes: the edges of a double (subnormals, the largest,
+  // beyond it), -0, long mantissas that round either way, exponents with signs and zeros.
+  const char* numbers[] = {"0", "-0", "0.0", "-0.0", "1", "-1", "0.5", "1e0", "1E+2", "1e-2", "0.021976403299257409",
+                           "-0.29909971492532339", "123456789012345678901234567890", "2.2250738585072014e-308",
+                           "2.2250738585072011e-308", "4.9406564584124654e-324", "2e-324", "1e-400", "-1e-400",
+                           "1.7976931348623157e308", "1.7976931348623158e308", "1.7976931348623159e308", "1e309",
+                           "-1e400", "9007199254740993", "0.1000000000000000055511151231257827021181583404541015625",
+                           "0.10000000000000000555111512312578270211815834045410156250000001", "1e00000000000000002",
+                           "0.000000000000000000000000000000000000000000001",
+                           // More than 19 significant digits after leading zeros: simdjson 3.0.1
+                           // misreads these (-0.00061171119673962581 for the first).
+                           "-0.0098350832335944016156", "0.01118712618909101112299e24",
+                           "-0.081131350914172830084770349"};
+  std::string text;
+  for (const char* n : numbers) text += std::string("{\"quat\": [") + n + ", 0, 0, 1]}\n";
+  const Read r = read_text(text);  // read_all compares each value with parse_number's
+  CHECK(all(r.problems) == "");
+  REQUIRE(r.numbers.size() == std::size(numbers));
+  for (std::size_t k = 0; k < std::size(numbers); ++k) CHECK(r.numbers[k][0] == numbers[k]);
+  CHECK(std::isnan(r.records[22].values[0]));  // 1e309: no double holds it
+  CHECK(!std::signbit(r.records[1].values[0]));  // -0 is 0, as parse_number gives it
 }
