@@ -41,6 +41,12 @@ constexpr auto kSpecial = [] {
   return t;
 }();
 
+// Whether a member's key is `key`: its first byte compared first (most keys of a record differ
+// there, and most are a letter or a few long: w x y z), memcmp only after.
+inline bool same_key(const std::string& a, std::string_view key) {
+  return a.size() == key.size() && (key.empty() || (a[0] == key[0] && std::string_view(a) == key));
+}
+
 std::string_view trim(std::string_view s) {
   while (!s.empty() && blank(s.front())) s.remove_prefix(1);
   while (!s.empty() && blank(s.back())) s.remove_suffix(1);
@@ -317,9 +323,11 @@ struct JsonRecordStream::Parser {
 
   // Per record.
   struct SlotState {
-    std::vector<std::string_view> numbers;
-    std::vector<std::size_t> offsets;
-    std::vector<double> values;
+    // The slot's numbers, written where the record keeps them (from `base` on in its arrays).
+    std::size_t base = 0;
+    std::string_view* numbers = nullptr;
+    std::size_t* offsets = nullptr;
+    double* values = nullptr;
     bool from_key = false;       // read from the form's own member (then bare members beside it are not)
     bool reading_key = false;    // reading that member now
     std::size_t key_offset = 0;
@@ -329,6 +337,7 @@ struct JsonRecordStream::Parser {
     std::vector<std::string_view> target_members;  // the members the target has (for messages)
   };
   std::vector<SlotState> state;
+  std::size_t total = 0;  // the numbers of a record (the extra's, then the slots')
   std::string_view extra_text;
   std::size_t extra_offset = 0;
   double extra_value = 0;
@@ -391,6 +400,21 @@ struct JsonRecordStream::Parser {
     return fail(at, describe(e));
   }
 
+  // A member's key: as written where it holds no backslash (most do: no copy then), else as
+  // simdjson unescapes it. Either is valid until the next record.
+  simdjson::error_code key_of(simdjson::simdjson_result<od::field>& field, std::string_view& key) {
+    if (field.error()) return field.error();
+    const char* k = field.value_unsafe().key().raw();
+    for (const char* p = k; p < base + length; ++p) {
+      if (*p == '"') {
+        key = std::string_view(k, static_cast<std::size_t>(p - k));
+        return simdjson::SUCCESS;
+      }
+      if (*p == '\\') break;
+    }
+    return field.unescaped_key().get(key);
+  }
+
   // A number: its text as written (a JSON number), or a message naming `name`.
   // What a number is called in messages ("w", "quat" element 2, "matrix" row 1 element 3),
   // made only for a message.
@@ -418,7 +442,8 @@ struct JsonRecordStream::Parser {
     if (auto e = v.type().get(t)) return fail(e);
     if (t != od::json_type::number)
       return fail(at, fmt::format("{} must be a number, found {}", name.str(), type_name(t)));
-    text = trim(token);
+    text = token;  // from its first byte, up to the blanks before the next ',' ']' '}'
+    while (!text.empty() && blank(text.back())) text.remove_suffix(1);
     if (few_digits(text) && !v.get_double().get(value) && std::isfinite(value)) {
       value += 0.0;  // no -0 inside (as io::parse_number)
       return true;
@@ -439,7 +464,7 @@ struct JsonRecordStream::Parser {
         if (auto e = v.get_object().get(o)) return fail(e);
         for (auto field : o) {
           std::string_view key;
-          if (auto e = field.unescaped_key().get(key)) return fail(e);
+          if (auto e = key_of(field, key)) return fail(e);
           od::value x;
           if (auto e = field.value().get(x)) return fail(e);
           if (!validate(x)) return false;
@@ -655,13 +680,13 @@ struct JsonRecordStream::Parser {
     std::uint64_t seen = 0;  // of the node's children (a few: the members of a form, a path's step)
     for (auto field : o) {
       std::string_view key;
-      if (auto e = field.unescaped_key().get(key)) return fail(e);
+      if (auto e = key_of(field, key)) return fail(e);
       od::value x;
       if (auto e = field.value().get(x)) return fail(e);
       if (members) members->emplace_back(key);
       Node* child = nullptr;
       for (std::size_t k = 0; k < node.children.size(); ++k)
-        if (node.children[k].key == key) {
+        if (same_key(node.children[k].key, key)) {
           const std::size_t key_at = key_offset(x);
           const std::uint64_t bit = std::uint64_t{1} << (k & 63);
           if ((seen & bit) && node.children[k].capture.kind != Capture::Kind::Bare)
@@ -842,7 +867,6 @@ struct JsonRecordStream::Parser {
   void reset() {
     for (std::size_t s = 0; s < slots.size(); ++s) {
       SlotState& st = state[s];
-      std::fill(st.numbers.begin(), st.numbers.end(), std::string_view{});
       st.from_key = false;
       st.reading_key = false;
       st.target = false;
@@ -861,6 +885,15 @@ struct JsonRecordStream::Parser {
   // Reads the record at `text` (with padding readable after it). False: `what` says why.
   bool read(const char* text, std::size_t size, std::size_t room, JsonRecord& r) {
     reset();
+    // The numbers go straight into the record's arrays: the extra's first, then each slot's.
+    r.numbers.assign(total, std::string_view{});
+    r.offsets.assign(total, 0);
+    r.values.assign(total, 0.0);
+    for (auto& st : state) {
+      st.numbers = r.numbers.data() + st.base;
+      st.offsets = r.offsets.data() + st.base;
+      st.values = r.values.data() + st.base;
+    }
     base = text;
     length = size;
     od::document document;
@@ -872,18 +905,10 @@ struct JsonRecordStream::Parser {
     else ok = object(o, root, &root_members);
     doc = nullptr;
     if (!ok || !finish_record()) return false;
-    r.numbers.clear();
-    r.offsets.clear();
-    r.values.clear();
     if (!extra_option.empty()) {
-      r.numbers.push_back(extra_text);
-      r.offsets.push_back(extra_offset);
-      r.values.push_back(extra_value);
-    }
-    for (const auto& st : state) {
-      r.numbers.insert(r.numbers.end(), st.numbers.begin(), st.numbers.end());
-      r.offsets.insert(r.offsets.end(), st.offsets.begin(), st.offsets.end());
-      r.values.insert(r.values.end(), st.values.begin(), st.values.end());
+      r.numbers[0] = extra_text;
+      r.offsets[0] = extra_offset;
+      r.values[0] = extra_value;
     }
     r.unit = unit;
     r.stamp = extra_stamp;
@@ -980,15 +1005,15 @@ JsonRecordStream::JsonRecordStream(InputBuffer in, long lines_before, JsonQuery 
     }
     return *n;
   };
+  p.total = query_.extra_option.empty() ? 0 : 1;  // the extra first (read() puts it there)
   p.targets_with_key.resize(query_.slots.size());
   p.targets_bare.resize(query_.slots.size());
   for (std::size_t s = 0; s < query_.slots.size(); ++s) {
     const SlotPlan plan = plan_slot(query_.slots[s]);
     p.slots.push_back(plan);
     Parser::SlotState st;
-    st.numbers.resize(static_cast<std::size_t>(plan.size));
-    st.offsets.resize(static_cast<std::size_t>(plan.size));
-    st.values.resize(static_cast<std::size_t>(plan.size));
+    st.base = p.total;
+    p.total += static_cast<std::size_t>(plan.size);
     for (const auto& a : plan.alternatives) st.seen.emplace_back(a.members.size(), false);
     p.state.push_back(std::move(st));
     // The members that read the slot from an object: its own member, its bare members.

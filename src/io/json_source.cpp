@@ -27,8 +27,8 @@ class JsonSource final : public RecordSource {
       case JsonRecordStream::Status::Record:
         break;
     }
-    fields_.clear();
-    for (std::string_view n : record_.numbers) fields_.push_back(Field{n, false});
+    fields_.resize(record_.numbers.size());
+    for (std::size_t k = 0; k < fields_.size(); ++k) fields_[k] = Field{record_.numbers[k], false};
     record.fields = fields_.data();
     record.count = record.split = fields_.size();
     record.line = record_.at.line;
