@@ -13,7 +13,7 @@ endif()
 
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-# JSON input (src/io/json_input.cpp): simdjson's On-Demand parser, for its speed (README, tests/bench).
+# JSON input (src/io/json_framing.cpp, json_plan.cpp, json_walk.cpp): simdjson's On-Demand parser, for its speed (README, tests/bench).
 find_package(simdjson REQUIRED)
 
 # The maths: no I/O, no CLI.
@@ -50,7 +50,9 @@ add_library(rotconv_io STATIC
   src/io/json_source.cpp
   src/io/output.cpp
   src/io/writer.cpp
-  src/io/json_input.cpp
+  src/io/json_framing.cpp
+  src/io/json_plan.cpp
+  src/io/json_walk.cpp
   src/io/ros_stamp.cpp
 )
 target_link_libraries(rotconv_io PUBLIC rotconv_core PRIVATE fmt::fmt-header-only simdjson::simdjson)

@@ -2,11 +2,14 @@
 // (a record) or an array of objects, as JSON lines, objects one after another, or one large
 // array, read in constant memory.
 //
-// The stream is cut into records here: a scan of the bytes that knows strings and nesting
-// finds each record object's end (and, at its top level, where each member's text is), so that
-// a record is held alone whatever the size of the array around it. Each record is then parsed
-// by simdjson's On-Demand API, which validates it (every member, also those rotconv only
-// carries) and gives the text of every number as written, which rotconv parses itself.
+// Three parts, a file each. The framing (json_framing.cpp) cuts the stream into records: a scan
+// of the bytes that knows strings and nesting finds each record object's end (and, at its top
+// level, where each member's text is), so that a record is held alone whatever the size of the
+// array around it. The plan (json_plan.hpp/.cpp), made once from the JsonQuery and the form
+// table, says which members give which slot's numbers. The walk (json_walk.hpp/.cpp) reads each
+// record by the plan, with simdjson's On-Demand API, which validates it (every member, also
+// those rotconv only carries); it gives each number's value, parsed once, and its text as
+// written (for messages and exact times).
 //
 // What a record gives (JsonQuery): for each slot of the record schema, the numbers of its form
 // in the form's order, from the object at the slot's path (the root by default), by the first
@@ -51,6 +54,8 @@
 #include "io/input_buffer.hpp"
 
 namespace rotconv::io {
+
+class JsonWalk;
 
 // A byte's place in the input: lines and columns from 1 (a column counts bytes).
 struct TextPosition {
@@ -149,7 +154,6 @@ class JsonRecordStream {
   static constexpr std::size_t kPadding = 64;     // simdjson's SIMDJSON_PADDING
 
  private:
-  struct Parser;  // simdjson's, and what the walk of one record needs
 
   bool skip_blanks();                  // false at the end of the input
   void advance(std::size_t n);         // consumes n bytes, counting lines
@@ -175,7 +179,7 @@ class JsonRecordStream {
   std::vector<std::size_t> separators_;  // the record's top-level ':' and ',' (offsets)
   std::string closers_;                  // the scan's open brackets: the byte that closes each
   JsonQuery query_;
-  std::unique_ptr<Parser> parser_;
+  std::unique_ptr<JsonWalk> walk_;  // reads each record (io/json_walk.hpp)
 };
 
 // Whether `text` is a number by JSON's grammar (RFC 8259, section 6).

@@ -73,7 +73,9 @@ NumberError parse_number(std::string_view text, double& value) {
   return NumberError::None;
 }
 
-bool is_valid_utf8(std::string_view s) {
+bool is_valid_utf8(std::string_view s) { return utf8_error_at(s) == s.size(); }
+
+std::size_t utf8_error_at(std::string_view s) {
   std::size_t i = 0;
   while (i < s.size()) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
@@ -84,17 +86,17 @@ bool is_valid_utf8(std::string_view s) {
     if ((c & 0xE0) == 0xC0) { len = 2; min = 0x80; cp = c & 0x1F; }
     else if ((c & 0xF0) == 0xE0) { len = 3; min = 0x800; cp = c & 0x0F; }
     else if ((c & 0xF8) == 0xF0) { len = 4; min = 0x10000; cp = c & 0x07; }
-    else return false;
-    if (i + len > s.size()) return false;
+    else return i;
+    if (i + len > s.size()) return i;
     for (std::size_t k = 1; k < len; ++k) {
       const unsigned char d = static_cast<unsigned char>(s[i + k]);
-      if ((d & 0xC0) != 0x80) return false;
+      if ((d & 0xC0) != 0x80) return i;
       cp = (cp << 6) | (d & 0x3F);
     }
-    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
     i += len;
   }
-  return true;
+  return s.size();
 }
 
 namespace {

@@ -25,8 +25,12 @@ bool looks_like_number(std::string_view text);
 // "'abc' is not a number", "empty field, expected a number", ... (the token quoted by quote()).
 std::string describe(NumberError error, std::string_view text);
 
-// Whether text is valid UTF-8 (JSON strings must be; messages show such characters as they are).
+// Whether text is valid UTF-8 (JSON strings must be; messages show such characters as they are):
+// RFC 3629, no overlong forms, no surrogates, nothing above U+10FFFF.
 bool is_valid_utf8(std::string_view text);
+// The offset of the first byte of text that starts no well-formed UTF-8 character (by the same
+// rules), or text.size(): is_valid_utf8 is utf8_error_at(text) == text.size().
+std::size_t utf8_error_at(std::string_view text);
 
 // A token fit to show inside a one-line message, in single quotes: printable ASCII kept, other
 // bytes as \xNN, and long tokens cut (with the full length said).

@@ -1,82 +1,32 @@
-#include "io/json_input.hpp"
-
-#include <unistd.h>
+// The walk of one JSON record (io/json_walk.hpp).
+#include "io/json_walk.hpp"
 
 #include <algorithm>
-#include <array>
-#include <cerrno>
-#include <cstdint>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <limits>
-#include <stdexcept>
+#include <optional>
 
 #include <fmt/format.h>
 #include <simdjson.h>
 
+#include "io/json_plan.hpp"
 #include "io/number.hpp"
 #include "io/ros_stamp.hpp"
 
 namespace rotconv::io {
 
 namespace od = simdjson::ondemand;
+using namespace json_detail;
 
 namespace {
 
-constexpr std::size_t kBlock = 1 << 18;
 static_assert(JsonRecordStream::kPadding >= simdjson::SIMDJSON_PADDING);
-
-bool blank(char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r'; }
-
-// A control character that JSON text never holds raw (a string writes it escaped); tabs and
-// line ends are white space between values (simdjson tells of one inside a string).
-constexpr bool stray_control(unsigned char ch) { return ch < 0x20 && ch != '\n' && ch != '\t' && ch != '\r'; }
-
-// The bytes the scan of a record stops at.
-constexpr auto kSpecial = [] {
-  std::array<bool, 256> t{};
-  for (unsigned char ch : std::string_view("\"\\{}[]:,\n")) t[ch] = true;
-  for (unsigned ch = 0; ch < 0x20; ++ch)
-    if (stray_control(static_cast<unsigned char>(ch))) t[ch] = true;
-  return t;
-}();
 
 // Whether a member's key is `key`: its first byte compared first (most keys of a record differ
 // there, and most are a letter or a few long: w x y z), memcmp only after.
 inline bool same_key(const std::string& a, std::string_view key) {
   return a.size() == key.size() && (key.empty() || (a[0] == key[0] && std::string_view(a) == key));
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-// A name in a message, in double quotes: as a JSON key (or a --cols path) is written, with
-// control characters and broken UTF-8 as \xNN (io::escaped), never raw.
-std::string dq(std::string_view s) { return fmt::format("\"{}\"", escaped(s)); }
-
-// "w x y z", "pose.orientation"
-template <class Names>
-std::string joined(const Names& names, const char* between) {
-  std::string out;
-  for (const auto& n : names) {
-    if (!out.empty()) out += between;
-    out += n;
-  }
-  return out;
-}
-
-// Names from the input or the command line, listed in a message (escaped as dq does).
-template <class Names>
-std::string listed(const Names& names, const char* between) {
-  std::string out;
-  for (const auto& n : names) {
-    if (!out.empty()) out += between;
-    out += escaped(n);
-  }
-  return out;
 }
 
 const char* type_name(od::json_type t) {
@@ -106,38 +56,6 @@ std::string describe(simdjson::error_code e) {
     case simdjson::DEPTH_ERROR: return "nested more deeply than rotconv reads (1024 levels)";
     default: return fmt::format("not valid JSON ({})", simdjson::error_message(e));
   }
-}
-
-// The offset of the first byte of `s` that is not part of a well-formed UTF-8 character
-// (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF), or s.size().
-std::size_t invalid_utf8_at(std::string_view s) {
-  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
-  const std::size_t n = s.size();
-  std::size_t i = 0;
-  while (i < n) {
-    const unsigned char c = p[i];
-    if (c < 0x80) {
-      ++i;
-      continue;
-    }
-    int more = 0;
-    unsigned char low = 0x80, high = 0xBF;  // the second byte's range
-    if (c >= 0xC2 && c <= 0xDF) more = 1;
-    else if (c == 0xE0) more = 2, low = 0xA0;
-    else if (c == 0xED) more = 2, high = 0x9F;
-    else if (c >= 0xE1 && c <= 0xEF) more = 2;
-    else if (c == 0xF0) more = 3, low = 0x90;
-    else if (c >= 0xF1 && c <= 0xF3) more = 3;
-    else if (c == 0xF4) more = 3, high = 0x8F;
-    else return i;
-    for (int k = 1; k <= more; ++k) {
-      if (i + static_cast<std::size_t>(k) >= n) return i;
-      const unsigned char d = p[i + static_cast<std::size_t>(k)];
-      if (k == 1 ? (d < low || d > high) : (d < 0x80 || d > 0xBF)) return i;
-    }
-    i += static_cast<std::size_t>(more) + 1;
-  }
-  return n;
 }
 
 // The offset of the first byte below 0x20 inside a string of the JSON text `s`, or s.size().
@@ -199,127 +117,17 @@ bool is_json_number(std::string_view t) {
   return p == end;
 }
 
-TextPosition JsonRecord::position(std::size_t offset) const {
-  TextPosition p = at;
-  offset = std::min(offset, text.size());
-  const std::string_view before = text.substr(0, offset);
-  const std::size_t lines = static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
-  if (lines == 0) {
-    p.column += static_cast<long>(offset);
-  } else {
-    p.line += static_cast<long>(lines);
-    p.column = static_cast<long>(offset - before.rfind('\n'));
-  }
-  return p;
-}
-
-// ---------------------------------------------------------------------------------------------
-// The plan of a record's walk, made once from the query: a tree of the members of interest.
-
-namespace {
-
-// A bare member of a slot's object: a number, or an array of `count` numbers, going to the
-// form's numbers from `first` on.
-struct BareMember {
-  std::string name;
-  int count = 1;
-  bool array = false;
-  int first = 0;
-  std::string shown = {};  // the name in quotes, for messages
-};
-
-// One way of writing a slot with bare members (w x y z; roll pitch yaw; "SEQ": [..]; ...).
-struct Alternative {
-  std::vector<BareMember> members;
-  bool at_root = true;  // also at the record's root (not only at a path given)
-  std::string names() const {
-    std::vector<std::string> n;
-    for (const auto& m : members) n.push_back(m.name);
-    return joined(n, " ");
-  }
-};
-
-struct SlotPlan {
-  JsonSlot slot;
-  std::string key;  // the form's own member ("quat", "euler", ...; "vector"); empty: none
-  std::string shown_key;  // in quotes
-  std::vector<Alternative> alternatives;
-  int size = 0;
-  bool matrix = false;  // rows of n (n * n numbers)
-  int rows = 0;
-  bool flatten = false;  // Numbers: nested arrays read in order
-};
-
-struct Capture {
-  enum class Kind { None, Target, FormValue, Bare, Extra, Units } kind = Kind::None;
-  int slot = 0;
-  int alternative = 0;
-  int member = 0;
-};
-
-struct Node {
-  std::string key;
-  std::vector<Node> children;
-  Capture capture;
-  Node* child(std::string_view k) {
-    for (auto& c : children)
-      if (c.key == k) return &c;
-    return nullptr;
-  }
-};
-
-SlotPlan plan_slot(const JsonSlot& s) {
-  SlotPlan p;
-  p.slot = s;
-  auto number = [](std::string name, int first) { return BareMember{std::move(name), 1, false, first}; };
-  switch (s.kind) {
-    case JsonSlot::Kind::Vector:
-      p.key = "vector";
-      p.size = 3;
-      p.alternatives.push_back({{number("x", 0), number("y", 1), number("z", 2)}, false});
-      break;
-    case JsonSlot::Kind::Numbers:
-      p.size = s.count;
-      p.flatten = true;
-      break;
-    case JsonSlot::Kind::Rotation: {
-      // The form's member and its ways with bare members, from the form table.
-      const core::Form& f = s.form;
-      const core::FormDescriptor& d = f.descriptor();
-      p.key = d.json_key;
-      p.size = f.size();
-      for (int w = 0; w < d.json_way_count; ++w) {
-        Alternative a{{}, true};
-        for (int m = 0; m < d.json_ways[w].count; ++m) {
-          const core::JsonMember& jm = d.json_ways[w].members[m];
-          a.members.push_back({jm.name ? jm.name : f.euler_key(), jm.count, jm.count > 1, jm.first});
-        }
-        p.alternatives.push_back(std::move(a));
-      }
-      p.matrix = d.layout == core::Layout::Matrix;
-      while (p.matrix && p.rows * p.rows < p.size) ++p.rows;  // rows of rows: 3 or 4
-      break;
+struct JsonWalk::State : JsonPlan {
+  explicit State(JsonPlan plan) : JsonPlan(std::move(plan)) {
+    for (const SlotPlan& p : slots) {
+      SlotState st;
+      st.base = p.base;
+      for (const auto& a : p.alternatives) st.seen.emplace_back(a.members.size(), false);
+      state.push_back(std::move(st));
     }
   }
-  for (auto& a : p.alternatives)
-    for (auto& m : a.members) m.shown = dq(m.name);
-  p.shown_key = dq(p.key);
-  return p;
-}
 
-}  // namespace
-
-// ---------------------------------------------------------------------------------------------
-// The walk of one record.
-
-struct JsonRecordStream::Parser {
   od::parser parser;
-  std::vector<SlotPlan> slots;
-  Node root;
-  bool carry = false;
-  std::string extra_option;
-  std::string extra_spelled;
-  bool extra_default = false;
 
   // Per record.
   struct SlotState {
@@ -337,12 +145,10 @@ struct JsonRecordStream::Parser {
     std::vector<std::string_view> target_members;  // the members the target has (for messages)
   };
   std::vector<SlotState> state;
-  std::size_t total = 0;  // the numbers of a record (the extra's, then the slots')
   std::string_view extra_text;
   std::size_t extra_offset = 0;
   double extra_value = 0;
   bool extra_seen = false;
-  bool stamps = false;       // the extra (the time) may be a ROS stamp
   bool extra_stamp = false;  // it was: extra_text is stamp_text
   std::string stamp_text;
   std::optional<core::AngleUnit> unit;
@@ -369,7 +175,7 @@ struct JsonRecordStream::Parser {
     // simdjson checks the whole record's UTF-8 and its strings' bytes first, without saying
     // where: the place is the first bad byte's.
     if (e == simdjson::UTF8_ERROR) {
-      const std::size_t bad = invalid_utf8_at(std::string_view(base, length));
+      const std::size_t bad = utf8_error_at(std::string_view(base, length));
       if (bad < length)
         return fail(bad, fmt::format("not valid UTF-8 (the byte 0x{:02X} here starts no well-formed character)",
                                      static_cast<unsigned char>(base[bad])));
@@ -786,9 +592,7 @@ struct JsonRecordStream::Parser {
     return listed(names, ", ");
   }
 
-  // The members a slot's object is read by: its bare members, and (at a path given) its form's
-  // own member.
-  std::vector<std::vector<Node>> targets_with_key, targets_bare;
+  // The node of the members slot s's object is read by (JsonPlan::targets_with_key, targets_bare).
   Node& target_node(int s, bool with_key) { return (with_key ? targets_with_key : targets_bare)[s].front(); }
 
   // After the object of slot s (named `name`, at `at`) was read: one of its ways complete.
@@ -916,448 +720,13 @@ struct JsonRecordStream::Parser {
   }
 };
 
-void check_query(const JsonQuery& query) {
-  // The members each slot without a path reads at the root are its own: no other slot's, and
-  // not the first step of a path given.
-  std::vector<std::pair<std::string, std::size_t>> claimed;  // a root member, and the slot that reads it
-  for (std::size_t s = 0; s < query.slots.size(); ++s) {
-    const JsonSlot& slot = query.slots[s];
-    if (!slot.path.empty()) continue;
-    if (slot.kind == JsonSlot::Kind::Numbers)
-      throw std::invalid_argument("with JSON input, --cols PATH,PATH names the member of each operand "
-                                  "(an array of the unknown numbers, then the known rotation)");
-    const SlotPlan p = plan_slot(slot);
-    std::vector<std::string> names;
-    if (!p.key.empty()) names.push_back(p.key);
-    for (const auto& a : p.alternatives)
-      if (a.at_root)
-        for (const auto& m : a.members) names.push_back(m.name);
-    for (const auto& name : names) {
-      for (const auto& [n, other] : claimed)
-        if (n == name && other != s)
-          throw std::invalid_argument(fmt::format("with JSON input, operands {} and {} would both read the member "
-                                                  "\"{}\": --cols PATH,PATH,... says where each one is",
-                                                  other + 1, s + 1, name));
-      claimed.emplace_back(name, s);
-    }
-  }
-  // Each path given, and what names it in messages.
-  std::vector<std::pair<std::vector<std::string>, std::string>> paths;
-  for (const auto& s : query.slots)
-    if (!s.path.empty()) paths.emplace_back(s.path, "--cols " + escaped(s.spelled));
-  if (!query.extra.empty()) {
-    const std::string spelled = escaped(joined(query.extra, "."));
-    paths.emplace_back(query.extra, query.extra_default ? fmt::format("the time's member \"{}\" ({} names another)",
-                                                                      spelled, query.extra_option)
-                                                        : query.extra_option + " " + spelled);
-  }
-  for (const auto& [path, named] : paths)
-    for (const auto& [n, s] : claimed)
-      if (path.front() == n)
-        throw std::invalid_argument(fmt::format("with JSON input, {} names the member \"{}\", which operand {} "
-                                                "reads: --cols PATH says where the operand is",
-                                                named, n, s + 1));
-  // A path may not run through another's end.
-  for (std::size_t i = 0; i < paths.size(); ++i)
-    for (std::size_t j = i + 1; j < paths.size(); ++j) {
-      const auto& a = paths[i].first;
-      const auto& b = paths[j].first;
-      const std::size_t common = std::min(a.size(), b.size());
-      if (std::equal(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(common), b.begin()))
-        throw std::invalid_argument(fmt::format("with JSON input, {} and {} {}", paths[i].second, paths[j].second,
-                                                a.size() == b.size() ? "name the same member"
-                                                                     : "overlap: one is inside the other"));
-    }
+JsonWalk::JsonWalk(const JsonQuery& query) : s_(std::make_unique<State>(make_plan(query))) {}
+JsonWalk::~JsonWalk() = default;
+bool JsonWalk::read(const char* text, std::size_t size, std::size_t room, JsonRecord& r) {
+  return s_->read(text, size, room, r);
 }
-
-// ---------------------------------------------------------------------------------------------
-// The stream.
-
-JsonRecordStream::JsonRecordStream(int fd, std::string_view prefix, JsonQuery query)
-    : JsonRecordStream(
-          [&] {
-            InputBuffer in(fd, kBlock, kPadding);
-            in.prefill(prefix);
-            return in;
-          }(),
-          0, std::move(query)) {}
-
-JsonRecordStream::JsonRecordStream(InputBuffer in, long lines_before, JsonQuery query)
-    : in_(std::move(in)), query_(std::move(query)), parser_(std::make_unique<Parser>()) {
-  in_.reserve_padding(kPadding);
-  position_.line = lines_before + 1;
-  started_ = in_.consumed() > 0;  // a byte order mark is only at the start
-  Parser& p = *parser_;
-  p.carry = query_.carry;
-  p.extra_option = query_.extra_option;
-  p.extra_default = query_.extra_default;
-  p.stamps = query_.stamps;
-  p.extra_spelled = joined(query_.extra, ".");
-  auto path_node = [&](const std::vector<std::string>& path) -> Node& {
-    Node* n = &p.root;
-    for (const auto& step : path) {
-      Node* c = n->child(step);
-      if (!c) {
-        n->children.push_back(Node{step, {}, {}});
-        c = &n->children.back();
-      }
-      n = c;
-    }
-    return *n;
-  };
-  p.total = query_.extra_option.empty() ? 0 : 1;  // the extra first (read() puts it there)
-  p.targets_with_key.resize(query_.slots.size());
-  p.targets_bare.resize(query_.slots.size());
-  for (std::size_t s = 0; s < query_.slots.size(); ++s) {
-    const SlotPlan plan = plan_slot(query_.slots[s]);
-    p.slots.push_back(plan);
-    Parser::SlotState st;
-    st.base = p.total;
-    p.total += static_cast<std::size_t>(plan.size);
-    for (const auto& a : plan.alternatives) st.seen.emplace_back(a.members.size(), false);
-    p.state.push_back(std::move(st));
-    // The members that read the slot from an object: its own member, its bare members.
-    auto members = [&](Node& into, bool with_key, bool root) {
-      if (with_key && !plan.key.empty()) into.children.push_back(Node{plan.key, {}, {Capture::Kind::FormValue, int(s)}});
-      for (std::size_t a = 0; a < plan.alternatives.size(); ++a) {
-        if (root && !plan.alternatives[a].at_root) continue;
-        for (std::size_t m = 0; m < plan.alternatives[a].members.size(); ++m)
-          into.children.push_back(
-              Node{plan.alternatives[a].members[m].name, {}, {Capture::Kind::Bare, int(s), int(a), int(m)}});
-      }
-    };
-    p.targets_with_key[s].push_back(Node{});
-    members(p.targets_with_key[s].front(), true, false);
-    p.targets_bare[s].push_back(Node{});
-    members(p.targets_bare[s].front(), false, false);
-    if (query_.slots[s].path.empty()) members(p.root, true, true);
-    else path_node(query_.slots[s].path).capture = {Capture::Kind::Target, int(s)};
-  }
-  if (!query_.extra.empty()) path_node(query_.extra).capture = {Capture::Kind::Extra};
-  // "units" is rotconv's member, checked in every record (also of forms without angles, where
-  // it says nothing: a "units" that rotconv's output replaces must have meant deg or rad).
-  if (!p.root.child("units")) p.root.children.push_back(Node{"units", {}, {Capture::Kind::Units}});
-}
-
-JsonRecordStream::~JsonRecordStream() = default;
-
-void JsonRecordStream::advance(std::size_t n) {
-  // memrchr, not a loop a byte: most records hold no line end.
-  const char* bytes = in_.data();
-  const void* last_nl = n > 0 ? ::memrchr(bytes, '\n', n) : nullptr;
-  if (!last_nl) {
-    position_.column += static_cast<long>(n);
-  } else {
-    const std::size_t last = static_cast<std::size_t>(static_cast<const char*>(last_nl) - bytes);
-    position_.line += static_cast<long>(std::count(bytes, bytes + last + 1, '\n'));
-    position_.column = static_cast<long>(n - last);
-  }
-  in_.consume(n);
-}
-
-bool JsonRecordStream::skip_blanks() {
-  for (;;) {
-    if (in_.size() == 0 && !in_.fill()) return false;
-    if (!started_) {
-      if (in_.size() < 3 && !in_.eof() && in_.fill()) continue;
-      started_ = true;
-      if (in_.size() >= 3 && std::memcmp(in_.data(), "\xEF\xBB\xBF", 3) == 0) in_.consume(3);
-      continue;
-    }
-    const char* p = in_.data();
-    std::size_t n = 0;
-    while (n < in_.size() && blank(p[n])) ++n;
-    advance(n);
-    if (in_.size() > 0) return true;
-  }
-}
-
-bool JsonRecordStream::skip_line(JsonProblem& problem) {
-  const TextPosition from = position_;
-  std::size_t skipped = 0;
-  for (;;) {
-    const void* nl = std::memchr(in_.data(), '\n', in_.size());
-    if (nl) {
-      advance(static_cast<std::size_t>(static_cast<const char*>(nl) - in_.data()) + 1);
-      return true;
-    }
-    // The column no longer matters: the line ends further on.
-    skipped += in_.size();
-    in_.consume(in_.size());
-    if (skipped >= kMaxRecord) {
-      problem = {from, "the rest of this line is longer than 1 GiB; not read"};
-      return false;
-    }
-    if (!in_.fill()) return true;
-  }
-}
-
-std::string JsonRecordStream::found() const {
-  const unsigned char ch = static_cast<unsigned char>(in_.data()[0]);
-  if (ch >= 0x21 && ch < 0x7F) return fmt::format("'{}'", static_cast<char>(ch));
-  return fmt::format("the byte 0x{:02X}", ch);
-}
-
-bool JsonRecordStream::next_line_starts_record(std::size_t i) {
-  std::size_t j = i + 1;
-  bool bracket = false;
-  for (;;) {
-    const char* s = in_.data();
-    for (; j < in_.size(); ++j) {
-      if (blank(s[j])) continue;
-      if (s[j] == '[' && !bracket) {
-        bracket = true;
-        continue;
-      }
-      return s[j] == '{';
-    }
-    if (j >= kMaxRecord || !in_.fill()) return false;
-  }
-}
-
-JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProblem& problem) {
-  separators_.clear();
-  closers_.assign(1, '}');  // what closes each open bracket, innermost last
-  const TextPosition start = position_;
-  const bool lines = layout_ == Layout::Lines;
-  // At a line end inside the record, whether the next line starts a record instead: at every
-  // line end in JSON lines, at the first of the first record (a pretty-printed object's first
-  // line is its '{', and the next starts with a key).
-  bool check_line_end = lines || (layout_ == Layout::Unknown && !in_array_);
-  std::size_t i = 1, string_at = 0;
-  bool in_string = false, escaped = false;
-  // Where the byte at i is, for a message.
-  auto at = [&](std::size_t offset) {
-    JsonRecord r;
-    r.text = std::string_view(in_.data(), offset);
-    r.at = start;
-    return r.position(offset);
-  };
-  for (;;) {
-    const char* s = in_.data();
-    std::size_t n = in_.size();
-    for (; i < n; ++i) {
-      if (escaped) {
-        // The byte after a backslash, whatever it is ('"', '\\', 'u'...), but a line end or a
-        // control character.
-        escaped = false;
-        if (s[i] != '\n' && !stray_control(static_cast<unsigned char>(s[i]))) continue;
-      } else {
-        // Most bytes are neither quotes, backslashes, brackets, separators, line ends nor
-        // control characters.
-        while (i < n && !kSpecial[static_cast<unsigned char>(s[i])]) ++i;
-        if (i == n) break;
-      }
-      const char ch = s[i];
-      const unsigned char byte = static_cast<unsigned char>(ch);
-      if (stray_control(byte)) {
-        // Never in JSON text (a string writes it escaped): a file of NUL bytes ends here.
-        problem = {at(i), in_string ? fmt::format("a string holds the control character 0x{0:02X} unescaped (JSON "
-                                                  "writes it \\u00{0:02x})",
-                                                  byte)
-                                    : fmt::format("the control character 0x{:02X} is not JSON", byte)};
-        length = i;
-        return Status::Bad;
-      }
-      if (in_string) {
-        if (ch == '\\') escaped = true;
-        else if (ch == '"') in_string = false;
-        else if (ch == '\n') {
-          // JSON strings hold no raw line ends: the quote is missing.
-          problem = {at(string_at), "a string has no closing quote before the line ends"};
-          length = i;
-          return Status::Bad;
-        }
-        continue;
-      }
-      switch (ch) {
-        case '"':
-          in_string = true;
-          string_at = i;
-          break;
-        case '{':
-        case '[':
-          if (closers_.size() >= kMaxDepth) {
-            problem = {at(i), fmt::format("nested more deeply than rotconv reads ({} levels)", kMaxDepth)};
-            length = i;
-            return Status::Bad;
-          }
-          closers_.push_back(ch == '{' ? '}' : ']');
-          break;
-        case '}':
-        case ']':
-          if (ch != closers_.back()) {
-            problem = {at(i), fmt::format("expected '{}' to close the {}, found '{}'", closers_.back(),
-                                          closers_.back() == '}' ? "object" : "array", ch)};
-            length = i;
-            return Status::Bad;
-          }
-          closers_.pop_back();
-          if (closers_.empty()) {
-            length = i + 1;
-            return Status::Record;
-          }
-          break;
-        case ':':
-        case ',':
-          if (closers_.size() == 1 && query_.carry) separators_.push_back(i);
-          break;
-        case '\n':
-          if (check_line_end) {
-            const bool starts = next_line_starts_record(i);
-            s = in_.data();  // it may have read more
-            n = in_.size();
-            if (starts) {
-              // A record cut short (a truncated line of JSON lines): said here, not at the end
-              // of the input, and the next line is read next.
-              problem = {start, "this object is not closed at the end of its line, and the next line starts a "
-                                "new record"};
-              length = i;
-              if (layout_ == Layout::Unknown) layout_ = Layout::Lines;  // records are lines
-              return Status::Bad;
-            }
-            check_line_end = lines;
-          }
-          break;
-        default:
-          break;
-      }
-    }
-    if (n >= kMaxRecord) {
-      problem = {start, "a record longer than 1 GiB; not read"};
-      length = n;
-      return lines ? Status::Bad : Status::Stop;
-    }
-    if (!in_.fill()) {
-      problem = {start, in_.error() != 0 ? std::string(std::strerror(in_.error()))
-                                         : "this object is not closed: the input ends inside it"};
-      return Status::Stop;
-    }
-  }
-}
-
-void JsonRecordStream::value_ended(long first_line) {
-  // JSON lines when the first value is one line and the next starts on a later one (next()).
-  if (layout_ != Layout::Unknown) return;
-  if (first_line == position_.line) one_line_ = first_line;
-  else layout_ = Layout::Free;
-}
-
-JsonRecordStream::Status JsonRecordStream::array_error(JsonProblem& problem, std::string what) {
-  problem = {position_, std::move(what)};
-  if (layout_ != Layout::Lines) return Status::Stop;  // no line to start again at
-  in_array_ = after_element_ = after_comma_ = false;
-  skip_pending_ = true;
-  return Status::Bad;
-}
-
-JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem& problem) {
-  if (skip_pending_) {
-    skip_pending_ = false;
-    if (!skip_line(problem)) return Status::Stop;
-  }
-  for (;;) {
-    if (!skip_blanks()) {
-      if (in_.error() != 0) return Status::End;
-      if (in_array_) {
-        problem = {array_at_, "this array is not closed: the input ends inside it"};
-        in_array_ = false;
-        return Status::Stop;
-      }
-      return Status::End;
-    }
-    if (!in_array_ && layout_ == Layout::Unknown && one_line_ > 0)
-      layout_ = position_.line > one_line_ ? Layout::Lines : Layout::Free;
-    const char ch = in_.data()[0];
-    if (in_array_) {
-      if (after_element_) {
-        if (ch != ',' && ch != ']')
-          return array_error(problem,
-                             fmt::format("expected ',' or ']' after a record of the array, found {}", found()));
-        after_element_ = false;
-        after_comma_ = ch == ',';  // a ',' wants another record
-        advance(1);
-        if (ch == ']') {
-          in_array_ = false;
-          value_ended(array_at_.line);
-        }
-        continue;
-      }
-      if (ch == ']' && !after_comma_) {  // [] or [ ]
-        in_array_ = false;
-        advance(1);
-        value_ended(array_at_.line);
-        continue;
-      }
-      if (ch != '{')
-        return array_error(problem, fmt::format("expected an object (a record) {}, found {}",
-                                                after_comma_ ? "after ','" : "in the array", found()));
-      after_comma_ = false;
-    } else if (ch == '[') {
-      in_array_ = true;
-      after_element_ = after_comma_ = false;
-      array_at_ = position_;
-      advance(1);
-      continue;
-    } else if (ch != '{') {
-      // Said at once (a file of NUL bytes has no line end to wait for); in JSON lines the next
-      // line is read next, otherwise there is no telling where a record starts again.
-      problem = {position_, fmt::format("expected a JSON object (a record) or an array of them, found {}{}", found(),
-                                        layout_ == Layout::Free ? "; reading stops here, as the input is not JSON lines"
-                                                                : "")};
-      if (layout_ != Layout::Lines) return Status::Stop;
-      skip_pending_ = true;
-      return Status::Bad;
-    }
-
-    std::size_t length = 0;
-    const Status framed = frame(length, problem);
-    if (framed == Status::Stop) return framed;
-    if (framed == Status::Bad) {
-      if (in_array_ && layout_ != Layout::Lines) return Status::Stop;  // nothing to start again at
-      in_array_ = after_element_ = after_comma_ = false;
-      advance(length);  // to the bad byte: the next line is the next record's
-      skip_pending_ = true;
-      return Status::Bad;
-    }
-    if (in_array_) after_element_ = true;
-    record.text = std::string_view(in_.data(), length);
-    record.at = position_;
-    Parser& p = *parser_;
-    const bool ok = p.read(in_.data(), length, in_.room(), record);
-    if (ok && query_.carry) {
-      // The top-level members' text, between the separators the scan found.
-      record.members.clear();
-      std::size_t from = 1, key = 0;
-      bool value = false;
-      for (std::size_t k = 0; k <= separators_.size(); ++k) {
-        const std::size_t to = k < separators_.size() ? separators_[k] : length - 1;
-        const bool colon = k < separators_.size() && record.text[to] == ':';
-        if (!value && colon) {
-          value = true;
-          continue;
-        }
-        if (value && !colon) {
-          if (key < p.root_members.size())
-            record.members.push_back({p.root_members[key], trim(record.text.substr(from, to - from))});
-          ++key;
-          from = to + 1;
-          value = false;
-        }
-      }
-    }
-    advance(length);
-    if (in_array_) {
-      if (layout_ == Layout::Unknown && position_.line != array_at_.line) layout_ = Layout::Free;
-    } else {
-      value_ended(record.at.line);
-    }
-    if (!ok) {
-      problem = {record.position(p.where), p.what};
-      return Status::Bad;
-    }
-    return Status::Record;
-  }
-}
+const std::string& JsonWalk::what() const { return s_->what; }
+std::size_t JsonWalk::where() const { return s_->where; }
+const std::vector<std::string_view>& JsonWalk::root_members() const { return s_->root_members; }
 
 }  // namespace rotconv::io
