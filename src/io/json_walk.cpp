@@ -507,8 +507,9 @@ struct JsonWalk::State : JsonPlan {
     return true;
   }
 
-  // A value of interest.
-  bool visit(od::value& v, Node& node, std::size_t key_at) {
+  // A value of interest. Inlined into object(), as GCC chose while the walk and the framing were
+  // one file: about 90 instructions a record fewer, JSON lines in and out (tests/bench/README.md).
+  [[gnu::always_inline]] bool visit(od::value& v, Node& node, std::size_t key_at) {
     const Capture& c = node.capture;
     const std::size_t at = offset(v.raw_json_token());
     last = at;
