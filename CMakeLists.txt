@@ -18,6 +18,7 @@ find_package(simdjson REQUIRED)
 
 # The maths: no I/O, no CLI.
 add_library(rotconv_core STATIC
+  src/core/result.cpp
   src/core/angles.cpp
   src/core/quaternion.cpp
   src/core/matrix.cpp

@@ -25,17 +25,10 @@ int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     return *status;
   const auto r = core::align(job.a(), job.b(), job.weights());
   if (!r) {
-    // "pair 2: ..." names the record by its place among the good ones: say where it came from.
-    std::string where = records_place(c), what = r.error().message;
-    if (what.starts_with("pair ")) {
-      const std::size_t colon = what.find(": ");
-      const long k = std::strtol(what.c_str() + 5, nullptr, 10);
-      if (colon != std::string::npos && k >= 1 && static_cast<std::size_t>(k) <= job.where().size()) {
-        where = job.where()[static_cast<std::size_t>(k) - 1];
-        what = what.substr(colon + 2);
-      }
-    }
-    diag.error(where, what);
+    // An error about one pair (its place among the good records): say where it came from.
+    const core::Error& e = r.error();
+    const bool one = e.item >= 0 && static_cast<std::size_t>(e.item) < job.where().size();
+    diag.error(one ? job.where()[static_cast<std::size_t>(e.item)] : records_place(c), error_text(e));
     return fail_result(out, diag, emitter);
   }
   if (r->note == core::AlignNote::kOnePair)

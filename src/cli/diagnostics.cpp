@@ -80,7 +80,16 @@ std::string shown(std::string_view message) {
   return io::needs_escape(message) ? io::escaped(message) : std::string(message);
 }
 
-std::string shown(const core::Error& error) { return shown(error.message); }
+std::string error_text(const core::Error& error) {
+  switch (error.kind) {
+    case core::ErrorKind::NotUnit:
+      return fmt::format("{} (--strict, tolerance {})", error.message, core::message_number(error.limit));
+    case core::ErrorKind::NotOrthonormal: return error.message + " (--orthonormalize uses the nearest rotation)";
+    default: return error.message;
+  }
+}
+
+std::string shown(const core::Error& error) { return shown(error_text(error)); }
 
 int conclude(io::Output& out, Diagnostics& diag, int status) {
   if (out.failed() && out.error() != EPIPE) {

@@ -69,6 +69,9 @@ class Diagnostics {
 // white space in it or is empty ("--at '0.1, x'"), so that where it starts and ends is plain;
 // control characters and broken UTF-8 in it as \xNN (io::escaped), in quotes.
 std::string quote_value(std::string_view value);
+// A core error as the user reads it: core's words, and the option that changes its rule (core
+// names no option): "quaternion norm is 1.1, not 1 (--strict, tolerance 1e-06)".
+std::string error_text(const core::Error& error);
 // A message of core's about a value from the command line (an unknown form, a frame name), which
 // holds the value's text as it was given: with io::escaped's \xNN for the bytes that could act
 // on a terminal, when it has any.

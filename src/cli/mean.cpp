@@ -18,7 +18,7 @@ int run_mean(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
     return *status;
   const auto m = core::mean(job.rotations(), job.weights());
   if (!m) {
-    diag.error(records_place(c), m.error().message);
+    diag.error(records_place(c), error_text(m.error()));
     return fail_result(out, diag, emitter);
   }
   if (!m->unique)

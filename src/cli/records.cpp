@@ -483,7 +483,7 @@ std::optional<core::Rotation> rotation_of(const Config& c, const core::InputPoli
   auto rotation = decode_rotation(c, form, r.numbers + offset, policy, role.value_or(slot_role));
   if (rotation) return *rotation;
   const core::Error& e = rotation.error();
-  diag.error(e.number >= 0 ? where.field(reader.field_of_number(r, offset + e.number)) : where.record(), e.message);
+  diag.error(e.number >= 0 ? where.field(reader.field_of_number(r, offset + e.number)) : where.record(), error_text(e));
   return std::nullopt;
 }
 

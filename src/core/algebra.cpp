@@ -62,16 +62,17 @@ Vec3 perpendicular(const Vec3& u) {
 Result<double> check_weights(std::span<const double> weights, std::size_t count) {
   if (weights.empty()) return static_cast<double>(count);
   if (weights.size() != count)
-    return Error{"there are " + std::to_string(weights.size()) + " weights for " + std::to_string(count) +
+    return Error{ErrorKind::Count, "there are " + std::to_string(weights.size()) + " weights for " + std::to_string(count) +
                  (count == 1 ? " item" : " items")};
   double total = 0;
   for (std::size_t i = 0; i < weights.size(); ++i) {
     const double w = weights[i];
-    if (!std::isfinite(w)) return Error{"weight " + std::to_string(i + 1) + " is not finite: " + shortest_text(w)};
-    if (w < 0) return Error{"weight " + std::to_string(i + 1) + " is negative: " + shortest_text(w)};
+    if (!std::isfinite(w))
+      return Error{ErrorKind::NotFinite, "weight " + std::to_string(i + 1) + " is not finite: " + shortest_text(w)};
+    if (w < 0) return Error{ErrorKind::Invalid, "weight " + std::to_string(i + 1) + " is negative: " + shortest_text(w)};
     total += w;
   }
-  if (total == 0) return Error{"all weights are zero"};
+  if (total == 0) return Error{ErrorKind::Invalid, "all weights are zero"};
   return total;
 }
 
@@ -257,9 +258,9 @@ Svd3 svd3(const Matrix3& m) {
 // ---------------------------------------------------------------- mean
 
 Result<MeanResult> mean(std::span<const Quaternion> q, std::span<const double> weights) {
-  if (q.empty()) return Error{"there are no rotations to average"};
+  if (q.empty()) return Error{ErrorKind::Count, "there are no rotations to average"};
   for (std::size_t i = 0; i < q.size(); ++i)
-    if (!std::isfinite(norm(q[i]))) return Error{"rotation " + std::to_string(i + 1) + " is not finite"};
+    if (!std::isfinite(norm(q[i]))) return Error{ErrorKind::NotFinite, "rotation " + std::to_string(i + 1) + " is not finite"};
   auto total = check_weights(weights, q.size());
   if (!total) return total.error();
   // Weights relative to the largest: K's scale does not matter, and nothing overflows.
@@ -292,14 +293,20 @@ Result<MeanResult> mean(std::span<const Quaternion> q, std::span<const double> w
 // ---------------------------------------------------------------- align
 
 Result<AlignResult> align(std::span<const Vec3> a, std::span<const Vec3> b, std::span<const double> weights) {
-  if (a.empty()) return Error{"there are no vector pairs to align"};
+  if (a.empty()) return Error{ErrorKind::Count, "there are no vector pairs to align"};
   if (a.size() != b.size())
-    return Error{"there are " + std::to_string(a.size()) + " a vectors but " + std::to_string(b.size()) + " b vectors"};
+    return Error{ErrorKind::Count, "there are " + std::to_string(a.size()) + " a vectors but " + std::to_string(b.size()) + " b vectors"};
   for (std::size_t i = 0; i < a.size(); ++i) {
     for (const auto& [name, x] : {std::pair{"a", &a[i]}, std::pair{"b", &b[i]}}) {
       const double n = norm(*x);
-      if (!std::isfinite(n)) return Error{"pair " + std::to_string(i + 1) + ": " + name + " is not finite"};
-      if (n == 0) return Error{"pair " + std::to_string(i + 1) + ": " + name + " is the zero vector"};
+      // The message is about the pair; item says which (the caller knows where it came from).
+      if (!std::isfinite(n) || n == 0) {
+        std::string what = name;  // appended: g++ 12 warns falsely (-Wrestrict) on name + "..."
+        what += n == 0 ? " is the zero vector" : " is not finite";
+        return Error{.kind = n == 0 ? ErrorKind::ZeroVector : ErrorKind::NotFinite,
+                     .message = std::move(what),
+                     .item = static_cast<long>(i)};
+      }
     }
   }
   auto total = check_weights(weights, a.size());

@@ -51,8 +51,8 @@ struct MeanResult {
 // rotation M minimizing sum w_i |R_i - M|_F^2. It does not depend on the signs of the q_i.
 // The quaternions should be unit: they are used as given (a longer one weighs more, by its
 // squared norm). Errors: no rotations, a non-finite quaternion, weights of another count, a
-// negative or non-finite
-// weight (naming it, counted from 1: "weight 2 is negative: -1"), all weights zero.
+// negative or non-finite weight (naming it, counted from 1: "weight 2 is negative: -1"), all
+// weights zero.
 Result<MeanResult> mean(std::span<const Quaternion> q, std::span<const double> weights = {});
 
 // ---------------------------------------------------------------- align (Wahba's problem)
@@ -96,9 +96,9 @@ struct AlignResult {
 // Sciences 36(3), 1988), formed as u1 v1^T + u2 v2^T + (u1 x u2)(v1 x v2)^T so that a rank-2 B
 // (two pairs) needs no third singular vector. One pair with weight > 0: shortest_rotation(a, b)
 // exactly. Pairs of weight 0 are ignored (but still checked for zero vectors).
-// Errors (pairs and weights counted from 1 in the messages, as records are): no pairs, counts
-// that differ, a zero or non-finite vector ("pair 3: a is the zero vector"), a negative or
-// non-finite weight ("weight 2 is negative: -1"), all weights zero.
+// Errors: no pairs, counts that differ, a zero or non-finite vector ("a is the zero vector",
+// Error::item the pair, from 0), a negative or non-finite weight (named, counted from 1 as
+// records are: "weight 2 is negative: -1"), all weights zero.
 Result<AlignResult> align(std::span<const Vec3> a, std::span<const Vec3> b,
                           std::span<const double> weights = {});
 

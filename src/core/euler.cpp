@@ -49,10 +49,10 @@ Result<EulerSequence> parse_euler_sequence(std::string_view text) {
     letters = text.substr(1);
     for (char ch : letters)
       if (ch < 'x' || ch > 'z')
-        return Error{"'" + shown + "' is not an axis sequence: after r or s, three of x, y, z in lower case"};
+        return Error{ErrorKind::Syntax, "'" + shown + "' is not an axis sequence: after r or s, three of x, y, z in lower case"};
   }
   if (letters.size() != 3)
-    return Error{"'" + shown + "' is not an axis sequence: expected three of x, y, z (like ZYX or xyz)"};
+    return Error{ErrorKind::Syntax, "'" + shown + "' is not an axis sequence: expected three of x, y, z (like ZYX or xyz)"};
   EulerSequence seq;
   bool upper = false, lower = false;
   for (int n = 0; n < 3; ++n) {
@@ -64,13 +64,13 @@ Result<EulerSequence> parse_euler_sequence(std::string_view text) {
       lower = true;
       seq.axes[n] = ch - 'x';
     } else {
-      return Error{"'" + shown + "' is not an axis sequence: expected three of x, y, z (like ZYX or xyz)"};
+      return Error{ErrorKind::Syntax, "'" + shown + "' is not an axis sequence: expected three of x, y, z (like ZYX or xyz)"};
     }
   }
   if (upper && lower)
-    return Error{"'" + shown + "' mixes upper and lower case: upper case is intrinsic (rotating axes), lower case extrinsic (fixed axes)"};
+    return Error{ErrorKind::Syntax, "'" + shown + "' mixes upper and lower case: upper case is intrinsic (rotating axes), lower case extrinsic (fixed axes)"};
   if (seq.axes[0] == seq.axes[1] || seq.axes[1] == seq.axes[2])
-    return Error{"'" + shown + "' is not an axis sequence: an axis may not follow itself"};
+    return Error{ErrorKind::Syntax, "'" + shown + "' is not an axis sequence: an axis may not follow itself"};
   seq.intrinsic = intrinsic.value_or(upper);
   return seq;
 }

@@ -61,12 +61,12 @@ Result<Form> parse_form(std::string_view text) {
       for (std::size_t i = 0; same && i < e.size(); ++i)
         same = text[i] == e[i] || (text[i] >= 'A' && text[i] <= 'Z' && text[i] - 'A' + 'a' == e[i]);
       if (same)
-        return Error{"unknown form '" + std::string(text) + "' (the engines' Euler forms are written " + d.name + ")"};
+        return Error{ErrorKind::Syntax, "unknown form '" + std::string(text) + "' (the engines' Euler forms are written " + d.name + ")"};
     }
     if (text == prefix || (text.starts_with(prefix) && text.size() > prefix.size() && text[prefix.size()] == ':'))
       return family.parse(text);
   }
-  return Error{"unknown form '" + std::string(text) + "' (forms: " + form_list() + ")"};
+  return Error{ErrorKind::Syntax, "unknown form '" + std::string(text) + "' (forms: " + form_list() + ")"};
 }
 
 std::vector<std::string> form_spellings() {
@@ -149,11 +149,11 @@ std::string named_forms() {
 
 Result<Rotation> rotation_from_numbers(const Form& form, const double* v, const InputPolicy& policy) {
   for (int n = 0; n < form.size(); ++n)
-    if (!std::isfinite(v[n])) return Error{"expected a finite number", n};
+    if (!std::isfinite(v[n])) return Error{ErrorKind::NotFinite, "expected a finite number", n};
   Result<Rotation> r = form.descriptor().decode(form, v, policy);
   if (!r) return r;
   // Finite numbers can still overflow on the way (a rotation vector of length 1e308 * sqrt 3).
-  if (!r->finite()) return Error{"the numbers are too large to make a rotation"};
+  if (!r->finite()) return Error{ErrorKind::NotFinite, "the numbers are too large to make a rotation"};
   return r;
 }
 

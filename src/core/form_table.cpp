@@ -27,9 +27,7 @@ std::string fmt_number(double v, Verdict same_side) {
   return buf;
 }
 
-std::string fmt_number(double v) {
-  return fmt_number(v, [](double) { return true; });
-}
+std::string fmt_number(double v) { return message_number(v); }
 
 // v, shown so that |shown - target| > tolerance exactly when |v - target| > tolerance.
 std::string fmt_off(double v, double target, double tolerance) {
@@ -42,12 +40,13 @@ std::string fmt_off(double v, double target, double tolerance) {
 Result<Rotation> decode_quaternion(const Form& form, const double* v, const InputPolicy& policy) {
   const Quaternion raw = form.scalar_last ? Quaternion{v[3], v[0], v[1], v[2]} : Quaternion{v[0], v[1], v[2], v[3]};
   const auto q = normalized(raw);
-  if (!q) return Error{"a zero quaternion is not a rotation"};
+  if (!q) return Error{ErrorKind::ZeroVector, "a zero quaternion is not a rotation"};
   if (policy.strict) {
     const double n = norm(raw);
     if (std::fabs(n - 1) > policy.tolerance)
-      return Error{"quaternion norm is " + fmt_off(n, 1, policy.tolerance) + ", not 1 (--strict, tolerance " +
-                   fmt_number(policy.tolerance) + ")"};
+      return Error{.kind = ErrorKind::NotUnit,
+                   .message = "quaternion norm is " + fmt_off(n, 1, policy.tolerance) + ", not 1",
+                   .limit = policy.tolerance};
   }
   return policy.need_matrix ? Rotation(*q, to_matrix(*q)) : Rotation::from_quaternion(*q);
 }
@@ -64,10 +63,11 @@ Result<Rotation> decode_euler(const Form& form, const double* v, const InputPoli
 Result<Rotation> decode_axis_angle(const Form&, const double* v, const InputPolicy& policy) {
   const Vec3 axis = {v[0], v[1], v[2]};
   const double length = norm(axis);
-  if (length == 0 && v[3] != 0) return Error{"the axis is zero but the angle is not"};
+  if (length == 0 && v[3] != 0) return Error{ErrorKind::ZeroVector, "the axis is zero but the angle is not"};
   if (policy.strict && std::fabs(length - 1) > policy.tolerance)
-    return Error{"axis length is " + fmt_off(length, 1, policy.tolerance) + ", not 1 (--strict, tolerance " +
-                 fmt_number(policy.tolerance) + ")"};
+    return Error{.kind = ErrorKind::NotUnit,
+                 .message = "axis length is " + fmt_off(length, 1, policy.tolerance) + ", not 1",
+                 .limit = policy.tolerance};
   // The matrix from the quaternion: as accurate as Rodrigues' formula, and exact in more of
   // the symmetric cases (120 degrees about (1, 1, 1)).
   return Rotation::from_quaternion(*quaternion_from_axis_angle(axis, v[3], policy.unit));
@@ -96,19 +96,21 @@ Result<Rotation> rotation_from_matrix(const Matrix3& m, const InputPolicy& polic
       for (double& v : row) v /= largest;
   if (determinant(unit) < 0) {
     const double det = determinant(m);
-    return Error{"not a rotation: the determinant is " + (det < 0 ? fmt_number(det) : std::string("negative")) +
+    return Error{ErrorKind::NotRotation, "not a rotation: the determinant is " + (det < 0 ? fmt_number(det) : std::string("negative")) +
                  " (a reflection)"};
   }
   Matrix3 r = m;
   if (policy.orthonormalize) {
     const auto nearest = nearest_rotation(m);
-    if (!nearest) return Error{"the matrix is singular: there is no nearest rotation"};
+    if (!nearest) return Error{ErrorKind::NotRotation, "the matrix is singular: there is no nearest rotation"};
     r = *nearest;
   } else {
     const double err = orthonormality_error(m);
     if (err > policy.tolerance)
-      return Error{"not a rotation matrix: max |R^T R - I| is " + fmt_off(err, 0, policy.tolerance) + ", above the tolerance " +
-                   fmt_number(policy.tolerance) + " (--orthonormalize uses the nearest rotation)"};
+      return Error{.kind = ErrorKind::NotOrthonormal,
+                   .message = "not a rotation matrix: max |R^T R - I| is " + fmt_off(err, 0, policy.tolerance) +
+                              ", above the tolerance " + fmt_number(policy.tolerance),
+                   .limit = policy.tolerance};
   }
   return policy.need_quaternion ? Rotation(to_quaternion(r), r) : Rotation::from_matrix(r);
 }
@@ -121,7 +123,7 @@ Result<Rotation> decode_matrix(const Form& form, const double* v, const InputPol
     const double last[4] = {at(3, 0), at(3, 1), at(3, 2), at(3, 3)};
     if (std::fabs(last[0]) > policy.tolerance || std::fabs(last[1]) > policy.tolerance ||
         std::fabs(last[2]) > policy.tolerance || std::fabs(last[3] - 1) > policy.tolerance)
-      return Error{"the last row of a matrix4 must be 0 0 0 1, found " + fmt_off(last[0], 0, policy.tolerance) + " " +
+      return Error{ErrorKind::NotRotation, "the last row of a matrix4 must be 0 0 0 1, found " + fmt_off(last[0], 0, policy.tolerance) + " " +
                    fmt_off(last[1], 0, policy.tolerance) + " " + fmt_off(last[2], 0, policy.tolerance) + " " +
                    fmt_off(last[3], 1, policy.tolerance)};
   }
@@ -212,9 +214,10 @@ void encode_matrix(const Form& form, const EncodeContext& c, FormNumbers& o) {
 // euler:SEQ: the 24 sequences, ZYX (intrinsic) and zyx (extrinsic), also rZYX / sZYX style
 // (core/euler.hpp parse_euler_sequence).
 Result<Form> parse_euler(std::string_view text) {
-  if (text == "euler") return Error{"'euler' needs an axis sequence, like euler:ZYX (intrinsic) or euler:xyz (extrinsic)"};
+  if (text == "euler")
+    return Error{ErrorKind::Syntax, "'euler' needs an axis sequence, like euler:ZYX (intrinsic) or euler:xyz (extrinsic)"};
   auto seq = parse_euler_sequence(text.substr(6));
-  if (!seq) return Error{seq.error().message};
+  if (!seq) return seq.error();
   Form f;
   f.kind = FormKind::Euler;
   f.sequence = *seq;

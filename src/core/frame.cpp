@@ -53,7 +53,7 @@ std::string join(std::initializer_list<std::string_view> parts) {
 }
 
 Error frame_error(std::string_view text, std::string_view what) {
-  return Error{join({"'", text, "' is not a frame: ", what, kHowToWrite})};
+  return Error{ErrorKind::Syntax, join({"'", text, "' is not a frame: ", what, kHowToWrite})};
 }
 
 // The reference frame's matrix of a frame: column i is where its axis i points in FLU, so
@@ -196,11 +196,11 @@ Result<Frame> parse_frame(std::string_view text, FrameHalf half) {
       text = half == FrameHalf::World ? n.world : n.body;  // valid letters: the loop below accepts them
       break;
     }
-  if (text.empty()) return Error{join({"an empty frame", kHowToWrite})};
+  if (text.empty()) return Error{ErrorKind::Syntax, join({"an empty frame", kHowToWrite})};
   for (char c : text)
     if (!direction_of_letter(c)) {
       // Not letters at all: most likely a mistyped name.
-      if (text.size() != 3) return Error{join({"unknown frame '", text, "'", kHowToWrite})};
+      if (text.size() != 3) return Error{ErrorKind::Syntax, join({"unknown frame '", text, "'", kHowToWrite})};
       return frame_error(text, join({"'", std::string_view(&c, 1), "' is not one of F B L R U D (or E W N S)"}));
     }
   if (text.size() != 3)
@@ -227,9 +227,9 @@ Result<FrameSpec> parse_frame_spec(std::string_view text) {
   }
   const std::string_view world = text.substr(0, slash), body = text.substr(slash + 1);
   if (body.find('/') != std::string_view::npos)
-    return Error{join({"'", text, "' has more than one '/': expected FRAME or FRAME/BODY"})};
+    return Error{ErrorKind::Syntax, join({"'", text, "' has more than one '/': expected FRAME or FRAME/BODY"})};
   if (world.empty() || body.empty())
-    return Error{join({"'", text, "' lacks the ", world.empty() ? "world" : "body", " frame: expected FRAME or FRAME/BODY"})};
+    return Error{ErrorKind::Syntax, join({"'", text, "' lacks the ", world.empty() ? "world" : "body", " frame: expected FRAME or FRAME/BODY"})};
   auto w = parse_frame(world, FrameHalf::World);
   if (!w) return w.error();
   auto b = parse_frame(body, FrameHalf::Body);
@@ -240,7 +240,7 @@ Result<FrameSpec> parse_frame_spec(std::string_view text) {
 Result<FrameChange> FrameChange::make(const SignedPermutation& world, const SignedPermutation& body) {
   const int dw = world.determinant(), db = body.determinant();
   if (dw != db)
-    return Error{join({"the ", dw < 0 ? "world" : "body", " frames change hand and the ", dw < 0 ? "body" : "world",
+    return Error{ErrorKind::Invalid, join({"the ", dw < 0 ? "world" : "body", " frames change hand and the ", dw < 0 ? "body" : "world",
                        " frames do not (det M_w = ", dw < 0 ? "-1" : "+1", ", det M_b = ", db < 0 ? "-1" : "+1",
                        "): M_w R M_b^T would be a reflection, not a rotation"})};
   FrameChange c;

@@ -57,10 +57,10 @@ Quaternion quaternion_from_mrp(const Vec3& p) {
 }
 
 Result<Vec3> to_gibbs(const Quaternion& q) {
-  if (q.w == 0) return Error{"a half turn has no Gibbs vector (g = n tan(theta/2) is infinite)"};
+  if (q.w == 0) return Error{ErrorKind::Undefined, "a half turn has no Gibbs vector (g = n tan(theta/2) is infinite)"};
   const Vec3 g = divided(q.vec(), q.w);
   if (!std::isfinite(g[0]) || !std::isfinite(g[1]) || !std::isfinite(g[2]))
-    return Error{"the rotation is too close to a half turn for a Gibbs vector (beyond 1e308)"};
+    return Error{ErrorKind::Undefined, "the rotation is too close to a half turn for a Gibbs vector (beyond 1e308)"};
   return g;
 }
 

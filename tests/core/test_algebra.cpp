@@ -414,10 +414,19 @@ TEST_SUITE("algebra") {
   TEST_CASE("align: errors name the pair") {
     const Vec3 a[] = {{1, 0, 0}, {0, 0, 0}};
     const Vec3 b[] = {{1, 0, 0}, {0, 1, 0}};
-    CHECK(align(a, b).error().message == "pair 2: a is the zero vector");
-    CHECK(align(b, a).error().message == "pair 2: b is the zero vector");
+    // The pair by its index (the caller says where it came from), not in the message's text.
+    const auto za = align(a, b), zb = align(b, a);
+    CHECK(za.error().message == "a is the zero vector");
+    CHECK(za.error().kind == ErrorKind::ZeroVector);
+    CHECK(za.error().item == 1);
+    CHECK(zb.error().message == "b is the zero vector");
+    CHECK(zb.error().item == 1);
     const Vec3 inf[] = {{1, 0, 0}, {HUGE_VAL, 0, 0}};
-    CHECK(align(inf, b).error().message == "pair 2: a is not finite");
+    const auto nf = align(inf, b);
+    CHECK(nf.error().message == "a is not finite");
+    CHECK(nf.error().kind == ErrorKind::NotFinite);
+    CHECK(nf.error().item == 1);
+    CHECK(align(std::span<const Vec3>{}, std::span<const Vec3>{}).error().item == -1);
     CHECK(align(std::span<const Vec3>{}, std::span<const Vec3>{}).error().message ==
           "there are no vector pairs to align");
     CHECK(align(std::span(a, 1), b).error().message == "there are 1 a vectors but 2 b vectors");

@@ -223,6 +223,28 @@ TEST_SUITE("forms") {
         }
   }
 
+  TEST_CASE("decode errors: a kind and the tolerance, and no option's name") {
+    InputPolicy strict;
+    strict.strict = true;
+    const double q[] = {1.1, 0, 0, 0};
+    const auto n = rotation_from_numbers(*parse_form("quat"), q, strict);
+    CHECK(n.error().kind == ErrorKind::NotUnit);
+    CHECK(n.error().message == "quaternion norm is 1.1, not 1");
+    CHECK(n.error().limit == strict.tolerance);
+    const double axis[] = {0, 0, 2, 90};
+    CHECK(rotation_from_numbers(*parse_form("axisangle"), axis, strict).error().kind == ErrorKind::NotUnit);
+    const double m[] = {1, 0, 0, 0, 1, 0, 0, 0, 1.5};
+    const auto o = rotation_from_numbers(*parse_form("matrix"), m, InputPolicy{});
+    CHECK(o.error().kind == ErrorKind::NotOrthonormal);
+    CHECK(o.error().message.find("--") == std::string::npos);
+    const double nan[] = {1, 0, NAN, 0};
+    const auto f = rotation_from_numbers(*parse_form("quat"), nan, InputPolicy{});
+    CHECK(f.error().kind == ErrorKind::NotFinite);
+    CHECK(f.error().number == 2);
+    CHECK(parse_form("bogus").error().kind == ErrorKind::Syntax);
+    CHECK(message_number(1e-6) == "1e-06");
+  }
+
   TEST_CASE("JSON: the ways cover the numbers, each once, by plain names") {
     for (const FormDescriptor& d : form_table()) {
       const std::string row = d.name;

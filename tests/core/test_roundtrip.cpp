@@ -79,7 +79,7 @@ Result<Rotation> through(const Form& f, const Rotation& r, AngleUnit unit) {
   if (n.failure) {  // a half turn's Gibbs vector, and nothing else
     CHECK(f.kind == FormKind::Gibbs);
     CHECK(r.q().w == 0);
-    return Error{n.failure};
+    return Error{ErrorKind::Undefined, n.failure};
   }
   InputPolicy policy;
   policy.unit = unit;
