@@ -38,8 +38,7 @@ SourceLoop::Step SourceLoop::step() {
       if (source_.json()) {
         // Text lines in braces ("{1, 0, 0, 0}", as Python prints a set) start like JSON: the
         // first message of an input taken for JSON by its first byte says so.
-        const bool syntax = problem.what.rfind("not valid JSON", 0) == 0 ||
-                            problem.what.find("is not a JSON value") != std::string::npos;
+        const bool syntax = problem.kind == io::InputErrorKind::Syntax;
         if (!records_ && syntax && c_.input_format == Config::InputFormat::Auto)
           problem.what += " (the input is read as JSON, as it starts with '{' or '[{'; --input-format text reads "
                           "it as text lines)";

@@ -100,6 +100,19 @@ std::string describe(simdjson::error_code e) {
   }
 }
 
+// The kind of problem simdjson's error is.
+InputErrorKind kind_of(simdjson::error_code e) {
+  switch (e) {
+    case simdjson::NUMBER_ERROR: return InputErrorKind::Number;
+    case simdjson::UTF8_ERROR: return InputErrorKind::Encoding;
+    case simdjson::DEPTH_ERROR: return InputErrorKind::Limit;
+    case simdjson::STRING_ERROR: case simdjson::UNCLOSED_STRING: case simdjson::T_ATOM_ERROR:
+    case simdjson::F_ATOM_ERROR: case simdjson::N_ATOM_ERROR: case simdjson::INCORRECT_TYPE:
+      return InputErrorKind::Record;
+    default: return InputErrorKind::Syntax;
+  }
+}
+
 // The offset of the first byte of `s` that is not part of a well-formed UTF-8 character
 // (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF), or s.size().
 std::size_t invalid_utf8_at(std::string_view s) {
@@ -325,16 +338,18 @@ struct JsonRecordStream::Parser {
   std::size_t last = 0;         // the offset of the value last looked at (for simdjson's errors)
   std::string what;             // the problem, if the walk failed
   std::size_t where = 0;
+  InputErrorKind kind = InputErrorKind::Record;
   // Keys as simdjson unescaped them (valid until the next record).
   std::vector<std::string_view> root_members;  // what the record has (for messages, and the carry)
   std::vector<std::string_view> key_members;   // what the form's own member has (for messages)
 
   std::size_t offset(std::string_view token) const { return static_cast<std::size_t>(token.data() - base); }
 
-  bool fail(std::size_t at, std::string message) {
+  bool fail(std::size_t at, std::string message, InputErrorKind k = InputErrorKind::Record) {
     if (what.empty()) {
       what = std::move(message);
       where = at;
+      kind = k;
     }
     return false;
   }
@@ -345,14 +360,16 @@ struct JsonRecordStream::Parser {
       const std::size_t bad = invalid_utf8_at(std::string_view(base, length));
       if (bad < length)
         return fail(bad, fmt::format("not valid UTF-8 (the byte 0x{:02X} here starts no well-formed character)",
-                                     static_cast<unsigned char>(base[bad])));
+                                     static_cast<unsigned char>(base[bad])),
+                    InputErrorKind::Encoding);
     }
     if (e == simdjson::UNESCAPED_CHARS) {
       const std::size_t bad = control_in_string_at(std::string_view(base, length));
       if (bad < length)
         return fail(bad, fmt::format("a string holds the control character 0x{0:02X} unescaped (JSON writes it "
                                      "\\u00{0:02x})",
-                                     static_cast<unsigned char>(base[bad])));
+                                     static_cast<unsigned char>(base[bad])),
+                    InputErrorKind::Encoding);
     }
     // A misplaced ',' or ':' or bracket: where simdjson stopped (else the value last looked at).
     std::size_t at = last;
@@ -368,9 +385,10 @@ struct JsonRecordStream::Parser {
       if (!word.empty() && !is_json_number(word) && word != "true" && word != "false" && word != "null")
         return fail(at, word.find('\'') == std::string_view::npos
                             ? fmt::format("{} is not a JSON value", quote(word))
-                            : fmt::format("{} is not a JSON value", escaped(word.substr(0, 50))));
+                            : fmt::format("{} is not a JSON value", escaped(word.substr(0, 50))),
+                    InputErrorKind::Syntax);
     }
-    return fail(at, describe(e));
+    return fail(at, describe(e), kind_of(e));
   }
 
   // A number: its text as written (a JSON number), or a message naming `name`.
@@ -395,7 +413,7 @@ struct JsonRecordStream::Parser {
     if (t != od::json_type::number)
       return fail(at, fmt::format("{} must be a number, found {}", name.str(), type_name(t)));
     text = trim(token);
-    if (!is_json_number(text)) return fail(at, fmt::format("{}: {} is not a valid JSON number", name.str(), quote(text)));
+    if (!is_json_number(text)) return fail(at, fmt::format("{}: {} is not a valid JSON number", name.str(), quote(text)), InputErrorKind::Number);
     return true;
   }
 
@@ -429,7 +447,7 @@ struct JsonRecordStream::Parser {
       }
       case od::json_type::number: {
         const std::string_view text = trim(v.raw_json_token());
-        if (!is_json_number(text)) return fail(last, fmt::format("{} is not a valid JSON number", quote(text)));
+        if (!is_json_number(text)) return fail(last, fmt::format("{} is not a valid JSON number", quote(text)), InputErrorKind::Number);
         return true;
       }
       case od::json_type::string: {
@@ -1017,7 +1035,7 @@ bool JsonRecordStream::skip_line(JsonProblem& problem) {
     skipped += in_.size();
     in_.consume(in_.size());
     if (skipped >= kMaxRecord) {
-      problem = {from, "the rest of this line is longer than 1 GiB; not read"};
+      problem = {from, "the rest of this line is longer than 1 GiB; not read", InputErrorKind::Limit};
       return false;
     }
     if (!in_.fill()) return true;
@@ -1087,7 +1105,8 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
         problem = {at(i), in_string ? fmt::format("a string holds the control character 0x{0:02X} unescaped (JSON "
                                                   "writes it \\u00{0:02x})",
                                                   byte)
-                                    : fmt::format("the control character 0x{:02X} is not JSON", byte)};
+                                    : fmt::format("the control character 0x{:02X} is not JSON", byte),
+                   InputErrorKind::Encoding};
         length = i;
         return Status::Bad;
       }
@@ -1096,7 +1115,7 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
         else if (ch == '"') in_string = false;
         else if (ch == '\n') {
           // JSON strings hold no raw line ends: the quote is missing.
-          problem = {at(string_at), "a string has no closing quote before the line ends"};
+          problem = {at(string_at), "a string has no closing quote before the line ends", InputErrorKind::Framing};
           length = i;
           return Status::Bad;
         }
@@ -1110,7 +1129,8 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
         case '{':
         case '[':
           if (closers_.size() >= kMaxDepth) {
-            problem = {at(i), fmt::format("nested more deeply than rotconv reads ({} levels)", kMaxDepth)};
+            problem = {at(i), fmt::format("nested more deeply than rotconv reads ({} levels)", kMaxDepth),
+                       InputErrorKind::Limit};
             length = i;
             return Status::Bad;
           }
@@ -1120,7 +1140,8 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
         case ']':
           if (ch != closers_.back()) {
             problem = {at(i), fmt::format("expected '{}' to close the {}, found '{}'", closers_.back(),
-                                          closers_.back() == '}' ? "object" : "array", ch)};
+                                          closers_.back() == '}' ? "object" : "array", ch),
+                       InputErrorKind::Framing};
             length = i;
             return Status::Bad;
           }
@@ -1142,8 +1163,9 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
             if (starts) {
               // A record cut short (a truncated line of JSON lines): said here, not at the end
               // of the input, and the next line is read next.
-              problem = {start, "this object is not closed at the end of its line, and the next line starts a "
-                                "new record"};
+              problem = {start,
+                         "this object is not closed at the end of its line, and the next line starts a new record",
+                         InputErrorKind::Framing};
               length = i;
               if (layout_ == Layout::Unknown) layout_ = Layout::Lines;  // records are lines
               return Status::Bad;
@@ -1156,13 +1178,13 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
       }
     }
     if (n >= kMaxRecord) {
-      problem = {start, "a record longer than 1 GiB; not read"};
+      problem = {start, "a record longer than 1 GiB; not read", InputErrorKind::Limit};
       length = n;
       return lines ? Status::Bad : Status::Stop;
     }
     if (!in_.fill()) {
-      problem = {start, in_.error() != 0 ? std::string(std::strerror(in_.error()))
-                                         : "this object is not closed: the input ends inside it"};
+      if (in_.error() != 0) problem = {start, std::strerror(in_.error()), InputErrorKind::Read};
+      else problem = {start, "this object is not closed: the input ends inside it", InputErrorKind::Framing};
       return Status::Stop;
     }
   }
@@ -1176,7 +1198,7 @@ void JsonRecordStream::value_ended(long first_line) {
 }
 
 JsonRecordStream::Status JsonRecordStream::array_error(JsonProblem& problem, std::string what) {
-  problem = {position_, std::move(what)};
+  problem = {position_, std::move(what), InputErrorKind::Framing};
   if (layout_ != Layout::Lines) return Status::Stop;  // no line to start again at
   in_array_ = after_element_ = after_comma_ = false;
   skip_pending_ = true;
@@ -1192,7 +1214,7 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
     if (!skip_blanks()) {
       if (in_.error() != 0) return Status::End;
       if (in_array_) {
-        problem = {array_at_, "this array is not closed: the input ends inside it"};
+        problem = {array_at_, "this array is not closed: the input ends inside it", InputErrorKind::Framing};
         in_array_ = false;
         return Status::Stop;
       }
@@ -1236,7 +1258,8 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
       // line is read next, otherwise there is no telling where a record starts again.
       problem = {position_, fmt::format("expected a JSON object (a record) or an array of them, found {}{}", found(),
                                         layout_ == Layout::Free ? "; reading stops here, as the input is not JSON lines"
-                                                                : "")};
+                                                                : ""),
+                 InputErrorKind::Framing};
       if (layout_ != Layout::Lines) return Status::Stop;
       skip_pending_ = true;
       return Status::Bad;
@@ -1285,7 +1308,7 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
       value_ended(record.at.line);
     }
     if (!ok) {
-      problem = {record.position(p.where), p.what};
+      problem = {record.position(p.where), p.what, p.kind};
       return Status::Bad;
     }
     return Status::Record;

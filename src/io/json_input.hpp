@@ -49,6 +49,7 @@
 #include "core/angles.hpp"
 #include "core/form.hpp"
 #include "io/input_buffer.hpp"
+#include "io/input_error.hpp"
 
 namespace rotconv::io {
 
@@ -105,6 +106,7 @@ struct JsonRecord {
 struct JsonProblem {
   TextPosition at;
   std::string what;
+  InputErrorKind kind = InputErrorKind::Record;
 };
 
 class JsonRecordStream {

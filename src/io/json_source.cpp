@@ -23,6 +23,7 @@ class JsonSource final : public RecordSource {
       case JsonRecordStream::Status::Stop:
         problem.at = SourcePlace{p.at.line, 0, p.at.column};
         problem.what = std::move(p.what);
+        problem.kind = p.kind;
         return status == JsonRecordStream::Status::Stop ? Status::Stop : Status::Bad;
       case JsonRecordStream::Status::Record:
         break;

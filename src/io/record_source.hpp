@@ -18,6 +18,7 @@
 #include <string_view>
 
 #include "io/input_buffer.hpp"
+#include "io/input_error.hpp"
 #include "io/json_input.hpp"
 #include "io/tokenizer.hpp"
 
@@ -44,6 +45,7 @@ struct SourceRecord {
 struct SourceProblem {
   SourcePlace at;
   std::string what;
+  InputErrorKind kind = InputErrorKind::Record;  // what cli may add to the message is decided by it
 };
 
 class RecordSource {

@@ -21,7 +21,7 @@ RecordSource::Status TextSource::next(SourceRecord& record, SourceProblem& probl
       if (taken < 0) return Status::Halt;
     }
     if (LineTrouble t = line_trouble(line, number == 1); !t.what.empty()) {
-      problem = {{number}, std::move(t.what)};
+      problem = {{number}, std::move(t.what), InputErrorKind::Encoding};
       return t.stop ? Status::Stop : Status::Bad;
     }
     if (number == 1 && first_) {
@@ -32,7 +32,7 @@ RecordSource::Status TextSource::next(SourceRecord& record, SourceProblem& probl
         continue;
       }
       if (!error.empty()) {
-        problem = {{number}, std::move(error)};
+        problem = {{number}, std::move(error), InputErrorKind::Syntax};
         return Status::Stop;
       }
     }
@@ -46,7 +46,7 @@ RecordSource::Status TextSource::next(SourceRecord& record, SourceProblem& probl
       if (d != Delimiter::Any) tok = tokenize(line, fields_, scratch_, true, d);
     }
     if (!tok.ok) {
-      problem = {{number, tok.field}, "a quoted field has no closing quote"};
+      problem = {{number, tok.field}, "a quoted field has no closing quote", InputErrorKind::Syntax};
       return Status::Bad;
     }
     if (fields_.empty()) continue;

@@ -43,6 +43,7 @@ struct Read {
   std::vector<std::vector<TextPosition>> number_at;
   std::vector<std::vector<std::pair<std::string, std::string>>> members;
   std::vector<std::string> problems;  // "L:C what" (Bad), "stop L:C what" (Stop)
+  std::vector<InputErrorKind> kinds;  // each problem's
   int error = 0;
 };
 
@@ -66,10 +67,12 @@ Read read_all(int fd, std::string prefix = {}, JsonQuery query = quat_query()) {
     if (status == JsonRecordStream::Status::End) break;
     if (status == JsonRecordStream::Status::Bad) {
       out.problems.push_back(place(problem.at) + " " + problem.what);
+      out.kinds.push_back(problem.kind);
       continue;
     }
     if (status == JsonRecordStream::Status::Stop) {
       out.problems.push_back("stop " + place(problem.at) + " " + problem.what);
+      out.kinds.push_back(problem.kind);
       break;
     }
     out.kept.emplace_back(r.text);
@@ -242,6 +245,30 @@ TEST_SUITE("json_input") {
     CHECK(array.records.size() == 1);
     const Read open = read_text("[{\"quat\":[1,0,0,0]}");
     CHECK(all(open.problems) == all({"stop 1:1 this array is not closed: the input ends inside it"}));
+  }
+
+  TEST_CASE("each problem says its kind (what cli adds to the message is decided by it, not by the words)") {
+    using K = InputErrorKind;
+    const std::pair<const char*, K> cases[] = {
+        {"{1, 0, 0, 0}\n", K::Syntax},                     // simdjson: a misplaced ',' or ':'
+        {"{\"quat\": +1}\n", K::Syntax},                   // a word that is no JSON value
+        {"{\"quat\":[1,0,0,0]]\n", K::Framing},             // a bracket that does not match
+        {"{\"quat\":\"x\n", K::Framing},                    // a string cut by the line end
+        {"{\"quat\":[1,0,0,0]\n", K::Framing},              // the input ends inside the object
+        {"[{\"quat\":[1,0,0,0]} 5]\n", K::Framing},         // no ',' between the array's records
+        {"{\"quat\":[01,0,0,0]}\n", K::Number},             // not JSON's grammar of numbers
+        {"{\"quat\":[1,0,0,0],\"k\":\"\xff\"}\n", K::Encoding},  // not UTF-8
+        {"{\"quat\":[1,0,0,0],\"k\":\"\x01\"}\n", K::Encoding},  // a raw control character
+        {"{\"quat\":[1,0,0]}\n", K::Record},                // well-formed, not the record asked for
+        {"{\"q\":[1,0,0,0]}\n", K::Record},
+        {"{\"quat\":\"x\"}\n", K::Record},
+    };
+    for (const auto& [text, kind] : cases) {
+      CAPTURE(text);
+      const Read r = read_text(text);
+      REQUIRE(r.kinds.size() == 1);
+      CHECK(r.kinds[0] == kind);
+    }
   }
 
   TEST_CASE("JSON lines: a record cut short at the end of its line is bad there, the next line is read next") {
