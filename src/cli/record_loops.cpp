@@ -36,8 +36,9 @@ SourceLoop::Step SourceLoop::step() {
     case io::RecordSource::Status::Bad:
     case io::RecordSource::Status::Stop:
       if (source_.json()) {
-        // Text lines in braces ("{1, 0, 0, 0}", as Python prints a set) start like JSON: the
-        // first message of an input taken for JSON by its first byte says so.
+        // Text lines in braces ("{1, 0, 0, 0}", as Python prints a set; "{1, 0, 0, 0]") start
+        // like JSON: the first message of an input taken for JSON by its first byte, when its
+        // bytes are not JSON (not a record cut short, which JSON lines may have), says so.
         const bool syntax = problem.kind == io::InputErrorKind::Syntax;
         if (!records_ && syntax && c_.input_format == Config::InputFormat::Auto)
           problem.what += " (the input is read as JSON, as it starts with '{' or '[{'; --input-format text reads "

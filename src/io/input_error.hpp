@@ -7,9 +7,10 @@ namespace rotconv::io {
 
 enum class InputErrorKind {
   Record,    // well-formed, but not a record as asked for (a member missing, of another type)
-  Syntax,    // not valid JSON: a ',' or ':' or a word out of place, a bad string or escape
-  Framing,   // where a record ends: a bracket that does not match, a string or an object not
-             // closed, bytes between records that are no record
+  Syntax,    // not valid JSON: a ',' or ':' or a word out of place, a bracket that does not
+             // match, a bad escape, a string cut by the line end
+  Framing,   // where records are: an object or array not closed where its line or the input
+             // ends, bytes between records that are no record
   Number,    // a number that is not well-formed
   Encoding,  // not valid UTF-8, or a control character where none may be
   Limit,     // beyond what rotconv reads: a line or a record over 1 GiB, too deep a nesting

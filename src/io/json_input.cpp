@@ -106,10 +106,7 @@ InputErrorKind kind_of(simdjson::error_code e) {
     case simdjson::NUMBER_ERROR: return InputErrorKind::Number;
     case simdjson::UTF8_ERROR: return InputErrorKind::Encoding;
     case simdjson::DEPTH_ERROR: return InputErrorKind::Limit;
-    case simdjson::STRING_ERROR: case simdjson::UNCLOSED_STRING: case simdjson::T_ATOM_ERROR:
-    case simdjson::F_ATOM_ERROR: case simdjson::N_ATOM_ERROR: case simdjson::INCORRECT_TYPE:
-      return InputErrorKind::Record;
-    default: return InputErrorKind::Syntax;
+    default: return InputErrorKind::Syntax;  // a bad string, a word, a ',' or ':' out of place, ...
   }
 }
 
@@ -462,7 +459,7 @@ struct JsonRecordStream::Parser {
       }
       case od::json_type::null: {
         bool b = false;
-        if (auto e = v.is_null().get(b); e || !b) return fail(last, describe(simdjson::N_ATOM_ERROR));
+        if (auto e = v.is_null().get(b); e || !b) return fail(last, describe(simdjson::N_ATOM_ERROR), InputErrorKind::Syntax);
         return true;
       }
     }
@@ -1115,7 +1112,7 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
         else if (ch == '"') in_string = false;
         else if (ch == '\n') {
           // JSON strings hold no raw line ends: the quote is missing.
-          problem = {at(string_at), "a string has no closing quote before the line ends", InputErrorKind::Framing};
+          problem = {at(string_at), "a string has no closing quote before the line ends", InputErrorKind::Syntax};
           length = i;
           return Status::Bad;
         }
@@ -1141,7 +1138,7 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
           if (ch != closers_.back()) {
             problem = {at(i), fmt::format("expected '{}' to close the {}, found '{}'", closers_.back(),
                                           closers_.back() == '}' ? "object" : "array", ch),
-                       InputErrorKind::Framing};
+                       InputErrorKind::Syntax};
             length = i;
             return Status::Bad;
           }

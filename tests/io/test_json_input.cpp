@@ -252,8 +252,10 @@ TEST_SUITE("json_input") {
     const std::pair<const char*, K> cases[] = {
         {"{1, 0, 0, 0}\n", K::Syntax},                     // simdjson: a misplaced ',' or ':'
         {"{\"quat\": +1}\n", K::Syntax},                   // a word that is no JSON value
-        {"{\"quat\":[1,0,0,0]]\n", K::Framing},             // a bracket that does not match
-        {"{\"quat\":\"x\n", K::Framing},                    // a string cut by the line end
+        {"{\"quat\":[1,0,0,0],\"k\":tru}\n", K::Syntax},    // true misspelt
+        {"{\"quat\":[1,0,0,0],\"k\":\"\\q\"}\n", K::Syntax},  // a bad escape
+        {"{\"quat\":[1,0,0,0]]\n", K::Syntax},              // a bracket that does not match
+        {"{\"quat\":\"x\n", K::Syntax},                     // a string cut by the line end
         {"{\"quat\":[1,0,0,0]\n", K::Framing},              // the input ends inside the object
         {"[{\"quat\":[1,0,0,0]} 5]\n", K::Framing},         // no ',' between the array's records
         {"{\"quat\":[01,0,0,0]}\n", K::Number},             // not JSON's grammar of numbers
