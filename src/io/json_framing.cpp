@@ -121,7 +121,7 @@ bool JsonRecordStream::skip_line(JsonProblem& problem) {
     skipped += in_.size();
     in_.consume(in_.size());
     if (skipped >= kMaxRecord) {
-      problem = {from, "the rest of this line is longer than 1 GiB; not read"};
+      problem = {from, "the rest of this line is longer than 1 GiB; not read", InputErrorKind::Limit};
       return false;
     }
     if (!in_.fill()) return true;
@@ -191,7 +191,8 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
         problem = {at(i), in_string ? fmt::format("a string holds the control character 0x{0:02X} unescaped (JSON "
                                                   "writes it \\u00{0:02x})",
                                                   byte)
-                                    : fmt::format("the control character 0x{:02X} is not JSON", byte)};
+                                    : fmt::format("the control character 0x{:02X} is not JSON", byte),
+                   InputErrorKind::Encoding};
         length = i;
         return Status::Bad;
       }
@@ -200,7 +201,7 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
         else if (ch == '"') in_string = false;
         else if (ch == '\n') {
           // JSON strings hold no raw line ends: the quote is missing.
-          problem = {at(string_at), "a string has no closing quote before the line ends"};
+          problem = {at(string_at), "a string has no closing quote before the line ends", InputErrorKind::Syntax};
           length = i;
           return Status::Bad;
         }
@@ -214,7 +215,8 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
         case '{':
         case '[':
           if (closers_.size() >= kMaxDepth) {
-            problem = {at(i), fmt::format("nested more deeply than rotconv reads ({} levels)", kMaxDepth)};
+            problem = {at(i), fmt::format("nested more deeply than rotconv reads ({} levels)", kMaxDepth),
+                       InputErrorKind::Limit};
             length = i;
             return Status::Bad;
           }
@@ -224,7 +226,8 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
         case ']':
           if (ch != closers_.back()) {
             problem = {at(i), fmt::format("expected '{}' to close the {}, found '{}'", closers_.back(),
-                                          closers_.back() == '}' ? "object" : "array", ch)};
+                                          closers_.back() == '}' ? "object" : "array", ch),
+                       InputErrorKind::Syntax};
             length = i;
             return Status::Bad;
           }
@@ -246,8 +249,9 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
             if (starts) {
               // A record cut short (a truncated line of JSON lines): said here, not at the end
               // of the input, and the next line is read next.
-              problem = {start, "this object is not closed at the end of its line, and the next line starts a "
-                                "new record"};
+              problem = {start,
+                         "this object is not closed at the end of its line, and the next line starts a new record",
+                         InputErrorKind::Framing};
               length = i;
               if (layout_ == Layout::Unknown) layout_ = Layout::Lines;  // records are lines
               return Status::Bad;
@@ -260,13 +264,13 @@ JsonRecordStream::Status JsonRecordStream::frame(std::size_t& length, JsonProble
       }
     }
     if (n >= kMaxRecord) {
-      problem = {start, "a record longer than 1 GiB; not read"};
+      problem = {start, "a record longer than 1 GiB; not read", InputErrorKind::Limit};
       length = n;
       return lines ? Status::Bad : Status::Stop;
     }
     if (!in_.fill()) {
-      problem = {start, in_.error() != 0 ? std::string(std::strerror(in_.error()))
-                                         : "this object is not closed: the input ends inside it"};
+      if (in_.error() != 0) problem = {start, std::strerror(in_.error()), InputErrorKind::Read};
+      else problem = {start, "this object is not closed: the input ends inside it", InputErrorKind::Framing};
       return Status::Stop;
     }
   }
@@ -280,7 +284,7 @@ void JsonRecordStream::value_ended(long first_line) {
 }
 
 JsonRecordStream::Status JsonRecordStream::array_error(JsonProblem& problem, std::string what) {
-  problem = {position_, std::move(what)};
+  problem = {position_, std::move(what), InputErrorKind::Framing};
   if (layout_ != Layout::Lines) return Status::Stop;  // no line to start again at
   in_array_ = after_element_ = after_comma_ = false;
   skip_pending_ = true;
@@ -296,7 +300,7 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
     if (!skip_blanks()) {
       if (in_.error() != 0) return Status::End;
       if (in_array_) {
-        problem = {array_at_, "this array is not closed: the input ends inside it"};
+        problem = {array_at_, "this array is not closed: the input ends inside it", InputErrorKind::Framing};
         in_array_ = false;
         return Status::Stop;
       }
@@ -340,7 +344,8 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
       // line is read next, otherwise there is no telling where a record starts again.
       problem = {position_, fmt::format("expected a JSON object (a record) or an array of them, found {}{}", found(),
                                         layout_ == Layout::Free ? "; reading stops here, as the input is not JSON lines"
-                                                                : "")};
+                                                                : ""),
+                 InputErrorKind::Framing};
       if (layout_ != Layout::Lines) return Status::Stop;
       skip_pending_ = true;
       return Status::Bad;
@@ -389,7 +394,7 @@ JsonRecordStream::Status JsonRecordStream::next(JsonRecord& record, JsonProblem&
       value_ended(record.at.line);
     }
     if (!ok) {
-      problem = {record.position(p.where()), p.what()};
+      problem = {record.position(p.where()), p.what(), p.kind()};
       return Status::Bad;
     }
     return Status::Record;

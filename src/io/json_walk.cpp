@@ -58,6 +58,16 @@ std::string describe(simdjson::error_code e) {
   }
 }
 
+// The kind of problem simdjson's error is.
+InputErrorKind kind_of(simdjson::error_code e) {
+  switch (e) {
+    case simdjson::NUMBER_ERROR: return InputErrorKind::Number;
+    case simdjson::UTF8_ERROR: return InputErrorKind::Encoding;
+    case simdjson::DEPTH_ERROR: return InputErrorKind::Limit;
+    default: return InputErrorKind::Syntax;  // a bad string, a word, a ',' or ':' out of place, ...
+  }
+}
+
 // The offset of the first byte below 0x20 inside a string of the JSON text `s`, or s.size().
 std::size_t control_in_string_at(std::string_view s) {
   bool in_string = false;
@@ -158,16 +168,18 @@ struct JsonWalk::State : JsonPlan {
   std::size_t last = 0;         // the offset of the value last looked at (for simdjson's errors)
   std::string what;             // the problem, if the walk failed
   std::size_t where = 0;
+  InputErrorKind kind = InputErrorKind::Record;
   // Keys as simdjson unescaped them (valid until the next record).
   std::vector<std::string_view> root_members;  // what the record has (for messages, and the carry)
   std::vector<std::string_view> key_members;   // what the form's own member has (for messages)
 
   std::size_t offset(std::string_view token) const { return static_cast<std::size_t>(token.data() - base); }
 
-  bool fail(std::size_t at, std::string message) {
+  bool fail(std::size_t at, std::string message, InputErrorKind k = InputErrorKind::Record) {
     if (what.empty()) {
       what = std::move(message);
       where = at;
+      kind = k;
     }
     return false;
   }
@@ -178,14 +190,16 @@ struct JsonWalk::State : JsonPlan {
       const std::size_t bad = utf8_error_at(std::string_view(base, length));
       if (bad < length)
         return fail(bad, fmt::format("not valid UTF-8 (the byte 0x{:02X} here starts no well-formed character)",
-                                     static_cast<unsigned char>(base[bad])));
+                                     static_cast<unsigned char>(base[bad])),
+                    InputErrorKind::Encoding);
     }
     if (e == simdjson::UNESCAPED_CHARS) {
       const std::size_t bad = control_in_string_at(std::string_view(base, length));
       if (bad < length)
         return fail(bad, fmt::format("a string holds the control character 0x{0:02X} unescaped (JSON writes it "
                                      "\\u00{0:02x})",
-                                     static_cast<unsigned char>(base[bad])));
+                                     static_cast<unsigned char>(base[bad])),
+                    InputErrorKind::Encoding);
     }
     // A misplaced ',' or ':' or bracket: where simdjson stopped (else the value last looked at).
     std::size_t at = last;
@@ -201,9 +215,10 @@ struct JsonWalk::State : JsonPlan {
       if (!word.empty() && !is_json_number(word) && word != "true" && word != "false" && word != "null")
         return fail(at, word.find('\'') == std::string_view::npos
                             ? fmt::format("{} is not a JSON value", quote(word))
-                            : fmt::format("{} is not a JSON value", escaped(word.substr(0, 50))));
+                            : fmt::format("{} is not a JSON value", escaped(word.substr(0, 50))),
+                    InputErrorKind::Syntax);
     }
-    return fail(at, describe(e));
+    return fail(at, describe(e), kind_of(e));
   }
 
   // A member's key: as written where it holds no backslash (most do: no copy then), else as
@@ -254,7 +269,8 @@ struct JsonWalk::State : JsonPlan {
       value += 0.0;  // no -0 inside (as io::parse_number)
       return true;
     }
-    if (!is_json_number(text)) return fail(at, fmt::format("{}: {} is not a valid JSON number", name.str(), quote(text)));
+    if (!is_json_number(text))
+      return fail(at, fmt::format("{}: {} is not a valid JSON number", name.str(), quote(text)), InputErrorKind::Number);
     if (parse_number(text, value) != NumberError::None) value = std::numeric_limits<double>::quiet_NaN();
     return true;
   }
@@ -289,7 +305,8 @@ struct JsonWalk::State : JsonPlan {
       }
       case od::json_type::number: {
         const std::string_view text = trim(v.raw_json_token());
-        if (!is_json_number(text)) return fail(last, fmt::format("{} is not a valid JSON number", quote(text)));
+        if (!is_json_number(text))
+          return fail(last, fmt::format("{} is not a valid JSON number", quote(text)), InputErrorKind::Number);
         return true;
       }
       case od::json_type::string: {
@@ -304,7 +321,8 @@ struct JsonWalk::State : JsonPlan {
       }
       case od::json_type::null: {
         bool b = false;
-        if (auto e = v.is_null().get(b); e || !b) return fail(last, describe(simdjson::N_ATOM_ERROR));
+        if (auto e = v.is_null().get(b); e || !b)
+          return fail(last, describe(simdjson::N_ATOM_ERROR), InputErrorKind::Syntax);
         return true;
       }
     }
@@ -728,6 +746,7 @@ bool JsonWalk::read(const char* text, std::size_t size, std::size_t room, JsonRe
 }
 const std::string& JsonWalk::what() const { return s_->what; }
 std::size_t JsonWalk::where() const { return s_->where; }
+InputErrorKind JsonWalk::kind() const { return s_->kind; }
 const std::vector<std::string_view>& JsonWalk::root_members() const { return s_->root_members; }
 
 }  // namespace rotconv::io

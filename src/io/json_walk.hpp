@@ -28,6 +28,7 @@ class JsonWalk {
   bool read(const char* text, std::size_t size, std::size_t room, JsonRecord& r);
   const std::string& what() const;
   std::size_t where() const;
+  InputErrorKind kind() const;  // what kind of problem (cli chooses its hint by it)
   // The record's top-level keys, in order (valid until the next record).
   const std::vector<std::string_view>& root_members() const;
 
