@@ -267,7 +267,18 @@ char* write_fixed(char* p, const Rational& r, int decimals) {
   // divides the power of ten (a decimal written with its own decimals, as key times are).
   const UInt128 power = static_cast<UInt128>(kPowers.p[decimals]);
   UInt128 q;
-  if (power % den == 0) {
+  if (decimals <= 19 && den >> 64 == 0 && m >> 64 == 0) {
+    // Both in 64 bits (a time's decimal, a grid's): the same q without 128-bit divisions.
+    const std::uint64_t p64 = static_cast<std::uint64_t>(power), d64 = static_cast<std::uint64_t>(den);
+    if (p64 % d64 == 0) {
+      q = static_cast<UInt128>(static_cast<std::uint64_t>(m)) * (p64 / d64);
+    } else {
+      const UInt128 scaled = static_cast<UInt128>(static_cast<std::uint64_t>(m)) * p64;
+      q = scaled / den;
+      const UInt128 rest = scaled % den;
+      if (rest >= den - rest) ++q;
+    }
+  } else if (power % den == 0) {
     if (__builtin_mul_overflow(m, power / den, &q)) return nullptr;
   } else {
     UInt128 scaled;
