@@ -338,13 +338,17 @@ class Sampler {
   }
 
   // The next key; false to stop (the output failed or the sample limit was reached).
-  bool push(const Key& key) {
-    if (count_keys_ == 0) start(key);
+  bool push(const Key& key) { return push(key.rotation, key.numbers.data(), key.q, key.time); }
+  // The same from its parts (the form's numbers as read, the quaternion its sign chosen): no
+  // Key made and copied.
+  bool push(const core::Rotation& rotation, const double* numbers, const core::Quaternion& q, const Time& time) {
+    if (count_keys_ == 0) start(time);
     bool sure = false;
-    const double since = offset(key.time, t0_, &sure);
-    decimals_ = std::max(decimals_, key.time.exact ? key.time.decimals : 0);
-    times_.push_back({key.time, since, decimals_, sure});
-    curve_.push({key.q, {key.numbers[0], key.numbers[1], key.numbers[2]}, since}, key.rotation, key.numbers);
+    const double since = offset(time, t0_, &sure);
+    decimals_ = std::max(decimals_, time.exact ? time.decimals : 0);
+    times_.push_back({time, since, decimals_, sure});
+    const std::size_t n = static_cast<std::size_t>(c_.from.size());
+    curve_.push({q, {numbers[0], numbers[1], numbers[2]}, since}, rotation, numbers, n);
     ++count_keys_;
     // Segment s needs keys s .. s + lookahead (s - 1 is kept for squad and bezier).
     while (!stopped_ && next_segment_ + lookahead_ < count_keys_) segment(next_segment_++);
@@ -405,8 +409,8 @@ class Sampler {
   }
 
  private:
-  void start(const Key& first) {
-    t0_ = first.time;
+  void start(const Time& first) {
+    t0_ = first;
     current_.reset();
     if (c_.sampling == Config::Sampling::Fps || c_.sampling == Config::Sampling::Dt) {
       const GridStep step = grid_step(c_);
@@ -853,12 +857,7 @@ class ResampleJob {
       if (c_.sampling == Config::Sampling::Count && guard_.needed()) places_.push_back(where.record());
       return true;
     }
-    Key key;
-    key.rotation = *rotation;
-    std::copy(record_.numbers, record_.numbers + c_.from.size(), key.numbers.begin());
-    key.q = q;
-    key.time = t;
-    if (!sampler_->push(std::move(key))) {
+    if (!sampler_->push(*rotation, record_.numbers, q, t)) {
       stopped_ = true;
       return false;
     }

@@ -21,6 +21,7 @@
 // CurveSegment's constructor and CurveSegment::at (curve.cpp).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <functional>
@@ -145,7 +146,14 @@ class CurveSampler {
 
   // The next key (times strictly increasing).
   void push(const CurveKey& curve, const Rotation& rotation, const std::array<double, 16>& numbers) {
-    keys_.push_back(SampleKey{curve, rotation, numbers});
+    push(curve, rotation, numbers.data(), numbers.size());
+  }
+  // The same from the first n of the form's numbers (the others 0): made in place, no copy.
+  void push(const CurveKey& curve, const Rotation& rotation, const double* numbers, std::size_t n) {
+    SampleKey& k = keys_.emplace_back();
+    k.curve = curve;
+    k.rotation = rotation;
+    std::copy(numbers, numbers + n, k.numbers.begin());
   }
   // Every key at once, in time order (signs chosen), before any other.
   void adopt(std::vector<SampleKey> keys) { keys_ = std::move(keys); }
