@@ -200,10 +200,12 @@ double to_double(const Rational& r) {
   constexpr Int128 k53 = Int128(1) << 53;
   const UInt128 m = magnitude(r.num);
   if (m < static_cast<UInt128>(k53)) {
-    // Exact powers of ten up to 10^22 in a double: one correctly rounded division.
-    for (int d = 0; d <= 22; ++d)
-      if (r.den == kPowers.p[d]) return static_cast<double>(r.num) / static_cast<double>(kPowers.p[d]);
-    if (r.den < k53) return static_cast<double>(r.num) / static_cast<double>(r.den);
+    // Both exact in a double (in 64 bits, converted without the 128-bit library call): one
+    // correctly rounded division.
+    if (r.den < k53) return static_cast<double>(static_cast<std::int64_t>(r.num)) / static_cast<double>(static_cast<std::int64_t>(r.den));
+    // Exact powers of ten up to 10^22 in a double: likewise.
+    for (int d = 16; d <= 22; ++d)  // 10^15 < 2^53 <= 10^16
+      if (r.den == kPowers.p[d]) return static_cast<double>(static_cast<std::int64_t>(r.num)) / static_cast<double>(kPowers.p[d]);
   }
   // A decimal with a 64-bit mantissa (a time written with 17 significant digits): its exact
   // text "mantissa e-d", correctly rounded by from_chars, as the general way below does, with
