@@ -583,16 +583,17 @@ class Sampler {
       }
       rates = &scaled;
     }
-    std::string text;
     if (grid_ && s.time.exact) {
       char buf[core::kFixedBuffer];
       // A finite grid's times have at most its decimals: written exactly, with no test.
       char* end = exact_ && exact_->decimals() ? core::write_fixed(buf, s.time.r, *exact_->decimals())
                                                : core::write_time(buf, s.time.r, decimals, precision_);
-      text = end ? std::string(buf, end) : io::number_string(s.time.approx(), c_.number);
-    } else {
-      text = time_text(s.time, c_.number);
+      // Written from the buffer (no string made a sample).
+      if (end) write(rotation, as_read, std::string_view(buf, static_cast<std::size_t>(end - buf)), rates);
+      else write(rotation, as_read, io::number_string(s.time.approx(), c_.number), rates);
+      return;
     }
+    std::string text = time_text(s.time, c_.number);
     if (grid_) {
       write(rotation, as_read, text, rates);
       return;
@@ -607,7 +608,7 @@ class Sampler {
     if (c_.clamp) release();
   }
 
-  void write(const core::Rotation& rotation, const double* as_read, const std::string& text,
+  void write(const core::Rotation& rotation, const double* as_read, std::string_view text,
              const core::Rates* rates) {
     if (!writer_.write(rotation, 0, text, as_read, rates)) stopped_ = true;
   }
