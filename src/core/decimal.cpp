@@ -1,5 +1,6 @@
 #include "core/decimal.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -289,36 +290,32 @@ char* write_fixed(char* p, const Rational& r, int decimals) {
     const UInt128 rest = scaled % den;
     if (rest >= den - rest) ++q;
   }
-  // The digits, least significant first, then the trailing zeros after the point dropped.
-  char digits[kFixedBuffer];
-  int count = 0;
-  if (q >> 64 == 0) {
-    std::uint64_t v = static_cast<std::uint64_t>(q);
-    do {
-      digits[count++] = static_cast<char>('0' + v % 10);
-      v /= 10;
-    } while (v != 0);
-  } else {
-    do {
-      digits[count++] = static_cast<char>('0' + static_cast<int>(q % 10));
-      q /= 10;
-    } while (q != 0);
-  }
-  while (count < decimals + 1) digits[count++] = '0';  // 0.005: the zeros before the 5
-  int skip = 0;  // trailing zeros after the point, not written
-  while (skip < decimals && digits[skip] == '0') ++skip;
-  bool zero = true;
-  for (int i = skip; i < count; ++i) zero = zero && digits[i] == '0';
-  if (zero) {  // never "-0"
+  if (q == 0) {  // never "-0"
     *p++ = '0';
     return p;
   }
+  // The trailing zeros after the point dropped, then the digits from the last, the point before
+  // the last `fraction` of them (with zeros before the first digit up to one before the point).
+  char digits[kFixedBuffer + 2];
+  char* const end = digits + sizeof digits;
+  char* b = end;
+  int fraction = decimals;
+  auto write = [&](auto v) {
+    while (fraction > 0 && v % 10 == 0) {
+      v /= 10;
+      --fraction;
+    }
+    int k = 0;
+    do {
+      *--b = static_cast<char>('0' + static_cast<int>(v % 10));
+      v /= 10;
+      if (++k == fraction) *--b = '.';
+    } while (v != 0 || k <= fraction);
+  };
+  if (q >> 64 == 0) write(static_cast<std::uint64_t>(q));
+  else write(q);
   if (r.num < 0) *p++ = '-';
-  for (int i = count - 1; i >= skip; --i) {
-    *p++ = digits[i];
-    if (i == decimals && skip < decimals) *p++ = '.';
-  }
-  return p;
+  return std::copy(b, end, p);
 }
 
 }  // namespace rotconv::core
