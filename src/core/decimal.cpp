@@ -81,6 +81,28 @@ std::optional<Decimal> parse_decimal(std::string_view text) {
   const std::size_t n = text.size();
   bool negative = false;
   if (i < n && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
+  {  // The common case: digits with a point perhaps, no exponent, at most 19 digits in all (a
+     // 64-bit sum, no digit counting): the same decimal as the general way below.
+    std::uint64_t v = 0;
+    int count = 0, fraction = -1;  // -1: no point yet
+    std::size_t j = i;
+    for (; j < n; ++j) {
+      const char ch = text[j];
+      if (ch >= '0' && ch <= '9') {
+        v = v * 10 + static_cast<std::uint64_t>(ch - '0');
+        ++count;
+        if (fraction >= 0) ++fraction;
+      } else if (ch == '.' && fraction < 0) {
+        fraction = 0;
+      } else {
+        break;
+      }
+    }
+    if (j == n && count > 0 && count <= 19) {
+      const Int128 m = static_cast<Int128>(v);
+      return Decimal{negative ? -m : m, std::max(fraction, 0)};
+    }
+  }
   Int128 mantissa = 0;
   std::uint64_t low = 0;  // the mantissa while it has at most 19 digits (10^19 < 2^64): cheaper sums
   int digits = 0;       // significant digits in the mantissa (leading zeros not counted)
