@@ -798,15 +798,11 @@ class ResampleJob {
     const std::size_t n = static_cast<std::size_t>(c_.from.size()) + 1;
     const std::size_t expected = reader_.expected_fields();
     double numbers[kMaxRecordNumbers + 1];
+    std::string_view time_text;  // the first field, as written
     if (!fast_ok_ || !named_ || n > kMaxRecordNumbers + 1 || (expected != 0 && expected != n) ||
-        !io::simple_numbers(line, static_cast<int>(n), numbers, reader_.delimiter()))
+        !io::simple_numbers(line, static_cast<int>(n), numbers, reader_.delimiter(), &time_text))
       return 0;
-    // The time's text: the first field, a number (so no blank or separator inside).
-    std::size_t start = 0, end = 0;
-    while (line[start] == ' ' || line[start] == '\t') ++start;
-    for (end = start; end < line.size(); ++end)
-      if (line[end] == ' ' || line[end] == '\t' || line[end] == ',' || line[end] == ';') break;
-    record_.time_text = line.substr(start, end - start);
+    record_.time_text = time_text;
     record_.time = numbers[0];
     std::copy(numbers + 1, numbers + n, record_.numbers);
     record_.named = false;

@@ -144,7 +144,7 @@ Delimiter detect_delimiter(std::string_view line) {
   return d;
 }
 
-bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimiter) {
+bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimiter, std::string_view* first) {
   const char sep = separator_of(delimiter);
   const bool any = delimiter == Delimiter::Any || delimiter == Delimiter::Auto;
   const char* p = line.data();
@@ -163,8 +163,9 @@ bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimit
     const char* start = p;
     while (p < end && kind(*p) == Kind::Text) ++p;
     if (p == start) return false;
-    if (parse_number(std::string_view(start, static_cast<std::size_t>(p - start)), out[k]) != NumberError::None)
-      return false;
+    const std::string_view text(start, static_cast<std::size_t>(p - start));
+    if (parse_number(text, out[k]) != NumberError::None) return false;
+    if (k == 0 && first) *first = text;
     // The field must end at white space, a separator or the line's end (not a bracket, quote
     // or '#').
     if (p == end) continue;

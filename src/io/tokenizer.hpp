@@ -82,8 +82,10 @@ std::string_view trim_blanks(std::string_view text);
 // (Any: white space or single commas or semicolons; Comma: one comma and any white space
 // around it; ...), and nothing else. Writes them to out and returns true; returns false
 // for anything else (then tokenize and the field-by-field checks decide, and say what is
-// wrong). Numbers are parsed as parse_number does, and must be finite.
-bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimiter = Delimiter::Any);
+// wrong). Numbers are parsed as parse_number does, and must be finite. *first (if given): the
+// first number's text (a key's time, kept as written).
+bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimiter = Delimiter::Any,
+                    std::string_view* first = nullptr);
 
 // Appends the fields of `line` (no line end) to `fields`, after clearing it. Unquoted text of
 // quoted fields with "" inside goes to `scratch`, which must outlive the fields' use.

@@ -212,5 +212,10 @@ TEST_SUITE("tokenizer") {
     CHECK_FALSE(simple_numbers("1,0,0,0", 4, v, Delimiter::Space));
     CHECK(simple_numbers("1, 0;0 0", 4, v, Delimiter::Any));
     CHECK(v[0] == 1);
+    std::string_view first;  // the first number's text, as written
+    CHECK(simple_numbers(" \t0.70000000000000007 , 0,0 ,0 ", 4, v, Delimiter::Comma, &first));
+    CHECK(first == "0.70000000000000007");
+    CHECK(simple_numbers("+1e-3\t0 0 0", 4, v, Delimiter::Any, &first));
+    CHECK(first == "+1e-3");
   }
 }
