@@ -150,9 +150,7 @@ class CurveSampler {
   }
   // The same from the first n of the form's numbers (the others 0): made in place, no copy.
   void push(const CurveKey& curve, const Rotation& rotation, const double* numbers, std::size_t n) {
-    SampleKey& k = keys_.emplace_back();
-    k.curve = curve;
-    k.rotation = rotation;
+    SampleKey& k = keys_.emplace_back(curve, rotation);
     std::copy(numbers, numbers + n, k.numbers.begin());
   }
   // Every key at once, in time order (signs chosen), before any other.
