@@ -10,7 +10,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <optional>
 
@@ -560,9 +559,10 @@ class Sampler {
     if (order_ != core::RateOrder::None) curve_.segment(i);
     // Keep keys i .. i + 2 (the next segment's before, from, to, after).
     curve_.forget_before(i);
-    while (base_ < i && !times_.empty()) {
-      times_.pop_front();
-      ++base_;
+    // (The few still needed move to the front once many are done with: no deque's blocks.)
+    if (i > base_ + 64 && (i - base_) * 2 >= times_.size()) {
+      times_.erase(times_.begin(), times_.begin() + static_cast<std::ptrdiff_t>(i - base_));
+      base_ = i;
     }
   }
 
@@ -634,7 +634,7 @@ class Sampler {
   std::size_t next_listed_ = 0;
   std::vector<Held> held_;      // --times, in the list's order
   std::size_t released_ = 0;
-  std::deque<KeyTime> times_;   // the window's keys' times
+  std::vector<KeyTime> times_;  // the window's keys' times
   std::size_t base_ = 0;        // the key index of times_.front()
   std::size_t count_keys_ = 0;
   std::size_t next_segment_ = 0;
