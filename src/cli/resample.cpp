@@ -372,7 +372,7 @@ class Sampler {
     const KeyTime& last = at(count_keys_ - 1);
     const core::SampleKey& last_key = curve_.key(count_keys_ - 1);
     while (!stopped_ && has_sample()) {
-      const Sample s = current();
+      const Sample& s = current();  // valid until advance()
       const int cmp = compare(s.time, last.time);
       if (grid_ && cmp > 0 && !snaps(s, last)) break;
       if (cmp > 0 && !grid_ && !c_.clamp) break;  // outside: reported by the caller
@@ -526,7 +526,7 @@ class Sampler {
       }
     }
     while (!stopped_ && has_sample()) {
-      const Sample s = current();
+      const Sample& s = current();  // valid until advance()
       if ((grid_ && snaps(s, b)) || !before(s, b)) break;
       if (snaps(s, a)) {
         core::Rates rates;
