@@ -1,6 +1,7 @@
 #include "core/sampling.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "core/tolerances.hpp"
 
@@ -21,6 +22,7 @@ std::optional<TimeGrid> TimeGrid::make(const Rational& t0, const Rational& step)
   if (__builtin_mul_overflow(t.den / g, s.den, &grid.q_) || __builtin_mul_overflow(t.num, grid.q_ / t.den, &grid.a_) ||
       __builtin_mul_overflow(s.num, grid.q_ / s.den, &grid.p_))
     return std::nullopt;
+  grid.small_ = grid.a_ >= INT64_MIN && grid.a_ <= INT64_MAX && grid.p_ <= INT64_MAX;
   if (const auto d = finite_decimals(s)) {
     const auto d0 = finite_decimals(t);
     if (d0) grid.decimals_ = std::max(*d, *d0);
@@ -29,12 +31,19 @@ std::optional<TimeGrid> TimeGrid::make(const Rational& t0, const Rational& step)
 }
 
 std::optional<Rational> TimeGrid::at(long k) const {
+  std::int64_t kp64, n64;  // in 64 bits where they fit: the same sums, cheaper checks
+  if (small_ && !__builtin_mul_overflow(static_cast<std::int64_t>(k), static_cast<std::int64_t>(p_), &kp64) &&
+      !__builtin_add_overflow(static_cast<std::int64_t>(a_), kp64, &n64))
+    return Rational{n64, q_};
   Int128 kp, n;
   if (__builtin_mul_overflow(static_cast<Int128>(k), p_, &kp) || __builtin_add_overflow(a_, kp, &n)) return std::nullopt;
   return Rational{n, q_};
 }
 
 double TimeGrid::offset(long k) const {
+  std::int64_t kp64;
+  if (small_ && !__builtin_mul_overflow(static_cast<std::int64_t>(k), static_cast<std::int64_t>(p_), &kp64))
+    return to_double(Rational{kp64, q_});
   Int128 kp;
   if (__builtin_mul_overflow(static_cast<Int128>(k), p_, &kp))
     return static_cast<double>(k) * to_double(step_);

@@ -36,6 +36,7 @@ class TimeGrid {
  private:
   Rational step_;
   Int128 a_ = 0, p_ = 0, q_ = 1;
+  bool small_ = false;  // a_ and p_ fit in 64 bits
   std::optional<int> decimals_;
 };
 
