@@ -83,24 +83,20 @@ std::optional<Decimal> parse_decimal(std::string_view text) {
   if (i < n && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
   {  // The common case: digits with a point perhaps, no exponent, at most 19 digits in all (a
      // 64-bit sum, no digit counting): the same decimal as the general way below.
-    std::uint64_t v = 0;
-    int count = 0, fraction = -1;  // -1: no point yet
+    std::uint64_t v = 0;  // wraps past 19 digits, unused then
+    auto is_digit = [&](std::size_t j) { return text[j] >= '0' && text[j] <= '9'; };
     std::size_t j = i;
-    for (; j < n; ++j) {
-      const char ch = text[j];
-      if (ch >= '0' && ch <= '9') {
-        v = v * 10 + static_cast<std::uint64_t>(ch - '0');
-        ++count;
-        if (fraction >= 0) ++fraction;
-      } else if (ch == '.' && fraction < 0) {
-        fraction = 0;
-      } else {
-        break;
-      }
+    for (; j < n && is_digit(j); ++j) v = v * 10 + static_cast<std::uint64_t>(text[j] - '0');
+    std::size_t count = j - i, fraction = 0;
+    if (j < n && text[j] == '.') {
+      const std::size_t point = ++j;
+      for (; j < n && is_digit(j); ++j) v = v * 10 + static_cast<std::uint64_t>(text[j] - '0');
+      fraction = j - point;
+      count += fraction;
     }
     if (j == n && count > 0 && count <= 19) {
       const Int128 m = static_cast<Int128>(v);
-      return Decimal{negative ? -m : m, std::max(fraction, 0)};
+      return Decimal{negative ? -m : m, static_cast<int>(fraction)};
     }
   }
   Int128 mantissa = 0;
