@@ -830,7 +830,8 @@ class ResampleJob {
       return c_.keep_going;
     }
     if (keys_ == 0) scale_.set_first(read);
-    const Time t = scale_.apply(read);
+    Time scaled;
+    const Time& t = scale_.on ? (scaled = scale_.apply(read)) : read;  // no copy without --key-fps
     if (keys_ > 0 && c_.sampling != Config::Sampling::Count)
       if (const auto n = guard_.too_many(first_, last_, t)) {
         diag_.error(where.record(), guard_.message(*n, last_read_, previous_where(), read));
