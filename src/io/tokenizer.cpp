@@ -144,7 +144,13 @@ Delimiter detect_delimiter(std::string_view line) {
   return d;
 }
 
-bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimiter, std::string_view* first) {
+namespace {
+
+// simple_numbers, made twice: with the first number's text kept (Keep) or not (no cost to the
+// commonest line's numbers).
+template <bool Keep>
+[[gnu::always_inline]] inline bool simple_numbers_of(std::string_view line, int n, double* out, Delimiter delimiter,
+                                                     std::string_view* first) {
   const char sep = separator_of(delimiter);
   const bool any = delimiter == Delimiter::Any || delimiter == Delimiter::Auto;
   const char* p = line.data();
@@ -165,7 +171,8 @@ bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimit
     if (p == start) return false;
     const std::string_view text(start, static_cast<std::size_t>(p - start));
     if (parse_number(text, out[k]) != NumberError::None) return false;
-    if (k == 0 && first) *first = text;
+    if constexpr (Keep)
+      if (k == 0) *first = text;
     // The field must end at white space, a separator or the line's end (not a bracket, quote
     // or '#').
     if (p == end) continue;
@@ -174,6 +181,13 @@ bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimit
   }
   skip_blank();
   return p == end;
+}
+
+}  // namespace
+
+bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimiter, std::string_view* first) {
+  return first ? simple_numbers_of<true>(line, n, out, delimiter, first)
+               : simple_numbers_of<false>(line, n, out, delimiter, nullptr);
 }
 
 namespace {
