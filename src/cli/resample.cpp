@@ -10,7 +10,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <optional>
 
@@ -338,13 +337,17 @@ class Sampler {
   }
 
   // The next key; false to stop (the output failed or the sample limit was reached).
-  bool push(const Key& key) {
-    if (count_keys_ == 0) start(key);
+  bool push(const Key& key) { return push(key.rotation, key.numbers.data(), key.q, key.time); }
+  // The same from its parts (the form's numbers as read, the quaternion its sign chosen): no
+  // Key made and copied.
+  bool push(const core::Rotation& rotation, const double* numbers, const core::Quaternion& q, const Time& time) {
+    if (count_keys_ == 0) start(time);
     bool sure = false;
-    const double since = offset(key.time, t0_, &sure);
-    decimals_ = std::max(decimals_, key.time.exact ? key.time.decimals : 0);
-    times_.push_back({key.time, since, decimals_, sure});
-    curve_.push({key.q, {key.numbers[0], key.numbers[1], key.numbers[2]}, since}, key.rotation, key.numbers);
+    const double since = offset(time, t0_, &sure);
+    decimals_ = std::max(decimals_, time.exact ? time.decimals : 0);
+    times_.push_back({time, since, decimals_, sure});
+    const std::size_t n = static_cast<std::size_t>(c_.from.size());
+    curve_.push({q, {numbers[0], numbers[1], numbers[2]}, since}, rotation, numbers, n);
     ++count_keys_;
     // Segment s needs keys s .. s + lookahead (s - 1 is kept for squad and bezier).
     while (!stopped_ && next_segment_ + lookahead_ < count_keys_) segment(next_segment_++);
@@ -369,7 +372,7 @@ class Sampler {
     const KeyTime& last = at(count_keys_ - 1);
     const core::SampleKey& last_key = curve_.key(count_keys_ - 1);
     while (!stopped_ && has_sample()) {
-      const Sample s = current();
+      const Sample& s = current();  // valid until advance()
       const int cmp = compare(s.time, last.time);
       if (grid_ && cmp > 0 && !snaps(s, last)) break;
       if (cmp > 0 && !grid_ && !c_.clamp) break;  // outside: reported by the caller
@@ -405,8 +408,8 @@ class Sampler {
   }
 
  private:
-  void start(const Key& first) {
-    t0_ = first.time;
+  void start(const Time& first) {
+    t0_ = first;
     current_.reset();
     if (c_.sampling == Config::Sampling::Fps || c_.sampling == Config::Sampling::Dt) {
       const GridStep step = grid_step(c_);
@@ -523,7 +526,7 @@ class Sampler {
       }
     }
     while (!stopped_ && has_sample()) {
-      const Sample s = current();
+      const Sample& s = current();  // valid until advance()
       if ((grid_ && snaps(s, b)) || !before(s, b)) break;
       if (snaps(s, a)) {
         core::Rates rates;
@@ -556,9 +559,10 @@ class Sampler {
     if (order_ != core::RateOrder::None) curve_.segment(i);
     // Keep keys i .. i + 2 (the next segment's before, from, to, after).
     curve_.forget_before(i);
-    while (base_ < i && !times_.empty()) {
-      times_.pop_front();
-      ++base_;
+    // (The few still needed move to the front once many are done with: no deque's blocks.)
+    if (i > base_ + 64 && (i - base_) * 2 >= times_.size()) {
+      times_.erase(times_.begin(), times_.begin() + static_cast<std::ptrdiff_t>(i - base_));
+      base_ = i;
     }
   }
 
@@ -579,16 +583,17 @@ class Sampler {
       }
       rates = &scaled;
     }
-    std::string text;
     if (grid_ && s.time.exact) {
       char buf[core::kFixedBuffer];
       // A finite grid's times have at most its decimals: written exactly, with no test.
       char* end = exact_ && exact_->decimals() ? core::write_fixed(buf, s.time.r, *exact_->decimals())
                                                : core::write_time(buf, s.time.r, decimals, precision_);
-      text = end ? std::string(buf, end) : io::number_string(s.time.approx(), c_.number);
-    } else {
-      text = time_text(s.time, c_.number);
+      // Written from the buffer (no string made a sample).
+      if (end) write(rotation, as_read, std::string_view(buf, static_cast<std::size_t>(end - buf)), rates);
+      else write(rotation, as_read, io::number_string(s.time.approx(), c_.number), rates);
+      return;
     }
+    std::string text = time_text(s.time, c_.number);
     if (grid_) {
       write(rotation, as_read, text, rates);
       return;
@@ -603,7 +608,7 @@ class Sampler {
     if (c_.clamp) release();
   }
 
-  void write(const core::Rotation& rotation, const double* as_read, const std::string& text,
+  void write(const core::Rotation& rotation, const double* as_read, std::string_view text,
              const core::Rates* rates) {
     if (!writer_.write(rotation, 0, text, as_read, rates)) stopped_ = true;
   }
@@ -629,7 +634,7 @@ class Sampler {
   std::size_t next_listed_ = 0;
   std::vector<Held> held_;      // --times, in the list's order
   std::size_t released_ = 0;
-  std::deque<KeyTime> times_;   // the window's keys' times
+  std::vector<KeyTime> times_;  // the window's keys' times
   std::size_t base_ = 0;        // the key index of times_.front()
   std::size_t count_keys_ = 0;
   std::size_t next_segment_ = 0;
@@ -793,15 +798,11 @@ class ResampleJob {
     const std::size_t n = static_cast<std::size_t>(c_.from.size()) + 1;
     const std::size_t expected = reader_.expected_fields();
     double numbers[kMaxRecordNumbers + 1];
+    std::string_view time_text;  // the first field, as written
     if (!fast_ok_ || !named_ || n > kMaxRecordNumbers + 1 || (expected != 0 && expected != n) ||
-        !io::simple_numbers(line, static_cast<int>(n), numbers, reader_.delimiter()))
+        !io::simple_numbers(line, static_cast<int>(n), numbers, reader_.delimiter(), &time_text))
       return 0;
-    // The time's text: the first field, a number (so no blank or separator inside).
-    std::size_t start = 0, end = 0;
-    while (line[start] == ' ' || line[start] == '\t') ++start;
-    for (end = start; end < line.size(); ++end)
-      if (line[end] == ' ' || line[end] == '\t' || line[end] == ',' || line[end] == ';') break;
-    record_.time_text = line.substr(start, end - start);
+    record_.time_text = time_text;
     record_.time = numbers[0];
     std::copy(numbers + 1, numbers + n, record_.numbers);
     record_.named = false;
@@ -829,7 +830,8 @@ class ResampleJob {
       return c_.keep_going;
     }
     if (keys_ == 0) scale_.set_first(read);
-    const Time t = scale_.apply(read);
+    Time scaled;
+    const Time& t = scale_.on ? (scaled = scale_.apply(read)) : read;  // no copy without --key-fps
     if (keys_ > 0 && c_.sampling != Config::Sampling::Count)
       if (const auto n = guard_.too_many(first_, last_, t)) {
         diag_.error(where.record(), guard_.message(*n, last_read_, previous_where(), read));
@@ -853,12 +855,7 @@ class ResampleJob {
       if (c_.sampling == Config::Sampling::Count && guard_.needed()) places_.push_back(where.record());
       return true;
     }
-    Key key;
-    key.rotation = *rotation;
-    std::copy(record_.numbers, record_.numbers + c_.from.size(), key.numbers.begin());
-    key.q = q;
-    key.time = t;
-    if (!sampler_->push(std::move(key))) {
+    if (!sampler_->push(*rotation, record_.numbers, q, t)) {
       stopped_ = true;
       return false;
     }

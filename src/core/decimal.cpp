@@ -1,5 +1,6 @@
 #include "core/decimal.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -80,6 +81,24 @@ std::optional<Decimal> parse_decimal(std::string_view text) {
   const std::size_t n = text.size();
   bool negative = false;
   if (i < n && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
+  {  // The common case: digits with a point perhaps, no exponent, at most 19 digits in all (a
+     // 64-bit sum, no digit counting): the same decimal as the general way below.
+    std::uint64_t v = 0;  // wraps past 19 digits, unused then
+    auto is_digit = [&](std::size_t j) { return text[j] >= '0' && text[j] <= '9'; };
+    std::size_t j = i;
+    for (; j < n && is_digit(j); ++j) v = v * 10 + static_cast<std::uint64_t>(text[j] - '0');
+    std::size_t count = j - i, fraction = 0;
+    if (j < n && text[j] == '.') {
+      const std::size_t point = ++j;
+      for (; j < n && is_digit(j); ++j) v = v * 10 + static_cast<std::uint64_t>(text[j] - '0');
+      fraction = j - point;
+      count += fraction;
+    }
+    if (j == n && count > 0 && count <= 19) {
+      const Int128 m = static_cast<Int128>(v);
+      return Decimal{negative ? -m : m, static_cast<int>(fraction)};
+    }
+  }
   Int128 mantissa = 0;
   std::uint64_t low = 0;  // the mantissa while it has at most 19 digits (10^19 < 2^64): cheaper sums
   int digits = 0;       // significant digits in the mantissa (leading zeros not counted)
@@ -200,10 +219,12 @@ double to_double(const Rational& r) {
   constexpr Int128 k53 = Int128(1) << 53;
   const UInt128 m = magnitude(r.num);
   if (m < static_cast<UInt128>(k53)) {
-    // Exact powers of ten up to 10^22 in a double: one correctly rounded division.
-    for (int d = 0; d <= 22; ++d)
-      if (r.den == kPowers.p[d]) return static_cast<double>(r.num) / static_cast<double>(kPowers.p[d]);
-    if (r.den < k53) return static_cast<double>(r.num) / static_cast<double>(r.den);
+    // Both exact in a double (in 64 bits, converted without the 128-bit library call): one
+    // correctly rounded division.
+    if (r.den < k53) return static_cast<double>(static_cast<std::int64_t>(r.num)) / static_cast<double>(static_cast<std::int64_t>(r.den));
+    // Exact powers of ten up to 10^22 in a double: likewise.
+    for (int d = 16; d <= 22; ++d)  // 10^15 < 2^53 <= 10^16
+      if (r.den == kPowers.p[d]) return static_cast<double>(static_cast<std::int64_t>(r.num)) / static_cast<double>(kPowers.p[d]);
   }
   // A decimal with a 64-bit mantissa (a time written with 17 significant digits): its exact
   // text "mantissa e-d", correctly rounded by from_chars, as the general way below does, with
@@ -267,7 +288,18 @@ char* write_fixed(char* p, const Rational& r, int decimals) {
   // divides the power of ten (a decimal written with its own decimals, as key times are).
   const UInt128 power = static_cast<UInt128>(kPowers.p[decimals]);
   UInt128 q;
-  if (power % den == 0) {
+  if (decimals <= 19 && den >> 64 == 0 && m >> 64 == 0) {
+    // Both in 64 bits (a time's decimal, a grid's): the same q without 128-bit divisions.
+    const std::uint64_t p64 = static_cast<std::uint64_t>(power), d64 = static_cast<std::uint64_t>(den);
+    if (p64 % d64 == 0) {
+      q = static_cast<UInt128>(static_cast<std::uint64_t>(m)) * (p64 / d64);
+    } else {
+      const UInt128 scaled = static_cast<UInt128>(static_cast<std::uint64_t>(m)) * p64;
+      q = scaled / den;
+      const UInt128 rest = scaled % den;
+      if (rest >= den - rest) ++q;
+    }
+  } else if (power % den == 0) {
     if (__builtin_mul_overflow(m, power / den, &q)) return nullptr;
   } else {
     UInt128 scaled;
@@ -276,36 +308,32 @@ char* write_fixed(char* p, const Rational& r, int decimals) {
     const UInt128 rest = scaled % den;
     if (rest >= den - rest) ++q;
   }
-  // The digits, least significant first, then the trailing zeros after the point dropped.
-  char digits[kFixedBuffer];
-  int count = 0;
-  if (q >> 64 == 0) {
-    std::uint64_t v = static_cast<std::uint64_t>(q);
-    do {
-      digits[count++] = static_cast<char>('0' + v % 10);
-      v /= 10;
-    } while (v != 0);
-  } else {
-    do {
-      digits[count++] = static_cast<char>('0' + static_cast<int>(q % 10));
-      q /= 10;
-    } while (q != 0);
-  }
-  while (count < decimals + 1) digits[count++] = '0';  // 0.005: the zeros before the 5
-  int skip = 0;  // trailing zeros after the point, not written
-  while (skip < decimals && digits[skip] == '0') ++skip;
-  bool zero = true;
-  for (int i = skip; i < count; ++i) zero = zero && digits[i] == '0';
-  if (zero) {  // never "-0"
+  if (q == 0) {  // never "-0"
     *p++ = '0';
     return p;
   }
+  // The trailing zeros after the point dropped, then the digits from the last, the point before
+  // the last `fraction` of them (with zeros before the first digit up to one before the point).
+  char digits[kFixedBuffer + 2];
+  char* const end = digits + sizeof digits;
+  char* b = end;
+  int fraction = decimals;
+  auto write = [&](auto v) {
+    while (fraction > 0 && v % 10 == 0) {
+      v /= 10;
+      --fraction;
+    }
+    int k = 0;
+    do {
+      *--b = static_cast<char>('0' + static_cast<int>(v % 10));
+      v /= 10;
+      if (++k == fraction) *--b = '.';
+    } while (v != 0 || k <= fraction);
+  };
+  if (q >> 64 == 0) write(static_cast<std::uint64_t>(q));
+  else write(q);
   if (r.num < 0) *p++ = '-';
-  for (int i = count - 1; i >= skip; --i) {
-    *p++ = digits[i];
-    if (i == decimals && skip < decimals) *p++ = '.';
-  }
-  return p;
+  return std::copy(b, end, p);
 }
 
 }  // namespace rotconv::core
