@@ -117,6 +117,11 @@ struct SampleKey {
   CurveKey curve;
   Rotation rotation;
   std::array<double, 16> numbers{};
+
+  // A constructor, not aggregate initialization, for emplace_back: clang 14 (the sanitizer
+  // build's) has no parenthesized aggregate initialization.
+  SampleKey() = default;
+  SampleKey(const CurveKey& c, const Rotation& r) : curve(c), rotation(r) {}
 };
 
 // One sample of the curve. At a key (key >= 0): that key's rotation as read (no interpolation:

@@ -275,11 +275,13 @@ TEST_SUITE("json_input") {
         {"{\"q\":[1,0,0,0]}\n", K::Record},
         {"{\"quat\":\"x\"}\n", K::Record},
     };
-    for (const auto& [text, kind] : cases) {
+    for (const auto& c : cases) {
+      // Not a structured binding: CAPTURE's lambda cannot name one under clang 14.
+      const std::string text = c.first;
       CAPTURE(text);
       const Read r = read_text(text);
       REQUIRE(r.kinds.size() == 1);
-      CHECK(r.kinds[0] == kind);
+      CHECK(r.kinds[0] == c.second);
     }
   }
 
