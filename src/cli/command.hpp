@@ -55,6 +55,9 @@ struct CommandSpec {
   std::span<const Operand> operands = {};
   // A sequence (interp, resample): -t takes its curve's rates, --unwrap is the default.
   bool sequence = false;
+  // Its records start with a time (resample's keys: the first field, or --time-col's member, a
+  // number or a ROS stamp).
+  bool timed = false;
   // -t vector: apply's rotated vector.
   bool writes_vector = false;
   // What -t is when not given: the input's form (the first rotation's; random's and align's is

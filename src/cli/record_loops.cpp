@@ -3,6 +3,7 @@
 #include <cstring>
 #include <new>
 
+#include "cli/command.hpp"
 #include "cli/records.hpp"
 
 namespace rotconv::cli {
@@ -107,7 +108,7 @@ int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, Re
       arg_of.push_back(static_cast<int>(a));
     }
   }
-  const bool timed = c.command == Command::Resample;
+  const bool timed = command_spec(c.command).timed;
   const bool weighted = !c.weight_col.empty();
   const RecordSchema schema = schema_of(c);
   const std::size_t size = static_cast<std::size_t>(schema.size()) + (timed || weighted ? 1 : 0);

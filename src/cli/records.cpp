@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 
+#include "cli/command.hpp"
 #include "io/number.hpp"
 
 namespace rotconv::cli {
@@ -557,7 +558,7 @@ io::JsonQuery json_query(const Config& c) {
     }
     q.slots.push_back(std::move(j));
   }
-  if (c.command == Command::Resample) {
+  if (command_spec(c.command).timed) {
     q.extra_option = "--time-col";
     q.extra_default = c.time_col.empty();
     q.extra = c.time_col.empty() ? std::vector<std::string>{"t"} : split("--time-col", c.time_col);

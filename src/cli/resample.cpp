@@ -998,6 +998,7 @@ const CommandSpec kResampleCommand = {
     .configure = [](const Options& raw, Config& c) { return build_sequence(raw, kResampleCommand, c); },
     .run = run_resample,
     .sequence = true,
+    .timed = true,
     .sample_choices = "--fps F, --dt S, --count N or --times T,...",
 };
 
