@@ -77,12 +77,15 @@ std::optional<std::string> choose(const char* name, const std::string& text, con
       out = c.value;
       return std::nullopt;
     }
-  std::vector<const char*> listed;
-  for (const Choice<T>& c : table)
-    if (c.listed) listed.push_back(c.word);
+  // The words as the help lists them, then the other spellings accepted ("expected deg or rad
+  // (also degrees, radians)"), so that a message never hides a word that works.
+  std::vector<const char*> listed, also;
+  for (const Choice<T>& c : table) (c.listed ? listed : also).push_back(c.word);
   std::string words;
   for (std::size_t i = 0; i < listed.size(); ++i)
     words.append(i == 0 ? "" : i + 1 == listed.size() ? " or " : ", ").append(listed[i]);
+  for (std::size_t i = 0; i < also.size(); ++i) words.append(i == 0 ? " (also " : ", ").append(also[i]);
+  if (!also.empty()) words.append(")");
   return fmt::format("{} {}: expected {}", name, quote ? quote_value(text) : text, words);
 }
 
