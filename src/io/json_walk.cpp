@@ -329,6 +329,21 @@ struct JsonWalk::State : JsonPlan {
     return true;
   }
 
+  // A number into slot s's number `index` (its text, place and value), or, where `keep` is false
+  // (past the count, read only to say how many there are), checked and dropped.
+  bool slot_number(od::value& v, const Name& name, int s, int index, bool keep) {
+    std::string_view text;
+    std::size_t at = 0;
+    double value = 0;
+    if (!number(v, name, text, at, value)) return false;
+    if (keep) {
+      state[s].numbers[index] = text;
+      state[s].offsets[index] = at;
+      state[s].values[index] = value;
+    }
+    return true;
+  }
+
   // An array of numbers into slot s's numbers from `first` on: exactly `count` of them (any
   // count with `flatten`, nested arrays read in order: the count is checked by the caller).
   bool numbers_array(od::value& v, const std::string& name, int s, int first, int count, int& filled,
@@ -348,15 +363,7 @@ struct JsonWalk::State : JsonPlan {
         n += inner;
         continue;
       }
-      std::string_view text;
-      std::size_t number_at = 0;
-      double value = 0;
-      if (!number(x, Name{name, n + 1}, text, number_at, value)) return false;
-      if (n < count) {
-        state[s].numbers[first + n] = text;
-        state[s].offsets[first + n] = number_at;
-        state[s].values[first + n] = value;
-      }
+      if (!slot_number(x, Name{name, n + 1}, s, first + n, n < count)) return false;
       ++n;
     }
     filled = n;
@@ -394,16 +401,9 @@ struct JsonWalk::State : JsonPlan {
           for (auto cell : r) {
             od::value y;
             if (auto e = cell.get(y)) return fail(e);
-            std::string_view text;
-            std::size_t number_at = 0;
-            double value = 0;
-            if (!number(y, Name{name, col + 1, row + 1}, text, number_at, value)) return false;
-            if (col < p.rows) {
-              const int index = p.slot.form.column_major ? col * p.rows + row : row * p.rows + col;
-              state[s].numbers[index] = text;
-              state[s].offsets[index] = number_at;
-              state[s].values[index] = value;
-            }
+            const bool keep = col < p.rows;
+            const int index = !keep ? 0 : p.slot.form.column_major ? col * p.rows + row : row * p.rows + col;
+            if (!slot_number(y, Name{name, col + 1, row + 1}, s, index, keep)) return false;
             ++col;
           }
           if (col != p.rows)
@@ -412,15 +412,7 @@ struct JsonWalk::State : JsonPlan {
         } else {
           if (rows) return fail(offset(x.raw_json_token()), fmt::format("{} mixes rows and numbers", name));
           flat = true;
-          std::string_view text;
-          std::size_t number_at = 0;
-          double value = 0;
-          if (!number(x, Name{name, n + 1}, text, number_at, value)) return false;
-          if (n < p.size) {
-            state[s].numbers[n] = text;
-            state[s].offsets[n] = number_at;
-            state[s].values[n] = value;
-          }
+          if (!slot_number(x, Name{name, n + 1}, s, n, n < p.size)) return false;
           ++n;
         }
       }
