@@ -303,7 +303,12 @@ _rotconv()
     [[ -n $value_prefix ]] && return
 
     if ((cword == 1)) && [[ $cur != -* ]]; then
-        mapfile -t COMPREPLY < <(compgen -W "$_rotconv_commands" -- "$cur")
+        mapfile -t COMPREPLY < <(compgen -W "$_rotconv_commands help" -- "$cur")
+        return
+    fi
+    # rotconv help COMMAND: that command's --help.
+    if [[ ${words[1]-} == help ]]; then
+        ((cword == 2)) && mapfile -t COMPREPLY < <(compgen -W "$_rotconv_commands" -- "$cur")
         return
     fi
     if [[ $cur == -* ]]; then

@@ -23,6 +23,12 @@ function __rotconv_at_start
     test (count $tokens) -eq 1
 end
 
+# "rotconv help" and nothing after it yet: the place of a command whose help to print.
+function __rotconv_after_help
+    set -l tokens (commandline -opc)
+    test (count $tokens) -eq 2; and test $tokens[2] = help
+end
+
 # Every FORM spelling (rotconv --list-forms).
 function __rotconv_forms
     printf '%s\n' \
@@ -80,6 +86,18 @@ complete -c rotconv -n __rotconv_at_start -a diff -d 'the rotation from a to b o
 complete -c rotconv -n __rotconv_at_start -a mean -d 'one rotation: the weighted mean of all the records\' (Markley\'s)'
 complete -c rotconv -n __rotconv_at_start -a align -d 'one rotation: the best fit of R a to b over pairs of vectors (Wahba)'
 complete -c rotconv -n __rotconv_at_start -a random -d 'rotations drawn uniformly (-n N, --seed S)'
+complete -c rotconv -n __rotconv_at_start -a help -d 'print a command\'s options (rotconv help COMMAND)'
+complete -c rotconv -n __rotconv_after_help -a convert -d 'convert each record (the default command)'
+complete -c rotconv -n __rotconv_after_help -a interp -d 'interpolate between keys spaced evenly over u = 0..1'
+complete -c rotconv -n __rotconv_after_help -a resample -d 'resample timed keys (time, then rotation) at new times'
+complete -c rotconv -n __rotconv_after_help -a identify -d 'which convention are these numbers in? (every reading, against known rotations)'
+complete -c rotconv -n __rotconv_after_help -a compose -d 'the product of each record\'s rotations (-f A,B,...)'
+complete -c rotconv -n __rotconv_after_help -a inverse -d 'the inverse of each record\'s rotation (of a matrix4: the inverse transform)'
+complete -c rotconv -n __rotconv_after_help -a apply -d 'each record\'s rotation applied to a vector: R v'
+complete -c rotconv -n __rotconv_after_help -a diff -d 'the rotation from a to b of each record\'s two: a^-1 b (or --consecutive)'
+complete -c rotconv -n __rotconv_after_help -a mean -d 'one rotation: the weighted mean of all the records\' (Markley\'s)'
+complete -c rotconv -n __rotconv_after_help -a align -d 'one rotation: the best fit of R a to b over pairs of vectors (Wahba)'
+complete -c rotconv -n __rotconv_after_help -a random -d 'rotations drawn uniformly (-n N, --seed S)'
 complete -c rotconv -n __rotconv_at_start -l version -d 'Print the version'
 complete -c rotconv -n __rotconv_at_start -l list-forms -d 'Print every form spelling'
 complete -c rotconv -n __rotconv_at_start -l list-commands -d 'Print every command name'

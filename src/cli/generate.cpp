@@ -317,7 +317,12 @@ _rotconv()
     [[ -n $value_prefix ]] && return
 
     if ((cword == 1)) && [[ $cur != -* ]]; then
-        mapfile -t COMPREPLY < <(compgen -W "$_rotconv_commands" -- "$cur")
+        mapfile -t COMPREPLY < <(compgen -W "$_rotconv_commands help" -- "$cur")
+        return
+    fi
+    # rotconv help COMMAND: that command's --help.
+    if [[ ${words[1]-} == help ]]; then
+        ((cword == 2)) && mapfile -t COMPREPLY < <(compgen -W "$_rotconv_commands" -- "$cur")
         return
     fi
     if [[ $cur == -* ]]; then
@@ -477,6 +482,12 @@ _rotconv() {
   (( CURRENT == 2 )) && at_start=1
   if (( at_start )) && [[ $PREFIX != -* ]]; then
     _describe -t commands 'rotconv command' commands && ret=0
+    compadd -- help && ret=0
+    return ret
+  fi
+  # rotconv help COMMAND: that command's --help.
+  if [[ ${{words[2]}} == help ]]; then
+    (( CURRENT == 3 )) && _describe -t commands 'rotconv command' commands && ret=0
     return ret
   fi
   if [[ ${{words[2]}} == ({}) ]]; then
@@ -573,6 +584,12 @@ function __rotconv_at_start
     test (count $tokens) -eq 1
 end
 
+# "rotconv help" and nothing after it yet: the place of a command whose help to print.
+function __rotconv_after_help
+    set -l tokens (commandline -opc)
+    test (count $tokens) -eq 2; and test $tokens[2] = help
+end
+
 # Every FORM spelling (rotconv --list-forms).
 function __rotconv_forms
     printf '%s\n' \
@@ -629,6 +646,9 @@ complete -c rotconv -f
                    join(frame_names(), " "));
   for (const CommandSpec* c : commands())
     s += fmt::format("complete -c rotconv -n __rotconv_at_start -a {} -d '{}'\n", c->name, fish_quoted(c->summary));
+  s += "complete -c rotconv -n __rotconv_at_start -a help -d 'print a command\\'s options (rotconv help COMMAND)'\n";
+  for (const CommandSpec* c : commands())
+    s += fmt::format("complete -c rotconv -n __rotconv_after_help -a {} -d '{}'\n", c->name, fish_quoted(c->summary));
   const auto top = top_level_names();
   for (const OptionSpec* o : top_level_rows())
     for (std::string_view n : option_names(*o))

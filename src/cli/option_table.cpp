@@ -74,7 +74,11 @@ const OptionSpec kOptions[] = {
     // The answers in place of a command (options.cpp's top_level_answer).
     {.names = "-h,--help", .value = nullptr, .help = "Print a summary of the commands and forms", .commands = kTopLevel,
      .kind = K::Flag, .man = R"roff(Print a summary of the commands and forms, and exit (so does
-.BR "rotconv help" ).)roff"},
+.BR "rotconv help" ;
+.BI "rotconv help " COMMAND
+prints that command's options, as
+.IB COMMAND " \-\-help"
+does).)roff"},
     {.names = "-V,--version", .value = nullptr, .help = "Print the version", .commands = kTopLevel, .kind = K::Flag,
      .man = R"roff(Print the version and exit.)roff"},
     {.names = "--list-forms", .value = nullptr, .help = "Print every form spelling", .commands = kTopLevel,

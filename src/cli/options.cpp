@@ -68,7 +68,7 @@ std::string top_help() {
       "  rotconv -f quat:xyzw -t rpy --format csv < poses.txt\n"
       "  rotconv resample -f euler:ZYX --fps 30 --method squad < keys.csv\n"
       "\n"
-      "Run 'rotconv COMMAND --help' for its options; 'man rotconv' has everything else.\n";
+      "Run 'rotconv help COMMAND' (or 'rotconv COMMAND --help') for its options; 'man rotconv' has everything else.\n";
   return text;
 }
 
@@ -220,16 +220,29 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     outcome.out = std::move(*text);
     return outcome;
   }
-  if (auto answer = top_level_answer(first)) {
+  // rotconv help COMMAND: that command's --help (rotconv help alone: the top-level help).
+  if (first == "help" && args.size() > 2 && std::string_view(args[2]) != "-h" && std::string_view(args[2]) != "--help") {
+    const std::string_view name = args[2];
+    if (find_command(name) == nullptr || args.size() > 3) {
+      outcome.status = 2;
+      outcome.err = args.size() > 3 ? fmt::format("help takes one command: 'rotconv help {}'", io::escaped(name))
+                                    : fmt::format("help: unknown command '{}' (commands: {})", io::escaped(name),
+                                                  command_names());
+      return outcome;
+    }
+    args = {args[0], args[2], "--help"};
+  }
+  const std::string_view first_word = args[1];
+  if (auto answer = top_level_answer(first_word)) {
     outcome.out = std::move(*answer);
     return outcome;
   }
   // `convert` is the default command: insert it unless a command comes first.
-  const bool defaulted = find_command(first) == nullptr;
+  const bool defaulted = find_command(first_word) == nullptr;
   if (defaulted) {
-    if (!first.starts_with('-') && !looks_numeric(first)) {
+    if (!first_word.starts_with('-') && !looks_numeric(first_word)) {
       outcome.status = 2;
-      outcome.err = fmt::format("unknown command '{}' (commands: {})", io::escaped(first), command_names());
+      outcome.err = fmt::format("unknown command '{}' (commands: {})", io::escaped(first_word), command_names());
       return outcome;
     }
     args.push_back(nullptr);

@@ -235,7 +235,11 @@ run_completion_cases() {
   expect "rotconv -f quat --format " "$(printf '%s\n' text pretty csv json jsonl)"
 
   # Commands; every form, both ways (what is offered is what rotconv takes).
-  expect "rotconv " "$(printf '%s\n' "${COMMANDS[@]}")"
+  expect "rotconv " "$(printf '%s\n' "${COMMANDS[@]}" help)"
+  # rotconv help COMMAND: the commands, and nothing after one.
+  expect "rotconv help " "$(printf '%s\n' "${COMMANDS[@]}")"
+  expect "rotconv help re" "resample"
+  expect "rotconv help resample " ""
   got=$(complete_line "rotconv -f ") || fail "$shell: completing 'rotconv -f ' failed"
   compare_sets "$shell: 'rotconv -f <Tab>' (the forms of form_spellings())" "$forms" "$got"
   accepted "rotconv -f " "$got"
