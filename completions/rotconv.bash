@@ -50,12 +50,12 @@ _rotconv_options_diff="-h --help -f --from -t --to -i --input --input-format --c
 _rotconv_options_mean="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
 --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
 --quiet --keep-going --strict --tolerance --orthonormalize --weight-col"
-_rotconv_options_align="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
---units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize --weight-col"
-_rotconv_options_random="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
---units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize -n --count --seed"
+_rotconv_options_align="-h --help -t --to -i --input --input-format --cols --delimiter --format --no-header --units
+--in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q --quiet
+--keep-going --strict --tolerance --orthonormalize --weight-col"
+_rotconv_options_random="-h --help -t --to --format --no-header --units --out-units --in-frame --out-frame --precision
+--lossless --unwrap --no-unwrap -q --quiet --keep-going --strict --tolerance --orthonormalize -n
+--count --seed"
 # In place of a command.
 _rotconv_top_level="--version --list-forms --list-commands"
 
@@ -161,7 +161,7 @@ _rotconv()
     case $prev in
         -f | --from)
             case $command in
-                convert | interp | resample | compose | inverse | apply | diff | mean | align | random)
+                convert | interp | resample | compose | inverse | apply | diff | mean)
                     _rotconv_reply_words "$_rotconv_forms"; return ;;
                 identify)
                     _rotconv_reply_words "euler quat axisangle rotvec matrix"; return ;;
@@ -179,25 +179,25 @@ _rotconv()
             ;;
         -i | --input)
             case $command in
-                convert | interp | resample | identify | compose | inverse | apply | diff | mean | align | random)
+                convert | interp | resample | identify | compose | inverse | apply | diff | mean | align)
                     _rotconv_reply_files; return ;;
             esac
             ;;
         --input-format)
             case $command in
-                convert | interp | resample | compose | inverse | apply | diff | mean | align | random)
+                convert | interp | resample | compose | inverse | apply | diff | mean | align)
                     _rotconv_reply_words "auto text json"; return ;;
             esac
             ;;
-        --cols | --tolerance)
+        --cols)
             case $command in
-                convert | interp | resample | identify | compose | inverse | apply | diff | mean | align | random)
+                convert | interp | resample | identify | compose | inverse | apply | diff | mean | align)
                     return ;;
             esac
             ;;
         --delimiter)
             case $command in
-                convert | interp | resample | identify | compose | inverse | apply | diff | mean | align | random)
+                convert | interp | resample | identify | compose | inverse | apply | diff | mean | align)
                     _rotconv_reply_words "auto comma semicolon tab space any"; return ;;
             esac
             ;;
@@ -217,7 +217,7 @@ _rotconv()
             ;;
         --in-units)
             case $command in
-                convert | interp | resample | identify | compose | inverse | apply | diff | mean | align | random)
+                convert | interp | resample | identify | compose | inverse | apply | diff | mean | align)
                     _rotconv_reply_words "deg rad"; return ;;
             esac
             ;;
@@ -230,6 +230,12 @@ _rotconv()
         --precision)
             case $command in
                 convert | interp | resample | compose | inverse | apply | diff | mean | align | random)
+                    return ;;
+            esac
+            ;;
+        --tolerance)
+            case $command in
+                convert | interp | resample | identify | compose | inverse | apply | diff | mean | align | random)
                     return ;;
             esac
             ;;

@@ -47,9 +47,7 @@ int run_align(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) {
 }
 
 
-std::optional<std::string> configure_align(const Options& raw, Config& c) {
-  if (!raw.from.empty())
-    return "-f " + quote_value(raw.from) + ": align reads pairs of vectors (a x y z, then b x y z), not rotations";
+std::optional<std::string> configure_align(const Options&, Config& c) {
   c.from = *core::parse_form("quat");
   return std::nullopt;
 }

@@ -30,7 +30,7 @@ bool is_short(std::string_view name) { return name.size() == 2 && name[0] == '-'
 std::vector<const OptionSpec*> rows_of(Command c) {
   std::vector<const OptionSpec*> rows;
   for (const OptionSpec& o : option_table())
-    if (o.commands != kTopLevel && takes(o.commands, c)) rows.push_back(&o);
+    if (o.commands != kTopLevel && offers(o, c)) rows.push_back(&o);
   return rows;
 }
 
@@ -113,7 +113,7 @@ template <class Key>
 std::vector<std::pair<std::string, CommandSet>> by(const OptionSpec& o, Key key) {
   std::vector<std::pair<std::string, CommandSet>> groups;
   for (const CommandSpec* c : commands()) {
-    if (!takes(o.commands, c->id)) continue;
+    if (!offers(o, c->id)) continue;
     const std::string k = key(c->id);
     auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == k; });
     if (it == groups.end())
@@ -290,7 +290,7 @@ _rotconv()
       std::vector<std::pair<std::string, std::string>> actions;  // action, commands
       for (const CommandSpec* c : commands())
         for (const OptionSpec& r : option_table()) {
-          if (r.kind == ValueKind::Flag || r.commands == kTopLevel || !takes(r.commands, c->id)) continue;
+          if (r.kind == ValueKind::Flag || r.commands == kTopLevel || !offers(r, c->id)) continue;
           const auto names = option_names(r);
           if (std::find(names.begin(), names.end(), name) == names.end()) continue;
           const std::string a = bash_action(r, c->id);

@@ -43,10 +43,13 @@ constexpr HelpVariant kToVariants[] = {
      "rotation, angle)",
      kApplyExtras},
 };
-constexpr HelpVariant kFromVariants[] = {
-    {of(C::Align), "Not taken: align reads pairs of vectors, not rotations"},
-    {of(C::Random), "Not taken: random reads nothing"},
+constexpr Refusal kFromRefusals[] = {
+    {of(C::Align), "{}: align reads pairs of vectors (a x y z, then b x y z), not rotations"},
+    {of(C::Random), "{}: random reads nothing: -t names the forms to write"},
 };
+// The options of reading records, which random (it reads none) refuses.
+constexpr Refusal kReadsNothing[] = {{of(C::Random), "{}: random reads no records: -n N says how many rotations to draw"}};
+constexpr Refusal kInputRefusals[] = {{of(C::Random), "random reads no records: -n N says how many rotations to draw"}};
 constexpr HelpVariant kColsVariants[] = {
     {kSequenceCommands,
      "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; no other field passes through. "
@@ -97,7 +100,7 @@ accept, one per line, and exit.)roff"},
     // The options of the commands that read or write rotations.
     {.names = "-f,--from", .value = "FORM",
      .help = "Form of the input (required): {forms}",
-     .commands = kRotationCommands, .kind = K::Form, .text = &O::from, .variants = kFromVariants,
+     .commands = kRotationCommands, .kind = K::Form, .text = &O::from, .refusals = kFromRefusals,
      .man = R"roff(Form of the input (required): one of the spellings of
 .BR FORMS .
 .B compose
@@ -147,7 +150,7 @@ Besides the forms,
 may be listed (see
 .BR "Pseudo-forms of \-t" ).)roff"},
     {.names = "-i,--input", .value = "FILE", .help = kInputHelp, .commands = kRotationCommands, .kind = K::File,
-     .text = &O::input, .man = R"roff(Read records from
+     .text = &O::input, .refusals = kInputRefusals, .man = R"roff(Read records from
 .I FILE
 .RB ( \- :
 standard input) when no
@@ -156,7 +159,7 @@ are given.
 Giving both is a usage error.)roff"},
     {.names = "--input-format", .value = "FMT",
      .help = "How the input is read: auto (default: JSON if it starts with '{', or '[' then '{'), text, json",
-     .commands = kRotationCommands, .kind = K::Choice, .text = &O::input_format, .choices = input_format_words,
+     .commands = kRotationCommands, .kind = K::Choice, .text = &O::input_format, .choices = input_format_words, .refusals = kReadsNothing,
      .man = R"roff(How the input is read (see
 .BR "JSON input" ):
 .B auto
@@ -180,7 +183,7 @@ is a usage error.)roff"},
     {.names = "--cols", .value = "LIST",
      .help = "Fields holding the rotation: 1-based numbers, ranges (2-5) or header names; other fields pass "
              "through. JSON input: the member PATH (pose.orientation)",
-     .commands = kRotationCommands, .text = &O::cols, .variants = kColsVariants,
+     .commands = kRotationCommands, .text = &O::cols, .variants = kColsVariants, .refusals = kReadsNothing,
      .man = R"roff(Fields holding the rotation: 1\-based numbers, ranges
 .RB ( 2\-5 )
 or header names.
@@ -197,7 +200,7 @@ one PATH for each operand, comma-separated.)roff"},
     {.names = "--delimiter", .value = "D",
      .help = "What separates the fields of input lines: auto (default: the first line's comma or semicolon "
              "alone, else any), comma, semicolon, tab, space, any (white space, commas and semicolons)",
-     .commands = kRotationCommands, .kind = K::Choice, .text = &O::delimiter, .choices = delimiter_words,
+     .commands = kRotationCommands, .kind = K::Choice, .text = &O::delimiter, .choices = delimiter_words, .refusals = kReadsNothing,
      .man = R"roff(What separates the fields of input lines (see
 .BR INPUT ):
 .B auto
@@ -246,7 +249,7 @@ else
 .RB ( degrees " and " radians
 are accepted too).)roff"},
     {.names = "--in-units", .value = "UNIT", .help = "Angle unit of the input alone", .commands = kRotationCommands,
-     .kind = K::Choice, .text = &O::in_units, .choices = unit_words,
+     .kind = K::Choice, .text = &O::in_units, .choices = unit_words, .refusals = kReadsNothing,
      .man = R"roff(Angle unit of the input alone.)roff"},
     {.names = "--out-units", .value = "UNIT", .help = "Angle unit of the output alone", .commands = kRotationCommands,
      .kind = K::Choice, .text = &O::out_units, .choices = unit_words,
@@ -602,6 +605,14 @@ std::string help_for(const OptionSpec& o, Command c) {
   if (const auto at = help.find(kForms); at != std::string::npos) help.replace(at, kForms.size(), core::form_list());
   return help;
 }
+
+const char* refusal(const OptionSpec& o, Command c) {
+  for (const Refusal& r : o.refusals)
+    if (takes(r.commands, c)) return r.message;
+  return nullptr;
+}
+
+bool offers(const OptionSpec& o, Command c) { return takes(o.commands, c) && refusal(o, c) == nullptr; }
 
 std::span<const Word> extras_for(const OptionSpec& o, Command c) {
   for (const HelpVariant& v : o.variants)

@@ -50,6 +50,14 @@ enum class ValueKind {
   Choice,    // one of OptionSpec::choices
 };
 
+// Commands that take an option only to refuse it with a message of their own (random reads no
+// records, so -i is an error there, not "unknown option"): the option is in neither their --help
+// nor their completions. `message` may hold {}: the option's first name and value as given.
+struct Refusal {
+  CommandSet commands;
+  const char* message;
+};
+
 // The help line of an option for some of its commands, where it differs from the row's, and the
 // pseudo-forms a FormList value takes there.
 struct HelpVariant {
@@ -73,6 +81,7 @@ struct OptionSpec {
   std::span<const Word> (*choices)() = nullptr;  // ValueKind::Choice: the listed words
   std::span<const Word> extras = {};      // ValueKind::FormList: the pseudo-forms
   std::span<const HelpVariant> variants = {};
+  std::span<const Refusal> refusals = {};
   // Its text in the man page's OPTIONS (roff) after the tag, in the subsection of its commands;
   // nullptr: described there by the row of the same tag (identify's --format is that of every
   // command, though its help line is its own).
@@ -84,6 +93,10 @@ std::span<const OptionSpec> option_table();
 
 // The help line and the pseudo-forms of a row for one command. "{forms}" in a help line is the
 // form table's list (core::form_list()), so a new form needs no edit here.
+// The refusal of an option by a command (nullptr: the command takes it), and whether the
+// command offers it (takes it and does not refuse it: its --help and completions list it).
+const char* refusal(const OptionSpec& o, Command c);
+bool offers(const OptionSpec& o, Command c);
 std::string help_for(const OptionSpec& o, Command c);
 std::span<const Word> extras_for(const OptionSpec& o, Command c);
 

@@ -20,24 +20,46 @@ namespace {
 
 const char* const kFooter = "\nForms, formats, conventions and examples: man rotconv";
 
+// An option the command takes only to refuse (option_table.hpp's Refusal): hidden from its --help.
+struct Refused {
+  CLI::Option* option;
+  const char* message;
+};
+
 // The command's rows of the option table as CLI11 options (each value taken as written, the last
 // one winning when given twice), in the table's order: the order of its --help.
-void add_options(CLI::App* app, Options& raw, const CommandSpec& spec) {
+void add_options(CLI::App* app, Options& raw, const CommandSpec& spec, std::vector<Refused>& refused) {
   for (const OptionSpec& o : option_table()) {
     if (o.commands == kTopLevel || !takes(o.commands, spec.id)) continue;
     const std::string help = help_for(o, spec.id);
+    const char* refusing = refusal(o, spec.id);
     if (o.text != nullptr) {
       CLI::Option* option = app->add_option(o.names, raw.*o.text, help)
                                 ->type_name(o.value)
                                 ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
       if (o.given != nullptr) option->each([&raw, given = o.given](const std::string&) { raw.*given = true; });
+      if (refusing != nullptr) refused.push_back({option->group(""), refusing});
     } else if (o.flag != nullptr) {
-      app->add_flag(o.names, raw.*o.flag, help);
+      CLI::Option* option = app->add_flag(o.names, raw.*o.flag, help);
+      if (refusing != nullptr) refused.push_back({option->group(""), refusing});
     } else {
       app->set_help_flag(o.names, help);
     }
   }
   app->footer(spec.footer != nullptr ? spec.footer : kFooter);
+}
+
+// The message of the first refused option given ("-f quat: random reads nothing ..."), if any.
+std::optional<std::string> refused_given(const std::vector<Refused>& refused) {
+  for (const Refused& r : refused) {
+    if (r.option->count() == 0) continue;
+    const std::string& names = r.option->get_snames().empty() ? r.option->get_lnames()[0] : r.option->get_snames()[0];
+    std::string given = (r.option->get_snames().empty() ? "--" : "-") + names;
+    if (r.option->get_items_expected_min() > 0 && !r.option->results().empty())
+      given += " " + quote_value(r.option->results().back());
+    return fmt::format(fmt::runtime(r.message), given);
+  }
+  return std::nullopt;
 }
 
 // The top-level help: the usage lines and the command list come from the registry.
@@ -256,7 +278,8 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
   app.require_subcommand(1);
   Options raw;
   CLI::App* target = app.add_subcommand(std::string(spec.name), spec.description);
-  add_options(target, raw, spec);
+  std::vector<Refused> refused;
+  add_options(target, raw, spec, refused);
   target->allow_extras();
   std::vector<std::string> wrapped, after_dashes;
   if (auto err = protect_numbers(args, target, defaulted, wrapped, after_dashes)) {
@@ -288,7 +311,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv) {
     return outcome;
   }
 
-  if (auto err = empty_value(*target)) {
+  if (auto err = empty_value(*target); err || (err = refused_given(refused))) {
     outcome.status = 2;
     outcome.err = *err;
     return outcome;

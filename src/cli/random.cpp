@@ -44,8 +44,7 @@ int run_random(const Config& c, int, io::Output& out, Diagnostics& diag) {
 
 
 std::optional<std::string> configure_random(const Options& raw, Config& c) {
-  if (!raw.from.empty()) return "-f " + quote_value(raw.from) + ": random reads nothing: -t names the forms to write";
-  if (!raw.input.empty() || !c.positional.empty())
+  if (!c.positional.empty())
     return "random reads no records: -n N says how many rotations to draw";
   c.from = *core::parse_form("quat");
   c.count = 1;
