@@ -175,8 +175,11 @@ std::string command_line(const core::Reading& r, const Config& c, const RecordRe
   const core::Form& known = c.schema.slots[1].form;
   s += " -t " + known.name();
   if (known.has_angles() && c.policy.unit == core::AngleUnit::Radians) s += " --out-units rad";
-  if (r.frame != 0)
-    s += " --in-frame " + core::identify_frames()[static_cast<std::size_t>(r.frame)].letters() + " --out-frame FLU";
+  if (r.frame != 0) {
+    const char* name = core::identify_frame_name(r.frame);
+    s += " --in-frame " + (name != nullptr ? std::string(name) : core::identify_frames()[static_cast<std::size_t>(r.frame)].letters()) +
+         " --out-frame FLU";
+  }
   return s;
 }
 

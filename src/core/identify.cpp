@@ -148,10 +148,13 @@ int sequence_index(const EulerSequence& s) {
   return 12;
 }
 
+// A change of axes spelt by a frame's name (--in-frame unity) reads better than one spelt by
+// letters (BLD), whichever hand either has.
 auto spelling_key(const Reading& r) {
   const bool framed = r.frame != 0;
+  const bool unnamed = identify_frame_name(r.frame) == nullptr;
   const bool left = !identify_frames()[static_cast<std::size_t>(r.frame)].right_handed();
-  return std::tuple(r.inverse, framed, left, r.unit == AngleUnit::Radians, r.order_index, !r.sequence.intrinsic,
+  return std::tuple(r.inverse, framed, unnamed, left, r.unit == AngleUnit::Radians, r.order_index, !r.sequence.intrinsic,
                     r.frame, sequence_index(r.sequence), r.scalar_last, r.angle_first, r.column_major);
 }
 
@@ -188,6 +191,20 @@ int family_size(Family f) {
 bool family_has_angles(Family f) { return f == Family::Euler || f == Family::AxisAngle || f == Family::RotationVector; }
 
 std::span<const Frame> identify_frames() { return frames_table(); }
+
+const char* identify_frame_name(int k) {
+  static const std::vector<const char*> names = [] {
+    std::vector<const char*> n(frames_table().size(), nullptr);
+    for (const NamedFrame& f : named_frames()) {
+      if (f.system()) continue;
+      const auto frame = parse_frame(f.name, FrameHalf::Body);
+      for (std::size_t i = 0; frame && i < n.size(); ++i)
+        if (n[i] == nullptr && frames_table()[i] == *frame) n[i] = f.name;
+    }
+    return n;
+  }();
+  return k >= 0 && static_cast<std::size_t>(k) < names.size() ? names[static_cast<std::size_t>(k)] : nullptr;
+}
 
 std::vector<Reading> readings(Family f, bool frames) {
   std::vector<Reading> plain = plain_readings(f);

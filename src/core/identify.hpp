@@ -56,6 +56,9 @@ inline constexpr int kIdentifyProbes = 4;
 
 // The 48 frames, FLU first, then the other right-handed ones, then the left-handed ones.
 std::span<const Frame> identify_frames();
+// The name of frame k of identify_frames() when one names it (opencv, unity, ...; never a
+// system's pair such as ros, whose world and body frames differ), else nullptr.
+const char* identify_frame_name(int k);
 
 struct Reading {
   Family family = Family::Euler;

@@ -10,6 +10,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -161,15 +162,24 @@ std::string check_answer(const core::Reading& reading, const Case& c, bool frame
   REQUIRE(command.size() > 2);
   REQUIRE(command[0] == "rotconv");
   command.erase(command.begin());
-  // Its frames are one change of axes for world and body alike, written as letters: never a
-  // system's name, which stands for a world/body pair (shared/CLI.md, "System names").
+  // Its frames are one change of axes for world and body alike: never a system's name, which
+  // stands for a world/body pair (shared/CLI.md, "System names"); letters only for a frame
+  // that no name stands for (issue 22: --in-frame unity, not RUF).
   for (std::size_t i = 0; i + 1 < command.size(); ++i)
     if (command[i] == "--in-frame" || command[i] == "--out-frame") {
       const std::string& frame = command[i + 1];
-      CHECK(frame.size() == 3);
+      CHECK(frame != "ros");
+      CHECK(frame != "px4");
       const auto spec = core::parse_frame_spec(frame);
       REQUIRE(spec);
       CHECK(spec->world == spec->body);
+      const auto names = core::named_frames();
+      const bool named = std::any_of(names.begin(), names.end(), [&](const core::NamedFrame& n) { return frame == n.name; });
+      if (command[i] == "--in-frame" && !named)
+        for (const core::NamedFrame& n : core::named_frames()) {
+          INFO("named frame: " << n.name);
+          CHECK((n.system() || *core::parse_frame(n.name, core::FrameHalf::Body) != spec->world));
+        }
     }
   // With four random records, one group of readings fits, not several.
   CHECK(id.out.find("\n#") == std::string::npos);
