@@ -37,16 +37,16 @@ _rotconv_options_identify="-h --help -f --from -k --known --frames --tolerance -
 --cols --delimiter -q --quiet --keep-going"
 _rotconv_options_compose="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
 --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize --left --right --running"
+--quiet --keep-going --strict --tolerance --orthonormalize -j --threads --left --right --running"
 _rotconv_options_inverse="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
 --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize"
+--quiet --keep-going --strict --tolerance --orthonormalize -j --threads"
 _rotconv_options_apply="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
 --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize --vector --direction"
+--quiet --keep-going --strict --tolerance --orthonormalize -j --threads --vector --direction"
 _rotconv_options_diff="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
 --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize --consecutive"
+--quiet --keep-going --strict --tolerance --orthonormalize -j --threads --consecutive"
 _rotconv_options_mean="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
 --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
 --quiet --keep-going --strict --tolerance --orthonormalize --weight-col"
@@ -241,7 +241,7 @@ _rotconv()
             ;;
         -j | --threads)
             case $command in
-                convert)
+                convert | compose | inverse | apply | diff)
                     return ;;
             esac
             ;;

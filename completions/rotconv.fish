@@ -134,7 +134,7 @@ complete -c rotconv -n '__rotconv_using convert interp resample compose inverse 
 complete -c rotconv -n '__rotconv_using convert interp resample compose inverse apply diff mean align random' -l strict -d 'A quaternion'
 complete -c rotconv -n '__rotconv_using convert interp resample compose inverse apply diff mean align random' -l tolerance -x -d 'Largest |R^T R - I| of an input matrix, and |norm - 1| under --strict'
 complete -c rotconv -n '__rotconv_using convert interp resample compose inverse apply diff mean align random' -l orthonormalize -d 'Replace each input matrix by the nearest rotation instead of rejecting it'
-complete -c rotconv -n '__rotconv_using convert' -s j -l threads -x -d 'Convert a regular file\'s records on N threads, 1 to 64'
+complete -c rotconv -n '__rotconv_using convert compose inverse apply diff' -s j -l threads -x -d 'Work on a regular file\'s records on N threads, 1 to 64'
 complete -c rotconv -n '__rotconv_using interp resample' -l method -x -a "slerp\t'great arc, constant angular speed (default)' nlerp\t'normalized linear' squad\t'Shoemake\'s spherical quadrangle' bezier\t'Shoemake\'s quaternion Bezier curves' cubic\t'C2 rotation spline, as scipy RotationSpline' cubic:symmetric\t'C2 rotation spline, symmetric under reversal' channels:linear\t'each Euler angle linearly, as a number' channels:cubic\t'each Euler angle by a natural cubic spline'" -d 'Interpolation'
 complete -c rotconv -n '__rotconv_using interp resample' -l long-way -d 'Go the long way round between keys'
 complete -c rotconv -n '__rotconv_using interp' -l steps -x -d 'Write N samples evenly over u = 0..1, both ends included'

@@ -118,7 +118,7 @@ struct Config : SequenceConfig, ComposeConfig, ApplyConfig, DiffConfig, RandomCo
   bool unwrap = false;
   bool quiet = false;
   bool keep_going = false;
-  int threads = 1;  // convert --threads (0: one per core)
+  int threads = 1;  // --threads of the per-record commands (0: one per core)
 
   // Where the records come from: positional arguments (each a string of one or more numbers),
   // or else the file `input` ("-" or empty: standard input).

@@ -111,15 +111,6 @@ int run_convert(const Config& c, int in_fd, io::Output& out, Diagnostics& diag) 
 }
 
 
-std::optional<std::string> configure_convert(const Options& raw, Config& c) {
-  if (!raw.threads.empty()) {
-    long n = 1;
-    if (auto err = whole("--threads", raw.threads, 0, 64, n)) return err;
-    c.threads = static_cast<int>(n);
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 const CommandSpec kConvertCommand = {
@@ -128,7 +119,7 @@ const CommandSpec kConvertCommand = {
     .summary = "convert each record (the default command)",
     .description = "Convert each record from one form to others",
     .usage = "-f FORM [-t FORM[,FORM...]] [options] [NUMBER...]",
-    .configure = configure_convert,
+    .configure = nullptr,
     .run = run_convert,
     .default_output = CommandSpec::Output::Every,
     .bare_format = io::Format::Pretty,

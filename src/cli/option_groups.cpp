@@ -205,6 +205,11 @@ std::optional<std::string> build_frames(const Options& raw, Config& c) {
 
 std::optional<std::string> build_common(const Options& raw, const CommandSpec& spec, Config& c) {
   const bool sequence = spec.sequence;
+  if (!raw.threads.empty()) {  // the commands that take -j (option_table.cpp)
+    long n = 1;
+    if (auto err = whole("--threads", raw.threads, 0, 64, n)) return err;
+    c.threads = static_cast<int>(n);
+  }
   if (spec.reads_form) {
     if (raw.from.empty()) return "-f/--from is missing: name the input's form, e.g. -f quat or -f euler:ZYX";
     // -f FORM, or -f FORM,FORM,... for the commands that take several rotations a record (each

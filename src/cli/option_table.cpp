@@ -341,19 +341,23 @@ may be from 0 0 0 1.)roff"},
      .man = R"roff(Replace each input matrix by the nearest rotation instead of rejecting it (a
 reflection is still an error).)roff"},
 
-    // convert
+    // The commands that write a result a record.
     {.names = "-j,--threads", .value = "N",
-     .help = "Convert a regular file's records on N threads, 1 to 64 (0: one per core); the output is the same",
-     .commands = of(C::Convert), .text = &O::threads, .man = R"roff(Convert the records of a regular file (\-i FILE, or standard input
+     .help = "Work on a regular file's records on N threads, 1 to 64 (0: one per core); the output is the same",
+     .commands = of(C::Convert, C::Compose, C::Inverse, C::Apply, C::Diff), .text = &O::threads,
+     .man = R"roff(Work on the records of a regular file (\-i FILE, or standard input
 redirected from a file) on N threads, 1 to 64, or 0 for one per core
 (default 1).
-The lines after the first record are cut into chunks at line ends, converted
+The lines after the first record are cut into chunks at line ends, worked on
 in parallel and written in their order, each message where it belongs: the
 output is the same, byte for byte, as with one thread.
 It has no effect on a pipe or a terminal (the records then stream as they
-come), on NUMBERs, or with
-.B \-\-unwrap
-(where each record depends on the one before).)roff"},
+come), on NUMBERs, on JSON input, or where each record depends on the one
+before: with
+.BR \-\-unwrap ,
+.B compose \-\-running
+and
+.BR "diff \-\-consecutive" .)roff"},
 
     // interp and resample
     {.names = "--method", .value = "M",

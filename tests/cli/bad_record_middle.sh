@@ -26,7 +26,9 @@
 # bad records spread through it (the first record, chunk boundaries, the last line), in text,
 # CSV with a header and JSON lines, fail-fast and --keep-going: -j 2, -j 3 and -j 0 give the
 # same standard output, standard error and exit status as -j 1, byte for byte (man page,
-# --threads). Only convert takes -j; the other per-record commands refuse it (exit 2).
+# --threads). Then the other per-record commands (compose, inverse, apply, diff, and compose
+# --running and diff --consecutive, which stay on one thread) on the same records as text, with
+# frames, fail-fast and --keep-going: -j 2 and -j 0 against -j 1 alike (issue 22, item 12).
 # Usage: bad_record_middle.sh BIN_DIR
 set -uo pipefail
 bin=$(cd "$1" && pwd)
@@ -275,6 +277,26 @@ for spec in "${cases[@]}"; do
   done
 done
 
+# same_as_one_thread WHAT FILE J... -- WORDS...: rotconv WORDS on FILE (as standard input) with
+# each -j J gives the standard output, standard error and exit status of -j 1 ($tmp/j1.*, $s1).
+same_as_one_thread() {
+  local what=$1 file=$2 j sn
+  shift 2
+  local js=()
+  while [ "$1" != -- ]; do js+=("$1"); shift; done
+  shift
+  for j in "${js[@]}"; do
+    checks=$((checks + 1))
+    rotconv "$@" -j "$j" < "$file" > "$tmp/jn.out" 2> "$tmp/jn.err"
+    sn=$?
+    [ "$sn" = "$s1" ] || fail "$what, -j $j: exit status $sn, with -j 1 $s1"
+    cmp -s "$tmp/j1.out" "$tmp/jn.out" ||
+      fail "$what, -j $j: standard output differs from -j 1's: $(cmp "$tmp/j1.out" "$tmp/jn.out" 2>&1 | head -n 1)"
+    cmp -s "$tmp/j1.err" "$tmp/jn.err" ||
+      fail "$what, -j $j: standard error differs from -j 1's: $(diff "$tmp/j1.err" "$tmp/jn.err" | head -n 4)"
+  done
+}
+
 # -j: 40000 records with bad ones spread through them, in text, CSV with a header and JSON lines.
 n=40000
 rotconv random -n $n --seed 23 -t quat --lossless > "$tmp/many"
@@ -307,21 +329,39 @@ for mode in keep-going fail-fast; do
       [ "$got" = "${written[$mode]}" ] || fail "$what, -j 1: $got records written, not ${written[$mode]}"
       errs=$(grep -c '^rotconv: error: ' "$tmp/j1.err")
       [ "$errs" = "${messages[$mode]}" ] || fail "$what, -j 1: $errs error messages, not ${messages[$mode]}"
-      for j in 2 3 0; do
-        checks=$((checks + 1))
-        rotconv "${words[@]}" -j $j < "$tmp/many.$input" > "$tmp/jn.out" 2> "$tmp/jn.err"
-        sn=$?
-        [ "$sn" = "$s1" ] || fail "$what, -j $j: exit status $sn, with -j 1 $s1"
-        cmp -s "$tmp/j1.out" "$tmp/jn.out" ||
-          fail "$what, -j $j: standard output differs from -j 1's: $(cmp "$tmp/j1.out" "$tmp/jn.out" 2>&1 | head -n 1)"
-        cmp -s "$tmp/j1.err" "$tmp/jn.err" ||
-          fail "$what, -j $j: standard error differs from -j 1's: $(diff "$tmp/j1.err" "$tmp/jn.err" | head -n 4)"
-      done
+      same_as_one_thread "$what" "$tmp/many.$input" 2 3 0 -- "${words[@]}"
     done
   done
 done
-# The other per-record commands take no -j: a usage error, not a silent single thread.
-for command in "compose -f quat,quat" "inverse -f quat" "apply -f quat --vector 1,0,0" "diff -f quat,quat"; do
+# The other per-record commands take -j too: the same output as one thread, byte for byte.
+paste -d ' ' "$tmp/many" <(tail -n +2 "$tmp/many"; head -n 1 "$tmp/many") > "$tmp/many.quat_quat"
+awk '{ print $0, NR % 7 - 3, 1, -2 }' "$tmp/many" > "$tmp/many.quat_vector"
+cp "$tmp/many" "$tmp/many.quat"
+for command in "compose -f quat,quat --right" "compose -f quat,quat --running" "inverse -f quat" \
+  "apply -f quat" "apply -f quat --vector 1,0,0 -t vector,quat" "diff -f quat,quat -t quat,angle" "diff -f quat --consecutive"; do
+  # shellcheck disable=SC2206
+  words=($command --in-frame enu --out-frame ned)
+  [[ $command == *--right ]] && words=(compose -f quat,quat --right "euler:ZYX 90 0 0" --in-frame enu --out-frame ned)
+  case $command in
+    "compose -f quat,quat"* | "diff -f quat,quat"*) input=quat_quat ;;
+    "apply -f quat") input=quat_vector ;;
+    *) input=quat ;;
+  esac
+  for mode in keep-going fail-fast; do
+    kg=()
+    [ $mode = keep-going ] && kg=(--keep-going)
+    awk -v bad="${bad_at[$mode]}" '{ if (index(bad, " " NR " ")) { $2 = "x" } print }' "$tmp/many.$input" > "$tmp/many_bad"
+    what="$command, $mode"
+    rotconv "${words[@]}" "${kg[@]}" -j 1 -i "$tmp/many_bad" > "$tmp/j1.out" 2> "$tmp/j1.err"
+    s1=$?
+    checks=$((checks + 1))
+    [ "$s1" = 1 ] || fail "$what, -j 1: exit status $s1, not 1"
+    [ "$(grep -c '' "$tmp/j1.out")" -gt 1000 ] || fail "$what, -j 1: $(grep -c '' "$tmp/j1.out") lines written"
+    same_as_one_thread "$what" "$tmp/many_bad" 2 0 -- "${words[@]}" "${kg[@]}"
+  done
+done
+# mean and align write one result from all the records: no -j (a usage error, not a silent thread).
+for command in "mean -f quat" "align"; do
   checks=$((checks + 1))
   # shellcheck disable=SC2086
   rotconv $command -j 2 -i "$tmp/quat" > /dev/null 2>&1
