@@ -281,6 +281,14 @@ TokenizeResult tokenize_separated(std::string_view line, std::vector<Field>& fie
   return {true, 0, count};
 }
 
+// A keyword argument of numpy's or torch's print that says how the numbers are held, not what
+// they are: "dtype=float32", "device='cuda:0'", "requires_grad=True", "grad_fn=<AddBackward0>".
+bool python_keyword(std::string_view text) {
+  for (std::string_view k : {"dtype=", "device=", "requires_grad=", "grad_fn="})
+    if (text.starts_with(k)) return true;
+  return false;
+}
+
 }  // namespace
 
 TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::string& scratch,
@@ -343,11 +351,16 @@ TokenizeResult tokenize(std::string_view line, std::vector<Field>& fields, std::
         const char* start = p;
         while (p < end && !ends_here(*p)) ++p;
         const std::string_view text(start, static_cast<std::size_t>(p - start));
-        // Python's call names and numpy's dtype=... are ignored like brackets (both start with a
-        // letter or '_', which numbers do not: one test for the commonest fields).
-        if (name_start(*start) &&
-            ((p < end && *p == '(' && python_call(std::string_view(start, static_cast<std::size_t>(end - start))) > 0) ||
-             text.starts_with("dtype="))) {
+        // Python's call names, numpy's dtype=... and torch's device=..., requires_grad=... and
+        // grad_fn=<...> are ignored like brackets (all start with a letter or '_', which numbers
+        // do not: one test for the commonest fields).
+        if (name_start(*start) && p < end && *p == '(' &&
+            python_call(std::string_view(start, static_cast<std::size_t>(end - start))) > 0) {
+          after_space = true;
+          break;
+        }
+        if (name_start(*start) && python_keyword(text)) {  // a field that is no field: "0], dtype=f)" ends none
+          need_field = false;
           after_space = true;
           break;
         }

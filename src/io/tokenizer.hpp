@@ -14,7 +14,7 @@
 // Text that Python prints, in Any and Space: a name directly followed by '(' whose arguments are
 // numbers is ignored like a bracket (python_call below): numpy's "array([1., 0.], dtype=float32)",
 // torch's "tensor([...])", "np.float64(0.5)", "geometry_msgs.msg.Quaternion(x=0.0, ...)"; so is a
-// field "dtype=..." (numpy's). Other names before '(' stay fields ("Rotation(X)" in a header), and
+// field "dtype=..." (numpy's), and "device=...", "requires_grad=..." and "grad_fn=<...>" (torch's). Other names before '(' stay fields ("Rotation(X)" in a header), and
 // so does a name that is itself a number ("nan(1)" is not silently 1). NAME=NUMBER fields ("x=0.0")
 // stay whole: what their names mean is the record decoder's (named_field below).
 //
