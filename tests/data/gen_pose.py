@@ -1,0 +1,219 @@
+#!/usr/bin/python3
+"""Generate the SE(3) reference data (pose.txt): exp, log and screw interpolation of poses.
+
+Run from the repo root:  /usr/bin/python3 tests/data/gen_pose.py
+The file is written next to this script; a fixed seed makes it the same bytes every time.
+Everything is computed here in 60-digit decimal arithmetic (Python's decimal module, with sin,
+cos, atan and sqrt by their series) from the input doubles exactly as written, by the closed
+formulas (shared/REFERENCES.md: Lynch and Park, "Modern Robotics", ch. 3; Sola et al. 2018):
+
+  exp:  R = exp([w]x) (quaternion cos(th/2), sin(th/2) w/th), t = V v,
+        V = I + (1 - cos th)/th^2 [w]x + (th - sin th)/th^3 [w]x^2
+  log:  w = 2 atan2(|q.v|, q.w) q.v/|q.v| (q with w >= 0), v = V^-1 t,
+        V^-1 = I - 1/2 [w]x + (1 - (th/2) cot(th/2))/th^2 [w]x^2
+  sclerp(a, b, u) = a exp(u log(a^-1 b))
+
+At 60 digits the cancellations of the closed forms near th = 0 (th - sin th at th = 1e-12 loses
+about 24 digits) leave more than 30 correct, so no series is needed here: the C++ code's series
+are checked against closed forms, not against themselves. Angles: tiny (1e-12 .. 1e-3), either
+side of the series' switch at 0.1, moderate, and pi - 1e-9 .. pi (log near the half turn).
+Numbers are written with 17 significant digits (the correctly rounded double of the value).
+"""
+
+import os
+import random
+from decimal import Decimal as D, getcontext
+
+getcontext().prec = 60
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def dpi():
+    # Machin: pi = 16 atan(1/5) - 4 atan(1/239)
+    return 16 * atan_small(D(1) / 5) - 4 * atan_small(D(1) / 239)
+
+
+def atan_small(x):
+    # atan by its series, for |x| <= 1/2 (after reduction)
+    s, term, k, x2 = D(0), x, 0, x * x
+    while True:
+        t = term / (2 * k + 1)
+        if abs(t) < D(10) ** -70:
+            return s
+        s += t if k % 2 == 0 else -t
+        term *= x2
+        k += 1
+
+
+def datan(x):
+    # atan(x) = 2 atan(x / (1 + sqrt(1 + x^2))) until |x| <= 1/2
+    if abs(x) > D("0.5"):
+        return 2 * datan(x / (1 + (1 + x * x).sqrt()))
+    return atan_small(x)
+
+
+PI = dpi()
+
+
+def datan2(y, x):  # y >= 0
+    if x > 0:
+        return datan(y / x)
+    if x == 0:
+        return PI / 2
+    return PI + datan(y / x) if y >= 0 else -PI + datan(y / x)
+
+
+def dsin(x):
+    s, term, k = D(0), x, 1
+    while abs(term) > D(10) ** -70:
+        s += term
+        term *= -x * x / ((k + 1) * (k + 2))
+        k += 2
+    return s
+
+
+def dcos(x):
+    s, term, k = D(0), D(1), 0
+    while abs(term) > D(10) ** -70:
+        s += term
+        term *= -x * x / ((k + 1) * (k + 2))
+        k += 2
+    return s
+
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def norm(v):
+    return sum(c * c for c in v).sqrt()
+
+
+def qmul(a, b):
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return [aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw]
+
+
+def conj(q):
+    return [q[0], -q[1], -q[2], -q[3]]
+
+
+def rotate(q, v):
+    p = qmul(qmul(q, [D(0)] + list(v)), conj(q))
+    return p[1:]
+
+
+def exp_twist(w, v):
+    th = norm(w)
+    if th == 0:
+        return [D(1), D(0), D(0), D(0)], list(v)
+    a = (1 - dcos(th)) / (th * th)
+    b = (th - dsin(th)) / (th ** 3)
+    wv = cross(w, v)
+    wwv = cross(w, wv)
+    t = [v[i] + a * wv[i] + b * wwv[i] for i in range(3)]
+    s = dsin(th / 2) / th
+    return [dcos(th / 2), w[0] * s, w[1] * s, w[2] * s], t
+
+
+def log_pose(q, t):
+    n = norm(q)
+    q = [c / n for c in q]
+    if q[0] < 0:
+        q = [-c for c in q]
+    s = norm(q[1:])
+    if s == 0:
+        return [D(0)] * 3, list(t)
+    th = 2 * datan2(s, q[0])
+    w = [c * th / s for c in q[1:]]
+    half = th / 2
+    c = (1 - half * dcos(half) / dsin(half)) / (th * th)
+    wt = cross(w, t)
+    wwt = cross(w, wt)
+    return w, [t[i] - wt[i] / 2 + c * wwt[i] for i in range(3)]
+
+
+def compose(a, b):
+    qa, ta = a
+    qb, tb = b
+    rt = rotate(qa, tb)
+    return qmul(qa, qb), [ta[i] + rt[i] for i in range(3)]
+
+
+def relative(a, b):
+    qa, ta = a
+    qb, tb = b
+    n2 = sum(c * c for c in qa)
+    ca = [c / n2 for c in conj(qa)]
+    return qmul(ca, qb), rotate(ca, [tb[i] - ta[i] for i in range(3)])
+
+
+def sclerp(a, b, u):
+    w, v = log_pose(*relative(a, b))
+    return compose(a, exp_twist([c * u for c in w], [c * u for c in v]))
+
+
+def num(x):
+    """17 significant digits of the correctly rounded double."""
+    return repr(float(x) + 0.0)
+
+
+def exact(x):
+    """A double's value as written (exactly representable input)."""
+    return D(float(x))
+
+
+def unit_vector(rng):
+    while True:
+        v = [rng.uniform(-1, 1) for _ in range(3)]
+        n = sum(c * c for c in v) ** 0.5
+        if 0.1 < n <= 1:
+            return [c / n for c in v]
+
+
+def main():
+    rng = random.Random(20261220)
+    lines = ["# rotconv reference data: pose.txt",
+             "# generated by tests/data/gen_pose.py (60-digit decimal arithmetic, closed forms)",
+             "# exp  wx wy wz vx vy vz  qw qx qy qz tx ty tz   (exp of the twist; q with w >= 0 for th <= pi)",
+             "# log  qw qx qy qz tx ty tz  wx wy wz vx vy vz   (log of the pose, th in [0, pi])",
+             "# sclerp u  qw qx qy qz tx ty tz  qw qx qy qz tx ty tz  qw qx qy qz tx ty tz"]
+    angles = [0.0, 1e-12, 1e-9, 1e-6, 1e-4, 1e-3, 0.01, 0.05, 0.0999, 0.1, 0.1001, 0.3, 1.0, 2.0, 3.0]
+    pi = float(PI)
+    angles += [pi - 1e-3, pi - 1e-6, pi - 1e-9, pi]
+    angles += [rng.uniform(0, pi) for _ in range(20)]
+    for th in angles:
+        for _ in range(3):
+            axis = unit_vector(rng)
+            w = [float(c * th) for c in axis]
+            v = [rng.uniform(-5, 5) for _ in range(3)]
+            q, t = exp_twist([exact(c) for c in w], [exact(c) for c in v])
+            lines.append("exp " + " ".join(num(c) for c in w + v) + "  " + " ".join(num(c) for c in q + t))
+            # log of the pose as doubles: the truth from those doubles exactly.
+            qd = [float(c) for c in q]
+            td = [float(c) for c in t]
+            lw, lv = log_pose([exact(c) for c in qd], [exact(c) for c in td])
+            lines.append("log " + " ".join(num(c) for c in qd + td) + "  " + " ".join(num(c) for c in lw + lv))
+    # sclerp: pairs of poses, the second a twist of angle th away from the first.
+    for th in [0.0, 1e-9, 1e-4, 0.05, 0.5, 2.0, 3.0, pi - 1e-6]:
+        for u in [0.0, 0.25, 0.5, 0.9, 1.0]:
+            axis = unit_vector(rng)
+            qa, ta = exp_twist([exact(rng.uniform(-2, 2)) for _ in range(3)], [exact(rng.uniform(-3, 3)) for _ in range(3)])
+            qa = [float(c) for c in qa]
+            ta = [float(c) for c in ta]
+            qr, tr = exp_twist([exact(c * th) for c in axis], [exact(rng.uniform(-3, 3)) for _ in range(3)])
+            qb, tb = compose(([exact(c) for c in qa], [exact(c) for c in ta]), (qr, tr))
+            qb = [float(c) for c in qb]
+            tb = [float(c) for c in tb]
+            qs, ts = sclerp(([exact(c) for c in qa], [exact(c) for c in ta]),
+                            ([exact(c) for c in qb], [exact(c) for c in tb]), exact(u))
+            lines.append("sclerp " + num(u) + "  " + " ".join(num(c) for c in qa + ta) + "  " +
+                         " ".join(num(c) for c in qb + tb) + "  " + " ".join(num(c) for c in qs + ts))
+    with open(os.path.join(HERE, "pose.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
