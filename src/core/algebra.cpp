@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace rotconv::core {
 
@@ -292,6 +293,58 @@ Result<MeanResult> mean(std::span<const Quaternion> q, std::span<const double> w
 
 // ---------------------------------------------------------------- align
 
+namespace {
+
+// The rotation of Wahba's problem for two or more weighted pairs (align's and align_pose's
+// solver): R, its note and separation into `out`. `sign_by` signs B's direction when B has
+// rank 1 (the first weighted pair's a).
+void solve_wahba(std::span<const Vec3> a, std::span<const Vec3> b, std::span<const double> weights, const Vec3& sign_by,
+                 AlignResult& out) {
+  // The a's, the b's and the weights each scaled exactly by a power of two (R does not
+  // change), so that B neither overflows nor underflows for lengths from 1e-300 to 1e300.
+  const double wmax = weights.empty() ? 1.0 : *std::max_element(weights.begin(), weights.end());
+  const double sa = exact_scale(largest_component(a)), sb = exact_scale(largest_component(b));
+  // Compensated, as K in mean: short pairs' terms are not lost beside long ones' (they
+  // decide the small singular values, and so the rotation about the long ones).
+  std::array<std::array<CompensatedSum, 3>, 3> sums{};
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double w = weight_at(weights, i) / wmax;
+    if (w == 0) continue;
+    const Vec3 ai = scaled(a[i], sa), bi = scaled(b[i], sb);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) sums[r][c].add(w * bi[r] * ai[c]);
+  }
+  Matrix3 bm{};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) bm[r][c] = sums[r][c].value();
+  const Svd3 svd = svd3(bm);
+  if (svd.s[0] == 0 || !std::isfinite(svd.s[0])) {
+    out.rotation = Quaternion{};
+    out.note = AlignNote::kNotUnique;
+    out.separation = 0;
+  } else if (svd.s[1] <= kAlignRankOne * svd.s[0]) {
+    out.separation = svd.s[1] / svd.s[0];
+    // B = s0 u0 v0^T: every R with R v0 = u0 is optimal; the shortest, v0 signed as the first
+    // pair's a (u0 flips with it).
+    const double sign = dot(svd.v[0], sign_by) < 0 ? -1.0 : 1.0;
+    out.rotation = shortest_rotation(scaled(svd.v[0], sign), scaled(svd.u[0], sign));
+    out.note = AlignNote::kAllParallel;
+  } else {
+    const Vec3 u2 = cross(svd.u[0], svd.u[1]), v2 = cross(svd.v[0], svd.v[1]);
+    const double d = dot(u2, svd.u[2]) * dot(v2, svd.v[2]) < 0 ? -1.0 : 1.0;
+    out.separation = std::max(0.0, (svd.s[1] + d * svd.s[2]) / svd.s[0]);
+    if (out.separation <= kAlignNotUnique) out.note = AlignNote::kNotUnique;
+    // R = U diag(1, 1, d) V^T = u0 v0^T + u1 v1^T + (u0 x u1)(v0 x v1)^T.
+    Matrix3 r{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        r[i][j] = svd.u[0][i] * svd.v[0][j] + svd.u[1][i] * svd.v[1][j] + u2[i] * v2[j];
+    out.rotation = from_rotation_matrix(r);
+  }
+}
+
+}  // namespace
+
 Result<AlignResult> align(std::span<const Vec3> a, std::span<const Vec3> b, std::span<const double> weights) {
   if (a.empty()) return Error{ErrorKind::Count, "there are no vector pairs to align"};
   if (a.size() != b.size())
@@ -323,51 +376,96 @@ Result<AlignResult> align(std::span<const Vec3> a, std::span<const Vec3> b, std:
     out.rotation = shortest_rotation(a[first], b[first]);
     out.note = AlignNote::kOnePair;
   } else {
-    // The a's, the b's and the weights each scaled exactly by a power of two (R does not
-    // change), so that B neither overflows nor underflows for lengths from 1e-300 to 1e300.
-    const double wmax = weights.empty() ? 1.0 : *std::max_element(weights.begin(), weights.end());
-    const double sa = exact_scale(largest_component(a)), sb = exact_scale(largest_component(b));
-    // Compensated, as K in mean: short pairs' terms are not lost beside long ones' (they
-    // decide the small singular values, and so the rotation about the long ones).
-    std::array<std::array<CompensatedSum, 3>, 3> sums{};
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const double w = weight_at(weights, i) / wmax;
-      if (w == 0) continue;
-      const Vec3 ai = scaled(a[i], sa), bi = scaled(b[i], sb);
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) sums[r][c].add(w * bi[r] * ai[c]);
-    }
-    Matrix3 bm{};
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) bm[r][c] = sums[r][c].value();
-    const Svd3 svd = svd3(bm);
-    if (svd.s[0] == 0 || !std::isfinite(svd.s[0])) {
-      out.rotation = Quaternion{};
-      out.note = AlignNote::kNotUnique;
-      out.separation = 0;
-    } else if (svd.s[1] <= kAlignRankOne * svd.s[0]) {
-      out.separation = svd.s[1] / svd.s[0];
-      // B = s0 u0 v0^T: every R with R v0 = u0 is optimal; the shortest, v0 signed as the first
-      // pair's a (u0 flips with it).
-      const double sign = dot(svd.v[0], a[first]) < 0 ? -1.0 : 1.0;
-      out.rotation = shortest_rotation(scaled(svd.v[0], sign), scaled(svd.u[0], sign));
-      out.note = AlignNote::kAllParallel;
-    } else {
-      const Vec3 u2 = cross(svd.u[0], svd.u[1]), v2 = cross(svd.v[0], svd.v[1]);
-      const double d = dot(u2, svd.u[2]) * dot(v2, svd.v[2]) < 0 ? -1.0 : 1.0;
-      out.separation = std::max(0.0, (svd.s[1] + d * svd.s[2]) / svd.s[0]);
-      if (out.separation <= kAlignNotUnique) out.note = AlignNote::kNotUnique;
-      // R = U diag(1, 1, d) V^T = u0 v0^T + u1 v1^T + (u0 x u1)(v0 x v1)^T.
-      Matrix3 r{};
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          r[i][j] = svd.u[0][i] * svd.v[0][j] + svd.u[1][i] * svd.v[1][j] + u2[i] * v2[j];
-      out.rotation = from_rotation_matrix(r);
-    }
+    solve_wahba(a, b, weights, a[first], out);
   }
   const ResidualSums rs = residual_sums(a, b, weights, out.rotation);
   out.rssd = std::sqrt(rs.sum) / rs.scale;
   out.rms = std::sqrt(rs.sum / rs.weight) / rs.scale;
+  return out;
+}
+
+Result<AlignPoseResult> align_pose(std::span<const Vec3> a, std::span<const Vec3> b, std::span<const double> weights,
+                                   bool fit_scale) {
+  if (a.empty()) return Error{ErrorKind::Count, "there are no point pairs to align"};
+  if (a.size() != b.size())
+    return Error{ErrorKind::Count, "there are " + std::to_string(a.size()) + " a points but " + std::to_string(b.size()) + " b points"};
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (const auto& [name, x] : {std::pair{"a", &a[i]}, std::pair{"b", &b[i]}})
+      if (!std::isfinite(norm(*x))) {
+        std::string what = name;
+        what += " is not finite";
+        return Error{.kind = ErrorKind::NotFinite, .message = std::move(what), .item = static_cast<long>(i)};
+      }
+  auto total = check_weights(weights, a.size());
+  if (!total) return total.error();
+
+  // The weighted centroids, compensated; the points about them.
+  std::array<CompensatedSum, 3> ca{}, cb{};
+  CompensatedSum wsum;
+  std::size_t active = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double w = weight_at(weights, i);
+    if (w == 0) continue;
+    ++active;
+    wsum.add(w);
+    for (int k = 0; k < 3; ++k) {
+      ca[k].add(w * a[i][k]);
+      cb[k].add(w * b[i][k]);
+    }
+  }
+  const double wt = wsum.value();
+  const Vec3 abar{ca[0].value() / wt, ca[1].value() / wt, ca[2].value() / wt};
+  const Vec3 bbar{cb[0].value() / wt, cb[1].value() / wt, cb[2].value() / wt};
+  std::vector<Vec3> ac(a.size()), bc(b.size());
+  Vec3 sign_by{0, 0, 0};
+  double spread = 0;  // sum w |a - abar|^2
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      ac[i][k] = a[i][k] - abar[k];
+      bc[i][k] = b[i][k] - bbar[k];
+    }
+    const double w = weight_at(weights, i);
+    if (w == 0) continue;
+    spread += w * dot(ac[i], ac[i]);
+    if (norm(sign_by) == 0) sign_by = ac[i];
+  }
+
+  AlignPoseResult out;
+  AlignResult r;
+  if (active == 1 || spread == 0) {
+    // One point (or the a's all one point): no rotation is fixed; the identity moves it.
+    r.note = active == 1 ? AlignNote::kOnePair : AlignNote::kNotUnique;
+    r.separation = 0;
+  } else {
+    solve_wahba(ac, bc, weights, sign_by, r);
+  }
+  out.rotation = r.rotation;
+  out.note = r.note;
+  out.separation = r.separation;
+  if (fit_scale) {
+    if (spread == 0)
+      return Error{ErrorKind::Undefined, active == 1 ? "one pair of points fixes no scale"
+                                                     : "the a points are all the same point: they fix no scale"};
+    // Umeyama (1991): s = sum w (b - bbar) . R (a - abar) / sum w |a - abar|^2.
+    double along = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const double w = weight_at(weights, i);
+      if (w != 0) along += w * dot(bc[i], rotate(out.rotation, ac[i]));
+    }
+    out.scale = along / spread;
+  }
+  const Vec3 ra = rotate(out.rotation, abar);
+  out.translation = {bbar[0] - out.scale * ra[0], bbar[1] - out.scale * ra[1], bbar[2] - out.scale * ra[2]};
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double w = weight_at(weights, i);
+    if (w == 0) continue;
+    const Vec3 p = rotate(out.rotation, a[i]);
+    const Vec3 d{b[i][0] - (out.scale * p[0] + out.translation[0]), b[i][1] - (out.scale * p[1] + out.translation[1]),
+                 b[i][2] - (out.scale * p[2] + out.translation[2])};
+    sum += w * dot(d, d);
+  }
+  out.rms = std::sqrt(sum / wt);
   return out;
 }
 

@@ -102,6 +102,24 @@ struct AlignResult {
 Result<AlignResult> align(std::span<const Vec3> a, std::span<const Vec3> b,
                           std::span<const double> weights = {});
 
+// The pose (R, t), and with fit_scale the scale s, minimizing sum w_i |b_i - (s R a_i + t)|^2
+// over pairs of points (s = 1 without fit_scale): Kabsch with centroids (R from the points
+// about their weighted centroids by align's solver, t = b_bar - s R a_bar) and Umeyama (1991)
+// for s = sum w (b - b_bar) . R (a - a_bar) / sum w |a - a_bar|^2. The note says when R is not
+// unique (one pair, the a's or b's collinear about their centroids: kAllParallel, or all one
+// point: kNotUnique, the identity given). Errors as align's (points may be zero), and with
+// fit_scale one pair, or a's all the same point: no scale (Undefined).
+struct AlignPoseResult {
+  Quaternion rotation;
+  Vec3 translation{0, 0, 0};
+  double scale = 1;
+  AlignNote note = AlignNote::kNone;
+  double separation = 1;
+  double rms = 0;  // sqrt(sum w |b - (s R a + t)|^2 / sum w)
+};
+Result<AlignPoseResult> align_pose(std::span<const Vec3> a, std::span<const Vec3> b, std::span<const double> weights,
+                                   bool fit_scale);
+
 // sqrt(sum w |b - R a|^2 / sum w) for the rotation q (unit): the weighted RMS of the residuals
 // over the pairs (every weight 1 when the list is empty). 0 for no pairs or zero total weight.
 double weighted_rms(std::span<const Vec3> a, std::span<const Vec3> b, std::span<const double> weights,

@@ -436,6 +436,90 @@ TEST_SUITE("algebra") {
     CHECK(align(b, b, zero).error().message == "all weights are zero");
   }
 
+  TEST_CASE("align_pose: exact data give back the pose and scale; noisy data meet the optimum's conditions") {
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> d(-1, 1);
+    for (int trial = 0; trial < 300; ++trial) {
+      const Quaternion q = random_quaternion(rng);
+      const Vec3 t{100 * d(rng), 100 * d(rng), 100 * d(rng)};
+      const double s = trial % 3 == 0 ? 1.0 : std::exp(2 * d(rng));
+      const bool fit_scale = trial % 3 != 0;
+      const bool noisy = trial % 2 == 0;
+      const std::size_t n = 3 + static_cast<std::size_t>(trial % 20);
+      std::vector<Vec3> a(n), b(n);
+      std::vector<double> w(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        a[i] = {10 * d(rng) + 1000, 10 * d(rng), 10 * d(rng)};  // offset: the centroid matters
+        const Vec3 ra = rotate(q, a[i]);
+        const double e = noisy ? 0.01 : 0;
+        b[i] = {s * ra[0] + t[0] + e * d(rng), s * ra[1] + t[1] + e * d(rng), s * ra[2] + t[2] + e * d(rng)};
+        w[i] = 0.5 + d(rng) * 0.4;
+      }
+      const auto r = align_pose(a, b, w, fit_scale);
+      REQUIRE(r);
+      CHECK(r->note == AlignNote::kNone);
+      if (!noisy) {
+        CHECK(rotation_distance(r->rotation, q) <= 1e-13);
+        CHECK(std::fabs(r->scale - s) <= 1e-13 * s);
+        for (int k = 0; k < 3; ++k) CHECK(std::fabs(r->translation[k] - t[k]) <= 1e-10 * (1 + s) * 1000);
+        CHECK(r->rms <= 1e-10);
+        continue;
+      }
+      // The optimum's first-order conditions, independent of how it was found: the weighted
+      // residuals sum to zero (t), their torque about the fitted points' centroid is zero (R),
+      // and with the scale their component along the fitted points is zero (s).
+      Vec3 force{0, 0, 0}, torque{0, 0, 0};
+      double along = 0, sum = 0, wt = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 p = rotate(r->rotation, a[i]);
+        const Vec3 fit{r->scale * p[0] + r->translation[0], r->scale * p[1] + r->translation[1],
+                       r->scale * p[2] + r->translation[2]};
+        const Vec3 res{b[i][0] - fit[0], b[i][1] - fit[1], b[i][2] - fit[2]};
+        for (int k = 0; k < 3; ++k) force[k] += w[i] * res[k];
+        const Vec3 arm = rotate(r->rotation, {a[i][0] - 1000, a[i][1], a[i][2]});
+        const Vec3 c = cross(arm, res);
+        for (int k = 0; k < 3; ++k) torque[k] += w[i] * c[k];
+        along += w[i] * dot(res, p);
+        sum += w[i] * dot(res, res);
+        wt += w[i];
+      }
+      for (int k = 0; k < 3; ++k) CHECK(std::fabs(force[k]) <= 1e-9);
+      for (int k = 0; k < 3; ++k) CHECK(std::fabs(torque[k]) <= 1e-8);
+      if (fit_scale) CHECK(std::fabs(along) <= 1e-6);
+      CHECK(r->rms == doctest::Approx(std::sqrt(sum / wt)).epsilon(1e-12));
+    }
+  }
+
+  TEST_CASE("align_pose: one pair, collinear and coincident points, errors") {
+    const Vec3 a1[] = {{1, 2, 3}}, b1[] = {{4, 6, 8}};
+    const auto one = align_pose(a1, b1, {}, false);
+    REQUIRE(one);
+    CHECK(one->note == AlignNote::kOnePair);
+    CHECK(one->rotation == Quaternion{});
+    CHECK(one->translation == Vec3{3, 4, 5});
+    CHECK(align_pose(a1, b1, {}, true).error().kind == ErrorKind::Undefined);
+    // Points on one line: the turn about it is free (kAllParallel), the fit still exact.
+    const Vec3 al[] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, bl[] = {{5, 0, 0}, {5, 1, 0}, {5, 2, 0}};
+    const auto line = align_pose(al, bl, {}, false);
+    REQUIRE(line);
+    CHECK(line->note == AlignNote::kAllParallel);
+    CHECK(line->rms <= 1e-15);
+    const Vec3 same[] = {{1, 1, 1}, {1, 1, 1}};
+    const Vec3 other[] = {{0, 0, 0}, {2, 0, 0}};
+    CHECK(align_pose(same, other, {}, true).error().message == "the a points are all the same point: they fix no scale");
+    const auto co = align_pose(same, other, {}, false);
+    REQUIRE(co);
+    CHECK(co->note == AlignNote::kNotUnique);
+    // Errors name the pair; zero points are points like any other.
+    const Vec3 inf[] = {{0, 0, 0}, {HUGE_VAL, 0, 0}};
+    const auto nf = align_pose(inf, other, {}, false);
+    CHECK(nf.error().kind == ErrorKind::NotFinite);
+    CHECK(nf.error().item == 1);
+    CHECK(align_pose(std::span(inf, 1), other, {}, false).error().message == "there are 1 a points but 2 b points");
+    const double zero[] = {0, 0};
+    CHECK(align_pose(other, other, zero, false).error().message == "all weights are zero");
+  }
+
   TEST_CASE("random: SplitMix64 and xoshiro256** reproduce the reference outputs") {
     // Published values: SplitMix64 from 0 starts 0xe220a8397b1dcdaf; xoshiro256** from the
     // state {1, 2, 3, 4} starts 11520, 0, 1509978240, 1215971899390074240.
