@@ -15,6 +15,10 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 # JSON input (src/io/json_framing.cpp, json_plan.cpp, json_walk.cpp): simdjson's On-Demand parser, for its speed (README, tests/bench).
 find_package(simdjson REQUIRED)
+# YAML input (src/io/yaml_document.cpp): yaml-cpp's event parser, as ros2 topic echo prints
+# messages; a YAML parser is far more than a few hundred lines to get right (flow and block
+# styles, quoting, multi-line scalars), and Debian has this one.
+find_package(yaml-cpp REQUIRED)
 
 # The maths: no I/O, no CLI.
 add_library(rotconv_core STATIC
@@ -56,8 +60,9 @@ add_library(rotconv_io STATIC
   src/io/json_plan.cpp
   src/io/json_walk.cpp
   src/io/ros_stamp.cpp
+  src/io/yaml_document.cpp
 )
-target_link_libraries(rotconv_io PUBLIC rotconv_core PRIVATE fmt::fmt-header-only simdjson::simdjson)
+target_link_libraries(rotconv_io PUBLIC rotconv_core PRIVATE fmt::fmt-header-only simdjson::simdjson yaml-cpp)
 
 # Everything but main(), so that tests can link the pipeline too.
 add_library(rotconv_cli STATIC
