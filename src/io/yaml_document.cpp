@@ -185,4 +185,56 @@ bool yaml_to_json(std::string_view document, YamlJson& out, YamlProblem& problem
   return true;
 }
 
+namespace {
+
+// "---" alone or followed by white space: the rest of the line after it (empty for none).
+bool document_start(std::string_view line, std::string_view& rest) {
+  if (!line.starts_with("---")) return false;
+  if (line.size() > 3 && line[3] != ' ' && line[3] != '\t') return false;
+  rest = line.substr(std::min<std::size_t>(line.size(), 4));
+  return true;
+}
+
+bool document_end(std::string_view line) {
+  if (!line.starts_with("...")) return false;
+  return line.size() == 3 || line[3] == ' ' || line[3] == '\t';
+}
+
+}  // namespace
+
+bool YamlDocuments::line(std::string_view text, long number, Document& done) {
+  if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+  std::string_view rest;
+  if (document_start(text, rest)) {
+    const bool had = started_;
+    if (had) done = std::move(current_);
+    current_ = Document{std::string(rest), number, rest.empty() ? 1 : 5};
+    current_.text += '\n';
+    started_ = true;
+    ended_ = false;
+    return had;
+  }
+  if (ended_) return false;
+  if (document_end(text)) {
+    ended_ = true;
+    return false;
+  }
+  if (!started_) {
+    current_ = Document{std::string(), number, 1};
+    started_ = true;
+  }
+  current_.text.append(text);
+  current_.text += '\n';
+  return false;
+}
+
+bool YamlDocuments::finish(Document& done) {
+  if (!started_) return false;
+  done = std::move(current_);
+  current_ = Document{};
+  started_ = false;
+  ended_ = false;
+  return true;
+}
+
 }  // namespace rotconv::io

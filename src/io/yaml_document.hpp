@@ -45,4 +45,33 @@ struct YamlProblem {
 // The document's JSON, or false with `problem` set.
 bool yaml_to_json(std::string_view document, YamlJson& out, YamlProblem& problem);
 
+// A stream of YAML documents cut at their `---` lines, a line at a time (as ros2 topic echo
+// prints messages, each followed by `---`), so that a document is read as soon as its end is
+// seen and a bad one can be skipped to the next `---`. A line that is `---`, alone or followed by
+// white space and more (`--- # comment`, `--- {w: 1}`), starts a document (what follows it on
+// the line is the document's first text); a line `...` ends one (the lines after it, up to the
+// next `---`, are directives or comments, and are dropped); every other line belongs to the
+// document being read.
+class YamlDocuments {
+ public:
+  struct Document {
+    std::string text;
+    long first_line = 1;  // the input line of the text's line 1
+    long first_column = 1;  // the column of its first byte on that line (after "--- ")
+  };
+
+  // The next line of the input (without its line end), its number. True: `done` holds the
+  // document that the line ended (then the line itself is the next one's start).
+  bool line(std::string_view text, long number, Document& done);
+  // At the end of the input: the last document, if any text was read.
+  bool finish(Document& done);
+  // The bytes of the document being read (for the input's size limit).
+  std::size_t pending() const { return current_.text.size(); }
+
+ private:
+  Document current_;
+  bool started_ = false;  // current_ has a line (or a `---` started it)
+  bool ended_ = false;    // a `...` line ended it: drop lines until the next `---`
+};
+
 }  // namespace rotconv::io

@@ -7,6 +7,7 @@
 #include "io/yaml_document.hpp"
 
 using rotconv::io::yaml_to_json;
+using rotconv::io::YamlDocuments;
 using rotconv::io::YamlJson;
 using rotconv::io::YamlProblem;
 
@@ -99,5 +100,38 @@ TEST_SUITE("yaml") {
     CHECK(problem.message == "a mapping key that is a sequence: keys must be names");
     CHECK(!yaml_to_json("a: 1\n...\nb: 2\n", out, problem));
     CHECK(problem.message.find("second document") != std::string::npos);
+  }
+
+  TEST_CASE("documents cut at their --- lines, as ros2 topic echo prints them") {
+    const std::vector<std::string> lines = {"w: 1",       "x: 0", "---",    "w: 0", "x: 1", "---",
+                                            "--- {w: 2}", "...",  "# gone", "---",  "w: 3"};
+    YamlDocuments docs;
+    std::vector<YamlDocuments::Document> got;
+    YamlDocuments::Document d;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      if (docs.line(lines[i], static_cast<long>(i + 1), d)) got.push_back(d);
+    if (docs.finish(d)) got.push_back(d);
+    REQUIRE(got.size() == 5);
+    CHECK(got[0].text == "w: 1\nx: 0\n");
+    CHECK(got[0].first_line == 1);
+    CHECK(got[1].text == "\nw: 0\nx: 1\n");
+    CHECK(got[1].first_line == 3);
+    CHECK(got[2].text == "\n");  // empty: no record
+    CHECK(got[3].text == "{w: 2}\n");
+    CHECK(got[3].first_line == 7);
+    CHECK(got[3].first_column == 5);
+    CHECK(got[4].text == "\nw: 3\n");
+    CHECK(got[4].first_line == 10);
+    // Line numbers of a document's values: the document's first line plus the YAML's line - 1.
+    rotconv::io::YamlJson out;
+    YamlProblem problem;
+    REQUIRE(yaml_to_json(got[4].text, out, problem));
+    CHECK(got[4].first_line + out.place_of(out.text.find("3")).line - 1 == 11);
+    // "----" and "---x" are text, not separators; CRLF line ends are cut.
+    YamlDocuments more;
+    CHECK(!more.line("---x", 1, d));
+    CHECK(!more.line("----", 2, d));
+    CHECK(more.line("---\r", 3, d));
+    CHECK(d.text == "---x\n----\n");
   }
 }
