@@ -42,6 +42,7 @@ add_library(rotconv_core STATIC
   src/core/identify.cpp
   src/core/pose.cpp
   src/core/translation.cpp
+  src/core/reduce.cpp
 )
 target_include_directories(rotconv_core PUBLIC src)
 target_compile_features(rotconv_core PUBLIC cxx_std_20)

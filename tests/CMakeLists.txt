@@ -18,6 +18,7 @@ add_executable(rotconv_tests
   core/test_algebra.cpp
   core/test_pose.cpp
   core/test_translation.cpp
+  core/test_reduce.cpp
   io/test_number.cpp
   io/test_tokenizer.cpp
   io/test_writer.cpp
@@ -37,7 +38,7 @@ target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURR
 target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
 
 # One ctest entry per doctest test suite, so the summary names what failed.
-foreach(suite angles quaternion_matrix euler roundtrip forms reference interpolation channels rates decimal frame rodrigues algebra pose translation number tokenizer writer json_input yaml input_buffer record_source records runner identify roles commands)
+foreach(suite angles quaternion_matrix euler roundtrip forms reference interpolation channels rates decimal frame rodrigues algebra pose translation reduce number tokenizer writer json_input yaml input_buffer record_source records runner identify roles commands)
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 

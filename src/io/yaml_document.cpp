@@ -9,6 +9,9 @@
 #include <yaml-cpp/mark.h>
 #include <yaml-cpp/parser.h>
 
+#include <fmt/format.h>
+
+#include "io/number.hpp"
 #include "io/writer.hpp"
 
 namespace rotconv::io {
@@ -165,6 +168,17 @@ class ToJson final : public YAML::EventHandler {
 
 bool yaml_to_json(std::string_view document, YamlJson& out, YamlProblem& problem) {
   out = YamlJson{};
+  // Its text must be UTF-8 (as JSON input's): said at the byte, by line and column.
+  if (const std::size_t bad = utf8_error_at(document); bad < document.size()) {
+    const std::string_view before = document.substr(0, bad);
+    const std::size_t line_start = before.rfind('\n');
+    const long line = 1 + static_cast<long>(std::count(before.begin(), before.end(), '\n'));
+    const long column = static_cast<long>(line_start == std::string_view::npos ? bad + 1 : bad - line_start);
+    problem = {fmt::format("not valid UTF-8 (the byte 0x{:02X} here starts no well-formed character)",
+                           static_cast<unsigned char>(document[bad])),
+               {line, column}};
+    return false;
+  }
   std::istringstream in{std::string(document)};
   ToJson handler(out);
   try {
