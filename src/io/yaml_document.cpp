@@ -88,6 +88,9 @@ class ToJson final : public YAML::EventHandler {
     fail(m, "an alias (*NAME): rotconv reads no aliases");
   }
   void OnScalar(const YAML::Mark& m, const std::string& tag, YAML::anchor_t, const std::string& v) override {
+    // The text was UTF-8, but an escape may still make a byte that is not (yaml-cpp writes
+    // "\N", U+0085, as the one byte 0x85).
+    if (utf8_error_at(v) < v.size()) return fail(m, "a quoted scalar whose escapes make no valid UTF-8");
     if (key_expected()) {  // a mapping's key: its text, whatever it looks like
       start(m);
       out_.text += json_string(v);
@@ -168,14 +171,26 @@ class ToJson final : public YAML::EventHandler {
 
 bool yaml_to_json(std::string_view document, YamlJson& out, YamlProblem& problem) {
   out = YamlJson{};
-  // Its text must be UTF-8 (as JSON input's): said at the byte, by line and column.
-  if (const std::size_t bad = utf8_error_at(document); bad < document.size()) {
+  // Its text must be UTF-8 (as JSON input's) without control characters but tab and the line
+  // ends (YAML's printable set; a NUL would also make yaml-cpp read the text as UTF-16 or
+  // UTF-32): said at the byte, by line and column.
+  const std::size_t broken = utf8_error_at(document);
+  std::size_t bad = broken;
+  for (std::size_t i = 0; i < broken; ++i) {
+    const unsigned char c = static_cast<unsigned char>(document[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+      bad = i;
+      break;
+    }
+  }
+  if (bad < document.size()) {
     const std::string_view before = document.substr(0, bad);
     const std::size_t line_start = before.rfind('\n');
     const long line = 1 + static_cast<long>(std::count(before.begin(), before.end(), '\n'));
     const long column = static_cast<long>(line_start == std::string_view::npos ? bad + 1 : bad - line_start);
-    problem = {fmt::format("not valid UTF-8 (the byte 0x{:02X} here starts no well-formed character)",
-                           static_cast<unsigned char>(document[bad])),
+    const unsigned char c = static_cast<unsigned char>(document[bad]);
+    problem = {bad == broken ? fmt::format("not valid UTF-8 (the byte 0x{:02X} here starts no well-formed character)", c)
+                             : fmt::format("a control character (0x{:02X}): YAML text holds none but tab", c),
                {line, column}};
     return false;
   }

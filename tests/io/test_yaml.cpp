@@ -102,6 +102,13 @@ TEST_SUITE("yaml") {
     CHECK(problem.message == "not valid UTF-8 (the byte 0xE0 here starts no well-formed character)");
     CHECK(problem.place.line == 2);
     CHECK(problem.place.column == 5);
+    CHECK(!yaml_to_json(std::string_view("a: 1\nb: \0\0\0x\n", 13), out, problem));
+    CHECK(problem.message == "a control character (0x00): YAML text holds none but tab");
+    CHECK(problem.place.line == 2);
+    CHECK(problem.place.column == 4);
+    CHECK(!yaml_to_json("a: 1\nb: \"x\\Ny\"\n", out, problem));
+    CHECK(problem.message == "a quoted scalar whose escapes make no valid UTF-8");
+    CHECK(problem.place.line == 2);
     CHECK(!yaml_to_json("a: 1\n...\nb: 2\n", out, problem));
     CHECK(problem.message.find("second document") != std::string::npos);
   }
