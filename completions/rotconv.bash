@@ -23,36 +23,39 @@ euler:ryzy euler:syzy euler:rzxz euler:szxz euler:rzyz euler:szyz"
 _rotconv_frames="flu enu ned frd opencv opengl gltf unity unreal ros px4"
 
 # The options of each command.
-_rotconv_options_convert="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
---units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize -j --threads"
-_rotconv_options_interp="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
---units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize --method --long-way --steps --at"
-_rotconv_options_resample="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
---units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize --method --long-way --fps --dt --count
---times --key-fps --start-frame --time-unit --max-samples --clamp --time-col"
+_rotconv_options_convert="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --decimal-comma --format
+--no-header --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap
+--no-unwrap -q --quiet --keep-going --strict --tolerance --orthonormalize -j --threads"
+_rotconv_options_interp="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --decimal-comma --format
+--no-header --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap
+--no-unwrap -q --quiet --keep-going --strict --tolerance --orthonormalize --method --long-way
+--steps --at"
+_rotconv_options_resample="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --decimal-comma --format
+--no-header --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap
+--no-unwrap -q --quiet --keep-going --strict --tolerance --orthonormalize --method --long-way --fps
+--dt --count --times --key-fps --start-frame --time-unit --max-samples --clamp --time-col"
 _rotconv_options_identify="-h --help -f --from -k --known --frames --tolerance --orthonormalize --format --in-units -i --input
 --cols --delimiter -q --quiet --keep-going"
-_rotconv_options_compose="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
---units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize -j --threads --left --right --running"
-_rotconv_options_inverse="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
---units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize -j --threads"
-_rotconv_options_apply="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
---units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize -j --threads --vector --direction"
-_rotconv_options_diff="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
---units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
---quiet --keep-going --strict --tolerance --orthonormalize -j --threads --consecutive"
-_rotconv_options_mean="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --format --no-header
+_rotconv_options_compose="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --decimal-comma --format
+--no-header --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap
+--no-unwrap -q --quiet --keep-going --strict --tolerance --orthonormalize -j --threads --left
+--right --running"
+_rotconv_options_inverse="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --decimal-comma --format
+--no-header --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap
+--no-unwrap -q --quiet --keep-going --strict --tolerance --orthonormalize -j --threads"
+_rotconv_options_apply="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --decimal-comma --format
+--no-header --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap
+--no-unwrap -q --quiet --keep-going --strict --tolerance --orthonormalize -j --threads --vector
+--direction"
+_rotconv_options_diff="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --decimal-comma --format
+--no-header --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap
+--no-unwrap -q --quiet --keep-going --strict --tolerance --orthonormalize -j --threads --consecutive"
+_rotconv_options_mean="-h --help -f --from -t --to -i --input --input-format --cols --delimiter --decimal-comma --format
+--no-header --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap
+--no-unwrap -q --quiet --keep-going --strict --tolerance --orthonormalize --weight-col"
+_rotconv_options_align="-h --help -t --to -i --input --input-format --cols --delimiter --decimal-comma --format --no-header
 --units --in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q
 --quiet --keep-going --strict --tolerance --orthonormalize --weight-col"
-_rotconv_options_align="-h --help -t --to -i --input --input-format --cols --delimiter --format --no-header --units
---in-units --out-units --in-frame --out-frame --precision --lossless --unwrap --no-unwrap -q --quiet
---keep-going --strict --tolerance --orthonormalize --weight-col"
 _rotconv_options_random="-h --help -t --to --format --no-header --units --out-units --in-frame --out-frame --precision
 --lossless --unwrap --no-unwrap -q --quiet --keep-going --strict --tolerance --orthonormalize -n
 --count --seed"

@@ -116,6 +116,7 @@ complete -c rotconv -n '__rotconv_using convert interp resample compose inverse 
 complete -c rotconv -n '__rotconv_using convert compose inverse apply diff mean align' -l cols -x -d 'Fields holding the rotation'
 complete -c rotconv -n '__rotconv_using interp resample' -l cols -x -d 'Fields holding the rotation'
 complete -c rotconv -n '__rotconv_using convert interp resample compose inverse apply diff mean align' -l delimiter -x -a "auto comma semicolon tab space any" -d 'What separates the fields of input lines'
+complete -c rotconv -n '__rotconv_using convert interp resample compose inverse apply diff mean align' -l decimal-comma -d 'Input numbers have a decimal comma'
 complete -c rotconv -n '__rotconv_using convert interp resample compose inverse apply diff mean align random' -l format -x -a "text pretty csv json jsonl" -d 'Output format'
 complete -c rotconv -n '__rotconv_using convert interp resample compose inverse apply diff mean align random' -l no-header -d 'Omit the CSV header row'
 complete -c rotconv -n '__rotconv_using convert interp resample compose inverse apply diff mean align random' -l units -x -a "deg rad" -d 'Angle unit of input and output'

@@ -125,6 +125,7 @@ struct Config : SequenceConfig, ComposeConfig, ApplyConfig, DiffConfig, RandomCo
   std::vector<std::string> positional;
   std::string input;
   io::Delimiter delimiter = io::Delimiter::Auto;  // how input lines split into fields
+  bool decimal_comma = false;                     // --decimal-comma: input numbers are written 0,5
   // --input-format: text lines, JSON values, or (auto) JSON when the input starts with '{' or
   // with '[' and then '{' (CLI.md's rule).
   enum class InputFormat { Auto, Text, Json } input_format = InputFormat::Auto;

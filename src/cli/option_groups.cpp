@@ -292,9 +292,16 @@ std::optional<std::string> build_common(const Options& raw, const CommandSpec& s
   c.delimiter = io::Delimiter::Auto;
   if (!raw.delimiter.empty())
     if (auto err = choose("--delimiter", raw.delimiter, kDelimiters, c.delimiter, true)) return err;
+  c.decimal_comma = raw.decimal_comma;
+  if (c.decimal_comma && (c.delimiter == io::Delimiter::Comma || c.delimiter == io::Delimiter::Any))
+    return "--delimiter " + quote_value(raw.delimiter) +
+           " splits at commas, and with --decimal-comma a comma is a number's decimal point: give semicolon, tab, "
+           "space or auto";
   c.input_format = Config::InputFormat::Auto;
   if (!raw.input_format.empty())
     if (auto err = choose("--input-format", raw.input_format, kInputFormats, c.input_format, true)) return err;
+  if (c.decimal_comma && c.input_format == Config::InputFormat::Json)
+    return "--decimal-comma reads text lines; JSON numbers are written with a decimal point";
   c.input = raw.input;
   c.cols = raw.cols;
   c.time_col = raw.time_col;

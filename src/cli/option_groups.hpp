@@ -22,7 +22,7 @@ struct Options : SequenceOptions, ComposeOptions, ApplyOptions, DiffOptions, Ran
   std::string precision, tolerance, threads, in_frame, out_frame, weight_col;
   bool in_frame_given = false, out_frame_given = false;  // (an empty value is not no value)
   bool lossless = false, no_header = false, unwrap = false, no_unwrap = false, quiet = false;
-  bool keep_going = false, strict = false, orthonormalize = false;
+  bool keep_going = false, strict = false, orthonormalize = false, decimal_comma = false;
 };
 
 // A word an option's value may be (or a pseudo-form of -t), and what it means (for completions).

@@ -218,6 +218,27 @@ It applies to
 and standard input; giving it with
 .IR NUMBER s
 is a usage error.)roff"},
+    {.names = "--decimal-comma", .value = nullptr,
+     .help = "Input numbers have a decimal comma (0,5), as spreadsheets in many locales write; fields are then "
+             "split at semicolons, tabs or white space",
+     .commands = kRotationCommands, .kind = K::Flag, .flag = &O::decimal_comma, .refusals = kReadsNothing,
+     .man = R"roff(Read input numbers with a decimal comma
+.RB ( 0,5
+is 0.5), as spreadsheets in many locales export them.
+The fields of a line are then separated by semicolons, tabs or white space,
+never by commas: with
+.B \-\-delimiter auto
+the first line's semicolon, else its tab, else white space; giving
+.B \-\-delimiter comma
+or
+.B any
+is a usage error, and so is giving it with
+.IR NUMBER s.
+Output is unchanged (a decimal point).
+Without it, a first line that has a semicolon or a tab and a field such as
+.B 0,5
+is an error that names this option, so that such a file is never read as
+more numbers than it holds.)roff"},
     {.names = "--format", .value = "FMT", .help = "Output format: text, pretty, csv, json, jsonl",
      .commands = kRotationCommands, .kind = K::Choice, .text = &O::format, .choices = format_words,
      .man = R"roff(Output format:

@@ -175,6 +175,9 @@ std::optional<std::string> check_record_source(const Options& raw, const Config&
   if (!raw.delimiter.empty())
     return "--delimiter says how input lines split; NUMBERs on the command line always split at white space, "
            "commas and semicolons";
+  if (raw.decimal_comma)
+    return "--decimal-comma reads input lines; NUMBERs on the command line split at commas: write them with a "
+           "decimal point";
   if (!c.cols.empty() || !c.time_col.empty() || !c.weight_col.empty())
     return std::string(!c.cols.empty() ? "--cols" : !c.time_col.empty() ? "--time-col" : "--weight-col") +
            " picks fields of input lines; with NUMBERs on the command line there are none to pick";

@@ -46,6 +46,8 @@ SourceLoop::Step SourceLoop::step() {
                           "it as text lines)";
         records_ = true;
       }
+      if (problem.kind == io::InputErrorKind::DecimalComma)
+        problem.what += ": --decimal-comma reads it so (or --delimiter any splits at every comma)";
       diag_.error(problem.at.text(), problem.what);
       return status == io::RecordSource::Status::Stop || !c_.keep_going ? Step::Stopped : Step::More;
     case io::RecordSource::Status::Header: {
@@ -153,6 +155,7 @@ int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, Re
 std::unique_ptr<io::RecordSource> make_source(const Config& c, InputStart start) {
   io::SourceOptions options;
   options.delimiter = c.delimiter;
+  options.decimal_comma = c.decimal_comma;
   if (start.format == io::InputFormat::Json) options.json = json_query(c);
   return io::make_record_source(start.format, std::move(start.bytes), start.blank_lines, options);
 }

@@ -64,6 +64,7 @@ class ChunkWorker {
     io::InputBuffer bytes(-1, chunk.text.size());
     bytes.prefill(chunk.text);
     io::TextSource source(std::move(bytes), chunk.first_line - 1, c_.delimiter, false);
+    source.set_decimal_comma(c_.decimal_comma);
     source.set_started(job_->reader().delimiter());
     SourceLoop loop(c_, diag_, job_->reader(), *job_, source);
     SourceLoop::Step step = SourceLoop::Step::More;
@@ -104,6 +105,7 @@ int threads_wanted(const Config& c) {
 int run_parallel(const Config& c, InputStart input, int fd, std::uint64_t start, io::Output& out, Diagnostics& diag,
                  EachRecordJob& job, int threads) {
   io::TextSource lines(std::move(input.bytes), input.blank_lines, c.delimiter);
+  lines.set_decimal_comma(c.decimal_comma);
   SourceLoop loop(c, diag, job.reader(), job, lines);
   SourceLoop::Step step = SourceLoop::Step::More;
   try {

@@ -15,6 +15,7 @@ enum class InputErrorKind {
   Encoding,  // not valid UTF-8, or a control character where none may be
   Limit,     // beyond what rotconv reads: a line or a record over 1 GiB, too deep a nesting
   Read,      // the input could not be read (an errno)
+  DecimalComma,  // a first line whose numbers look written with a decimal comma (0,5;0,5)
 };
 
 }  // namespace rotconv::io

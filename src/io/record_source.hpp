@@ -94,6 +94,7 @@ enum class InputFormat { Text, Json };
 
 struct SourceOptions {
   Delimiter delimiter = Delimiter::Auto;  // text: --delimiter
+  bool decimal_comma = false;             // text: numbers written 0,5
   JsonQuery json;                         // JSON: what a record gives (cli::json_query)
 };
 

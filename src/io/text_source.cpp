@@ -9,13 +9,64 @@
 
 namespace rotconv::io {
 
+namespace {
+
+// The fields of a line with decimal commas: at its semicolons, else its tabs, else white space.
+Delimiter decimal_comma_delimiter(std::string_view line) {
+  if (line.find(';') != std::string_view::npos) return Delimiter::Semicolon;
+  if (line.find('\t') != std::string_view::npos) return Delimiter::Tab;
+  return Delimiter::Space;
+}
+
+// A field of a line with a semicolon or a tab that looks like a number with a decimal comma
+// (-?[0-9]+,[0-9]+), or nothing.
+std::string_view decimal_comma_seen(std::string_view line) {
+  const char sep = line.find(';') != std::string_view::npos ? ';' : line.find('\t') != std::string_view::npos ? '\t' : 0;
+  if (sep == 0) return {};
+  for (std::size_t at = 0; at <= line.size();) {
+    const std::size_t end = std::min(line.find(sep, at), line.size());
+    const std::string_view f = trim_blanks(line.substr(at, end - at));
+    const std::size_t comma = f.find(',');
+    const std::string_view whole = f.substr(0, comma), rest = comma == std::string_view::npos ? "" : f.substr(comma + 1);
+    const std::string_view digits = !whole.empty() && whole[0] == '-' ? whole.substr(1) : whole;
+    auto all_digits = [](std::string_view s) {
+      return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
+    };
+    if (comma != std::string_view::npos && all_digits(digits) && all_digits(rest)) return f;
+    at = end + 1;
+  }
+  return {};
+}
+
+}  // namespace
+
+bool decimal_comma_number(std::string_view f) {
+  std::size_t i = 0;
+  if (i < f.size() && (f[i] == '-' || f[i] == '+')) ++i;
+  std::size_t digits = 0, commas = 0;
+  for (; i < f.size(); ++i) {
+    if (f[i] >= '0' && f[i] <= '9') ++digits;
+    else if (f[i] == ',' && commas == 0) ++commas;
+    else break;
+  }
+  if (digits == 0 || commas != 1) return false;
+  if (i == f.size()) return true;
+  if (f[i] != 'e' && f[i] != 'E') return false;
+  ++i;
+  if (i < f.size() && (f[i] == '-' || f[i] == '+')) ++i;
+  if (i == f.size()) return false;
+  for (; i < f.size(); ++i)
+    if (f[i] < '0' || f[i] > '9') return false;
+  return true;
+}
+
 RecordSource::Status TextSource::next(SourceRecord& record, SourceProblem& problem) {
   std::string_view line;
   for (;;) {
     at_ = lines_.line_number() + 1;
     if (!lines_.next(line)) return Status::End;
     const long number = at_ = lines_.line_number();
-    if (!first_ && fast_) {
+    if (!first_ && fast_ && !decimal_comma_) {
       const int taken = fast_(fast_context_, line, number);
       if (taken > 0) return Status::Taken;
       if (taken < 0) return Status::Halt;
@@ -41,15 +92,39 @@ RecordSource::Status TextSource::next(SourceRecord& record, SourceProblem& probl
       // The first line with fields says how every line is split (unless --delimiter or a
       // "sep=" line did).
       Delimiter d = configured_;
-      if (d == Delimiter::Auto) d = declared_ ? *declared_ : detect_delimiter(line);
+      if (d == Delimiter::Auto) d = declared_ ? *declared_ : decimal_comma_ ? decimal_comma_delimiter(line) : detect_delimiter(line);
       delimiter_ = d;
       if (d != Delimiter::Any) tok = tokenize(line, fields_, scratch_, true, d);
+    }
+    // The first line with fields and the first record after a header: decimal commas said.
+    if (hint_pending_ && !decimal_comma_ && configured_ == Delimiter::Auto && tok.ok && !fields_.empty()) {
+      const std::string_view seen = decimal_comma_seen(line);
+      if (!seen.empty()) {
+        std::string point(seen);
+        point[point.find(',')] = '.';
+        problem = {{number},
+                   fmt::format("{} looks like a number with a decimal comma ({}), the line's fields separated by {}",
+                               quote(seen), point, line.find(';') != std::string_view::npos ? "semicolons" : "tabs"),
+                   InputErrorKind::DecimalComma};
+        return Status::Stop;
+      }
     }
     if (!tok.ok) {
       problem = {{number, tok.field}, "a quoted field has no closing quote", InputErrorKind::Syntax};
       return Status::Bad;
     }
     if (fields_.empty()) continue;
+    if (decimal_comma_) {
+      decimal_scratch_.clear();
+      decimal_scratch_.reserve(line.size());  // string_views into it must not move
+      for (Field& f : fields_) {
+        if (f.quoted || f.text.find(',') == std::string_view::npos || !decimal_comma_number(f.text)) continue;
+        const std::size_t at = decimal_scratch_.size();
+        decimal_scratch_.append(f.text);
+        decimal_scratch_[at + f.text.find(',')] = '.';
+        f.text = std::string_view(decimal_scratch_.data() + at, f.text.size());
+      }
+    }
     record.fields = fields_.data();
     record.count = fields_.size();
     record.split = tok.count;
@@ -64,6 +139,7 @@ RecordSource::Status TextSource::next(SourceRecord& record, SourceProblem& probl
       if (header) return Status::Header;
       record.first = true;
     }
+    hint_pending_ = false;
     return Status::Record;
   }
 }
@@ -129,7 +205,9 @@ std::optional<Delimiter> excel_separator(std::string_view line, std::string& err
 }
 
 std::unique_ptr<RecordSource> make_text_source(InputBuffer in, long lines_before, const SourceOptions& options) {
-  return std::make_unique<TextSource>(std::move(in), lines_before, options.delimiter);
+  auto source = std::make_unique<TextSource>(std::move(in), lines_before, options.delimiter);
+  source->set_decimal_comma(options.decimal_comma);
+  return source;
 }
 
 }  // namespace rotconv::io

@@ -22,9 +22,16 @@ class TextSource final : public RecordSource {
   TextSource(InputBuffer in, long lines_before, Delimiter configured, bool at_start = true)
       : lines_(std::move(in), lines_before, at_start), configured_(configured) {}
 
+  // --decimal-comma: numbers are written 0,5 (a field "0,5" is read as 0.5), and the fields of
+  // a line are split at semicolons, tabs or white space (with Auto: the first line's semicolon,
+  // else its tab, else white space). Without it, a first line with a semicolon or a tab and a
+  // field such as 0,5 is a problem of its own kind (InputErrorKind::DecimalComma).
+  void set_decimal_comma(bool on) { decimal_comma_ = on; }
+
   // Lines after the first record (a worker thread's chunk): split by `delimiter`, no header.
   void set_started(Delimiter delimiter) {
     first_ = false;
+    hint_pending_ = false;
     delimiter_ = delimiter;
   }
 
@@ -53,6 +60,9 @@ class TextSource final : public RecordSource {
   long at_ = 1;
   std::vector<Field> fields_;
   std::string scratch_;
+  bool decimal_comma_ = false;
+  bool hint_pending_ = true;     // no record line yet: a decimal comma is said (without the option)
+  std::string decimal_scratch_;  // the fields "0,5" as "0.5" (string_views into it)
   FastLine fast_ = nullptr;
   void* fast_context_ = nullptr;
 };
@@ -72,5 +82,9 @@ LineTrouble line_trouble(std::string_view line, bool first_of_input);
 // declares (Comma, Semicolon, Tab, Space), or a message for any other X. Nothing for a line that
 // is not such a declaration.
 std::optional<Delimiter> excel_separator(std::string_view line, std::string& error);
+
+// A field written as a number with a decimal comma: an optional sign, digits with one comma
+// among or after them (at least one digit), an optional exponent ("0,5", "-12,25e3").
+bool decimal_comma_number(std::string_view field);
 
 }  // namespace rotconv::io
