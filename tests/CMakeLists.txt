@@ -27,6 +27,7 @@ add_executable(rotconv_tests
   cli/test_identify.cpp
   cli/test_roles.cpp
   cli/test_commands.cpp
+  cli/test_resample.cpp
 )
 target_link_libraries(rotconv_tests PRIVATE rotconv_cli doctest::doctest nlohmann_json::nlohmann_json)
 target_include_directories(rotconv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -34,7 +35,7 @@ target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURR
 target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
 
 # One ctest entry per doctest test suite, so the summary names what failed.
-foreach(suite angles quaternion_matrix euler roundtrip forms reference interpolation channels rates decimal frame rodrigues algebra number tokenizer writer json_input input_buffer record_source records runner identify roles commands)
+foreach(suite angles quaternion_matrix euler roundtrip forms reference interpolation channels rates decimal frame rodrigues algebra number tokenizer writer json_input input_buffer record_source records runner identify roles commands resample)
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 

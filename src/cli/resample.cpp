@@ -47,15 +47,21 @@ struct Time {
   }
 };
 
-Time time_from_text(std::string_view text, double value) {
+// A time read exactly: its double is the decimal's, correctly rounded (the one from_chars reads).
+Time time_from_decimal(const core::Decimal& d, double value) {
   Time t;
   t.value = value;
-  if (const auto d = core::parse_decimal(text)) {
-    t.exact = true;
-    t.r = core::to_rational(*d);
-    t.decimals = d->decimals;
-    t.rounded = true;
-  }
+  t.exact = true;
+  t.r = core::to_rational(d);
+  t.decimals = d.decimals;
+  t.rounded = true;
+  return t;
+}
+
+Time time_from_text(std::string_view text, double value) {
+  if (const auto d = core::parse_decimal(text)) return time_from_decimal(*d, value);
+  Time t;
+  t.value = value;
   return t;
 }
 
@@ -800,8 +806,13 @@ class ResampleJob {
     double numbers[kMaxRecordNumbers + 1];
     std::string_view time_text;  // the first field, as written
     if (!fast_ok_ || !named_ || n > kMaxRecordNumbers + 1 || (expected != 0 && expected != n) ||
-        !io::simple_numbers(line, static_cast<int>(n), numbers, reader_.delimiter(), &time_text))
+        !io::simple_numbers_after_first(line, static_cast<int>(n), numbers, reader_.delimiter(), time_text))
       return 0;
+    // The time read once, as a decimal, its double made from it (the same as parse_number's);
+    // one that is no such decimal as any number, or the general way says what is wrong.
+    const std::optional<core::Decimal> exact = core::parse_decimal(time_text);
+    if (exact) numbers[0] = core::to_double(*exact);
+    else if (io::parse_number(time_text, numbers[0]) != io::NumberError::None) return 0;
     record_.time_text = time_text;
     record_.time = numbers[0];
     std::copy(numbers + 1, numbers + n, record_.numbers);
@@ -809,11 +820,11 @@ class ResampleJob {
     record_.stamp = false;
     Location where;
     where.line = number;
-    return key(where) ? 1 : -1;
+    return key(where, exact ? &*exact : nullptr) ? 1 : -1;
   }
 
-  // A key read (its record parsed into record_).
-  bool key(const Location& where) {
+  // A key read (its record parsed into record_; exact: its time's decimal, if read already).
+  bool key(const Location& where, const core::Decimal* exact = nullptr) {
     auto rotation = rotation_of(c_, policy_, record_, reader_, where, diag_);
     if (!rotation) return c_.keep_going;
     if (record_.stamp && c_.time_exponent != 0) {  // a stamp counts seconds, whatever the column's unit
@@ -822,7 +833,8 @@ class ResampleJob {
                                               unit_name(c_.time_exponent)));
       return c_.keep_going;
     }
-    const Time read = time_from_text(record_.time_text, record_.time);  // as written (frames with --key-fps)
+    // As written (frames with --key-fps).
+    const Time read = exact ? time_from_decimal(*exact, record_.time) : time_from_text(record_.time_text, record_.time);
     if (keys_ > 0 && compare(read, last_read_) <= 0) {
       diag_.error(where.record(), fmt::format("time {} is not after the previous key's ({}, {}): times must increase",
                                               time_text(read, c_.number), time_text(last_read_, c_.number),

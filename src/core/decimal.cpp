@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace rotconv::core {
 
@@ -20,6 +21,15 @@ struct Powers {
   }
 };
 constexpr Powers kPowers;
+
+struct Fives {  // 5^n for n <= 19 (< 2^45)
+  std::uint64_t p[20];
+  constexpr Fives() : p{} {
+    std::uint64_t x = 1;
+    for (int i = 0; i < 20; ++i, x *= 5) p[i] = x;
+  }
+};
+constexpr Fives kFives;
 
 UInt128 magnitude(Int128 v) { return v < 0 ? UInt128(0) - static_cast<UInt128>(v) : static_cast<UInt128>(v); }
 
@@ -215,6 +225,53 @@ std::optional<Rational> reciprocal(const Rational& a) {
   return kept(a.num < 0 ? Rational{-a.den, -a.num} : Rational{a.den, a.num});
 }
 
+namespace {
+
+// m / 10^d correctly rounded (to nearest, ties to even, as from_chars reads "m e-d"), for a
+// 64-bit m and 0 <= d <= 19, in 64-bit integers: m / 10^d = (m / 5^d) 2^-d, and m / 5^d is
+// divided out (long division, as many bits a step as the remainder has room for) to a quotient
+// of at least 55 bits: its top 53 the significand, the rest and the remainder the rounding.
+double quotient_of_power_of_ten(std::uint64_t m, int d) {
+  if (m < (std::uint64_t{1} << 53)) {
+    // Both exact in a double (10^d for d <= 22): one correctly rounded division.
+    return static_cast<double>(m) / static_cast<double>(static_cast<std::uint64_t>(kPowers.p[d]));
+  }
+  const std::uint64_t five = kFives.p[d];  // < 2^45
+  const int room = __builtin_clzll(five);  // a remainder (< five) shifted by this stays in 64 bits
+  std::uint64_t q = m / five, r = m % five;  // q >= 2^53 / 5^19 > 0
+  int bits = 64 - __builtin_clzll(q), shifted = 0;
+  while (bits < 55) {
+    const int k = std::min(room, 55 - bits);
+    r <<= k;
+    q = (q << k) | (r / five);  // r / five < 2^k
+    r %= five;
+    shifted += k;
+    bits += k;
+  }
+  const int shift = bits - 53;  // >= 2
+  std::uint64_t significand = q >> shift;
+  const std::uint64_t rest = q & ((std::uint64_t{1} << shift) - 1), half = std::uint64_t{1} << (shift - 1);
+  if (rest > half || (rest == half && (r != 0 || (significand & 1) != 0))) ++significand;  // 2^53 at most: exact
+  // significand 2^(shift - shifted - d): a normal double (between 2^-11 and 2^64), the power of
+  // two made from its bits.
+  const int exponent = shift - shifted - d;
+  const std::uint64_t scale_bits = static_cast<std::uint64_t>(1023 + exponent) << 52;
+  double scale;
+  std::memcpy(&scale, &scale_bits, sizeof scale);
+  return static_cast<double>(significand) * scale;
+}
+
+}  // namespace
+
+double to_double(const Decimal& d) {
+  const UInt128 m = magnitude(d.mantissa);
+  if (m >> 64 == 0 && d.decimals <= 19) {
+    const double v = quotient_of_power_of_ten(static_cast<std::uint64_t>(m), d.decimals);
+    return d.mantissa < 0 ? -v : v;
+  }
+  return to_double(to_rational(d));
+}
+
 double to_double(const Rational& r) {
   constexpr Int128 k53 = Int128(1) << 53;
   const UInt128 m = magnitude(r.num);
@@ -226,20 +283,13 @@ double to_double(const Rational& r) {
     for (int d = 16; d <= 22; ++d)  // 10^15 < 2^53 <= 10^16
       if (r.den == kPowers.p[d]) return static_cast<double>(static_cast<std::int64_t>(r.num)) / static_cast<double>(kPowers.p[d]);
   }
-  // A decimal with a 64-bit mantissa (a time written with 17 significant digits): its exact
-  // text "mantissa e-d", correctly rounded by from_chars, as the general way below does, with
-  // less work.
+  // A decimal with a 64-bit mantissa (a time written with 17 significant digits): exactly, as
+  // from_chars would read its text "mantissa e-d".
   if (m >> 64 == 0 && r.den >> 64 == 0)
     for (int d = 0; d <= 19; ++d)  // 10^19 < 2^64
       if (static_cast<std::uint64_t>(r.den) == static_cast<std::uint64_t>(kPowers.p[d])) {
-        char buf[32] = {'-'};  // a sign, 20 digits, "e-38"
-        char* p = std::to_chars(buf + 1, buf + 22, static_cast<std::uint64_t>(m)).ptr;
-        p[0] = 'e';
-        p[1] = '-';
-        p = std::to_chars(p + 2, buf + sizeof buf, d).ptr;
-        double v = 0;
-        std::from_chars(r.num < 0 ? buf : buf + 1, p, v);
-        return v;
+        const double v = quotient_of_power_of_ten(static_cast<std::uint64_t>(m), d);
+        return r.num < 0 ? -v : v;
       }
   if (const auto d = finite_decimals(r); d && *d <= kMaxDigits) {
     char buf[kFixedBuffer];

@@ -56,6 +56,10 @@ Rational absolute(const Rational& a);
 // value is a decimal of at most 22 decimals with such a mantissa (every key time in practice);
 // within an ulp or two otherwise.
 double to_double(const Rational& r);
+// The nearest double of a decimal, always correctly rounded (ties to even): the double
+// from_chars reads from the decimal's text. In 64-bit integers for a mantissa of at most 19
+// digits (every time written with 17 significant digits), by to_double of its rational otherwise.
+double to_double(const Decimal& d);
 
 // The number of decimals of the exact value if it is a finite decimal (den divides a power of
 // ten), else nothing.

@@ -146,9 +146,10 @@ Delimiter detect_delimiter(std::string_view line) {
 
 namespace {
 
-// simple_numbers, made twice: with the first number's text kept (Keep) or not (no cost to the
-// commonest line's numbers).
-template <bool Keep>
+// simple_numbers, made three times: with the first number's text kept (Keep) or not (no cost to
+// the commonest line's numbers), and the first field's text kept and not parsed (Parse false:
+// simple_numbers_after_first).
+template <bool Keep, bool Parse = true>
 [[gnu::always_inline]] inline bool simple_numbers_of(std::string_view line, int n, double* out, Delimiter delimiter,
                                                      std::string_view* first) {
   const char sep = separator_of(delimiter);
@@ -170,7 +171,7 @@ template <bool Keep>
     while (p < end && kind(*p) == Kind::Text) ++p;
     if (p == start) return false;
     const std::string_view text(start, static_cast<std::size_t>(p - start));
-    if (parse_number(text, out[k]) != NumberError::None) return false;
+    if ((Parse || k > 0) && parse_number(text, out[k]) != NumberError::None) return false;
     if constexpr (Keep)
       if (k == 0) *first = text;
     // The field must end at white space, a separator or the line's end (not a bracket, quote
@@ -188,6 +189,11 @@ template <bool Keep>
 bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimiter, std::string_view* first) {
   return first ? simple_numbers_of<true>(line, n, out, delimiter, first)
                : simple_numbers_of<false>(line, n, out, delimiter, nullptr);
+}
+
+bool simple_numbers_after_first(std::string_view line, int n, double* out, Delimiter delimiter,
+                                std::string_view& first) {
+  return simple_numbers_of<true, false>(line, n, out, delimiter, &first);
 }
 
 namespace {

@@ -86,6 +86,11 @@ std::string_view trim_blanks(std::string_view text);
 // first number's text (a key's time, kept as written).
 bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimiter = Delimiter::Any,
                     std::string_view* first = nullptr);
+// The same but for the first field, whose text (*first) is kept and not parsed: out[0] is not
+// written, and the text (any field of text characters) is the caller's to read and check (a
+// key's time, read exactly: parse_number's grammar, or not a number at all).
+bool simple_numbers_after_first(std::string_view line, int n, double* out, Delimiter delimiter,
+                                std::string_view& first);
 
 // Appends the fields of `line` (no line end) to `fields`, after clearing it. Unquoted text of
 // quoted fields with "" inside goes to `scratch`, which must outlive the fields' use.

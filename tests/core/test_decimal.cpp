@@ -3,6 +3,8 @@
 #include <doctest/doctest.h>
 
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -118,6 +120,66 @@ TEST_SUITE("decimal") {
     CHECK((r.num == 16 && r.den == 3));
     CHECK(compare(reduced(Rational{two66 * 5, two66 * 10}), Rational{1, 2}) == 0);
     CHECK(reduced(Rational{0, 7}).den == 1);
+  }
+
+  TEST_CASE("a decimal's double is the one from_chars reads from its text, ties and all") {
+    auto check = [](const std::string& text) {
+      CAPTURE(text);
+      const auto d = parse_decimal(text);
+      REQUIRE(d);
+      double expected = 0;
+      const auto r = std::from_chars(text.data(), text.data() + text.size(), expected);
+      REQUIRE(r.ptr == text.data() + text.size());
+      const double got = to_double(*d);
+      CHECK(got == expected);
+      if (got == 0) CHECK(!std::signbit(got));  // -0 is read as 0, as io::parse_number does
+      CHECK(to_double(to_rational(*d)) == expected);
+    };
+    // Exact ties between two doubles: odd integers in [2^53, 2^54) (any d with 5^d folded in:
+    // (2^53 + odd) 5^d / 10^d is the tie halved d times), rounded to the even neighbour.
+    std::uint64_t state = 0x9E3779B97F4A7C15ULL;
+    auto next = [&] {
+      state ^= state << 13;
+      state ^= state >> 7;
+      state ^= state << 17;
+      return state;
+    };
+    for (int d = 0; d <= 4; ++d) {
+      std::uint64_t five = 1;
+      for (int i = 0; i < d; ++i) five *= 5;
+      for (int k = 0; k < 200; ++k) {
+        const std::uint64_t odd = (std::uint64_t{1} << 53) + ((next() % (std::uint64_t{1} << 52)) | 1);
+        const std::string digits = std::to_string(odd * five);
+        const std::size_t point = digits.size() - static_cast<std::size_t>(d);
+        const std::string text = d > 0 ? digits.substr(0, point) + "." + digits.substr(point) : digits;
+        check(text);
+        check("-" + text);
+      }
+    }
+    // Every digit count up to 19, every place of the point, and times as the doubles are
+    // written (17 significant digits).
+    for (int k = 0; k < 20000; ++k) {
+      const int digits = 1 + static_cast<int>(next() % 19);
+      std::string whole, fraction;
+      const int point = static_cast<int>(next() % static_cast<std::uint64_t>(digits + 1));
+      for (int i = 0; i < digits; ++i) (i < point ? whole : fraction) += static_cast<char>('0' + next() % 10);
+      std::string text = whole + "." + fraction;
+      if (next() % 4 == 0) text = "-" + text;
+      check(text);
+      double v = 0;
+      std::uint64_t bits = next() >> 2;  // finite, positive: below 2^62 as bits
+      std::memcpy(&v, &bits, sizeof v);
+      if (v < 1e-4 || v > 1e15) continue;
+      char buf[64];
+      const auto end = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 17 - 1 - static_cast<int>(std::floor(std::log10(v)))).ptr;
+      if (parse_decimal(std::string_view(buf, static_cast<std::size_t>(end - buf)))) check(std::string(buf, end));
+    }
+    check("0");
+    check("-0.000");
+    check("18446744073709551615");
+    check("1.8446744073709551615");
+    check("9007199254740993");
+    check("0.9007199254740993");
   }
 
   TEST_CASE("rounding is to nearest, half away from zero") {
