@@ -1,6 +1,7 @@
 #include "core/decimal.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -82,6 +83,44 @@ std::optional<Rational> kept(const Rational& r) {
   return c;
 }
 
+// The run of digits from text[j]: v becomes v 10^k + their value (k of them, modulo 2^64), and
+// the place after them is returned. On a little-endian machine eight bytes at a time (the last
+// eight of the text, shifted, where fewer are left): the first that is no digit found from
+// masks, the digits before it turned into their value in three multiplications.
+[[gnu::always_inline]] inline std::size_t add_digits(std::string_view text, std::size_t j, std::uint64_t& v) {
+  const std::size_t n = text.size();
+  if constexpr (std::endian::native == std::endian::little) {
+    constexpr std::uint64_t kHigh = 0xF0F0F0F0F0F0F0F0, kZeros = 0x3030303030303030, kSix = 0x0606060606060606;
+    static constexpr std::uint64_t kTens[9] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+    while (n >= 8 && j < n) {
+      std::uint64_t w;
+      if (n - j >= 8) {
+        std::memcpy(&w, text.data() + j, 8);
+      } else {  // the text's last eight bytes, those before j shifted out (zero bytes come in)
+        std::memcpy(&w, text.data() + n - 8, 8);
+        w >>= 8 * (8 - (n - j));
+      }
+      // A byte is a digit if its high half is 3, and still 3 with 6 added. A carry out of a byte
+      // (one of 0xFA and up) changes only the bytes after it: the first byte that is no digit
+      // is told right.
+      const std::uint64_t other = ((w & kHigh) ^ kZeros) | (((w + kSix) & kHigh) ^ kZeros);
+      const int k = other == 0 ? 8 : __builtin_ctzll(other) / 8;  // the digits before it
+      if (k == 0) return j;
+      // The k digits' values in the top k bytes, zeros before them (a borrow from a byte that is
+      // no digit changes only the bytes after it, shifted out).
+      std::uint64_t d = (w - kZeros) << (8 * (8 - k));
+      d = (d * 10 + (d >> 8)) & 0x00FF00FF00FF00FF;      // 16-bit lanes: pairs of digits
+      d = (d * 100 + (d >> 16)) & 0x0000FFFF0000FFFF;    // 32-bit lanes: fours
+      d = (d * 10000 + (d >> 32)) & 0xFFFFFFFF;          // the eight
+      v = v * kTens[k] + d;
+      j += static_cast<std::size_t>(k);
+      if (k < 8) return j;
+    }
+  }
+  for (; j < n && text[j] >= '0' && text[j] <= '9'; ++j) v = v * 10 + static_cast<std::uint64_t>(text[j] - '0');
+  return j;
+}
+
 }  // namespace
 
 Int128 power_of_ten(int n) { return kPowers.p[n]; }
@@ -94,13 +133,11 @@ std::optional<Decimal> parse_decimal(std::string_view text) {
   {  // The common case: digits with a point perhaps, no exponent, at most 19 digits in all (a
      // 64-bit sum, no digit counting): the same decimal as the general way below.
     std::uint64_t v = 0;  // wraps past 19 digits, unused then
-    auto is_digit = [&](std::size_t j) { return text[j] >= '0' && text[j] <= '9'; };
-    std::size_t j = i;
-    for (; j < n && is_digit(j); ++j) v = v * 10 + static_cast<std::uint64_t>(text[j] - '0');
+    std::size_t j = add_digits(text, i, v);
     std::size_t count = j - i, fraction = 0;
     if (j < n && text[j] == '.') {
       const std::size_t point = ++j;
-      for (; j < n && is_digit(j); ++j) v = v * 10 + static_cast<std::uint64_t>(text[j] - '0');
+      j = add_digits(text, j, v);
       fraction = j - point;
       count += fraction;
     }
@@ -261,6 +298,29 @@ double quotient_of_power_of_ten(std::uint64_t m, int d) {
   return static_cast<double>(significand) * scale;
 }
 
+// The digits of v > 0 (at most 20).
+int digit_count(std::uint64_t v) {
+  const int t = (64 - __builtin_clzll(v)) * 1233 >> 12;  // floor(log10(2^bits)): the count or one less
+  return t + 1 - (v < static_cast<std::uint64_t>(kPowers.p[t]) ? 1 : 0);
+}
+
+// v / 10^fraction (v > 0) in fixed notation, trailing zeros after the point dropped and a bare
+// point with them: written in place from its length, the last digit first.
+char* write_point(char* p, std::uint64_t v, int fraction) {
+  while (fraction > 0 && v % 10 == 0) {
+    v /= 10;
+    --fraction;
+  }
+  const int digits = digit_count(v);
+  const int whole = digits > fraction ? digits - fraction : 1;  // "0" before the point if no digit is
+  char* const end = p + whole + (fraction > 0 ? fraction + 1 : 0);
+  char* b = end;
+  for (int k = 0; k < fraction; ++k, v /= 10) *--b = static_cast<char>('0' + v % 10);  // zeros once v runs out
+  if (fraction > 0) *--b = '.';
+  for (; b > p; v /= 10) *--b = static_cast<char>('0' + v % 10);
+  return end;
+}
+
 }  // namespace
 
 double to_double(const Decimal& d) {
@@ -362,8 +422,11 @@ char* write_fixed(char* p, const Rational& r, int decimals) {
     *p++ = '0';
     return p;
   }
-  // The trailing zeros after the point dropped, then the digits from the last, the point before
-  // the last `fraction` of them (with zeros before the first digit up to one before the point).
+  if (r.num < 0) *p++ = '-';
+  if (q >> 64 == 0) return write_point(p, static_cast<std::uint64_t>(q), decimals);
+  // Beyond 64 bits: the trailing zeros after the point dropped, then the digits from the last,
+  // the point before the last `fraction` of them (with zeros before the first digit up to one
+  // before the point).
   char digits[kFixedBuffer + 2];
   char* const end = digits + sizeof digits;
   char* b = end;
@@ -380,9 +443,7 @@ char* write_fixed(char* p, const Rational& r, int decimals) {
       if (++k == fraction) *--b = '.';
     } while (v != 0 || k <= fraction);
   };
-  if (q >> 64 == 0) write(static_cast<std::uint64_t>(q));
-  else write(q);
-  if (r.num < 0) *p++ = '-';
+  write(q);
   return std::copy(b, end, p);
 }
 

@@ -2,6 +2,7 @@
 // text of key and grid times (core/sampling.hpp's rule), and the grid itself.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -180,6 +181,50 @@ TEST_SUITE("decimal") {
     check("1.8446744073709551615");
     check("9007199254740993");
     check("0.9007199254740993");
+  }
+
+  TEST_CASE("the common decimals' quick ways agree with the general ones") {
+    std::uint64_t state = 0x2545F4914F6CDD1DULL;
+    auto next = [&] {
+      state ^= state << 13;
+      state ^= state >> 7;
+      state ^= state << 17;
+      return state;
+    };
+    for (int k = 0; k < 20000; ++k) {
+      // Parsing: digits and a point (eight at a time where they can be), against the same
+      // text with "e0", which the general way reads.
+      const int digits = 1 + static_cast<int>(next() % 24);
+      std::string whole, fraction;
+      const int point = static_cast<int>(next() % static_cast<std::uint64_t>(digits + 1));
+      for (int i = 0; i < digits; ++i) (i < point ? whole : fraction) += static_cast<char>('0' + next() % 10);
+      std::string text = (next() % 3 == 0 ? "-" : "") + whole + (next() % 8 == 0 && fraction.empty() ? "" : ".") + fraction;
+      if (next() % 16 == 0) text[next() % text.size()] = static_cast<char>("/:;?a. \xff\xfa\x01"[next() % 10]);  // now and then not one
+      CAPTURE(text);
+      const auto quick = parse_decimal(text), general = parse_decimal(text + "e0");
+      REQUIRE(quick.has_value() == general.has_value());
+      if (!quick) continue;
+      CHECK(quick->mantissa == general->mantissa);
+      CHECK(quick->decimals == general->decimals);
+      // Writing: the digits in place against the text made by hand (the point put in, trailing
+      // zeros and a bare point dropped, a zero before the point).
+      const int places = static_cast<int>(next() % 39);
+      const Rational r{quick->mantissa, 1};
+      if (quick->mantissa == 0) continue;
+      const UInt128 m = quick->mantissa < 0 ? UInt128(0) - static_cast<UInt128>(quick->mantissa) : static_cast<UInt128>(quick->mantissa);
+      std::string integer;  // m's digits, the last first, then the right way round
+      for (UInt128 v = m; v != 0; v /= 10) integer += static_cast<char>('0' + static_cast<int>(v % 10));
+      std::reverse(integer.begin(), integer.end());
+      const std::string all =
+          std::string(static_cast<std::size_t>(std::max(0, places + 1 - static_cast<int>(integer.size()))), '0') + integer;
+      std::string expected = all.substr(0, all.size() - static_cast<std::size_t>(places));
+      std::string after = all.substr(all.size() - static_cast<std::size_t>(places));
+      while (!after.empty() && after.back() == '0') after.pop_back();
+      if (!after.empty()) expected += "." + after;
+      if (quick->mantissa < 0) expected = "-" + expected;
+      CHECK(fixed(Rational{quick->mantissa, power_of_ten(places)}, places) == expected);
+      CHECK(fixed(r, 0) == (quick->mantissa < 0 ? "-" : "") + integer);
+    }
   }
 
   TEST_CASE("rounding is to nearest, half away from zero") {
