@@ -31,11 +31,12 @@ namespace rotconv::cli {
 namespace {
 
 // A time: exact where it fits (a key's or a --times decimal, a grid time), else a double.
+// (The members in this order: 48 bytes, copied for each key and sample.)
 struct Time {
-  bool exact = false;
   core::Rational r;
-  int decimals = 0;  // as written (exact decimals only)
   mutable double value = std::nan("");  // the double; for exact times made once, when first asked
+  int decimals = 0;  // as written (exact decimals only)
+  bool exact = false;
   // An exact time's value is r correctly rounded, read from the time's text (not made by
   // approx()): two such doubles that differ order their times the same way (rounding keeps
   // order), with no exact comparison.
