@@ -43,6 +43,17 @@ std::string sample_text(const Rational& t, int key_decimals, int precision = 15)
   return std::string(buf, end);
 }
 
+// A small random generator of 64-bit words (xorshift), the same numbers on every machine.
+struct XorShift {
+  std::uint64_t state;
+  std::uint64_t operator()() {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  }
+};
+
 }  // namespace
 
 TEST_SUITE("decimal") {
@@ -138,13 +149,7 @@ TEST_SUITE("decimal") {
     };
     // Exact ties between two doubles: odd integers in [2^53, 2^54) (any d with 5^d folded in:
     // (2^53 + odd) 5^d / 10^d is the tie halved d times), rounded to the even neighbour.
-    std::uint64_t state = 0x9E3779B97F4A7C15ULL;
-    auto next = [&] {
-      state ^= state << 13;
-      state ^= state >> 7;
-      state ^= state << 17;
-      return state;
-    };
+    XorShift next{0x9E3779B97F4A7C15ULL};
     for (int d = 0; d <= 4; ++d) {
       std::uint64_t five = 1;
       for (int i = 0; i < d; ++i) five *= 5;
@@ -184,13 +189,7 @@ TEST_SUITE("decimal") {
   }
 
   TEST_CASE("the common decimals' quick ways agree with the general ones") {
-    std::uint64_t state = 0x2545F4914F6CDD1DULL;
-    auto next = [&] {
-      state ^= state << 13;
-      state ^= state >> 7;
-      state ^= state << 17;
-      return state;
-    };
+    XorShift next{0x2545F4914F6CDD1DULL};
     for (int k = 0; k < 20000; ++k) {
       // Parsing: digits and a point (eight at a time where they can be), against the same
       // text with "e0", which the general way reads.
