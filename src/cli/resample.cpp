@@ -363,7 +363,7 @@ class Sampler {
     if (order_ == core::RateOrder::None && count_keys_ >= 2 && next_segment_ < count_keys_) {
       const KeyTime& k = at(next_segment_);
       const core::SampleKey& next = curve_.key(next_segment_);
-      while (!stopped_ && has_sample() && snaps(current(), k)) {
+      while (!stopped_ && has_sample() && current_snaps(k, next_segment_)) {
         put(current(), next.rotation, next.numbers.data(), k.decimals);
         advance();
       }
@@ -510,6 +510,18 @@ class Sampler {
     return std::fabs(s.time.approx() - t.approx()) <= slack;
   }
 
+  // snaps(current(), key), key the key of that index: remembered where it holds for a grid
+  // sample, since segment() and then push() ask it of the same sample and key.
+  bool current_snaps(const KeyTime& key, std::size_t index) {
+    if (grid_ && snapped_sample_ == k_ && snapped_key_ == index) return true;
+    if (!snaps(current(), key)) return false;
+    if (grid_) {
+      snapped_sample_ = k_;
+      snapped_key_ = index;
+    }
+    return true;
+  }
+
   // Whether the sample is before the key: told by their offsets from t0 (within an ulp or two
   // of the exact ones) where they are more than that apart.
   bool before(const Sample& s, const KeyTime& key) const {
@@ -534,7 +546,7 @@ class Sampler {
     }
     while (!stopped_ && has_sample()) {
       const Sample& s = current();  // valid until advance()
-      if ((grid_ && snaps(s, b)) || !before(s, b)) break;
+      if ((grid_ && current_snaps(b, i + 1)) || !before(s, b)) break;
       if (snaps(s, a)) {
         core::Rates rates;
         if (order_ != core::RateOrder::None) {  // the rates of the segment that starts at the key
@@ -577,19 +589,23 @@ class Sampler {
   // (as_read: the channels' values, or none), and its rates (per the keys' unit of time).
   void put(const Sample& s, const core::Rotation& rotation, const double* as_read, int decimals,
            const core::Rates* rates = nullptr) {
-    core::Rates scaled;
     // Per second: the curve's rates are per unit of the times it was given (a nanosecond under
     // --time-unit ns, an output frame under --key-fps with --fps).
     if (rates && rate_scale_ != 1) {
-      scaled = *rates;
+      core::Rates scaled = *rates;
       for (int k = 0; k < 3; ++k) {
         scaled.velocity[k] *= rate_scale_;
         scaled.body_velocity[k] *= rate_scale_;
         scaled.acceleration[k] *= rate_scale_ * rate_scale_;
         scaled.body_acceleration[k] *= rate_scale_ * rate_scale_;
       }
-      rates = &scaled;
+      put_per_second(s, rotation, as_read, decimals, &scaled);
+    } else {
+      put_per_second(s, rotation, as_read, decimals, rates);
     }
+  }
+  void put_per_second(const Sample& s, const core::Rotation& rotation, const double* as_read, int decimals,
+                      const core::Rates* rates) {
     if (grid_ && s.time.exact) {
       char buf[core::kFixedBuffer];
       // A finite grid's times have at most its decimals: written exactly, with no test.
@@ -636,6 +652,8 @@ class Sampler {
   std::optional<core::Rational> step_exact_;
   long count_ = -1;  // --count: the number of samples
   long k_ = 0;       // the next grid sample
+  long snapped_sample_ = -1;      // current_snaps(): the grid sample and the key it was
+  std::size_t snapped_key_ = 0;  // last found to snap to
   mutable std::optional<Sample> current_;  // current(), until advance()
   std::vector<Sample> listed_;  // --times, in time order
   std::size_t next_listed_ = 0;
@@ -843,8 +861,8 @@ class ResampleJob {
       return c_.keep_going;
     }
     if (keys_ == 0) scale_.set_first(read);
-    Time scaled;
-    const Time& t = scale_.on ? (scaled = scale_.apply(read)) : read;  // no copy without --key-fps
+    std::optional<Time> scaled;
+    const Time& t = scale_.on ? scaled.emplace(scale_.apply(read)) : read;  // no copy without --key-fps
     if (keys_ > 0 && c_.sampling != Config::Sampling::Count)
       if (const auto n = guard_.too_many(first_, last_, t)) {
         diag_.error(where.record(), guard_.message(*n, last_read_, previous_where(), read));
