@@ -30,17 +30,13 @@ std::optional<TimeGrid> TimeGrid::make(const Rational& t0, const Rational& step)
   return grid;
 }
 
-std::optional<Rational> TimeGrid::at(long k) const {
-  std::int64_t kp64, n64;  // in 64 bits where they fit: the same sums, cheaper checks
-  if (small_ && !__builtin_mul_overflow(static_cast<std::int64_t>(k), static_cast<std::int64_t>(p_), &kp64) &&
-      !__builtin_add_overflow(static_cast<std::int64_t>(a_), kp64, &n64))
-    return Rational{n64, q_};
+std::optional<Rational> TimeGrid::wide_at(long k) const {
   Int128 kp, n;
   if (__builtin_mul_overflow(static_cast<Int128>(k), p_, &kp) || __builtin_add_overflow(a_, kp, &n)) return std::nullopt;
   return Rational{n, q_};
 }
 
-double TimeGrid::offset(long k) const {
+double TimeGrid::wide_offset(long k) const {
   std::int64_t kp64;
   if (small_ && !__builtin_mul_overflow(static_cast<std::int64_t>(k), static_cast<std::int64_t>(p_), &kp64))
     return to_double(Rational{kp64, q_});

@@ -12,6 +12,7 @@
 //     keys have.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include "core/decimal.hpp"
@@ -25,15 +26,31 @@ class TimeGrid {
   static std::optional<TimeGrid> make(const Rational& t0, const Rational& step);
 
   // t_k, or nothing where it does not fit.
-  std::optional<Rational> at(long k) const;
+  std::optional<Rational> at(long k) const {
+    std::int64_t kp, n;  // in 64 bits where they fit: the same sums, cheaper checks
+    if (small_ && !__builtin_mul_overflow(static_cast<std::int64_t>(k), static_cast<std::int64_t>(p_), &kp) &&
+        !__builtin_add_overflow(static_cast<std::int64_t>(a_), kp, &n))
+      return Rational{n, q_};
+    return wide_at(k);
+  }
   // t_k - t0 = k s as the nearest double (for the interpolation, which is given times relative
   // to the first key).
-  double offset(long k) const;
+  double offset(long k) const {
+    constexpr std::int64_t k53 = std::int64_t{1} << 53;
+    std::int64_t kp;
+    // Both parts exact in a double: one correctly rounded division, as to_double's.
+    if (small_ && q_ < k53 && !__builtin_mul_overflow(static_cast<std::int64_t>(k), static_cast<std::int64_t>(p_), &kp) &&
+        kp < k53 && kp > -k53)
+      return static_cast<double>(kp) / static_cast<double>(static_cast<std::int64_t>(q_));
+    return wide_offset(k);
+  }
   const Rational& step() const { return step_; }
   // If s is a finite decimal, every t_k is one: then the most decimals any t_k has.
   std::optional<int> decimals() const { return decimals_; }
 
  private:
+  std::optional<Rational> wide_at(long k) const;
+  double wide_offset(long k) const;
   Rational step_;
   Int128 a_ = 0, p_ = 0, q_ = 1;
   bool small_ = false;  // a_ and p_ fit in 64 bits
