@@ -608,8 +608,9 @@ class Sampler {
                       const core::Rates* rates) {
     if (grid_ && s.time.exact) {
       char buf[core::kFixedBuffer];
-      // A finite grid's times have at most its decimals: written exactly, with no test.
-      char* end = exact_ && exact_->decimals() ? core::write_fixed(buf, s.time.r, *exact_->decimals())
+      // A finite grid's times have at most its decimals: written exactly, with no test (their
+      // digits in 64 bits where they fit: t 10^D = n (10^D / q) for t = n / q).
+      char* end = exact_ && exact_->decimals() ? grid_text(buf, s.time.r, *exact_->decimals())
                                                : core::write_time(buf, s.time.r, decimals, precision_);
       // Written from the buffer (no string made a sample).
       if (end) write(rotation, as_read, std::string_view(buf, static_cast<std::size_t>(end - buf)), rates);
@@ -629,6 +630,20 @@ class Sampler {
     h.text = std::move(text);
     h.rates = rates ? *rates : core::Rates{};
     if (c_.clamp) release();
+  }
+
+  // A finite grid's time t (of `decimals` decimals at most) as write_fixed writes it.
+  char* grid_text(char* buf, const core::Rational& t, int decimals) {
+    if (t.den != unit_den_) {  // the grid's denominator: the same every time
+      unit_den_ = t.den;
+      const core::Int128 power = decimals <= 18 ? core::power_of_ten(decimals) : 0;
+      unit_ = power != 0 && power % t.den == 0 && power / t.den <= INT64_MAX ? static_cast<std::int64_t>(power / t.den) : 0;
+    }
+    std::int64_t v;
+    if (unit_ != 0 && t.num >= INT64_MIN && t.num <= INT64_MAX &&
+        !__builtin_mul_overflow(static_cast<std::int64_t>(t.num), unit_, &v))
+      return core::write_fixed(buf, v, decimals);
+    return core::write_fixed(buf, t, decimals);
   }
 
   void write(const core::Rotation& rotation, const double* as_read, std::string_view text,
@@ -652,6 +667,8 @@ class Sampler {
   std::optional<core::Rational> step_exact_;
   long count_ = -1;  // --count: the number of samples
   long k_ = 0;       // the next grid sample
+  core::Int128 unit_den_ = 0;     // grid_text(): the grid's denominator q, and 10^D / q (0: none)
+  std::int64_t unit_ = 0;
   long snapped_sample_ = -1;      // current_snaps(): the grid sample and the key it was
   std::size_t snapped_key_ = 0;  // last found to snap to
   mutable std::optional<Sample> current_;  // current(), until advance()

@@ -392,6 +392,15 @@ int decimal_exponent(const Rational& r) {
   return e;
 }
 
+char* write_fixed(char* p, std::int64_t v, int decimals) {
+  if (v == 0) {  // never "-0"
+    *p++ = '0';
+    return p;
+  }
+  if (v < 0) *p++ = '-';
+  return write_point(p, v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v), decimals);
+}
+
 char* write_fixed(char* p, const Rational& r, int decimals) {
   const UInt128 m = magnitude(r.num), den = static_cast<UInt128>(r.den);
   // q = round(m 10^decimals / den), half away from zero; exactly m 10^decimals / den when den

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
@@ -75,5 +76,8 @@ inline constexpr std::size_t kFixedBuffer = 2 * kMaxDigits + 4;
 // away from zero), then drops trailing zeros after the point and a bare point; never "-0".
 // Returns the end, or nullptr (nothing written) if the rounded value does not fit 128 bits.
 char* write_fixed(char* p, const Rational& r, int decimals);
+// The same of v / 10^decimals exactly (0 <= decimals <= 19): a grid time's digits, made in 64
+// bits.
+char* write_fixed(char* p, std::int64_t v, int decimals);
 
 }  // namespace rotconv::core

@@ -180,6 +180,9 @@ TEST_SUITE("decimal") {
       const auto end = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 17 - 1 - static_cast<int>(std::floor(std::log10(v)))).ptr;
       if (parse_decimal(std::string_view(buf, static_cast<std::size_t>(end - buf)))) check(std::string(buf, end));
     }
+    char buf[kFixedBuffer];
+    CHECK(std::string(buf, write_fixed(buf, std::int64_t{0}, 3)) == "0");
+    CHECK(std::string(buf, write_fixed(buf, INT64_MIN, 19)) == "-0.9223372036854775808");
     check("0");
     check("-0.000");
     check("18446744073709551615");
@@ -222,6 +225,10 @@ TEST_SUITE("decimal") {
       if (!after.empty()) expected += "." + after;
       if (quick->mantissa < 0) expected = "-" + expected;
       CHECK(fixed(Rational{quick->mantissa, power_of_ten(places)}, places) == expected);
+      if (quick->mantissa >= INT64_MIN && quick->mantissa <= INT64_MAX && places <= 19) {  // in 64 bits, the same
+        char buf[kFixedBuffer];
+        CHECK(std::string(buf, write_fixed(buf, static_cast<std::int64_t>(quick->mantissa), places)) == expected);
+      }
       CHECK(fixed(r, 0) == (quick->mantissa < 0 ? "-" : "") + integer);
     }
   }
