@@ -841,12 +841,15 @@ class ResampleJob {
     const std::size_t expected = reader_.expected_fields();
     double numbers[kMaxRecordNumbers + 1];
     std::string_view time_text;  // the first field, as written
+    core::Decimal decimal;
+    bool read = false;  // a common decimal, read as the field was found
     if (!fast_ok_ || !named_ || n > kMaxRecordNumbers + 1 || (expected != 0 && expected != n) ||
-        !io::simple_numbers_after_first(line, static_cast<int>(n), numbers, reader_.delimiter(), time_text))
+        !io::simple_numbers_after_first(line, static_cast<int>(n), numbers, reader_.delimiter(), time_text, &decimal,
+                                        &read))
       return 0;
     // The time read once, as a decimal, its double made from it (the same as parse_number's);
     // one that is no such decimal as any number, or the general way says what is wrong.
-    const std::optional<core::Decimal> exact = core::parse_decimal(time_text);
+    const std::optional<core::Decimal> exact = read ? std::optional(decimal) : core::parse_decimal(time_text);
     if (exact) numbers[0] = core::to_double(*exact);
     else if (io::parse_number(time_text, numbers[0]) != io::NumberError::None) return 0;
     record_.time_text = time_text;

@@ -125,27 +125,36 @@ std::optional<Rational> kept(const Rational& r) {
 
 Int128 power_of_ten(int n) { return kPowers.p[n]; }
 
-std::optional<Decimal> parse_decimal(std::string_view text) {
+std::size_t read_common_decimal(std::string_view text, Decimal& d) {
   std::size_t i = 0;
   const std::size_t n = text.size();
   bool negative = false;
   if (i < n && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
-  {  // The common case: digits with a point perhaps, no exponent, at most 19 digits in all (a
-     // 64-bit sum, no digit counting): the same decimal as the general way below.
-    std::uint64_t v = 0;  // wraps past 19 digits, unused then
-    std::size_t j = add_digits(text, i, v);
-    std::size_t count = j - i, fraction = 0;
-    if (j < n && text[j] == '.') {
-      const std::size_t point = ++j;
-      j = add_digits(text, j, v);
-      fraction = j - point;
-      count += fraction;
-    }
-    if (j == n && count > 0 && count <= 19) {
-      const Int128 m = static_cast<Int128>(v);
-      return Decimal{negative ? -m : m, static_cast<int>(fraction)};
-    }
+  // Digits with a point perhaps, at most 19 in all: a 64-bit sum, no digit counting.
+  std::uint64_t v = 0;  // wraps past 19 digits, unused then
+  std::size_t j = add_digits(text, i, v);
+  std::size_t count = j - i, fraction = 0;
+  if (j < n && text[j] == '.') {
+    const std::size_t point = ++j;
+    j = add_digits(text, j, v);
+    fraction = j - point;
+    count += fraction;
   }
+  if (count == 0 || count > 19) return 0;
+  const Int128 m = static_cast<Int128>(v);
+  d = Decimal{negative ? -m : m, static_cast<int>(fraction)};
+  return j;
+}
+
+std::optional<Decimal> parse_decimal(std::string_view text) {
+  const std::size_t n = text.size();
+  {  // The common case, the whole text: the same decimal as the general way below.
+    Decimal d;
+    if (n > 0 && read_common_decimal(text, d) == n) return d;
+  }
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < n && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
   Int128 mantissa = 0;
   std::uint64_t low = 0;  // the mantissa while it has at most 19 digits (10^19 < 2^64): cheaper sums
   int digits = 0;       // significant digits in the mantissa (leading zeros not counted)

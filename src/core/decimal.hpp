@@ -36,6 +36,12 @@ struct Rational {
 // before or after the point. Nothing if the text is not that, or the value does not fit.
 std::optional<Decimal> parse_decimal(std::string_view text);
 
+// The common decimal at the start of text, as parse_decimal reads it: [+-] digits [. digits],
+// 1 to 19 digits in all. Its length (what follows it is the caller's to judge: parse_decimal
+// takes it where it is the whole text), or 0 if the text does not start so (then *d is
+// unchanged).
+std::size_t read_common_decimal(std::string_view text, Decimal& d);
+
 // 10^n for 0 <= n <= kMaxDigits.
 Int128 power_of_ten(int n);
 

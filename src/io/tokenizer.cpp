@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/decimal.hpp"
 #include "io/number.hpp"
 
 namespace rotconv::io {
@@ -149,9 +150,10 @@ namespace {
 // simple_numbers, made three times: with the first number's text kept (Keep) or not (no cost to
 // the commonest line's numbers), and the first field's text kept and not parsed (Parse false:
 // simple_numbers_after_first).
-template <bool Keep, bool Parse = true>
+template <bool Keep, bool Parse = true, bool Read = false>
 [[gnu::always_inline]] inline bool simple_numbers_of(std::string_view line, int n, double* out, Delimiter delimiter,
-                                                     std::string_view* first) {
+                                                     std::string_view* first, core::Decimal* decimal = nullptr,
+                                                     bool* read = nullptr) {
   const char sep = separator_of(delimiter);
   const bool any = delimiter == Delimiter::Any || delimiter == Delimiter::Auto;
   const char* p = line.data();
@@ -168,6 +170,15 @@ template <bool Keep, bool Parse = true>
       return false;  // one-separator lines: white space alone does not separate
     }
     const char* start = p;
+    if constexpr (Read) {
+      // The first field read as a common decimal as it is scanned, if it is one (the whole
+      // field: what follows ends it); else the field is found as below, and left unparsed.
+      if (k == 0) {
+        const std::size_t length = core::read_common_decimal(std::string_view(p, static_cast<std::size_t>(end - p)), *decimal);
+        p += length;
+        *read = length > 0 && (p == end || kind(*p) != Kind::Text);
+      }
+    }
     while (p < end && kind(*p) == Kind::Text) ++p;
     if (p == start) return false;
     const std::string_view text(start, static_cast<std::size_t>(p - start));
@@ -192,7 +203,8 @@ bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimit
 }
 
 bool simple_numbers_after_first(std::string_view line, int n, double* out, Delimiter delimiter,
-                                std::string_view& first) {
+                                std::string_view& first, core::Decimal* decimal, bool* read) {
+  if (decimal) return simple_numbers_of<true, false, true>(line, n, out, delimiter, &first, decimal, read);
   return simple_numbers_of<true, false>(line, n, out, delimiter, &first);
 }
 

@@ -31,6 +31,10 @@
 #include <string_view>
 #include <vector>
 
+namespace rotconv::core {
+struct Decimal;
+}
+
 namespace rotconv::io {
 
 enum class Delimiter { Auto, Comma, Semicolon, Tab, Space, Any };
@@ -88,9 +92,11 @@ bool simple_numbers(std::string_view line, int n, double* out, Delimiter delimit
                     std::string_view* first = nullptr);
 // The same but for the first field, whose text (*first) is kept and not parsed: out[0] is not
 // written, and the text (any field of text characters) is the caller's to read and check (a
-// key's time, read exactly: parse_number's grammar, or not a number at all).
+// key's time, read exactly: parse_number's grammar, or not a number at all). With `decimal`:
+// the field is read as it is scanned where it is a common decimal (core::read_common_decimal,
+// the whole field), *decimal then set and *read true; else *read is false.
 bool simple_numbers_after_first(std::string_view line, int n, double* out, Delimiter delimiter,
-                                std::string_view& first);
+                                std::string_view& first, core::Decimal* decimal = nullptr, bool* read = nullptr);
 
 // Appends the fields of `line` (no line end) to `fields`, after clearing it. Unquoted text of
 // quoted fields with "" inside goes to `scratch`, which must outlive the fields' use.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/decimal.hpp"
 #include "io/tokenizer.hpp"
 
 using namespace rotconv::io;
@@ -217,5 +218,30 @@ TEST_SUITE("tokenizer") {
     CHECK(first == "0.70000000000000007");
     CHECK(simple_numbers("+1e-3\t0 0 0", 4, v, Delimiter::Any, &first));
     CHECK(first == "+1e-3");
+  }
+
+  TEST_CASE("the fast path with a first field read as a common decimal, or left unparsed") {
+    double v[5] = {7, 7, 7, 7, 7};
+    std::string_view first;
+    rotconv::core::Decimal d;
+    bool read = false;
+    CHECK(simple_numbers_after_first(" 0.029999999999999999  1 0 0 0", 5, v, Delimiter::Any, first, &d, &read));
+    CHECK(read);
+    CHECK(first == "0.029999999999999999");
+    CHECK((d.mantissa == 29999999999999999 && d.decimals == 18));
+    CHECK((v[0] == 7 && v[1] == 1 && v[4] == 0));  // the first is the caller's
+    CHECK(simple_numbers_after_first("-.5,1,0,0,0", 5, v, Delimiter::Comma, first, &d, &read));
+    CHECK((read && first == "-.5" && d.mantissa == -5 && d.decimals == 1));
+    // Not a common decimal, or not the whole field: the field's text, unread.
+    for (const char* line : {"1e3 1 0 0 0", "1.5x 1 0 0 0", "12345678901234567890 1 0 0 0", "nan 1 0 0 0", "+ 1 0 0 0"}) {
+      CAPTURE(line);
+      CHECK(simple_numbers_after_first(line, 5, v, Delimiter::Any, first, &d, &read));
+      CHECK(!read);
+      CHECK(first == std::string_view(line).substr(0, std::string_view(line).find(' ')));
+    }
+    // The field still ends where it must.
+    CHECK_FALSE(simple_numbers_after_first("1.5[ 1 0 0 0", 5, v, Delimiter::Any, first, &d, &read));
+    CHECK_FALSE(simple_numbers_after_first("1.5 1 0 0 0", 5, v, Delimiter::Comma, first, &d, &read));
+    CHECK_FALSE(simple_numbers_after_first("1.5 1 0 0", 5, v, Delimiter::Any, first, &d, &read));
   }
 }
