@@ -1,7 +1,6 @@
 #include "core/decimal.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -84,39 +83,10 @@ std::optional<Rational> kept(const Rational& r) {
 }
 
 // The run of digits from text[j]: v becomes v 10^k + their value (k of them, modulo 2^64), and
-// the place after them is returned. On a little-endian machine eight bytes at a time (the last
-// eight of the text, shifted, where fewer are left): the first that is no digit found from
-// masks, the digits before it turned into their value in three multiplications.
+// the place after them is returned. (Eight at a time, a little-endian word's bytes told digits
+// by masks, cost as many instructions for a time's 17 digits: tests/bench/README.md.)
 [[gnu::always_inline]] inline std::size_t add_digits(std::string_view text, std::size_t j, std::uint64_t& v) {
   const std::size_t n = text.size();
-  if constexpr (std::endian::native == std::endian::little) {
-    constexpr std::uint64_t kHigh = 0xF0F0F0F0F0F0F0F0, kZeros = 0x3030303030303030, kSix = 0x0606060606060606;
-    static constexpr std::uint64_t kTens[9] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
-    while (n >= 8 && j < n) {
-      std::uint64_t w;
-      if (n - j >= 8) {
-        std::memcpy(&w, text.data() + j, 8);
-      } else {  // the text's last eight bytes, those before j shifted out (zero bytes come in)
-        std::memcpy(&w, text.data() + n - 8, 8);
-        w >>= 8 * (8 - (n - j));
-      }
-      // A byte is a digit if its high half is 3, and still 3 with 6 added. A carry out of a byte
-      // (one of 0xFA and up) changes only the bytes after it: the first byte that is no digit
-      // is told right.
-      const std::uint64_t other = ((w & kHigh) ^ kZeros) | (((w + kSix) & kHigh) ^ kZeros);
-      const int k = other == 0 ? 8 : __builtin_ctzll(other) / 8;  // the digits before it
-      if (k == 0) return j;
-      // The k digits' values in the top k bytes, zeros before them (a borrow from a byte that is
-      // no digit changes only the bytes after it, shifted out).
-      std::uint64_t d = (w - kZeros) << (8 * (8 - k));
-      d = (d * 10 + (d >> 8)) & 0x00FF00FF00FF00FF;      // 16-bit lanes: pairs of digits
-      d = (d * 100 + (d >> 16)) & 0x0000FFFF0000FFFF;    // 32-bit lanes: fours
-      d = (d * 10000 + (d >> 32)) & 0xFFFFFFFF;          // the eight
-      v = v * kTens[k] + d;
-      j += static_cast<std::size_t>(k);
-      if (k < 8) return j;
-    }
-  }
   for (; j < n && text[j] >= '0' && text[j] <= '9'; ++j) v = v * 10 + static_cast<std::uint64_t>(text[j] - '0');
   return j;
 }
