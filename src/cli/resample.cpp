@@ -31,11 +31,12 @@ namespace rotconv::cli {
 namespace {
 
 // A time: exact where it fits (a key's or a --times decimal, a grid time), else a double.
+// (The members in this order: 48 bytes, copied for each key and sample.)
 struct Time {
-  bool exact = false;
   core::Rational r;
-  int decimals = 0;  // as written (exact decimals only)
   mutable double value = std::nan("");  // the double; for exact times made once, when first asked
+  int decimals = 0;  // as written (exact decimals only)
+  bool exact = false;
   // An exact time's value is r correctly rounded, read from the time's text (not made by
   // approx()): two such doubles that differ order their times the same way (rounding keeps
   // order), with no exact comparison.
@@ -47,15 +48,21 @@ struct Time {
   }
 };
 
-Time time_from_text(std::string_view text, double value) {
+// A time read exactly: its double is the decimal's, correctly rounded (the one from_chars reads).
+Time time_from_decimal(const core::Decimal& d, double value) {
   Time t;
   t.value = value;
-  if (const auto d = core::parse_decimal(text)) {
-    t.exact = true;
-    t.r = core::to_rational(*d);
-    t.decimals = d->decimals;
-    t.rounded = true;
-  }
+  t.exact = true;
+  t.r = core::to_rational(d);
+  t.decimals = d.decimals;
+  t.rounded = true;
+  return t;
+}
+
+Time time_from_text(std::string_view text, double value) {
+  if (const auto d = core::parse_decimal(text)) return time_from_decimal(*d, value);
+  Time t;
+  t.value = value;
   return t;
 }
 
@@ -356,7 +363,7 @@ class Sampler {
     if (order_ == core::RateOrder::None && count_keys_ >= 2 && next_segment_ < count_keys_) {
       const KeyTime& k = at(next_segment_);
       const core::SampleKey& next = curve_.key(next_segment_);
-      while (!stopped_ && has_sample() && snaps(current(), k)) {
+      while (!stopped_ && has_sample() && current_snaps(k, next_segment_)) {
         put(current(), next.rotation, next.numbers.data(), k.decimals);
         advance();
       }
@@ -503,6 +510,18 @@ class Sampler {
     return std::fabs(s.time.approx() - t.approx()) <= slack;
   }
 
+  // snaps(current(), key), key the key of that index: remembered where it holds for a grid
+  // sample, since segment() and then push() ask it of the same sample and key.
+  bool current_snaps(const KeyTime& key, std::size_t index) {
+    if (grid_ && snapped_sample_ == k_ && snapped_key_ == index) return true;
+    if (!snaps(current(), key)) return false;
+    if (grid_) {
+      snapped_sample_ = k_;
+      snapped_key_ = index;
+    }
+    return true;
+  }
+
   // Whether the sample is before the key: told by their offsets from t0 (within an ulp or two
   // of the exact ones) where they are more than that apart.
   bool before(const Sample& s, const KeyTime& key) const {
@@ -527,7 +546,7 @@ class Sampler {
     }
     while (!stopped_ && has_sample()) {
       const Sample& s = current();  // valid until advance()
-      if ((grid_ && snaps(s, b)) || !before(s, b)) break;
+      if ((grid_ && current_snaps(b, i + 1)) || !before(s, b)) break;
       if (snaps(s, a)) {
         core::Rates rates;
         if (order_ != core::RateOrder::None) {  // the rates of the segment that starts at the key
@@ -570,23 +589,28 @@ class Sampler {
   // (as_read: the channels' values, or none), and its rates (per the keys' unit of time).
   void put(const Sample& s, const core::Rotation& rotation, const double* as_read, int decimals,
            const core::Rates* rates = nullptr) {
-    core::Rates scaled;
     // Per second: the curve's rates are per unit of the times it was given (a nanosecond under
     // --time-unit ns, an output frame under --key-fps with --fps).
     if (rates && rate_scale_ != 1) {
-      scaled = *rates;
+      core::Rates scaled = *rates;
       for (int k = 0; k < 3; ++k) {
         scaled.velocity[k] *= rate_scale_;
         scaled.body_velocity[k] *= rate_scale_;
         scaled.acceleration[k] *= rate_scale_ * rate_scale_;
         scaled.body_acceleration[k] *= rate_scale_ * rate_scale_;
       }
-      rates = &scaled;
+      put_per_second(s, rotation, as_read, decimals, &scaled);
+    } else {
+      put_per_second(s, rotation, as_read, decimals, rates);
     }
+  }
+  void put_per_second(const Sample& s, const core::Rotation& rotation, const double* as_read, int decimals,
+                      const core::Rates* rates) {
     if (grid_ && s.time.exact) {
       char buf[core::kFixedBuffer];
-      // A finite grid's times have at most its decimals: written exactly, with no test.
-      char* end = exact_ && exact_->decimals() ? core::write_fixed(buf, s.time.r, *exact_->decimals())
+      // A finite grid's times have at most its decimals: written exactly, with no test (their
+      // digits in 64 bits where they fit: t 10^D = n (10^D / q) for t = n / q).
+      char* end = exact_ && exact_->decimals() ? grid_text(buf, s.time.r, *exact_->decimals())
                                                : core::write_time(buf, s.time.r, decimals, precision_);
       // Written from the buffer (no string made a sample).
       if (end) write(rotation, as_read, std::string_view(buf, static_cast<std::size_t>(end - buf)), rates);
@@ -606,6 +630,20 @@ class Sampler {
     h.text = std::move(text);
     h.rates = rates ? *rates : core::Rates{};
     if (c_.clamp) release();
+  }
+
+  // A finite grid's time t (of `decimals` decimals at most) as write_fixed writes it.
+  char* grid_text(char* buf, const core::Rational& t, int decimals) {
+    if (t.den != unit_den_) {  // the grid's denominator: the same every time
+      unit_den_ = t.den;
+      const core::Int128 power = decimals <= 18 ? core::power_of_ten(decimals) : 0;
+      unit_ = power != 0 && power % t.den == 0 && power / t.den <= INT64_MAX ? static_cast<std::int64_t>(power / t.den) : 0;
+    }
+    std::int64_t v;
+    if (unit_ != 0 && t.num >= INT64_MIN && t.num <= INT64_MAX &&
+        !__builtin_mul_overflow(static_cast<std::int64_t>(t.num), unit_, &v))
+      return core::write_fixed(buf, v, decimals);
+    return core::write_fixed(buf, t, decimals);
   }
 
   void write(const core::Rotation& rotation, const double* as_read, std::string_view text,
@@ -629,6 +667,10 @@ class Sampler {
   std::optional<core::Rational> step_exact_;
   long count_ = -1;  // --count: the number of samples
   long k_ = 0;       // the next grid sample
+  core::Int128 unit_den_ = 0;     // grid_text(): the grid's denominator q, and 10^D / q (0: none)
+  std::int64_t unit_ = 0;
+  long snapped_sample_ = -1;      // current_snaps(): the grid sample and the key it was
+  std::size_t snapped_key_ = 0;  // last found to snap to
   mutable std::optional<Sample> current_;  // current(), until advance()
   std::vector<Sample> listed_;  // --times, in time order
   std::size_t next_listed_ = 0;
@@ -799,9 +841,17 @@ class ResampleJob {
     const std::size_t expected = reader_.expected_fields();
     double numbers[kMaxRecordNumbers + 1];
     std::string_view time_text;  // the first field, as written
+    core::Decimal decimal;
+    bool read = false;  // a common decimal, read as the field was found
     if (!fast_ok_ || !named_ || n > kMaxRecordNumbers + 1 || (expected != 0 && expected != n) ||
-        !io::simple_numbers(line, static_cast<int>(n), numbers, reader_.delimiter(), &time_text))
+        !io::simple_numbers_after_first(line, static_cast<int>(n), numbers, reader_.delimiter(), time_text, &decimal,
+                                        &read))
       return 0;
+    // The time read once, as a decimal, its double made from it (the same as parse_number's);
+    // one that is no such decimal as any number, or the general way says what is wrong.
+    const std::optional<core::Decimal> exact = read ? std::optional(decimal) : core::parse_decimal(time_text);
+    if (exact) numbers[0] = core::to_double(*exact);
+    else if (io::parse_number(time_text, numbers[0]) != io::NumberError::None) return 0;
     record_.time_text = time_text;
     record_.time = numbers[0];
     std::copy(numbers + 1, numbers + n, record_.numbers);
@@ -809,11 +859,11 @@ class ResampleJob {
     record_.stamp = false;
     Location where;
     where.line = number;
-    return key(where) ? 1 : -1;
+    return key(where, exact ? &*exact : nullptr) ? 1 : -1;
   }
 
-  // A key read (its record parsed into record_).
-  bool key(const Location& where) {
+  // A key read (its record parsed into record_; exact: its time's decimal, if read already).
+  bool key(const Location& where, const core::Decimal* exact = nullptr) {
     auto rotation = rotation_of(c_, policy_, record_, reader_, where, diag_);
     if (!rotation) return c_.keep_going;
     if (record_.stamp && c_.time_exponent != 0) {  // a stamp counts seconds, whatever the column's unit
@@ -822,7 +872,8 @@ class ResampleJob {
                                               unit_name(c_.time_exponent)));
       return c_.keep_going;
     }
-    const Time read = time_from_text(record_.time_text, record_.time);  // as written (frames with --key-fps)
+    // As written (frames with --key-fps).
+    const Time read = exact ? time_from_decimal(*exact, record_.time) : time_from_text(record_.time_text, record_.time);
     if (keys_ > 0 && compare(read, last_read_) <= 0) {
       diag_.error(where.record(), fmt::format("time {} is not after the previous key's ({}, {}): times must increase",
                                               time_text(read, c_.number), time_text(last_read_, c_.number),
@@ -830,8 +881,8 @@ class ResampleJob {
       return c_.keep_going;
     }
     if (keys_ == 0) scale_.set_first(read);
-    Time scaled;
-    const Time& t = scale_.on ? (scaled = scale_.apply(read)) : read;  // no copy without --key-fps
+    std::optional<Time> scaled;
+    const Time& t = scale_.on ? scaled.emplace(scale_.apply(read)) : read;  // no copy without --key-fps
     if (keys_ > 0 && c_.sampling != Config::Sampling::Count)
       if (const auto n = guard_.too_many(first_, last_, t)) {
         diag_.error(where.record(), guard_.message(*n, last_read_, previous_where(), read));

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace rotconv::core {
 
@@ -20,6 +21,15 @@ struct Powers {
   }
 };
 constexpr Powers kPowers;
+
+struct Fives {  // 5^n for n <= 19 (< 2^45)
+  std::uint64_t p[20];
+  constexpr Fives() : p{} {
+    std::uint64_t x = 1;
+    for (int i = 0; i < 20; ++i, x *= 5) p[i] = x;
+  }
+};
+constexpr Fives kFives;
 
 UInt128 magnitude(Int128 v) { return v < 0 ? UInt128(0) - static_cast<UInt128>(v) : static_cast<UInt128>(v); }
 
@@ -72,33 +82,49 @@ std::optional<Rational> kept(const Rational& r) {
   return c;
 }
 
+// The run of digits from text[j]: v becomes v 10^k + their value (k of them, modulo 2^64), and
+// the place after them is returned. (Eight at a time, a little-endian word's bytes told digits
+// by masks, cost as many instructions for a time's 17 digits: tests/bench/README.md.)
+[[gnu::always_inline]] inline std::size_t add_digits(std::string_view text, std::size_t j, std::uint64_t& v) {
+  const std::size_t n = text.size();
+  for (; j < n && text[j] >= '0' && text[j] <= '9'; ++j) v = v * 10 + static_cast<std::uint64_t>(text[j] - '0');
+  return j;
+}
+
 }  // namespace
 
 Int128 power_of_ten(int n) { return kPowers.p[n]; }
 
-std::optional<Decimal> parse_decimal(std::string_view text) {
+std::size_t read_common_decimal(std::string_view text, Decimal& d) {
   std::size_t i = 0;
   const std::size_t n = text.size();
   bool negative = false;
   if (i < n && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
-  {  // The common case: digits with a point perhaps, no exponent, at most 19 digits in all (a
-     // 64-bit sum, no digit counting): the same decimal as the general way below.
-    std::uint64_t v = 0;  // wraps past 19 digits, unused then
-    auto is_digit = [&](std::size_t j) { return text[j] >= '0' && text[j] <= '9'; };
-    std::size_t j = i;
-    for (; j < n && is_digit(j); ++j) v = v * 10 + static_cast<std::uint64_t>(text[j] - '0');
-    std::size_t count = j - i, fraction = 0;
-    if (j < n && text[j] == '.') {
-      const std::size_t point = ++j;
-      for (; j < n && is_digit(j); ++j) v = v * 10 + static_cast<std::uint64_t>(text[j] - '0');
-      fraction = j - point;
-      count += fraction;
-    }
-    if (j == n && count > 0 && count <= 19) {
-      const Int128 m = static_cast<Int128>(v);
-      return Decimal{negative ? -m : m, static_cast<int>(fraction)};
-    }
+  // Digits with a point perhaps, at most 19 in all: a 64-bit sum, no digit counting.
+  std::uint64_t v = 0;  // wraps past 19 digits, unused then
+  std::size_t j = add_digits(text, i, v);
+  std::size_t count = j - i, fraction = 0;
+  if (j < n && text[j] == '.') {
+    const std::size_t point = ++j;
+    j = add_digits(text, j, v);
+    fraction = j - point;
+    count += fraction;
   }
+  if (count == 0 || count > 19) return 0;
+  const Int128 m = static_cast<Int128>(v);
+  d = Decimal{negative ? -m : m, static_cast<int>(fraction)};
+  return j;
+}
+
+std::optional<Decimal> parse_decimal(std::string_view text) {
+  const std::size_t n = text.size();
+  {  // The common case, the whole text: the same decimal as the general way below.
+    Decimal d;
+    if (n > 0 && read_common_decimal(text, d) == n) return d;
+  }
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < n && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
   Int128 mantissa = 0;
   std::uint64_t low = 0;  // the mantissa while it has at most 19 digits (10^19 < 2^64): cheaper sums
   int digits = 0;       // significant digits in the mantissa (leading zeros not counted)
@@ -215,6 +241,76 @@ std::optional<Rational> reciprocal(const Rational& a) {
   return kept(a.num < 0 ? Rational{-a.den, -a.num} : Rational{a.den, a.num});
 }
 
+namespace {
+
+// m / 10^d correctly rounded (to nearest, ties to even, as from_chars reads "m e-d"), for a
+// 64-bit m and 0 <= d <= 19, in 64-bit integers: m / 10^d = (m / 5^d) 2^-d, and m / 5^d is
+// divided out (long division, as many bits a step as the remainder has room for) to a quotient
+// of at least 55 bits: its top 53 the significand, the rest and the remainder the rounding.
+double quotient_of_power_of_ten(std::uint64_t m, int d) {
+  if (m < (std::uint64_t{1} << 53)) {
+    // Both exact in a double (10^d for d <= 22): one correctly rounded division.
+    return static_cast<double>(m) / static_cast<double>(static_cast<std::uint64_t>(kPowers.p[d]));
+  }
+  const std::uint64_t five = kFives.p[d];  // < 2^45
+  const int room = __builtin_clzll(five);  // a remainder (< five) shifted by this stays in 64 bits
+  std::uint64_t q = m / five, r = m % five;  // q >= 2^53 / 5^19 > 0
+  int bits = 64 - __builtin_clzll(q), shifted = 0;
+  while (bits < 55) {
+    const int k = std::min(room, 55 - bits);
+    r <<= k;
+    q = (q << k) | (r / five);  // r / five < 2^k
+    r %= five;
+    shifted += k;
+    bits += k;
+  }
+  const int shift = bits - 53;  // >= 2
+  std::uint64_t significand = q >> shift;
+  const std::uint64_t rest = q & ((std::uint64_t{1} << shift) - 1), half = std::uint64_t{1} << (shift - 1);
+  if (rest > half || (rest == half && (r != 0 || (significand & 1) != 0))) ++significand;  // 2^53 at most: exact
+  // significand 2^(shift - shifted - d): a normal double (between 2^-11 and 2^64), the power of
+  // two made from its bits.
+  const int exponent = shift - shifted - d;
+  const std::uint64_t scale_bits = static_cast<std::uint64_t>(1023 + exponent) << 52;
+  double scale;
+  std::memcpy(&scale, &scale_bits, sizeof scale);
+  return static_cast<double>(significand) * scale;
+}
+
+// The digits of v > 0 (at most 20).
+int digit_count(std::uint64_t v) {
+  const int t = (64 - __builtin_clzll(v)) * 1233 >> 12;  // floor(log10(2^bits)): the count or one less
+  return t + 1 - (v < static_cast<std::uint64_t>(kPowers.p[t]) ? 1 : 0);
+}
+
+// v / 10^fraction (v > 0) in fixed notation, trailing zeros after the point dropped and a bare
+// point with them: written in place from its length, the last digit first.
+char* write_point(char* p, std::uint64_t v, int fraction) {
+  while (fraction > 0 && v % 10 == 0) {
+    v /= 10;
+    --fraction;
+  }
+  const int digits = digit_count(v);
+  const int whole = digits > fraction ? digits - fraction : 1;  // "0" before the point if no digit is
+  char* const end = p + whole + (fraction > 0 ? fraction + 1 : 0);
+  char* b = end;
+  for (int k = 0; k < fraction; ++k, v /= 10) *--b = static_cast<char>('0' + v % 10);  // zeros once v runs out
+  if (fraction > 0) *--b = '.';
+  for (; b > p; v /= 10) *--b = static_cast<char>('0' + v % 10);
+  return end;
+}
+
+}  // namespace
+
+double to_double(const Decimal& d) {
+  const UInt128 m = magnitude(d.mantissa);
+  if (m >> 64 == 0 && d.decimals <= 19) {
+    const double v = quotient_of_power_of_ten(static_cast<std::uint64_t>(m), d.decimals);
+    return d.mantissa < 0 ? -v : v;
+  }
+  return to_double(to_rational(d));
+}
+
 double to_double(const Rational& r) {
   constexpr Int128 k53 = Int128(1) << 53;
   const UInt128 m = magnitude(r.num);
@@ -226,20 +322,13 @@ double to_double(const Rational& r) {
     for (int d = 16; d <= 22; ++d)  // 10^15 < 2^53 <= 10^16
       if (r.den == kPowers.p[d]) return static_cast<double>(static_cast<std::int64_t>(r.num)) / static_cast<double>(kPowers.p[d]);
   }
-  // A decimal with a 64-bit mantissa (a time written with 17 significant digits): its exact
-  // text "mantissa e-d", correctly rounded by from_chars, as the general way below does, with
-  // less work.
+  // A decimal with a 64-bit mantissa (a time written with 17 significant digits): exactly, as
+  // from_chars would read its text "mantissa e-d".
   if (m >> 64 == 0 && r.den >> 64 == 0)
     for (int d = 0; d <= 19; ++d)  // 10^19 < 2^64
       if (static_cast<std::uint64_t>(r.den) == static_cast<std::uint64_t>(kPowers.p[d])) {
-        char buf[32] = {'-'};  // a sign, 20 digits, "e-38"
-        char* p = std::to_chars(buf + 1, buf + 22, static_cast<std::uint64_t>(m)).ptr;
-        p[0] = 'e';
-        p[1] = '-';
-        p = std::to_chars(p + 2, buf + sizeof buf, d).ptr;
-        double v = 0;
-        std::from_chars(r.num < 0 ? buf : buf + 1, p, v);
-        return v;
+        const double v = quotient_of_power_of_ten(static_cast<std::uint64_t>(m), d);
+        return r.num < 0 ? -v : v;
       }
   if (const auto d = finite_decimals(r); d && *d <= kMaxDigits) {
     char buf[kFixedBuffer];
@@ -282,6 +371,15 @@ int decimal_exponent(const Rational& r) {
   return e;
 }
 
+char* write_fixed(char* p, std::int64_t v, int decimals) {
+  if (v == 0) {  // never "-0"
+    *p++ = '0';
+    return p;
+  }
+  if (v < 0) *p++ = '-';
+  return write_point(p, v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v), decimals);
+}
+
 char* write_fixed(char* p, const Rational& r, int decimals) {
   const UInt128 m = magnitude(r.num), den = static_cast<UInt128>(r.den);
   // q = round(m 10^decimals / den), half away from zero; exactly m 10^decimals / den when den
@@ -312,8 +410,11 @@ char* write_fixed(char* p, const Rational& r, int decimals) {
     *p++ = '0';
     return p;
   }
-  // The trailing zeros after the point dropped, then the digits from the last, the point before
-  // the last `fraction` of them (with zeros before the first digit up to one before the point).
+  if (r.num < 0) *p++ = '-';
+  if (q >> 64 == 0) return write_point(p, static_cast<std::uint64_t>(q), decimals);
+  // Beyond 64 bits: the trailing zeros after the point dropped, then the digits from the last,
+  // the point before the last `fraction` of them (with zeros before the first digit up to one
+  // before the point).
   char digits[kFixedBuffer + 2];
   char* const end = digits + sizeof digits;
   char* b = end;
@@ -330,9 +431,7 @@ char* write_fixed(char* p, const Rational& r, int decimals) {
       if (++k == fraction) *--b = '.';
     } while (v != 0 || k <= fraction);
   };
-  if (q >> 64 == 0) write(static_cast<std::uint64_t>(q));
-  else write(q);
-  if (r.num < 0) *p++ = '-';
+  write(q);
   return std::copy(b, end, p);
 }
 

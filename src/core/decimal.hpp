@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
@@ -35,6 +36,12 @@ struct Rational {
 // before or after the point. Nothing if the text is not that, or the value does not fit.
 std::optional<Decimal> parse_decimal(std::string_view text);
 
+// The common decimal at the start of text, as parse_decimal reads it: [+-] digits [. digits],
+// 1 to 19 digits in all. Its length (what follows it is the caller's to judge: parse_decimal
+// takes it where it is the whole text), or 0 if the text does not start so (then *d is
+// unchanged).
+std::size_t read_common_decimal(std::string_view text, Decimal& d);
+
 // 10^n for 0 <= n <= kMaxDigits.
 Int128 power_of_ten(int n);
 
@@ -56,6 +63,10 @@ Rational absolute(const Rational& a);
 // value is a decimal of at most 22 decimals with such a mantissa (every key time in practice);
 // within an ulp or two otherwise.
 double to_double(const Rational& r);
+// The nearest double of a decimal, always correctly rounded (ties to even): the double
+// from_chars reads from the decimal's text. In 64-bit integers for a mantissa of at most 19
+// digits (every time written with 17 significant digits), by to_double of its rational otherwise.
+double to_double(const Decimal& d);
 
 // The number of decimals of the exact value if it is a finite decimal (den divides a power of
 // ten), else nothing.
@@ -71,5 +82,8 @@ inline constexpr std::size_t kFixedBuffer = 2 * kMaxDigits + 4;
 // away from zero), then drops trailing zeros after the point and a bare point; never "-0".
 // Returns the end, or nullptr (nothing written) if the rounded value does not fit 128 bits.
 char* write_fixed(char* p, const Rational& r, int decimals);
+// The same of v / 10^decimals exactly (0 <= decimals <= 19): a grid time's digits, made in 64
+// bits.
+char* write_fixed(char* p, std::int64_t v, int decimals);
 
 }  // namespace rotconv::core

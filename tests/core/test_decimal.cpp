@@ -2,7 +2,10 @@
 // text of key and grid times (core/sampling.hpp's rule), and the grid itself.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -39,6 +42,17 @@ std::string sample_text(const Rational& t, int key_decimals, int precision = 15)
   REQUIRE(end);
   return std::string(buf, end);
 }
+
+// A small random generator of 64-bit words (xorshift), the same numbers on every machine.
+struct XorShift {
+  std::uint64_t state;
+  std::uint64_t operator()() {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  }
+};
 
 }  // namespace
 
@@ -118,6 +132,105 @@ TEST_SUITE("decimal") {
     CHECK((r.num == 16 && r.den == 3));
     CHECK(compare(reduced(Rational{two66 * 5, two66 * 10}), Rational{1, 2}) == 0);
     CHECK(reduced(Rational{0, 7}).den == 1);
+  }
+
+  TEST_CASE("a decimal's double is the one from_chars reads from its text, ties and all") {
+    auto check = [](const std::string& text) {
+      CAPTURE(text);
+      const auto d = parse_decimal(text);
+      REQUIRE(d);
+      double expected = 0;
+      const auto r = std::from_chars(text.data(), text.data() + text.size(), expected);
+      REQUIRE(r.ptr == text.data() + text.size());
+      const double got = to_double(*d);
+      CHECK(got == expected);
+      if (got == 0) CHECK(!std::signbit(got));  // -0 is read as 0, as io::parse_number does
+      CHECK(to_double(to_rational(*d)) == expected);
+    };
+    // Exact ties between two doubles: odd integers in [2^53, 2^54) (any d with 5^d folded in:
+    // (2^53 + odd) 5^d / 10^d is the tie halved d times), rounded to the even neighbour.
+    XorShift next{0x9E3779B97F4A7C15ULL};
+    for (int d = 0; d <= 4; ++d) {
+      std::uint64_t five = 1;
+      for (int i = 0; i < d; ++i) five *= 5;
+      for (int k = 0; k < 200; ++k) {
+        const std::uint64_t odd = (std::uint64_t{1} << 53) + ((next() % (std::uint64_t{1} << 52)) | 1);
+        const std::string digits = std::to_string(odd * five);
+        const std::size_t point = digits.size() - static_cast<std::size_t>(d);
+        const std::string text = d > 0 ? digits.substr(0, point) + "." + digits.substr(point) : digits;
+        check(text);
+        check("-" + text);
+      }
+    }
+    // Every digit count up to 19, every place of the point, and times as the doubles are
+    // written (17 significant digits).
+    for (int k = 0; k < 20000; ++k) {
+      const int digits = 1 + static_cast<int>(next() % 19);
+      std::string whole, fraction;
+      const int point = static_cast<int>(next() % static_cast<std::uint64_t>(digits + 1));
+      for (int i = 0; i < digits; ++i) (i < point ? whole : fraction) += static_cast<char>('0' + next() % 10);
+      std::string text = whole + "." + fraction;
+      if (next() % 4 == 0) text = "-" + text;
+      check(text);
+      double v = 0;
+      std::uint64_t bits = next() >> 2;  // finite, positive: below 2^62 as bits
+      std::memcpy(&v, &bits, sizeof v);
+      if (v < 1e-4 || v > 1e15) continue;
+      char buf[64];
+      const auto end = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 17 - 1 - static_cast<int>(std::floor(std::log10(v)))).ptr;
+      if (parse_decimal(std::string_view(buf, static_cast<std::size_t>(end - buf)))) check(std::string(buf, end));
+    }
+    char buf[kFixedBuffer];
+    CHECK(std::string(buf, write_fixed(buf, std::int64_t{0}, 3)) == "0");
+    CHECK(std::string(buf, write_fixed(buf, INT64_MIN, 19)) == "-0.9223372036854775808");
+    check("0");
+    check("-0.000");
+    check("18446744073709551615");
+    check("1.8446744073709551615");
+    check("9007199254740993");
+    check("0.9007199254740993");
+  }
+
+  TEST_CASE("the common decimals' quick ways agree with the general ones") {
+    XorShift next{0x2545F4914F6CDD1DULL};
+    for (int k = 0; k < 20000; ++k) {
+      // Parsing: digits and a point (eight at a time where they can be), against the same
+      // text with "e0", which the general way reads.
+      const int digits = 1 + static_cast<int>(next() % 24);
+      std::string whole, fraction;
+      const int point = static_cast<int>(next() % static_cast<std::uint64_t>(digits + 1));
+      for (int i = 0; i < digits; ++i) (i < point ? whole : fraction) += static_cast<char>('0' + next() % 10);
+      std::string text = (next() % 3 == 0 ? "-" : "") + whole + (next() % 8 == 0 && fraction.empty() ? "" : ".") + fraction;
+      if (next() % 16 == 0) text[next() % text.size()] = static_cast<char>("/:;?a. \xff\xfa\x01"[next() % 10]);  // now and then not one
+      CAPTURE(text);
+      const auto quick = parse_decimal(text), general = parse_decimal(text + "e0");
+      REQUIRE(quick.has_value() == general.has_value());
+      if (!quick) continue;
+      CHECK(quick->mantissa == general->mantissa);
+      CHECK(quick->decimals == general->decimals);
+      // Writing: the digits in place against the text made by hand (the point put in, trailing
+      // zeros and a bare point dropped, a zero before the point).
+      const int places = static_cast<int>(next() % 39);
+      const Rational r{quick->mantissa, 1};
+      if (quick->mantissa == 0) continue;
+      const UInt128 m = quick->mantissa < 0 ? UInt128(0) - static_cast<UInt128>(quick->mantissa) : static_cast<UInt128>(quick->mantissa);
+      std::string integer;  // m's digits, the last first, then the right way round
+      for (UInt128 v = m; v != 0; v /= 10) integer += static_cast<char>('0' + static_cast<int>(v % 10));
+      std::reverse(integer.begin(), integer.end());
+      const std::string all =
+          std::string(static_cast<std::size_t>(std::max(0, places + 1 - static_cast<int>(integer.size()))), '0') + integer;
+      std::string expected = all.substr(0, all.size() - static_cast<std::size_t>(places));
+      std::string after = all.substr(all.size() - static_cast<std::size_t>(places));
+      while (!after.empty() && after.back() == '0') after.pop_back();
+      if (!after.empty()) expected += "." + after;
+      if (quick->mantissa < 0) expected = "-" + expected;
+      CHECK(fixed(Rational{quick->mantissa, power_of_ten(places)}, places) == expected);
+      if (quick->mantissa >= INT64_MIN && quick->mantissa <= INT64_MAX && places <= 19) {  // in 64 bits, the same
+        char buf[kFixedBuffer];
+        CHECK(std::string(buf, write_fixed(buf, static_cast<std::int64_t>(quick->mantissa), places)) == expected);
+      }
+      CHECK(fixed(r, 0) == (quick->mantissa < 0 ? "-" : "") + integer);
+    }
   }
 
   TEST_CASE("rounding is to nearest, half away from zero") {
