@@ -47,6 +47,7 @@ add_library(rotconv_io STATIC
   src/io/input_buffer.cpp
   src/io/reader.cpp
   src/io/record_source.cpp
+  src/io/record_layout.cpp
   src/io/text_source.cpp
   src/io/json_source.cpp
   src/io/output.cpp

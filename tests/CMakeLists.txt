@@ -22,6 +22,7 @@ add_executable(rotconv_tests
   io/test_json_input.cpp
   io/test_input_buffer.cpp
   io/test_record_source.cpp
+  io/test_record_layout.cpp
   cli/test_records.cpp
   cli/test_runner.cpp
   cli/test_identify.cpp
@@ -34,7 +35,7 @@ target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURR
 target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
 
 # One ctest entry per doctest test suite, so the summary names what failed.
-foreach(suite angles quaternion_matrix euler roundtrip forms reference interpolation channels rates decimal frame rodrigues algebra number tokenizer writer json_input input_buffer record_source records runner identify roles commands)
+foreach(suite angles quaternion_matrix euler roundtrip forms reference interpolation channels rates decimal frame rodrigues algebra number tokenizer writer json_input input_buffer record_source record_layout records runner identify roles commands)
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 

@@ -11,6 +11,7 @@
 #include "core/identify.hpp"
 #include "core/interpolation.hpp"
 #include "core/rates.hpp"
+#include "io/record_layout.hpp"
 #include "io/tokenizer.hpp"
 #include "cli/command_options.hpp"
 #include "cli/transform.hpp"
@@ -46,7 +47,7 @@ struct Slot {
 };
 
 // The most numbers a record holds (four matrix4s).
-inline constexpr int kMaxRecordNumbers = 64;
+inline constexpr int kMaxRecordNumbers = io::kMaxRecordNumbers;
 
 struct RecordSchema {
   std::vector<Slot> slots;

@@ -1,5 +1,7 @@
-// Records in: positional numbers or the lines of a file, the header line, --cols and
-// --time-col, the parsing of numbers, and where each record came from (for messages).
+// Records in, as the commands see them: the record source of the input (io/record_source.hpp)
+// or the positional numbers, each record through the record layout (io/record_layout.hpp: the
+// header, --cols, --time-col and --weight-col, the field-count rule, numbers by name) with the
+// options' words in its messages, and where each record came from (for messages).
 #pragma once
 
 #include <unistd.h>
@@ -23,24 +25,21 @@
 #include "io/output.hpp"
 #include "io/json_input.hpp"
 #include "io/reader.hpp"
+#include "io/record_layout.hpp"
 #include "io/record_source.hpp"
 #include "io/tokenizer.hpp"
 
 namespace rotconv::cli {
 
-// A parsed input record: the numbers of the record schema's slots, the time (resample) or the
-// weight (--weight-col), the passed-through fields.
-struct Record {
-  double numbers[kMaxRecordNumbers];  // the schema's slots, in order
+// A parsed input record: the layout's (io/record_layout.hpp: the numbers of the record schema's
+// slots, the pass-through fields) and, from its extra number, the time (resample) or the weight
+// (--weight-col).
+struct Record : io::LayoutRecord {
   double time = 0;
-  double weight = 1;                  // --weight-col (mean, align), else 1
+  double weight = 1;           // --weight-col (mean, align), else 1
   std::string_view time_text;  // the time field as read (resample), valid while the line is
   bool stamp = false;          // the time was a ROS stamp (JSON): time_text is S.NNNNNNNNN seconds
-  bool named = false;               // the rotation's numbers were given by name (x=0.5 ...)
-  std::size_t named_field[4] = {};  // then the field of each, in the form's order
-  std::vector<std::string_view> passthrough;
-  std::vector<std::size_t> passthrough_index;  // the field number of each
-  std::span<const io::JsonMember> members;     // JSON input: the record object's top-level members
+  std::span<const io::JsonMember> members;  // JSON input: the record object's top-level members
 };
 
 // The record schema of the run: the command's, or one rotation in c.from (a Config made
@@ -65,8 +64,15 @@ struct Location {
 };
 
 
-// The field layout of the records: which fields hold the rotation (and the time), which pass
-// through. Reports bad records to its Diagnostics.
+// A layout problem's message (io/record_layout.hpp), with the words of the options it names:
+// --cols, --time-col (timed) or --weight-col, --delimiter.
+std::string layout_text(const io::LayoutProblem& problem, const Config& c, bool timed);
+// A column list's problem as the message of a usage error.
+std::string column_text(const io::ColumnError& error, const Config& c, bool timed);
+
+// The record layout of the run (io::RecordLayout, made from the Config: the record schema, --cols,
+// --time-col or --weight-col, --delimiter), reporting bad records to its Diagnostics with the
+// options' words.
 class RecordReader {
  public:
   // timed: resample's keys, with a time column. Without it, --weight-col (if given) names a
@@ -85,24 +91,23 @@ class RecordReader {
   void set_columns(const std::vector<std::string>* header, long line = 0);
 
   // How the lines are split: the configured delimiter, or (Auto) the one the first line with
-  // fields shows (LineLoop decides once, before the header).
-  io::Delimiter delimiter() const { return delimiter_; }
-  void set_delimiter(io::Delimiter d) { delimiter_ = d; }
+  // fields shows (the source decides once, before the header).
+  io::Delimiter delimiter() const { return layout_.delimiter(); }
+  void set_delimiter(io::Delimiter d) { layout_.set_delimiter(d); }
   // The number of fields every line must have (the header's, or the first record's); 0 until
   // it is known.
-  std::size_t expected_fields() const { return expected_; }
+  std::size_t expected_fields() const { return layout_.expected_fields(); }
 
   // Names of the passed-through fields, for a CSV header.
-  std::vector<std::string> field_names(const Record& r) const;
-  std::vector<std::string> header_passthrough_names() const;
+  std::vector<std::string> field_names(const Record& r) const { return layout_.field_names(r); }
+  std::vector<std::string> header_passthrough_names() const { return layout_.header_passthrough_names(); }
   // With a header: the time column's name (timed records; else empty) and the names of the
   // fields that hold the rotation's numbers, in the form's order. Without one: both empty.
-  std::pair<std::string, std::vector<std::string>> header_names() const;
-
+  std::pair<std::string, std::vector<std::string>> header_names() const { return layout_.header_names(); }
 
   // JSON input: the fields are the JsonRecord's numbers (the time or weight first), not the
   // columns of --cols, --time-col or --weight-col (which name members of the objects).
-  void set_json();
+  void set_json() { layout_.set_json(); }
   // The JSON record the next parse() reads (its "units", its members).
   void set_json_record(const io::JsonRecord* r) { json_record_ = r; }
 
@@ -111,56 +116,20 @@ class RecordReader {
 
   // The field an error about number n of the form refers to (of record r: its numbers may have
   // been given by name, in any order).
-  std::size_t field_of_number(int n) const;
-  std::size_t field_of_number(const Record& r, int n) const {
-    return r.named && n < 4 ? r.named_field[n] : field_of_number(n);
-  }
+  std::size_t field_of_number(int n) const { return layout_.field_of_number(n); }
+  std::size_t field_of_number(const Record& r, int n) const { return layout_.field_of_number(r, n); }
 
   // Reports a line of more fields than tokenize keeps.
   void too_many_fields(std::size_t count, long line);
 
  private:
-  // A record of the wrong number of fields for the form (without --cols).
-  void report_count(std::size_t count, const Location& where, const io::Field* fields);
-  // A line whose field count is not the header's (or the first record's).
-  void report_mismatch(std::size_t count, const Location& where, const io::Field* fields);
-  // What may explain a record of the wrong size: a one-separator file whose line is separated
-  // by white space. Empty, or a sentence starting with "; ".
-  std::string separator_hint(const io::Field* fields, std::size_t count) const;
-  bool number(const io::Field* fields, std::size_t f, const Location& where, double& v);
-  bool parse_json(const io::Field* fields, std::size_t count, const Location& where, Record& r);
-  // The schema's numbers from the fields at[0..size): in order, or by name (read_named).
-  // False if bad (reported).
-  bool read_numbers(const io::Field* fields, const std::size_t* at, const Location& where, Record& r);
-  // The rotation's numbers from NAME=NUMBER fields (the fields at[0..n), in any order) into
-  // r.numbers in the form's order: 1 done, 0 if none of the fields is named (nothing done), -1
-  // a bad record (reported: a name the form does not take, twice or missing, or named and
-  // unnamed numbers mixed).
-  int read_named(const io::Field* fields, const std::size_t* at, std::size_t n, const Location& where, Record& r);
-
-  // The extra column's option, and its value as written.
-  const char* extra_option() const { return timed_ ? "--time-col" : "--weight-col"; }
-  const std::string& extra_text() const { return timed_ ? c_->time_col : c_->weight_col; }
+  void report(const Location& where, const io::LayoutProblem& problem);
 
   const Config* c_;
   Diagnostics* diag_;
   bool timed_;
-  bool extra_;       // a time or weight column besides the numbers
   RecordSchema schema_;
-  // The names the numbers may be given by, in the form's order: w x y z or x y z w (quat,
-  // quat:xyzw), roll pitch yaw or yaw pitch roll (rpy, ypr); none for other forms, and for
-  // records of more than one rotation.
-  std::vector<std::string_view> names_;
-  std::vector<int> cols_;
-  int time_col_ = 0;  // the extra column (time or weight)
-  std::vector<bool> selected_;
-  std::vector<std::string> header_;
-  bool has_header_ = false;
-  io::Delimiter delimiter_ = io::Delimiter::Any;
-  std::size_t expected_ = 0;
-  long expected_line_ = 0;  // the line that set it
-  long first_record_ = 0;   // the line of the first record
-  bool json_ = false;
+  io::RecordLayout layout_;
   const io::JsonRecord* json_record_ = nullptr;
 };
 

@@ -7,8 +7,8 @@
 //
 // A source gives each record's fields (a text line's, or a JSON record's numbers, the time or
 // weight first) with its place, and says what is wrong with the bytes it cannot make a record
-// of. What the fields mean (--cols, the time and weight columns, the field-count rule, numbers
-// by name) is the record decoder's, cli::RecordReader.
+// of. What the fields mean (the columns of the numbers, of the time or weight, the field-count
+// rule, numbers by name) is the record layout's, io::RecordLayout (io/record_layout.hpp).
 #pragma once
 
 #include <cstddef>
