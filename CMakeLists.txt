@@ -50,6 +50,7 @@ add_library(rotconv_io STATIC
   src/io/record_layout.cpp
   src/io/text_source.cpp
   src/io/json_source.cpp
+  src/io/argument_source.cpp
   src/io/output.cpp
   src/io/writer.cpp
   src/io/json_framing.cpp

@@ -1,5 +1,5 @@
-// The loops that read records (cli/records.hpp): the lines of a file, the JSON values, the
-// positional NUMBERs, each handing its records to a RecordSink.
+// The loop that reads records (cli/records.hpp): the records of a RecordSource (the lines of a
+// file, the JSON values, the positional NUMBERs), each handed to a RecordSink.
 #include <cstring>
 #include <new>
 
@@ -34,8 +34,15 @@ SourceLoop::Step SourceLoop::step() {
       return Step::More;
     case io::RecordSource::Status::Halt:
       return Step::Stopped;
+    case io::RecordSource::Status::Columns:
+      reader_.set_columns(nullptr);
+      return Step::More;
     case io::RecordSource::Status::Bad:
     case io::RecordSource::Status::Stop:
+      // The arguments make no records: nothing more is done (a count that is no whole records is
+      // a usage error).
+      if (source_.positional() && status == io::RecordSource::Status::Stop)
+        stop_status_ = problem.kind == io::InputErrorKind::Count ? 2 : 1;
       if (source_.json()) {
         // Text lines in braces ("{1, 0, 0, 0}", as Python prints a set; "{1, 0, 0, 0]") start
         // like JSON: the first message of an input taken for JSON by its first byte, when its
@@ -67,7 +74,14 @@ SourceLoop::Step SourceLoop::step() {
   Location where;
   where.line = r.line;
   where.json = r.json;
-  if (c_.format == io::Format::Pretty) label_ = fmt::format("line {}", r.line);
+  if (r.args) {
+    where.positional = true;
+    where.args = r.args;
+    where.first_field = r.first_field;
+    if (source_.records() > 1 && c_.format == io::Format::Pretty) label_ = fmt::format("record {}", r.index);
+  } else if (c_.format == io::Format::Pretty) {
+    label_ = fmt::format("line {}", r.line);
+  }
   if (r.json) reader_.set_json_record(r.json);
   const bool go_on = sink_.fields(r.fields, r.count, where, std::string_view(label_));
   if (r.json) reader_.set_json_record(nullptr);
@@ -79,9 +93,10 @@ int SourceLoop::run() {
   try {
     while (s == Step::More) s = step();
   } catch (const std::bad_alloc&) {  // a line too long for the memory, or too many records kept
-    if (source_.json()) throw;
+    if (source_.json() || source_.positional()) throw;
     throw OutOfMemory{fmt::format("line {}", source_.line_at())};
   }
+  if (stop_status_ != 0) return stop_status_;
   report_input_end(c_, diag_, source_.error(), source_.too_long(), source_.line_at());
   if (!started()) reader_.set_columns(nullptr);  // no data: still check --cols
   if (s != Step::Stopped) finish();
@@ -95,59 +110,9 @@ void SourceLoop::finish() {
 }
 
 int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, RecordSink& sink) {
-  std::vector<io::Field> fields;
-  std::vector<int> arg_of;
-  std::vector<std::pair<std::size_t, int>> empty_args;  // (fields before it, argument)
-  std::vector<io::Field> one;
-  std::vector<std::string> scratches(c.positional.size());
-  for (std::size_t a = 0; a < c.positional.size(); ++a) {
-    io::tokenize(c.positional[a], one, scratches[a], false);
-    if (one.empty()) empty_args.emplace_back(fields.size(), static_cast<int>(a));
-    for (const auto& f : one) {
-      fields.push_back(f);
-      arg_of.push_back(static_cast<int>(a));
-    }
-  }
-  const bool timed = command_spec(c.command).timed;
-  const bool weighted = !c.weight_col.empty();
-  const RecordSchema schema = schema_of(c);
-  const std::size_t size = static_cast<std::size_t>(schema.size()) + (timed || weighted ? 1 : 0);
-  if (fields.size() % size != 0) {
-    // "1,,2,3": the empty field is what is wrong, not the count.
-    std::size_t empty = 0, first_empty = fields.size();
-    for (std::size_t f = 0; f < fields.size(); ++f)
-      if (fields[f].text.empty() && !fields[f].quoted && empty++ == 0) first_empty = f;
-    if (empty > 0 && (fields.size() - empty) % size == 0) {
-      diag.error(fmt::format("argument {}", arg_of[first_empty] + 1), "two commas in a row, with no number between them");
-      return 1;
-    }
-    const std::string per = timed      ? fmt::format("a time and {} numbers", size - 1)
-                            : weighted ? fmt::format("{} numbers and a weight", size - 1)
-                                       : fmt::format("{} numbers", size);
-    diag.error(fmt::format("argument {}", c.positional.size()),
-               fmt::format("{} takes {} per record, found {} number{} in all (the last record is incomplete)",
-                           schema.describe(), per, fields.size(), fields.size() == 1 ? "" : "s"));
-    return 2;
-  }
-  reader.set_columns(nullptr);
-  const std::size_t records = fields.size() / size;
-  std::size_t next_empty = 0;
-  // The empty arguments that stand before field `upto`; false to stop.
-  auto report_empty = [&](std::size_t upto) {
-    for (; next_empty < empty_args.size() && empty_args[next_empty].first < upto; ++next_empty) {
-      diag.error(fmt::format("argument {}", empty_args[next_empty].second + 1), "no numbers in this argument");
-      if (!c.keep_going) return false;
-    }
-    return true;
-  };
-  for (std::size_t r = 0; r < records; ++r) {
-    if (!report_empty(r * size + size)) return 0;
-    const Location where{true, 0, &arg_of, r * size};
-    const std::string label = records > 1 && c.format == io::Format::Pretty ? fmt::format("record {}", r + 1) : "";
-    if (!sink.fields(fields.data() + r * size, size, where, std::string_view(label))) return 0;
-  }
-  report_empty(fields.size() + 1);
-  return 0;
+  const auto source = io::make_argument_source(c.positional, reader.argument_records());
+  SourceLoop loop(c, diag, reader, sink, *source);
+  return loop.run();
 }
 
 std::unique_ptr<io::RecordSource> make_source(const Config& c, InputStart start) {

@@ -122,6 +122,11 @@ class RecordReader {
   // Reports a line of more fields than tokenize keeps.
   void too_many_fields(std::size_t count, long line);
 
+  // What the positional arguments' records are (io::make_argument_source).
+  io::ArgumentRecords argument_records() const {
+    return {layout_.record_fields(), schema_.describe(), layout_.per_record()};
+  }
+
  private:
   void report(const Location& where, const io::LayoutProblem& problem);
 
@@ -222,6 +227,7 @@ class SourceLoop {
   std::string label_;
   long header_line_ = 0;  // the header's line, if there is one
   bool records_ = false;  // a record came (JSON: or a message)
+  int stop_status_ = 0;   // positional: the arguments make no records (1; 2: a usage error)
 };
 
 // The input: -i FILE (opened here, closed with the Input), or the descriptor given.
@@ -263,10 +269,8 @@ InputStart start_input(const Config& c, int fd);
 // Where a JSON problem is: "line N, column M".
 inline std::string json_place(const io::TextPosition& p) { return fmt::format("line {}, column {}", p.line, p.column); }
 
-// The positional NUMBERs as records. An empty field ("1,,2") is a field, reported as any bad
-// number is; an argument with no number at all ("") is reported where it stands, before the
-// record it comes in. Returns the exit status so far (2: a count that is not a multiple of the
-// record's size).
+// The positional NUMBERs as records (io::make_argument_source) through a SourceLoop. Returns the
+// exit status so far (2: a count that is not a multiple of the record's size).
 int read_positional(const Config& c, Diagnostics& diag, RecordReader& reader, RecordSink& sink);
 
 // The record source of the open input, by its format (the factory io::make_record_source).

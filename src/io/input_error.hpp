@@ -15,6 +15,7 @@ enum class InputErrorKind {
   Encoding,  // not valid UTF-8, or a control character where none may be
   Limit,     // beyond what rotconv reads: a line or a record over 1 GiB, too deep a nesting
   Read,      // the input could not be read (an errno)
+  Count,     // positional arguments whose numbers make no whole records (a usage error)
 };
 
 }  // namespace rotconv::io

@@ -418,6 +418,15 @@ void RecordLayout::report_mismatch(std::size_t count, const Field* fields, Layou
   if (hint.empty()) p.separator = separator_hint(fields, count);
 }
 
+std::string RecordLayout::per_record() const {
+  switch (spec_.extra) {
+    case LayoutSpec::Extra::Time: return fmt::format("a time and {} numbers", need_);
+    case LayoutSpec::Extra::Weight: return fmt::format("{} numbers and a weight", need_);
+    case LayoutSpec::Extra::None: break;
+  }
+  return fmt::format("{} numbers", need_);
+}
+
 LayoutProblem RecordLayout::too_many_fields(std::size_t count, long line) {
   LayoutProblem p;
   if (cols_.empty()) {

@@ -108,6 +108,11 @@ class RecordLayout {
   bool read_json(const Field* fields, std::size_t count, const double* values, LayoutRecord& r,
                  LayoutProblem& problem);
 
+  // The fields of a record without a numbers' list (the numbers and the extra), and what they
+  // are in words: "4 numbers", "a time and 4 numbers", "4 numbers and a weight".
+  std::size_t record_fields() const { return static_cast<std::size_t>(need_) + (extra() ? 1 : 0); }
+  std::string per_record() const;
+
   // A line of more fields than tokenize keeps.
   LayoutProblem too_many_fields(std::size_t count, long line);
 

@@ -5,6 +5,7 @@
 namespace rotconv::io {
 
 std::string SourcePlace::text() const {
+  if (argument > 0) return fmt::format("argument {}", argument);
   if (column > 0) return fmt::format("line {}, column {}", line, column);
   if (field > 0) return fmt::format("line {}, field {}", line, field);
   return fmt::format("line {}", line);

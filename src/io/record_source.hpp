@@ -16,6 +16,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "io/input_buffer.hpp"
 #include "io/input_error.hpp"
@@ -30,6 +31,7 @@ struct SourcePlace {
   long line = 0;
   long field = 0;   // from 1; 0: the whole line
   long column = 0;  // from 1; 0: none
+  long argument = 0;  // positional: the argument (from 1), then "argument N"; 0: a line
   std::string text() const;
 };
 
@@ -40,6 +42,9 @@ struct SourceRecord {
   long line = 0;
   const JsonRecord* json = nullptr;  // JSON: the record (its members, its numbers' places)
   bool first = false;                // text: the first line with fields, and no header before it
+  const std::vector<int>* args = nullptr;  // positional: the argument of each field of the input
+  std::size_t first_field = 0;             // positional: the record's first field among them
+  long index = 0;                          // positional: the record's number, from 1
 };
 
 struct SourceProblem {
@@ -53,6 +58,7 @@ class RecordSource {
   enum class Status {
     Record,  // `record` holds the next record (valid until the next call)
     Header,  // text: the first line with fields holds no number: `record` holds its names
+    Columns,  // positional: the records start, with no header (text says it by SourceRecord::first)
     Bad,     // bytes that make no record: `problem` says what; the input may be read on
     Stop,    // the input cannot be read further: `problem` says why
     Taken,   // the fast path took a line
@@ -76,6 +82,10 @@ class RecordSource {
   virtual void set_refill_hook(InputBuffer::RefillHook hook, void* context) = 0;
 
   virtual bool json() const { return false; }
+  // The command line's arguments (make_argument_source).
+  virtual bool positional() const { return false; }
+  // How many records the input has, where that is known before they are read (positional), or -1.
+  virtual long records() const { return -1; }
   // Text: how the lines are split (the first line with fields decides, unless --delimiter or a
   // "sep=" line did); Any until then.
   virtual Delimiter delimiter() const { return Delimiter::Any; }
@@ -101,6 +111,16 @@ struct SourceOptions {
 // lines_before + 1 (after the blank lines sniff_input consumed).
 std::unique_ptr<RecordSource> make_record_source(InputFormat format, InputBuffer in, long lines_before,
                                                  const SourceOptions& options);
+
+// The positional arguments' records: `size` fields each (the layout's); for the message of a
+// count that is not a multiple of it, what the records are ("quat") and hold per record ("a
+// time and 4 numbers").
+struct ArgumentRecords {
+  std::size_t size = 1;
+  std::string describe;
+  std::string per_record;
+};
+std::unique_ptr<RecordSource> make_argument_source(std::vector<std::string> args, ArgumentRecords records);
 
 // Each format's maker (its own file).
 std::unique_ptr<RecordSource> make_text_source(InputBuffer in, long lines_before, const SourceOptions& options);

@@ -136,3 +136,38 @@ TEST_SUITE("record_source") {
     CHECK(source->next(r, p) == Status::End);
   }
 }
+
+TEST_SUITE("record_source") {
+  TEST_CASE("positional arguments: records of the layout's size, an empty argument said where it stands") {
+    auto source = make_argument_source({"1 0", "0 0", "", "0,1,0,0"}, {4, "quat", "4 numbers"});
+    CHECK(source->positional());
+    SourceRecord r;
+    SourceProblem p;
+    CHECK(source->next(r, p) == Status::Columns);
+    CHECK(source->records() == 2);
+    REQUIRE(source->next(r, p) == Status::Record);
+    CHECK(texts(r) == S{"1", "0", "0", "0"});
+    CHECK(r.index == 1);
+    CHECK((*r.args)[r.first_field + 2] == 1);  // its third field is the second argument's
+    REQUIRE(source->next(r, p) == Status::Bad);
+    CHECK(p.at.text() == "argument 3");
+    CHECK(p.what == "no numbers in this argument");
+    REQUIRE(source->next(r, p) == Status::Record);
+    CHECK(texts(r) == S{"0", "1", "0", "0"});
+    CHECK(source->next(r, p) == Status::End);
+  }
+
+  TEST_CASE("positional arguments that make no whole records: said before any record") {
+    SourceRecord r;
+    SourceProblem p;
+    auto short_one = make_argument_source({"1 0 0 0", "1"}, {4, "quat", "4 numbers"});
+    REQUIRE(short_one->next(r, p) == Status::Stop);
+    CHECK(p.kind == InputErrorKind::Count);
+    CHECK(p.at.text() == "argument 2");
+    CHECK(p.what == "quat takes 4 numbers per record, found 5 numbers in all (the last record is incomplete)");
+    auto commas = make_argument_source({"1,,0,0,0"}, {4, "quat", "4 numbers"});
+    REQUIRE(commas->next(r, p) == Status::Stop);
+    CHECK(p.kind == InputErrorKind::Syntax);
+    CHECK(p.what == "two commas in a row, with no number between them");
+  }
+}
