@@ -8,9 +8,9 @@
 
 namespace rotconv::io {
 
-long read_some(int fd, char* at, std::size_t room) {
+long read_some(int fd, char* at, std::size_t room, long long offset) {
   for (;;) {
-    const ssize_t n = ::read(fd, at, room);
+    const ssize_t n = offset < 0 ? ::read(fd, at, room) : ::pread(fd, at, room, static_cast<off_t>(offset));
     if (n >= 0) return static_cast<long>(n);
     if (errno != EINTR) return -static_cast<long>(errno);
   }
@@ -57,7 +57,9 @@ bool InputBuffer::fill() {
     return false;
   }
   if (hook_) hook_(hook_context_);
-  const long n = read_some(fd_, buffer_.get() + end_, capacity_ - end_);
+  // With an offset, the next byte's: after those consumed and those unread.
+  const long long at = offset_ < 0 ? -1 : offset_ + static_cast<long long>(consumed_ + size());
+  const long n = read_some(fd_, buffer_.get() + end_, capacity_ - end_, at);
   if (n > 0) {
     end_ += static_cast<std::size_t>(n);
     return true;

@@ -10,9 +10,10 @@
 
 namespace rotconv::io {
 
-// One read(2) of at most `room` bytes, again if a signal interrupts it: the bytes read (0 at the
-// end of the input), or minus the errno.
-long read_some(int fd, char* at, std::size_t room);
+// One read(2) of at most `room` bytes (pread(2) at `offset`, if it is not negative), again if a
+// signal interrupts it: the bytes read (0 at the end of the input), or minus the errno. The one
+// place every input is read.
+long read_some(int fd, char* at, std::size_t room, long long offset = -1);
 
 class InputBuffer {
  public:
@@ -20,6 +21,13 @@ class InputBuffer {
   // reads up to SIMDJSON_PADDING bytes past the end of what it parses. A negative fd: no
   // descriptor, only the bytes given to prefill() (a worker thread's chunk).
   explicit InputBuffer(int fd, std::size_t block = std::size_t{1} << 18, std::size_t padding = 0);
+  // The bytes of a regular file from `offset` on, read at their offsets (pread: the file's own
+  // offset is left alone, so that several readers may share it).
+  static InputBuffer at_offset(int fd, std::uint64_t offset, std::size_t block = std::size_t{1} << 18) {
+    InputBuffer in(fd, block);
+    in.offset_ = static_cast<long long>(offset);
+    return in;
+  }
 
   // Called before each read(2) that may block, so the caller can flush its output first
   // (then a terminal or a slow pipe sees each result as soon as its record is complete).
@@ -68,6 +76,7 @@ class InputBuffer {
   std::unique_ptr<char[]> buffer_;  // not zero-filled: its pages are touched only when used
   std::size_t begin_ = 0, end_ = 0;
   std::uint64_t consumed_ = 0;
+  long long offset_ = -1;  // at_offset: where the bytes start in the file; else -1 (read(2))
   bool eof_ = false;
   int error_ = 0;
   RefillHook hook_ = nullptr;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <unistd.h>
 
 namespace rotconv::io {
 
@@ -46,34 +45,26 @@ bool LineReader::next(std::string_view& line) {
 
 std::optional<Chunk> ChunkReader::next() {
   if (eof_) return std::nullopt;
-  constexpr std::size_t kChunk = 1 << 19;
-  Chunk chunk;
-  chunk.first_line = line_;
-  std::string& t = chunk.text;
+  // A chunk of about kChunk bytes, cut after its last line end (more, for a longer line).
   std::size_t want = kChunk;
+  std::size_t take = 0;
   for (;;) {
-    const std::size_t had = t.size();
-    t.resize(want);
-    std::size_t got = had;
-    while (got < want) {
-      const ssize_t n = ::pread(fd_, t.data() + got, want - got, static_cast<off_t>(offset_ + got));
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) {
-        error_ = errno;
-        eof_ = true;
-        return std::nullopt;
-      }
-      if (n == 0) break;
-      got += static_cast<std::size_t>(n);
+    while (in_.size() < want && in_.fill()) {
     }
-    t.resize(got);
-    if (got < want) {  // the end of the file: the last line may lack its newline
+    if (in_.error() != 0) {
+      error_ = in_.error();
       eof_ = true;
+      return std::nullopt;
+    }
+    const std::size_t size = in_.size();
+    if (in_.eof()) {  // the end of the file: the last line may lack its newline
+      eof_ = true;
+      take = size;
       break;
     }
-    const std::size_t nl = t.rfind('\n');
-    if (nl != std::string::npos) {
-      t.resize(nl + 1);
+    const std::size_t nl = std::string_view(in_.data(), size).rfind('\n');
+    if (nl != std::string_view::npos) {
+      take = nl + 1;
       break;
     }
     if (want >= LineReader::kMaxLine) {
@@ -81,11 +72,14 @@ std::optional<Chunk> ChunkReader::next() {
       eof_ = true;
       return std::nullopt;
     }
-    want *= 2;  // a line longer than the chunk
+    want *= 2;  // a line longer than the chunk (the buffer doubles when it is full)
   }
-  if (t.empty()) return std::nullopt;
-  offset_ += t.size();
-  line_ += static_cast<long>(std::count(t.begin(), t.end(), '\n'));
+  if (take == 0) return std::nullopt;
+  Chunk chunk;
+  chunk.first_line = line_;
+  chunk.text.assign(in_.data(), take);
+  in_.consume(take);
+  line_ += static_cast<long>(std::count(chunk.text.begin(), chunk.text.end(), '\n'));
   return chunk;
 }
 

@@ -49,8 +49,9 @@ class LineReader {
   bool too_long_ = false;
 };
 
-// Lines of a regular file cut into chunks that end at a line end, read at any offset (pread):
-// the input of convert's worker threads, which take the lines after the first record.
+// Lines of a regular file cut into chunks that end at a line end, read at their offsets (an
+// InputBuffer::at_offset): the input of convert's worker threads, which take the lines after
+// the first record.
 struct Chunk {
   std::string text;     // whole lines, each with its newline (the file's last may lack it)
   long first_line = 0;  // the number of its first line
@@ -58,7 +59,8 @@ struct Chunk {
 
 class ChunkReader {
  public:
-  ChunkReader(int fd, std::uint64_t offset, long first_line) : fd_(fd), offset_(offset), line_(first_line) {}
+  ChunkReader(int fd, std::uint64_t offset, long first_line)
+      : in_(InputBuffer::at_offset(fd, offset, kChunk)), line_(first_line) {}
 
   // The next chunk, or nothing at the end (or on an error: then error() or too_long()).
   std::optional<Chunk> next();
@@ -70,8 +72,8 @@ class ChunkReader {
   long line() const { return line_; }
 
  private:
-  int fd_;
-  std::uint64_t offset_;
+  static constexpr std::size_t kChunk = std::size_t{1} << 19;
+  InputBuffer in_;
   long line_;
   bool eof_ = false;
   int error_ = 0;

@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -152,5 +153,35 @@ TEST_SUITE("input_buffer") {
     CHECK(!in.fill());  // the end: the pipe is closed
     CHECK(in.size() == 1000);
     CHECK(in.error() == 0);
+  }
+
+  TEST_CASE("at_offset: a file's bytes from an offset, read where they are; chunks of whole lines") {
+    std::string text = "skip\n";
+    for (int i = 0; i < 100000; ++i) text += "1 0 0 0\n";  // 800 kB: two chunks
+    text += "last";  // no final newline
+    test::TempFile file(text);
+    const int fd = ::open(file.path.c_str(), O_RDONLY | O_CLOEXEC);
+    REQUIRE(fd >= 0);
+    InputBuffer in = InputBuffer::at_offset(fd, 5, 8);
+    while (in.size() < 12 && in.fill()) {
+    }
+    CHECK(std::string_view(in.data(), 12) == "1 0 0 0\n1 0 ");
+    CHECK(::lseek(fd, 0, SEEK_CUR) == 0);  // the file's own offset is left alone
+    ChunkReader chunks(fd, 5, 2);
+    std::string all;
+    long line = 2;
+    int count = 0;
+    while (auto chunk = chunks.next()) {
+      ++count;
+      CHECK(chunk->first_line == line);
+      CHECK((chunk->text.back() == '\n' || chunk->text.ends_with("last")));
+      line += static_cast<long>(std::count(chunk->text.begin(), chunk->text.end(), '\n'));
+      all += chunk->text;
+    }
+    CHECK(count == 2);
+    CHECK(all == text.substr(5));
+    CHECK(chunks.error() == 0);
+    CHECK(chunks.line() == 100002);
+    ::close(fd);
   }
 }
