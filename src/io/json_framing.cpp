@@ -77,6 +77,8 @@ JsonRecordStream::JsonRecordStream(InputBuffer in, long lines_before, JsonQuery 
 
 JsonRecordStream::~JsonRecordStream() = default;
 
+bool JsonRecordStream::own_member(std::size_t slot) const { return walk_->own_member(slot); }
+
 void JsonRecordStream::advance(std::size_t n) {
   // memrchr, not a loop a byte: most records hold no line end.
   const char* bytes = in_.data();

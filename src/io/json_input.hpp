@@ -145,6 +145,10 @@ class JsonRecordStream {
   // The errno of a failed read (then next() returned End), or 0.
   int error() const { return in_.error(); }
 
+  // Whether the record last read gave slot `slot` by its form's own member ("quat": {...},
+  // "euler": {"ZYX": [..]}): the record names the slot's form.
+  bool own_member(std::size_t slot) const;
+
   // How the values are laid out, as the input shows it (see next()): JSON lines (each value,
   // an object or an array of objects, on a line of its own) or values on any lines. Unknown
   // until the first value has been read and the next one has started.

@@ -11,7 +11,9 @@ namespace {
 class JsonSource final : public RecordSource {
  public:
   JsonSource(InputBuffer in, long lines_before, JsonQuery query)
-      : stream_(std::move(in), lines_before, std::move(query)) {}
+      : stream_(std::move(in), lines_before, query) {
+    for (const JsonSlot& s : query.slots) forms_.push_back(s.form);
+  }
 
   Status next(SourceRecord& record, SourceProblem& problem) override {
     JsonProblem p;
@@ -36,10 +38,18 @@ class JsonSource final : public RecordSource {
     record.json = &record_;
     record.first = false;
     line_ = record_.at.line;
+    if (!found_) {  // the first record says which forms the input names by their own members
+      found_.emplace();
+      for (std::size_t s = 0; s < forms_.size(); ++s)
+        found_->forms.push_back(stream_.own_member(s) ? std::optional<core::Form>(forms_[s]) : std::nullopt);
+    }
     return Status::Record;
   }
 
   void set_refill_hook(InputBuffer::RefillHook hook, void* context) override { stream_.set_refill_hook(hook, context); }
+  // A JSON record names a slot's form by the form's own member ("quat": {...}); the plan reads
+  // the member of the form configured (-f), so the form found is that one, said explicitly.
+  std::optional<FoundSchema> found_schema() const override { return found_; }
   bool json() const override { return true; }
   long line_at() const override { return line_; }
   int error() const override { return stream_.error(); }
@@ -49,6 +59,8 @@ class JsonSource final : public RecordSource {
   JsonRecord record_;
   std::vector<Field> fields_;
   long line_ = 0;
+  std::vector<core::Form> forms_;       // each slot's form, as the query asks for it
+  std::optional<FoundSchema> found_;    // after the first record
 };
 
 }  // namespace

@@ -737,6 +737,7 @@ bool JsonWalk::read(const char* text, std::size_t size, std::size_t room, JsonRe
   return s_->read(text, size, room, r);
 }
 const std::string& JsonWalk::what() const { return s_->what; }
+bool JsonWalk::own_member(std::size_t slot) const { return slot < s_->state.size() && s_->state[slot].from_key; }
 std::size_t JsonWalk::where() const { return s_->where; }
 InputErrorKind JsonWalk::kind() const { return s_->kind; }
 const std::vector<std::string_view>& JsonWalk::root_members() const { return s_->root_members; }

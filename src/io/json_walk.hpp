@@ -29,6 +29,8 @@ class JsonWalk {
   const std::string& what() const;
   std::size_t where() const;
   InputErrorKind kind() const;  // what kind of problem (cli chooses its hint by it)
+  // Whether the record read gave slot `slot` by its form's own member.
+  bool own_member(std::size_t slot) const;
   // The record's top-level keys, in order (valid until the next record).
   const std::vector<std::string_view>& root_members() const;
 

@@ -15,8 +15,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <optional>
 #include <string_view>
 #include <vector>
+
+#include "core/form.hpp"
 
 #include "io/input_buffer.hpp"
 #include "io/input_error.hpp"
@@ -80,6 +83,14 @@ class RecordSource {
   }
   // Called before each read(2) that may block (to flush the output first).
   virtual void set_refill_hook(InputBuffer::RefillHook hook, void* context) = 0;
+
+  // What the input itself says of the record schema, as far as the records read so far show it
+  // (configuration may follow it after the first peek): for each slot, the form the input names,
+  // or none. Nothing: the input names no form (text lines, positional arguments).
+  struct FoundSchema {
+    std::vector<std::optional<core::Form>> forms;
+  };
+  virtual std::optional<FoundSchema> found_schema() const { return std::nullopt; }
 
   virtual bool json() const { return false; }
   // The command line's arguments (make_argument_source).

@@ -138,6 +138,33 @@ TEST_SUITE("record_source") {
 }
 
 TEST_SUITE("record_source") {
+  TEST_CASE("a source tells the schema it found: a JSON record's form member names the form, text none") {
+    JsonQuery q;
+    JsonSlot slot;
+    slot.form = *core::parse_form("quat");
+    slot.count = 4;
+    q.slots.push_back(slot);
+    SourceOptions options;
+    options.json = q;
+    SourceRecord r;
+    SourceProblem p;
+    auto json = make_record_source(InputFormat::Json, bytes_of("{\"quat\": [1, 0, 0, 0]}\n"), 0, options);
+    CHECK_FALSE(json->found_schema());  // nothing read yet
+    REQUIRE(json->next(r, p) == Status::Record);
+    const auto found = json->found_schema();
+    REQUIRE(found);
+    REQUIRE(found->forms.size() == 1);
+    REQUIRE(found->forms[0]);
+    CHECK(found->forms[0]->name() == "quat");
+    auto bare = make_record_source(InputFormat::Json, bytes_of("{\"w\": 1, \"x\": 0, \"y\": 0, \"z\": 0}\n"), 0, options);
+    REQUIRE(bare->next(r, p) == Status::Record);
+    REQUIRE(bare->found_schema());
+    CHECK_FALSE(bare->found_schema()->forms[0]);  // bare members name no form
+    auto text = make_record_source(InputFormat::Text, bytes_of("1 0 0 0\n"), 0, {});
+    REQUIRE(text->next(r, p) == Status::Record);
+    CHECK_FALSE(text->found_schema());
+  }
+
   TEST_CASE("positional arguments: records of the layout's size, an empty argument said where it stands") {
     auto source = make_argument_source({"1 0", "0 0", "", "0,1,0,0"}, {4, "quat", "4 numbers"});
     CHECK(source->positional());
