@@ -9,6 +9,7 @@ add_executable(rotconv_tests
   core/test_euler.cpp
   core/test_roundtrip.cpp
   core/test_forms.cpp
+  core/test_noise.cpp
   core/test_reference.cpp
   core/test_interpolation.cpp
   core/test_channels.cpp
@@ -34,7 +35,7 @@ target_compile_definitions(rotconv_tests PRIVATE ROTCONV_TEST_DATA="${CMAKE_CURR
 target_compile_options(rotconv_tests PRIVATE -Wall -Wextra)
 
 # One ctest entry per doctest test suite, so the summary names what failed.
-foreach(suite angles quaternion_matrix euler roundtrip forms reference interpolation channels rates decimal frame rodrigues algebra number tokenizer writer json_input input_buffer record_source records runner identify roles commands)
+foreach(suite angles quaternion_matrix euler roundtrip forms noise reference interpolation channels rates decimal frame rodrigues algebra number tokenizer writer json_input input_buffer record_source records runner identify roles commands)
   add_test(NAME unit/${suite} COMMAND rotconv_tests --test-suite=${suite} --no-version)
 endforeach()
 

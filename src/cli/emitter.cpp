@@ -32,6 +32,7 @@ struct Provider {
   io::Column (*column)(io::IndexKind index);
   void (*numbers)(const OutputRecord& r, core::AngleUnit unit, core::FormNumbers& n);
   const char* not_finite;
+  core::NoiseGroups noise = {};  // the groups its rounding noise is zeroed in (core/noise.hpp)
 };
 
 // The rates' columns (shared/CLI.md, "Rates for sequences"): per second (resample) or per unit of
@@ -70,7 +71,7 @@ const Provider& provider(OutputItem::Kind kind) {
         const core::Vec3 v = r.vector ? *r.vector : core::Vec3{0, 0, 0};
         std::copy(v.begin(), v.end(), n.v.begin());
       },
-      "the rotated vector is not finite (beyond the doubles: |v| > 1.8e308)"};
+      "the rotated vector is not finite (beyond the doubles: |v| > 1.8e308)", {0b111}};
   static const Provider kRms{
       [](io::IndexKind) { return io::Column::value(core::Layout::Scalar, "rms", {"rms"}, false); },
       [](const OutputRecord& r, core::AngleUnit, core::FormNumbers& n) {
@@ -80,16 +81,16 @@ const Provider& provider(OutputItem::Kind kind) {
       "the RMS of |b - R a| is not finite (beyond the doubles: above 1.8e308)"};
   static const Provider kVelocity{
       [](io::IndexKind i) { return rate_column("angvel", {"wx", "wy", "wz"}, false, i); },
-      rate_numbers<&core::Rates::velocity>, kVelocityNotFinite};
+      rate_numbers<&core::Rates::velocity>, kVelocityNotFinite, {0b111}};
   static const Provider kBodyVelocity{
       [](io::IndexKind i) { return rate_column("angvel:body", {"Wx", "Wy", "Wz"}, false, i); },
-      rate_numbers<&core::Rates::body_velocity>, kVelocityNotFinite};
+      rate_numbers<&core::Rates::body_velocity>, kVelocityNotFinite, {0b111}};
   static const Provider kAcceleration{
       [](io::IndexKind i) { return rate_column("angacc", {"dwx", "dwy", "dwz"}, true, i); },
-      rate_numbers<&core::Rates::acceleration>, kAccelerationNotFinite};
+      rate_numbers<&core::Rates::acceleration>, kAccelerationNotFinite, {0b111}};
   static const Provider kBodyAcceleration{
       [](io::IndexKind i) { return rate_column("angacc:body", {"dWx", "dWy", "dWz"}, true, i); },
-      rate_numbers<&core::Rates::body_acceleration>, kAccelerationNotFinite};
+      rate_numbers<&core::Rates::body_acceleration>, kAccelerationNotFinite, {0b111}};
   switch (kind) {
     case OutputItem::Kind::Form:  // the forms are made by core::FormMaker, not here
     case OutputItem::Kind::Angle: return kAngle;
@@ -101,6 +102,11 @@ const Provider& provider(OutputItem::Kind kind) {
     case OutputItem::Kind::BodyAcceleration: return kBodyAcceleration;
   }
   return kAngle;
+}
+
+// The rounding noise ratio of the numbers written (core/noise.hpp): none with --lossless.
+double noise_ratio(const io::NumberFormat& number) {
+  return number.lossless ? 0.0 : core::noise_ratio(number.precision);
 }
 
 std::vector<core::Form> forms_of(const std::vector<OutputItem>& items) {
@@ -115,7 +121,8 @@ std::vector<core::Form> forms_of(const std::vector<OutputItem>& items) {
 Emitter::Emitter(const Config& c, io::Output& out, Diagnostics& diag, const std::vector<OutputItem>& items,
                  io::IndexKind index)
     : c_(c), out_(out), diag_(diag), all_forms_(items.empty()),
-      maker_(all_forms_ ? every_form() : forms_of(items), c.out_unit, c.unwrap), items_(items) {
+      maker_(all_forms_ ? every_form() : forms_of(items), c.out_unit, c.unwrap, noise_ratio(c.number)),
+      noise_(noise_ratio(c.number)), items_(items) {
   if (all_forms_)
     for (const core::Form& f : maker_.forms()) items_.push_back({OutputItem::Kind::Form, f});
   int form = 0;
@@ -123,9 +130,11 @@ Emitter::Emitter(const Config& c, io::Output& out, Diagnostics& diag, const std:
     if (item.kind == OutputItem::Kind::Form) {
       spec_.columns.push_back(io::Column::of(item.form));
       form_of_item_.push_back(form++);
+      noise_groups_.push_back(item.form.descriptor().noise);
     } else {
       spec_.columns.push_back(provider(item.kind).column(index));
       form_of_item_.push_back(-1);
+      noise_groups_.push_back(provider(item.kind).noise);
       pseudo_ = true;
     }
   }
@@ -172,14 +181,19 @@ Emitter::Emitted Emitter::emit(const OutputRecord& record) {
   r.index = record.index;
   r.index_text = record.index_text;
   r.members = record.members;
-  r.numbers = numbers_.data();
+  core::FormNumbers* written = numbers_.data();
   if (pseudo_) {
     for (std::size_t i = 0; i < items_.size(); ++i) {
       if (form_of_item_[i] >= 0) item_numbers_[i] = numbers_[static_cast<std::size_t>(form_of_item_[i])];
       else provider(items_[i].kind).numbers(record, c_.out_unit, item_numbers_[i]);
     }
-    r.numbers = item_numbers_.data();
+    written = item_numbers_.data();
   }
+  // Rounding noise (core/noise.hpp), the one place every number written passes: each item's
+  // groups, after the numbers kept as read and the channels (which are written too).
+  if (noise_ > 0)
+    for (std::size_t i = 0; i < items_.size(); ++i) core::zero_noise(written[i].v.data(), noise_groups_[i], noise_);
+  r.numbers = written;
   r.label = record.label;
   // The one check of every number written, whatever the command and the format: a result
   // beyond the doubles (an overflow: every input number is finite) is refused, never written as

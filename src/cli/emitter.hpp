@@ -108,6 +108,8 @@ class Emitter {
   Diagnostics& diag_;
   bool all_forms_;
   core::FormMaker maker_;
+  double noise_ = 0;                           // the rounding noise ratio (core/noise.hpp; 0: none)
+  std::vector<core::NoiseGroups> noise_groups_;  // each output item's groups
   io::OutputSpec spec_;
   std::unique_ptr<io::Writer> writer_;
   std::vector<core::FormNumbers> numbers_;  // the forms', as maker_ makes them

@@ -176,13 +176,33 @@ Needs needs(const std::vector<Form>& forms) {
   return n;
 }
 
-FormMaker::FormMaker(std::vector<Form> forms, AngleUnit unit, bool continuity)
-    : forms_(std::move(forms)), unit_(unit), continuity_(continuity), previous_euler_(forms_.size()) {
+FormMaker::FormMaker(std::vector<Form> forms, AngleUnit unit, bool continuity, double noise)
+    : forms_(std::move(forms)), unit_(unit), continuity_(continuity), noise_(noise), previous_euler_(forms_.size()) {
   for (const Form& f : forms_) rows_.push_back(&f.descriptor());
 }
 
+namespace {
+
+// The canonical quaternion of the numbers as written (see FormMaker): where w is noise beside
+// the largest part, the sign of w = 0 on x, y, z with their noise zeroed, and w as |w|.
+Quaternion canonical_written(const Quaternion& q, double ratio) {
+  if (ratio > 0) {
+    const double largest = std::max({std::fabs(q.w), std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
+    if (is_noise(q.w, largest, ratio)) {
+      double v[3] = {q.x, q.y, q.z};
+      zero_noise(v, 0b111, ratio);  // the largest part is among them: the quaternion's floor
+      const double first = v[0] != 0 ? v[0] : v[1] != 0 ? v[1] : v[2];
+      const double s = first < 0 ? -1.0 : 1.0;
+      return {std::fabs(q.w), s * v[0] + 0.0, s * v[1] + 0.0, s * v[2] + 0.0};
+    }
+  }
+  return canonical(q);
+}
+
+}  // namespace
+
 void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
-  Quaternion q = canonical(rotation.q());
+  Quaternion q = canonical_written(rotation.q(), noise_);
   if (continuity_ && has_previous_ && dot(q, previous_q_) < 0) q = -q;
   for (std::size_t f = 0; f < forms_.size(); ++f) {
     const Form& form = forms_[f];
@@ -191,7 +211,7 @@ void FormMaker::make(const Rotation& rotation, FormNumbers* out) {
     o.gimbal_lock = false;
     o.lock_split = false;
     o.failure = nullptr;
-    const EncodeContext context{&rotation, q, unit_, continuity_ && has_previous_, &previous_euler_[f]};
+    const EncodeContext context{&rotation, q, unit_, continuity_ && has_previous_, &previous_euler_[f], noise_};
     rows_[f]->encode(form, context, o);
   }
   previous_q_ = q;

@@ -42,6 +42,7 @@
 #include "core/axis_angle.hpp"
 #include "core/euler.hpp"
 #include "core/matrix.hpp"
+#include "core/noise.hpp"
 #include "core/quaternion.hpp"
 #include "core/result.hpp"
 #include "core/tolerances.hpp"
@@ -209,9 +210,16 @@ struct FormNumbers {
 // the equivalent set nearest the previous one. Without continuity the outputs are canonical:
 // quaternion w >= 0 (w = 0: first non-zero of x, y, z positive), Euler angles in scipy's
 // ranges, axis-angle angle in [0, pi].
+//
+// With a noise ratio (core/noise.hpp: 10^(1-p) at p digits; 0: none), the canonical rules are
+// those of the numbers as written, after zeroing: a quaternion whose w is noise beside its
+// largest part is a half turn to the precision written, and takes the sign of w = 0 (the first
+// non-zero of x, y, z, its noise zeroed, positive; w itself kept as |w|, so that every form made
+// from it is canonical too); a proper Euler set whose middle angle is noise is at gimbal lock.
+// The numbers themselves are zeroed by the caller (cli::Emitter), group by group.
 class FormMaker {
  public:
-  FormMaker(std::vector<Form> forms, AngleUnit unit, bool continuity);
+  FormMaker(std::vector<Form> forms, AngleUnit unit, bool continuity, double noise = 0);
 
   const std::vector<Form>& forms() const { return forms_; }
   // out must have forms().size() elements.
@@ -223,6 +231,7 @@ class FormMaker {
   std::vector<Form> forms_;
   AngleUnit unit_;
   bool continuity_;
+  double noise_;
   bool has_previous_ = false;
   Quaternion previous_q_;
   std::vector<Angles3> previous_euler_;
@@ -267,6 +276,7 @@ struct EncodeContext {
   AngleUnit unit;         // of the angles written
   bool unwrap = false;    // continuous with the previous record (continuity, and there is one)
   Angles3* previous;      // the form's own memory of the previous record (Euler: its angles)
+  double noise = 0;       // the rounding noise ratio (core/noise.hpp; 0: none)
 };
 
 using Decode = Result<Rotation> (*)(const Form& form, const double* numbers, const InputPolicy& policy);
@@ -293,6 +303,7 @@ struct FormDescriptor {
   std::uint32_t angles;       // angles: the angle unit applies (--in-units, a JSON record's "units")
   std::uint32_t turns;        // angles that may differ by whole turns and say the same rotation
   std::uint32_t translation;  // a translation (matrix4's last column)
+  NoiseGroups noise;          // the groups its rounding noise is zeroed in (core/noise.hpp)
   // Their names, space-separated, in the numbers' order: in a CSV header ("SEQ" stands for a
   // family's sequence: ZYX_1 ZYX_2 ZYX_3), and as NAME=NUMBER (nullptr: not by name).
   const char* csv_names;

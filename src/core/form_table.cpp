@@ -1,6 +1,7 @@
 // The form table: one row a form (core/form.hpp, FormDescriptor), and each form's maths, its
 // decode (numbers to a rotation) and encode (a rotation to numbers). A new form is a row here
 // and its two functions; parsing, listing, naming, the units rescale and the writers read the row.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -149,8 +150,18 @@ void encode_quaternion(const Form& form, const EncodeContext& c, FormNumbers& o)
 
 void encode_euler(const Form& form, const EncodeContext& c, FormNumbers& o) {
   const AngleUnit unit = c.unit;
-  const EulerAngles e = euler_from_matrix(form.sequence, c.rotation->m());
+  EulerAngles e = euler_from_matrix(form.sequence, c.rotation->m());
   Angles3 a = {from_radians(e.angles[0], unit), from_radians(e.angles[1], unit), from_radians(e.angles[2], unit)};
+  // A proper sequence's middle angle (in [0, pi]) that is rounding noise is written 0: the set
+  // is then at gimbal lock, and takes its rule (third angle 0, the first their sum, in range).
+  if (c.noise > 0 && !e.gimbal_lock && form.sequence.proper() &&
+      is_noise(a[1], std::max({std::fabs(a[0]), a[1], std::fabs(a[2])}), c.noise)) {
+    const double turn = 2 * from_radians(std::numbers::pi, unit);
+    const double first = std::remainder(a[0] + a[2], turn);  // in [-half, half]
+    a = {first == -turn / 2 ? turn / 2 : first + 0.0, 0.0, 0.0};
+    e.gimbal_lock = true;
+    e.lock_sign = 1;  // R_i(a) R_j(0) R_i(c) = R_i(a + c)
+  }
   if (c.unwrap) a = unwrap_euler(form.sequence, a, e, *c.previous, unit);
   *c.previous = a;
   for (int k = 0; k < 3; ++k) {
@@ -254,93 +265,95 @@ using A = EulerAlias;
 // form_list() lists each kind's own spellings before its aliases.
 constexpr FormDescriptor kTable[] = {
     {.name = "quat", .also = {"quat:wxyz"}, .kind = K::Quaternion,
-     .size = 4, .angles = 0, .turns = 0, .translation = 0,
+     .size = 4, .angles = 0, .turns = 0, .translation = 0, .noise = {0b1111},
      .csv_names = "qw qx qy qz", .by_name = "w x y z",
      .json_key = "quat", .euler_key = nullptr, .layout = Layout::Quaternion,
      .json_ways = {way({{"w", 0}, {"x", 1}, {"y", 2}, {"z", 3}})}, .json_way_count = 1,
      .from_quaternion = true, .decode = decode_quaternion, .encode = encode_quaternion},
     {.name = "quat:xyzw", .also = {}, .kind = K::Quaternion, .scalar_last = true,
-     .size = 4, .angles = 0, .turns = 0, .translation = 0,
+     .size = 4, .angles = 0, .turns = 0, .translation = 0, .noise = {0b1111},
      .csv_names = "qx qy qz qw", .by_name = "x y z w",
      .json_key = "quat", .euler_key = nullptr, .layout = Layout::Quaternion,
      .json_ways = {way({{"w", 3}, {"x", 0}, {"y", 1}, {"z", 2}})}, .json_way_count = 1,
      .from_quaternion = true, .decode = decode_quaternion, .encode = encode_quaternion},
     {.name = "euler:SEQ", .also = {}, .kind = K::Euler,
      .parse = parse_euler, .spellings = euler_spellings, .prefix = "euler",
-     .size = 3, .angles = 0b111, .turns = 0b111, .translation = 0,
+     .size = 3, .angles = 0b111, .turns = 0b111, .translation = 0, .noise = {0b111},
      .csv_names = "SEQ_1 SEQ_2 SEQ_3", .by_name = nullptr,
      .json_key = "euler", .euler_key = nullptr, .layout = Layout::Euler,
      .json_ways = {kOwnKey}, .json_way_count = 1,
      .from_quaternion = false, .decode = decode_euler, .encode = encode_euler},
     {.name = "rpy", .also = {}, .kind = K::Euler, .alias = A::Rpy, .sequence = {{0, 1, 2}, false},
-     .size = 3, .angles = 0b111, .turns = 0b111, .translation = 0,
+     .size = 3, .angles = 0b111, .turns = 0b111, .translation = 0, .noise = {0b111},
      .csv_names = "roll pitch yaw", .by_name = "roll pitch yaw",
      .json_key = "euler", .euler_key = "rpy", .layout = Layout::Euler,
      .json_ways = {kOwnKey, kRollPitchYaw}, .json_way_count = 2,
      .from_quaternion = false, .decode = decode_euler, .encode = encode_euler},
     {.name = "ypr", .also = {}, .kind = K::Euler, .alias = A::Ypr, .sequence = {{2, 1, 0}, true},
-     .size = 3, .angles = 0b111, .turns = 0b111, .translation = 0,
+     .size = 3, .angles = 0b111, .turns = 0b111, .translation = 0, .noise = {0b111},
      .csv_names = "yaw pitch roll", .by_name = "yaw pitch roll",
      .json_key = "euler", .euler_key = "ypr", .layout = Layout::Euler,
      .json_ways = {kOwnKey, way({{"yaw", 0}, {"pitch", 1}, {"roll", 2}})}, .json_way_count = 2,
      .from_quaternion = false, .decode = decode_euler, .encode = encode_euler},
     {.name = "euler:unity", .also = {}, .kind = K::Euler, .alias = A::Unity, .sequence = {{2, 0, 1}, false},
-     .size = 3, .angles = 0b111, .turns = 0b111, .translation = 0,
+     .size = 3, .angles = 0b111, .turns = 0b111, .translation = 0, .noise = {0b111},
      .csv_names = "x y z", .by_name = nullptr,
      .json_key = "euler", .euler_key = "unity", .layout = Layout::Euler,
      .json_ways = {kOwnKey}, .json_way_count = 1,
      .from_quaternion = false, .decode = decode_euler, .encode = encode_euler},
     // Not roll pitch yaw in CSV: next to rpy's in one header they would name other angles.
     {.name = "euler:unreal", .also = {}, .kind = K::Euler, .alias = A::Unreal, .sequence = {{2, 1, 0}, true},
-     .size = 3, .angles = 0b111, .turns = 0b111, .translation = 0,
+     .size = 3, .angles = 0b111, .turns = 0b111, .translation = 0, .noise = {0b111},
      .csv_names = "unreal_roll unreal_pitch unreal_yaw", .by_name = "roll pitch yaw",
      .json_key = "euler", .euler_key = "unreal", .layout = Layout::Euler,
      .json_ways = {kOwnKey, kRollPitchYaw}, .json_way_count = 2,
      .from_quaternion = false, .decode = decode_euler, .encode = encode_euler},
     {.name = "axisangle", .also = {}, .kind = K::AxisAngle,
-     .size = 4, .angles = 0b1000, .turns = 0, .translation = 0,
+     .size = 4, .angles = 0b1000, .turns = 0, .translation = 0, .noise = {0b0111},
      .csv_names = "ax ay az angle", .by_name = nullptr,
      .json_key = "axisangle", .euler_key = nullptr, .layout = Layout::AxisAngle,
      .json_ways = {way({{"axis", 0, 3}, {"angle", 3}})}, .json_way_count = 1,
      .from_quaternion = true, .decode = decode_axis_angle, .encode = encode_axis_angle},
     {.name = "rotvec", .also = {}, .kind = K::RotationVector,
-     .size = 3, .angles = 0b111, .turns = 0, .translation = 0,
+     .size = 3, .angles = 0b111, .turns = 0, .translation = 0, .noise = {0b111},
      .csv_names = "rx ry rz", .by_name = nullptr,
      .json_key = "rotvec", .euler_key = nullptr, .layout = Layout::Array,
      .json_ways = {}, .json_way_count = 0,
      .from_quaternion = true, .decode = decode_rotation_vector, .encode = encode_rotation_vector},
     {.name = "mrp", .also = {}, .kind = K::Mrp,
-     .size = 3, .angles = 0, .turns = 0, .translation = 0,
+     .size = 3, .angles = 0, .turns = 0, .translation = 0, .noise = {0b111},
      .csv_names = "p1 p2 p3", .by_name = nullptr,
      .json_key = "mrp", .euler_key = nullptr, .layout = Layout::Array,
      .json_ways = {}, .json_way_count = 0,
      .from_quaternion = true, .decode = decode_mrp, .encode = encode_mrp},
     {.name = "gibbs", .also = {}, .kind = K::Gibbs,
-     .size = 3, .angles = 0, .turns = 0, .translation = 0,
+     .size = 3, .angles = 0, .turns = 0, .translation = 0, .noise = {0b111},
      .csv_names = "g1 g2 g3", .by_name = nullptr,
      .json_key = "gibbs", .euler_key = nullptr, .layout = Layout::Array,
      .json_ways = {}, .json_way_count = 0,
      .from_quaternion = true, .decode = decode_gibbs, .encode = encode_gibbs},
     {.name = "matrix", .also = {"matrix:row"}, .kind = K::Matrix,
-     .size = 9, .angles = 0, .turns = 0, .translation = 0,
+     .size = 9, .angles = 0, .turns = 0, .translation = 0, .noise = {0x1ff},
      .csv_names = "m00 m01 m02 m10 m11 m12 m20 m21 m22", .by_name = nullptr,
      .json_key = "matrix", .euler_key = nullptr, .layout = Layout::Matrix,
      .json_ways = {}, .json_way_count = 0,
      .from_quaternion = false, .decode = decode_matrix, .encode = encode_matrix},
     {.name = "matrix:col", .also = {}, .kind = K::Matrix, .column_major = true,
-     .size = 9, .angles = 0, .turns = 0, .translation = 0,
+     .size = 9, .angles = 0, .turns = 0, .translation = 0, .noise = {0x1ff},
      .csv_names = "m00 m10 m20 m01 m11 m21 m02 m12 m22", .by_name = nullptr,
      .json_key = "matrix", .euler_key = nullptr, .layout = Layout::Matrix,
      .json_ways = {}, .json_way_count = 0,
      .from_quaternion = false, .decode = decode_matrix, .encode = encode_matrix},
     {.name = "matrix4", .also = {"matrix4:row"}, .kind = K::Matrix4,
      .size = 16, .angles = 0, .turns = 0, .translation = 1u << 3 | 1u << 7 | 1u << 11,
+     .noise = {0x777, 1u << 3 | 1u << 7 | 1u << 11},  // the 3x3, the translation
      .csv_names = "m00 m01 m02 m03 m10 m11 m12 m13 m20 m21 m22 m23 m30 m31 m32 m33", .by_name = nullptr,
      .json_key = "matrix4", .euler_key = nullptr, .layout = Layout::Matrix,
      .json_ways = {}, .json_way_count = 0,
      .from_quaternion = false, .decode = decode_matrix, .encode = encode_matrix},
     {.name = "matrix4:col", .also = {}, .kind = K::Matrix4, .column_major = true,
      .size = 16, .angles = 0, .turns = 0, .translation = 1u << 12 | 1u << 13 | 1u << 14,
+     .noise = {0x777, 1u << 12 | 1u << 13 | 1u << 14},
      .csv_names = "m00 m10 m20 m30 m01 m11 m21 m31 m02 m12 m22 m32 m03 m13 m23 m33", .by_name = nullptr,
      .json_key = "matrix4", .euler_key = nullptr, .layout = Layout::Matrix,
      .json_ways = {}, .json_way_count = 0,

@@ -18,7 +18,8 @@ input or output, euler:unity and euler:unreal are not recomputed (the call is "s
 reason).
 
 A call's numbers agree when every number written is scipy's within 10^-(P-2) relative (P the
-digits written, 15 by default; 17 with --lossless) or 1e-12 absolute. Where scipy's convention
+digits written, 15 by default; 17 with --lossless) or 1e-12 absolute, after scipy's numbers are
+zeroed by the rounding noise rule (below 10^(1-P) of the largest magnitude in their group). Where scipy's convention
 differs from the contract's on a choice that is not numeric (the quaternion's sign, Euler angles
 at gimbal lock or at +-180, an axis of a zero rotation), the call agrees "as rotations" when the
 written numbers read back (by scipy) to scipy's rotation within 1e-9 rad. The case's golden
@@ -191,6 +192,34 @@ def encode(form, rot, t, rad):
 
 def out_size(form):
     return 1 if form == "angle" else 3 if form == "vector" else size(form)
+
+
+def noise_groups(form, n):
+    """The groups of a form's numbers that rounding noise is zeroed in (shared/CLI.md, "More of
+    what people paste"): lists of indices; an angle or a time alone is in none."""
+    if form in ("angle", "time"):
+        return []
+    if form == "axisangle":
+        return [[0, 1, 2]]
+    if form in ("matrix4", "matrix4:row"):
+        return [[0, 1, 2, 4, 5, 6, 8, 9, 10], [3, 7, 11]]
+    if form == "matrix4:col":
+        return [[0, 1, 2, 4, 5, 6, 8, 9, 10], [12, 13, 14]]
+    return [list(range(n))]
+
+
+def zeroed(form, numbers, digits):
+    """scipy's numbers as rotconv writes them at `digits` significant digits: below 10^(1-p) of
+    the largest magnitude of its group, a number is written 0 (none at 17 digits)."""
+    if digits >= 17:
+        return numbers
+    out = list(numbers)
+    for g in noise_groups(form, len(numbers)):
+        largest = max(abs(numbers[i]) for i in g)
+        for i in g:
+            if abs(numbers[i]) < 10.0 ** (1 - digits) * largest:
+                out[i] = 0.0
+    return out
 
 
 def close(a, b, rel):
@@ -571,7 +600,7 @@ def compare(o, want_lines, got_text):
                 if wl is UNKNOWN:
                     unknown = True
                     continue
-                verdict, _ = compare_row(o, got, wl, rel)
+                verdict, _ = compare_row(o, got, wl, rel, digits)
                 if verdict != "differ":
                     exact = exact and verdict == "agree"
                     break
@@ -584,14 +613,14 @@ def compare(o, want_lines, got_text):
         return "differ", f"{len(rows)} records written, scipy {len(want_lines)}"
     exact = True
     for got, wl in zip(rows, want_lines):
-        verdict, why = compare_row(o, got, wl, rel)
+        verdict, why = compare_row(o, got, wl, rel, digits)
         if verdict == "differ":
             return verdict, why
         exact = exact and verdict == "agree"
     return ("agree" if exact else "as-rotations"), ""
 
 
-def compare_row(o, got, wl, rel):
+def compare_row(o, got, wl, rel, digits):
     exact = True
     if True:
         k = 0
@@ -605,6 +634,7 @@ def compare_row(o, got, wl, rel):
                     numbers = list(np.array(numbers).reshape(n, n).T.reshape(n * n))
             g = got[k:k + len(numbers)]
             k += len(numbers)
+            numbers = zeroed(form, numbers, digits)
             if numbers_agree(g, numbers, rel):
                 continue
             if form in ("quat", "quat:wxyz", "quat:xyzw") and numbers_agree(g, [-x for x in numbers], rel):
