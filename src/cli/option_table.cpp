@@ -292,10 +292,15 @@ Needs
 .BR \-\-in\-frame ;
 world and body must change hand alike.)roff"},
     {.names = "--precision", .value = "N", .help = "Significant digits of output numbers, 1 to 17 (default 15)",
-     .commands = kRotationCommands, .text = &O::precision, .man = R"roff(Significant digits of output numbers, 1 to 17 (default 15).)roff"},
+     .commands = kRotationCommands, .text = &O::precision, .man = R"roff(Significant digits of output numbers, 1 to 17 (default 15).
+Below 17, a number below 10\(ha(1\-N) of the largest in its group is written 0
+(see
+.BR CONVENTIONS ,
+Rounding noise).)roff"},
     {.names = "--lossless", .value = nullptr, .help = "Write the shortest text that reads back to the same double",
      .commands = kRotationCommands, .kind = K::Flag, .flag = &O::lossless,
-     .man = R"roff(Write the shortest text that reads back to the same double.)roff"},
+     .man = R"roff(Write the shortest text that reads back to the same double, every number
+exactly (none written 0 as rounding noise).)roff"},
     {.names = "--unwrap", .value = nullptr,
      .help = "Make each record's Euler angles (and quaternion sign) the equivalent nearest the previous record's",
      .commands = kRotationCommands, .kind = K::Flag, .flag = &O::unwrap, .variants = kUnwrapVariants,

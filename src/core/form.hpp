@@ -247,7 +247,8 @@ class FormMaker {
 // A form whose numbers are more than a rotation fits a row as it is: a pose of 7 numbers
 // "x y z qw qx qy qz" is size 7, its translation mask 0b0000111 says which numbers are the
 // translation (not rotated by a frame change, not rescaled by "units", never wrapped), its angle
-// mask 0 (or an Euler pose's three angle bits), its names the seven CSV, NAME= and JSON names,
+// mask 0 (or an Euler pose's three angle bits), its noise groups the translation and the
+// rotation's numbers (two masks), its names the seven CSV, NAME= and JSON names,
 // its JSON ways the members "position" (an array of 3 at number 0) and "orientation" (4 at 3),
 // its decode a Rotation with its translation (as matrix4's is), its encode the numbers of
 // Rotation::translation and of the quaternion. (matrix4 is such a form already: its translation
