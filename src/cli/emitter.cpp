@@ -130,11 +130,11 @@ Emitter::Emitter(const Config& c, io::Output& out, Diagnostics& diag, const std:
     if (item.kind == OutputItem::Kind::Form) {
       spec_.columns.push_back(io::Column::of(item.form));
       form_of_item_.push_back(form++);
-      noise_groups_.push_back(item.form.descriptor().noise);
+      add_noise_groups(form_of_item_.size() - 1, item.form.descriptor().noise);
     } else {
       spec_.columns.push_back(provider(item.kind).column(index));
       form_of_item_.push_back(-1);
-      noise_groups_.push_back(provider(item.kind).noise);
+      add_noise_groups(form_of_item_.size() - 1, provider(item.kind).noise);
       pseudo_ = true;
     }
   }
@@ -146,6 +146,11 @@ Emitter::Emitter(const Config& c, io::Output& out, Diagnostics& diag, const std:
   writer_ = io::make_writer(c.format, spec_, out_);
   numbers_.resize(maker_.forms().size());
   item_numbers_.resize(items_.size());
+}
+
+void Emitter::add_noise_groups(std::size_t item, const core::NoiseGroups& groups) {
+  for (std::uint32_t g : groups)
+    if (g != 0) noise_groups_.emplace_back(item, g);
 }
 
 void Emitter::set_field_names(std::vector<std::string> names) {
@@ -192,7 +197,7 @@ Emitter::Emitted Emitter::emit(const OutputRecord& record) {
   // Rounding noise (core/noise.hpp), the one place every number written passes: each item's
   // groups, after the numbers kept as read and the channels (which are written too).
   if (noise_ > 0)
-    for (std::size_t i = 0; i < items_.size(); ++i) core::zero_noise(written[i].v.data(), noise_groups_[i], noise_);
+    for (const auto& [item, group] : noise_groups_) core::zero_noise(written[item].v.data(), group, noise_);
   r.numbers = written;
   r.label = record.label;
   // The one check of every number written, whatever the command and the format: a result

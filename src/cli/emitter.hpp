@@ -102,6 +102,7 @@ class Emitter {
   const char* not_finite(const io::OutRecord& r, const core::Rotation& rotation) const;
   void keep_as_read(const core::Form& form, core::FormNumbers& n, const double* as_read) const;
   void write_channels(core::FormNumbers& n, const double* values) const;
+  void add_noise_groups(std::size_t item, const core::NoiseGroups& groups);
 
   const Config& c_;
   io::Output& out_;
@@ -109,7 +110,8 @@ class Emitter {
   bool all_forms_;
   core::FormMaker maker_;
   double noise_ = 0;                           // the rounding noise ratio (core/noise.hpp; 0: none)
-  std::vector<core::NoiseGroups> noise_groups_;  // each output item's groups
+  // Each output item's groups (core/noise.hpp): the item, a group of its numbers.
+  std::vector<std::pair<std::size_t, std::uint32_t>> noise_groups_;
   io::OutputSpec spec_;
   std::unique_ptr<io::Writer> writer_;
   std::vector<core::FormNumbers> numbers_;  // the forms', as maker_ makes them

@@ -186,7 +186,8 @@ namespace {
 // The canonical quaternion of the numbers as written (see FormMaker): where w is noise beside
 // the largest part, the sign of w = 0 on x, y, z with their noise zeroed, and w as |w|.
 Quaternion canonical_written(const Quaternion& q, double ratio) {
-  if (ratio > 0) {
+  // |w| >= 2 ratio is never noise: no part of a unit quaternion reaches 2.
+  if (ratio > 0 && std::fabs(q.w) < 2 * ratio) {
     const double largest = std::max({std::fabs(q.w), std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
     if (is_noise(q.w, largest, ratio)) {
       double v[3] = {q.x, q.y, q.z};

@@ -15,6 +15,7 @@
 // the numbers written are canonical after zeroing, not before.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -37,8 +38,26 @@ inline double noise_ratio(int precision) {
 // (exactly ratio * largest is kept; with ratio 0 nothing is noise).
 inline bool is_noise(double x, double largest, double ratio) { return std::fabs(x) < ratio * largest; }
 
+// The group of numbers 0 to n - 1, n known: loops the compiler unrolls.
+template <int N>
+inline void zero_noise_first(double* v, double ratio) {
+  double largest = std::fabs(v[0]);
+  for (int k = 1; k < N; ++k) largest = std::max(largest, std::fabs(v[k]));
+  const double floor = ratio * largest;
+  for (int k = 0; k < N; ++k)
+    if (std::fabs(v[k]) < floor) v[k] = 0;
+}
+
 // Writes 0 (never -0) for each number of the group (the bits of `group` in v) that is noise.
 inline void zero_noise(double* v, std::uint32_t group, double ratio) {
+  // Most groups are numbers 0 to n - 1 (a quaternion, an Euler set, an axis, a matrix, a
+  // vector): unrolled, without the bit walk below (convert's cost a record, tests/bench).
+  switch (group) {
+    case 0b111: return zero_noise_first<3>(v, ratio);
+    case 0b1111: return zero_noise_first<4>(v, ratio);
+    case 0x1ff: return zero_noise_first<9>(v, ratio);
+    default: break;
+  }
   double largest = 0;
   for (std::uint32_t m = group; m != 0; m &= m - 1) {
     const double a = std::fabs(v[std::countr_zero(m)]);
