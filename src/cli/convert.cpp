@@ -47,7 +47,7 @@ class ConvertJob {
           break;
         }
     if (!ok) return c_.keep_going;
-    if (!emitter_.names_sent()) emitter_.set_field_names(reader_.field_names(record_));
+    if (!emitter_.names_sent()) emitter_.set_field_names(reader_.field_names(record_), reader_.has_header());
     if (!written(emitter_.emit({.rotation = *rotation, .fields = record_.passthrough, .label = label,
                                 .members = record_.members}),
                  [&] { return where.record(); }))

@@ -153,13 +153,13 @@ void Emitter::add_noise_groups(std::size_t item, const core::NoiseGroups& groups
     if (g != 0) noise_groups_.emplace_back(item, g);
 }
 
-void Emitter::set_field_names(std::vector<std::string> names) {
-  if (!names_sent_) writer_->set_field_names(std::move(names));
+void Emitter::set_field_names(std::vector<std::string> names, bool from_header) {
+  if (!names_sent_) writer_->set_field_names(std::move(names), from_header);
   names_sent_ = true;
 }
 
 void Emitter::continue_after_records() {
-  names_sent_ = true;
+  // The names are still to be sent: a thread's chunk names its JSON members as the first does.
   writer_->continue_after_records();
 }
 

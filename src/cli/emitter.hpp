@@ -66,7 +66,9 @@ class Emitter {
   // The rates the outputs need (core/rates.hpp): what emit() is to be given.
   core::RateOrder rate_order() const { return rate_order_; }
 
-  void set_field_names(std::vector<std::string> names);
+  // The passed-through fields' names (from_header: a header's, which JSON output names its
+  // members by; else field1, field2, ...).
+  void set_field_names(std::vector<std::string> names, bool from_header = false);
   // The input header's names (before the first record): the time column's (empty: none) names
   // the CSV index column, and the rotation's numbers' name the columns of the input's form when
   // that is the only output.

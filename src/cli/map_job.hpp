@@ -53,7 +53,7 @@ class MapJob {
     Mapped m;
     if (!mapper_.map(record_, reader_, where, diag_, m)) return c_.keep_going;
     if (m.skip) return true;
-    if (!emitter_.names_sent()) emitter_.set_field_names(reader_.field_names(record_));
+    if (!emitter_.names_sent()) emitter_.set_field_names(reader_.field_names(record_), reader_.has_header());
     const auto e = emitter_.emit({.rotation = m.rotation, .fields = record_.passthrough, .label = label,
                                   .vector = &m.vector, .members = record_.members});
     if (e == Emitter::Emitted::Refused) {

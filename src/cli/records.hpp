@@ -95,6 +95,7 @@ class RecordReader {
   // Names of the passed-through fields, for a CSV header.
   std::vector<std::string> field_names(const Record& r) const;
   std::vector<std::string> header_passthrough_names() const;
+  bool has_header() const { return has_header_; }
   // With a header: the time column's name (timed records; else empty) and the names of the
   // fields that hold the rotation's numbers, in the form's order. Without one: both empty.
   std::pair<std::string, std::vector<std::string>> header_names() const;

@@ -124,7 +124,7 @@ class CsvWriter final : public Writer {
  public:
   CsvWriter(const OutputSpec& spec, Output& out) : spec_(spec), out_(out) {}
 
-  void set_field_names(std::vector<std::string> names) override { field_names_ = std::move(names); }
+  void set_field_names(std::vector<std::string> names, bool) override { field_names_ = std::move(names); }
   void continue_after_records() override { header_done_ = true; }
 
   void write(const OutRecord& r) override {
@@ -302,8 +302,25 @@ class JsonWriter final : public Writer {
     for (std::size_t e = 0; e < entries_.size(); ++e) add(members_, Member::Entry, e, spec_.columns[entries_[e].column].key);
     if (angles_) add(members_, Member::Units, 0, "units");
     units_ = json_string(unit_name(spec_.unit));
+    for (const Member& m : members_) reserved_.emplace_back(m.key);
     add(with_fields_, Member::Fields, 0, "fields");
     with_fields_.insert(with_fields_.end(), members_.begin(), members_.end());
+  }
+
+  // A CSV header's names of the passed-through fields name their members (shared/CLI.md, "Paths
+  // and JSON output"), unless one is empty, repeated, not UTF-8 or one of rotconv's own
+  // members (those of this output, "fields", and any form's key, which rotconv's JSON input
+  // would read as a rotation): then "fields", an array, as without a header.
+  void set_field_names(std::vector<std::string> names, bool from_header) override {
+    if (!from_header || names.empty()) return;
+    std::unordered_set<std::string_view> seen;
+    for (const std::string& n : names) {
+      bool own = n == "fields" || n == "units" || n == "t" || n == "u" ||
+                 std::find(reserved_.begin(), reserved_.end(), n) != reserved_.end();
+      for (const core::FormDescriptor& d : core::form_table()) own = own || n == d.json_key;
+      if (n.empty() || own || !is_valid_utf8(n) || !seen.insert(n).second) return;
+    }
+    for (const std::string& n : names) field_heads_.push_back(json_string(n) + ':');
   }
 
   void write(const OutRecord& r) override {
@@ -369,6 +386,16 @@ class JsonWriter final : public Writer {
   void member(const OutRecord& r, const Member& m) {
     if (!first_) out_.put(',');
     first_ = false;
+    if (m.kind == Member::Fields && r.fields.size() == field_heads_.size()) {
+      // Named by the header: each field a member, a JSON number as written, other text a string.
+      for (std::size_t i = 0; i < r.fields.size(); ++i) {
+        if (i) out_.put(',');
+        out_.put(field_heads_[i]);
+        if (is_json_number(r.fields[i])) out_.put(r.fields[i]);
+        else put_json_string(out_, r.fields[i]);
+      }
+      return;
+    }
     out_.put(m.head);
     switch (m.kind) {
       case Member::Fields:
@@ -462,6 +489,8 @@ class JsonWriter final : public Writer {
   std::vector<Member> members_;      // rotconv's members of a record without fields
   std::vector<Member> with_fields_;  // and of one with them
   std::vector<bool> written_;
+  std::vector<std::string> reserved_;     // rotconv's members of this output, by key
+  std::vector<std::string> field_heads_;  // "name": of each passed-through field (a header's)
   std::string units_;  // "deg" or "rad", as written
   bool angles_ = false;
   long count_ = 0;

@@ -57,8 +57,12 @@ struct OutRecord {
 class Writer {
  public:
   virtual ~Writer() = default;
-  // Names of the passed-through fields, for the CSV header; set before the first record.
-  virtual void set_field_names(std::vector<std::string> names) { (void)names; }
+  // Names of the passed-through fields, for the CSV header (and, when they are a header's,
+  // `from_header`, JSON's member names); set before the first record.
+  virtual void set_field_names(std::vector<std::string> names, bool from_header) {
+    (void)names;
+    (void)from_header;
+  }
   virtual void write(const OutRecord& record) = 0;
   // Ends the output (closes a JSON array, writes a CSV header if no record came).
   virtual void finish() {}

@@ -28,7 +28,7 @@ std::string write_one(io::Format format, const std::vector<std::string>& form_na
   auto writer = io::make_writer(format, spec, out);
   std::vector<std::string> names;
   for (std::size_t i = 0; i < fields.size(); ++i) names.push_back(std::string("f").append(std::to_string(i)));
-  writer->set_field_names(names);
+  writer->set_field_names(names, false);
   core::FormMaker maker(forms, core::AngleUnit::Degrees, false);
   std::vector<core::FormNumbers> numbers(spec.columns.size());
   const core::Quaternion q = *core::normalized({0.5, 0.5, 0.5, 0.5});
