@@ -66,7 +66,9 @@ class Emitter {
   // The rates the outputs need (core/rates.hpp): what emit() is to be given.
   core::RateOrder rate_order() const { return rate_order_; }
 
-  void set_field_names(std::vector<std::string> names);
+  // The passed-through fields' names (from_header: a header's, which JSON output names its
+  // members by; else field1, field2, ...).
+  void set_field_names(std::vector<std::string> names, bool from_header = false);
   // The input header's names (before the first record): the time column's (empty: none) names
   // the CSV index column, and the rotation's numbers' name the columns of the input's form when
   // that is the only output.
@@ -102,12 +104,16 @@ class Emitter {
   const char* not_finite(const io::OutRecord& r, const core::Rotation& rotation) const;
   void keep_as_read(const core::Form& form, core::FormNumbers& n, const double* as_read) const;
   void write_channels(core::FormNumbers& n, const double* values) const;
+  void add_noise_groups(std::size_t item, const core::NoiseGroups& groups);
 
   const Config& c_;
   io::Output& out_;
   Diagnostics& diag_;
   bool all_forms_;
   core::FormMaker maker_;
+  double noise_ = 0;                           // the rounding noise ratio (core/noise.hpp; 0: none)
+  // Each output item's groups (core/noise.hpp): the item, a group of its numbers.
+  std::vector<std::pair<std::size_t, std::uint32_t>> noise_groups_;
   io::OutputSpec spec_;
   std::unique_ptr<io::Writer> writer_;
   std::vector<core::FormNumbers> numbers_;  // the forms', as maker_ makes them

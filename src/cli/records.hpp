@@ -101,6 +101,7 @@ class RecordReader {
   // Names of the passed-through fields, for a CSV header.
   std::vector<std::string> field_names(const Record& r) const { return layout_.field_names(r); }
   std::vector<std::string> header_passthrough_names() const { return layout_.header_passthrough_names(); }
+  bool has_header() const { return layout_.has_header(); }
   // With a header: the time column's name (timed records; else empty) and the names of the
   // fields that hold the rotation's numbers, in the form's order. Without one: both empty.
   std::pair<std::string, std::vector<std::string>> header_names() const { return layout_.header_names(); }

@@ -126,6 +126,8 @@ class RecordLayout {
   // Names of the passed-through fields, for a CSV header.
   std::vector<std::string> field_names(const LayoutRecord& r) const;
   std::vector<std::string> header_passthrough_names() const;
+  // Whether the input has a header line (set_columns was given one).
+  bool has_header() const { return has_header_; }
   // With a header: the time's column name (timed records; else empty) and the names of the
   // fields that hold the numbers, in order. Without one: both empty.
   std::pair<std::string, std::vector<std::string>> header_names() const;
