@@ -20,34 +20,38 @@ void Diagnostics::warning(std::string_view where, std::string_view what, std::st
   if (!quiet_) emit("warning", false, where, what, kind);
 }
 
-bool Diagnostics::count_repeat(std::string_view kind) {
-  auto it = std::find_if(repeats_.begin(), repeats_.end(), [&](const auto& r) { return r.first == kind; });
+void Diagnostics::warning_once(std::string_view where, std::string_view what, std::string_view kind) {
+  if (!quiet_) emit("warning", false, where, what, kind, 1);
+}
+
+bool Diagnostics::count_repeat(std::string_view kind, long limit) {
+  auto it = std::find_if(repeats_.begin(), repeats_.end(), [&](const Repeat& r) { return r.kind == kind; });
   if (it == repeats_.end()) {
-    repeats_.emplace_back(std::string(kind), 0);
+    repeats_.push_back({std::string(kind), 0, limit});
     it = repeats_.end() - 1;
   }
-  return ++it->second <= kShownPerKind;
+  return ++it->count <= it->limit;
 }
 
 void Diagnostics::summarize() {
-  for (const auto& [kind, count] : repeats_)
-    if (count > kShownPerKind)
+  for (const Repeat& r : repeats_)
+    if (r.limit > 1 && r.count > r.limit)
       emit("warning", false, "",
-           fmt::format("{} more {} warnings not shown ({} in all)", count - kShownPerKind, kind, count));
+           fmt::format("{} more {} warnings not shown ({} in all)", r.count - r.limit, r.kind, r.count));
   repeats_.clear();
 }
 
 void Diagnostics::emit(std::string_view kind, bool error, std::string_view where, std::string_view what,
-                       std::string_view repeat) {
+                       std::string_view repeat, long limit) {
   // A worker thread's messages are counted where they are replayed, in order.
-  if (!repeat.empty() && !captured_ && !count_repeat(repeat)) return;
+  if (!repeat.empty() && !captured_ && !count_repeat(repeat, limit)) return;
   out_.flush();
   std::string line = fmt::format("rotconv: {}: ", kind);
   if (!where.empty()) line += fmt::format("{}: ", where);
   line += what;
   line += '\n';
   if (captured_) {
-    captured_->push_back({written_->size(), error, std::move(line), std::string(repeat)});
+    captured_->push_back({written_->size(), error, std::move(line), std::string(repeat), limit});
     return;
   }
   write_line(line);
@@ -55,7 +59,7 @@ void Diagnostics::emit(std::string_view kind, bool error, std::string_view where
 
 void Diagnostics::replay(const Message& m) {
   if (m.error) ++errors_;
-  if (!m.kind.empty() && !count_repeat(m.kind)) return;
+  if (!m.kind.empty() && !count_repeat(m.kind, m.limit)) return;
   out_.flush();
   write_line(m.line);
 }

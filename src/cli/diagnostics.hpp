@@ -23,6 +23,7 @@ class Diagnostics {
     bool error;
     std::string line;           // with its newline
     std::string kind;           // of a warning that may repeat (see warning())
+    long limit = 5;              // how many of its kind are shown (kShownPerKind, or 1: once)
   };
 
   // The warnings of one kind written one by one; the rest are counted, and summarize() says how
@@ -38,6 +39,9 @@ class Diagnostics {
   // `kind` names a warning that may come once per record ("gimbal-lock"): after kShownPerKind
   // of a kind the rest are only counted.
   void warning(std::string_view where, std::string_view what, std::string_view kind = {});
+  // A warning of `kind` given the first time only in the run (threads' messages included), with
+  // no count of the others at the end.
+  void warning_once(std::string_view where, std::string_view what, std::string_view kind);
   // A line that reports on the result, not a problem ("rotconv: align: 3 pairs, ..."); not
   // written under -q.
   void note(std::string_view label, std::string_view what) {
@@ -51,10 +55,10 @@ class Diagnostics {
 
  private:
   void emit(std::string_view kind, bool error, std::string_view where, std::string_view what,
-            std::string_view repeat = {});
+            std::string_view repeat = {}, long limit = kShownPerKind);
   void write_line(const std::string& line);
   // Counts a warning of a repeating kind; false if it is past the ones shown.
-  bool count_repeat(std::string_view kind);
+  bool count_repeat(std::string_view kind, long limit);
 
   int fd_;
   io::Output& out_;
@@ -62,7 +66,12 @@ class Diagnostics {
   std::vector<Message>* captured_ = nullptr;
   const std::string* written_ = nullptr;
   long errors_ = 0;
-  std::vector<std::pair<std::string, long>> repeats_;  // kind, warnings of it so far
+  struct Repeat {
+    std::string kind;
+    long count;  // warnings of it so far
+    long limit;  // shown
+  };
+  std::vector<Repeat> repeats_;
 };
 
 // An option's value as a message shows it: whole, as written, and in single quotes when it has

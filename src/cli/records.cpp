@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <numbers>
+#include <numeric>
 
 #include "cli/command.hpp"
 #include "io/number.hpp"
@@ -76,7 +78,61 @@ std::string column_text(const io::ColumnError& e, const Config& c, bool timed) {
 }
 
 RecordReader::RecordReader(const Config& c, Diagnostics& diag, bool timed)
-    : c_(&c), diag_(&diag), timed_(timed), schema_(schema_of(c)), layout_(layout_spec(c, schema_, timed)) {}
+    : c_(&c), diag_(&diag), timed_(timed), schema_(schema_of(c)), layout_(layout_spec(c, schema_, timed)) {
+  watch_radians_ = c.policy.unit == core::AngleUnit::Degrees && !c.quiet && command_spec(c.command).reads_form;
+  for (std::size_t s = 0; watch_radians_ && s < schema_.slots.size(); ++s) {
+    const Slot& slot = schema_.slots[s];
+    if (slot.kind != Slot::Kind::Rotation) continue;
+    const core::FormDescriptor& d = slot.form.descriptor();
+    for (int k = 0; k < d.size; ++k)
+      if (d.angle(k) && angle_count_ < kMaxRecordNumbers) angle_at_[angle_count_++] = schema_.offset(s) + k;
+  }
+  watch_radians_ = watch_radians_ && angle_count_ > 0;
+}
+
+// The k of an angle x within 5e-12 |x| of k pi/12, 1 <= |k| <= 48, else 0. Most angles are
+// outside [pi/24, 48.5 pi/12] and cost two comparisons (a conversion a record is about 3% more
+// than none: this is on every record's way).
+namespace {
+
+long radians_multiple(double x) {
+  const double a = std::fabs(x);
+  if (!(a >= 0.13 && a <= 12.7)) return 0;
+  const double y = x * (12 / std::numbers::pi);
+  const long k = static_cast<long>(y < 0 ? y - 0.5 : y + 0.5);
+  if (k == 0 || k > 48 || k < -48) return 0;
+  return std::fabs(x - static_cast<double>(k) * (std::numbers::pi / 12)) <= 5e-12 * a ? k : 0;
+}
+
+}  // namespace
+
+std::optional<std::string> radians_lookalike(const core::Form& form, const double* numbers) {
+  const core::FormDescriptor& d = form.descriptor();
+  for (int i = 0; i < d.size; ++i) {
+    if (!d.angle(i)) continue;
+    const double x = numbers[i];
+    const long n = radians_multiple(x);
+    if (n == 0) continue;
+    const long g = std::gcd(std::labs(n), 12L);
+    const long num = n / g, den = 12 / g;
+    std::string multiple = num == 1 ? "pi" : num == -1 ? "-pi" : fmt::format("{}pi", num);
+    if (den != 1) multiple += fmt::format("/{}", den);
+    return fmt::format("{} looks like {}: --units rad?", io::number_string(x, io::NumberFormat{}), multiple);
+  }
+  return std::nullopt;
+}
+
+void RecordReader::check_radians(const double* numbers, std::string_view where) {
+  for (std::size_t s = 0; s < schema_.slots.size(); ++s) {
+    const Slot& slot = schema_.slots[s];
+    if (slot.kind != Slot::Kind::Rotation || !slot.form.has_angles()) continue;
+    if (auto words = radians_lookalike(slot.form, numbers + schema_.offset(s))) {
+      diag_->warning_once(where, *words, "radians");
+      watch_radians_ = false;
+      return;
+    }
+  }
+}
 
 void RecordReader::set_columns(const std::vector<std::string>* header, long line) {
   if (auto err = layout_.set_columns(header, line)) throw UsageError{column_text(*err, *c_, timed_)};
@@ -109,6 +165,9 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
   } else if (!c_->weight_col.empty()) {
     r.weight = r.extra;
   }
+  // A JSON record that names its unit says what its angles are.
+  if (watch_radians_ && radians_suspect(r.numbers) && !(json_record_ && json_record_->unit))
+    check_radians(r.numbers, where.record());
   if (json_record_) {
     r.members = json_record_->members;
     // "units" other than the run's: the record's angles in the run's unit.

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <memory>
@@ -123,6 +124,26 @@ class RecordReader {
   // Reports a line of more fields than tokenize keeps.
   void too_many_fields(std::size_t count, long line);
 
+  // Degrees that look like radians (issue 22): the first input angle in degrees equal to a
+  // nonzero multiple of pi/12 to 12 digits gets one warning in the run (`where` its place), for
+  // the commands that read rotation forms (not identify), while no warning has been given here.
+  // The numbers are the schema's, in slot order.
+  bool watching_radians() const { return watch_radians_; }
+  // The test itself, on every record's way (inline: a call a record would cost more than it):
+  // an angle of the record within 5e-12 of its size of k pi/12, 1 <= |k| <= 48. Angles outside
+  // [0.13, 12.7] (about [pi/24, 48.5 pi/12]) cost two comparisons.
+  bool radians_suspect(const double* numbers) const {
+    for (int i = 0; i < angle_count_; ++i) {
+      const double x = numbers[angle_at_[i]], a = std::fabs(x);
+      if (!(a >= 0.13 && a <= 12.7)) continue;
+      const double y = x * (12 / 3.14159265358979323846);
+      const double k = static_cast<double>(static_cast<long>(y < 0 ? y - 0.5 : y + 0.5));
+      if (std::fabs(x - k * (3.14159265358979323846 / 12)) <= 5e-12 * a) return true;
+    }
+    return false;
+  }
+  void check_radians(const double* numbers, std::string_view where);
+
   // What the positional arguments' records are (io::make_argument_source).
   io::ArgumentRecords argument_records() const {
     return {layout_.record_fields(), schema_.describe(), layout_.per_record()};
@@ -137,7 +158,15 @@ class RecordReader {
   RecordSchema schema_;
   io::RecordLayout layout_;
   const io::JsonRecord* json_record_ = nullptr;
+  bool watch_radians_ = false;
+  int angle_count_ = 0;                // the schema's angles (of its rotation slots) ...
+  int angle_at_[kMaxRecordNumbers]{};  // ... at these numbers
 };
+
+// An angle of `form` among `numbers` (in degrees) within 5e-12 of its size of k pi / 12 for an
+// integer 1 <= |k| <= 48 (1.5707963267949): the warning's words, "1.5707963267949 looks like
+// pi/2: --units rad?"; else nothing.
+std::optional<std::string> radians_lookalike(const core::Form& form, const double* numbers);
 
 // The record query of JSON input: the slots of the record schema at the members of --cols
 // (PATH[,PATH...], dotted), the time's member (--time-col, else "t") or the weight's
