@@ -98,7 +98,7 @@ TEST_SUITE("yaml") {
     CHECK(problem.place.line == 2);
     CHECK(!yaml_to_json("? [1, 2]\n: 3\n", out, problem));
     CHECK(problem.message == "a mapping key that is a sequence: keys must be names");
-    CHECK(!yaml_to_json("a: 1\nb: x\xe0\x9e1\n", out, problem));
+    CHECK(!yaml_to_json("a: 1\nb: x\xe0\x9e" "1\n", out, problem));
     CHECK(problem.message == "not valid UTF-8 (the byte 0xE0 here starts no well-formed character)");
     CHECK(problem.place.line == 2);
     CHECK(problem.place.column == 5);
