@@ -66,7 +66,7 @@ class ConvertJob {
       return 0;
     auto rotation = decode_orientation(c_, record_.numbers, policy_);
     if (!rotation) return 0;
-    if (reader_.watching_radians() && reader_.radians_suspect(record_.numbers) && radians_lookalike(c_.from, record_.numbers))
+    if (reader_.watching_radians() && reader_.radians_suspect(record_.numbers))
       reader_.check_radians(record_.numbers, fmt::format("line {}", number));
     if (!emitter_.names_sent()) emitter_.set_field_names({});
     if (!written(emitter_.emit({.rotation = *rotation}), [&] { return fmt::format("line {}", number); }))

@@ -90,22 +90,6 @@ RecordReader::RecordReader(const Config& c, Diagnostics& diag, bool timed)
   watch_radians_ = watch_radians_ && angle_count_ > 0;
 }
 
-// The k of an angle x within 5e-12 |x| of k pi/12, 1 <= |k| <= 48, else 0. Most angles are
-// outside [pi/24, 48.5 pi/12] and cost two comparisons (a conversion a record is about 3% more
-// than none: this is on every record's way).
-namespace {
-
-long radians_multiple(double x) {
-  const double a = std::fabs(x);
-  if (!(a >= 0.13 && a <= 12.7)) return 0;
-  const double y = x * (12 / std::numbers::pi);
-  const long k = static_cast<long>(y < 0 ? y - 0.5 : y + 0.5);
-  if (k == 0 || k > 48 || k < -48) return 0;
-  return std::fabs(x - static_cast<double>(k) * (std::numbers::pi / 12)) <= 5e-12 * a ? k : 0;
-}
-
-}  // namespace
-
 std::optional<std::string> radians_lookalike(const core::Form& form, const double* numbers) {
   const core::FormDescriptor& d = form.descriptor();
   for (int i = 0; i < d.size; ++i) {
@@ -166,7 +150,7 @@ bool RecordReader::parse(const io::Field* fields, std::size_t count, const Locat
     r.weight = r.extra;
   }
   // A JSON record that names its unit says what its angles are.
-  if (watch_radians_ && radians_suspect(r.numbers) && !(json_record_ && json_record_->unit))
+  if (watch_radians_ && !(json_record_ && json_record_->unit) && radians_suspect(r.numbers))
     check_radians(r.numbers, where.record());
   if (json_record_) {
     r.members = json_record_->members;

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <memory>
 #include <new>
+#include <numbers>
 #include <optional>
 #include <span>
 #include <string>
@@ -71,6 +72,17 @@ std::string layout_text(const io::LayoutProblem& problem, const Config& c, bool 
 // A column list's problem as the message of a usage error.
 std::string column_text(const io::ColumnError& error, const Config& c, bool timed);
 
+// The k of an angle x (in degrees) within 5e-12 |x| of k pi/12, 1 <= |k| <= 48, else 0: the
+// one test of degrees that look like radians. Inline, as it is on every record's way; angles
+// outside [0.13, 12.7] (about [pi/24, 48.5 pi/12]), most of them, cost two comparisons.
+inline long radians_multiple(double x) {
+  const double a = std::fabs(x);
+  if (!(a >= 0.13 && a <= 12.7)) return 0;
+  const double y = x * (12 / std::numbers::pi);
+  const long k = static_cast<long>(y < 0 ? y - 0.5 : y + 0.5);
+  return std::fabs(x - static_cast<double>(k) * (std::numbers::pi / 12)) <= 5e-12 * a ? k : 0;
+}
+
 // The record layout of the run (io::RecordLayout, made from the Config: the record schema, --cols,
 // --time-col or --weight-col, --delimiter), reporting bad records to its Diagnostics with the
 // options' words.
@@ -129,17 +141,10 @@ class RecordReader {
   // the commands that read rotation forms (not identify), while no warning has been given here.
   // The numbers are the schema's, in slot order.
   bool watching_radians() const { return watch_radians_; }
-  // The test itself, on every record's way (inline: a call a record would cost more than it):
-  // an angle of the record within 5e-12 of its size of k pi/12, 1 <= |k| <= 48. Angles outside
-  // [0.13, 12.7] (about [pi/24, 48.5 pi/12]) cost two comparisons.
+  // Whether an angle of the record looks like radians (radians_multiple), for check_radians.
   bool radians_suspect(const double* numbers) const {
-    for (int i = 0; i < angle_count_; ++i) {
-      const double x = numbers[angle_at_[i]], a = std::fabs(x);
-      if (!(a >= 0.13 && a <= 12.7)) continue;
-      const double y = x * (12 / 3.14159265358979323846);
-      const double k = static_cast<double>(static_cast<long>(y < 0 ? y - 0.5 : y + 0.5));
-      if (std::fabs(x - k * (3.14159265358979323846 / 12)) <= 5e-12 * a) return true;
-    }
+    for (int i = 0; i < angle_count_; ++i)
+      if (radians_multiple(numbers[angle_at_[i]]) != 0) return true;
     return false;
   }
   void check_radians(const double* numbers, std::string_view where);

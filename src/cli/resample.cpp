@@ -859,7 +859,7 @@ class ResampleJob {
     record_.stamp = false;
     Location where;
     where.line = number;
-    if (reader_.watching_radians() && reader_.radians_suspect(record_.numbers) && radians_lookalike(c_.from, record_.numbers))
+    if (reader_.watching_radians() && reader_.radians_suspect(record_.numbers))
       reader_.check_radians(record_.numbers, where.record());
     return key(where, exact ? &*exact : nullptr) ? 1 : -1;
   }

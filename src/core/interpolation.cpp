@@ -16,9 +16,6 @@ namespace rotconv::core {
 
 namespace {
 
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-
 Quaternion from_rotvec(const Vec3& r) { return quaternion_from_rotation_vector(r, AngleUnit::Radians); }
 
 // Quaternions of any number type T: double, or a Jet (core/jet.hpp), for the curves and their

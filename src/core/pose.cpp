@@ -8,9 +8,6 @@ namespace rotconv::core {
 
 namespace {
 
-Vec3 plus(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-
 // sin(x) / x, 1 at 0 (accurate for tiny x as it stands: sin x is, to its last bit).
 double sinc(double x) { return x == 0 ? 1 : std::sin(x) / x; }
 
@@ -45,7 +42,7 @@ Quaternion times(const Quaternion& q, double s) { return {q.w * s, q.x * s, q.y 
 
 }  // namespace
 
-Pose compose(const Pose& a, const Pose& b) { return {a.r * b.r, plus(a.t, rotate(a.r, b.t))}; }
+Pose compose(const Pose& a, const Pose& b) { return {a.r * b.r, add(a.t, rotate(a.r, b.t))}; }
 
 Pose inverse(const Pose& a) {
   const Quaternion c = conjugate(a.r);
@@ -54,10 +51,10 @@ Pose inverse(const Pose& a) {
 }
 
 Pose relative(const Pose& a, const Pose& b) {
-  return {conjugate_product(a.r, b.r), rotate(conjugate(a.r), minus(b.t, a.t))};
+  return {conjugate_product(a.r, b.r), rotate(conjugate(a.r), sub(b.t, a.t))};
 }
 
-Vec3 transform_point(const Pose& a, const Vec3& p) { return plus(rotate(a.r, p), a.t); }
+Vec3 transform_point(const Pose& a, const Vec3& p) { return add(rotate(a.r, p), a.t); }
 
 DualQuaternion to_dual_quaternion(const Pose& a) {
   const Quaternion real = canonical(a.r);

@@ -52,6 +52,8 @@ std::optional<std::array<double, N>> unit(const std::array<double, N>& v) {
 }
 
 inline Vec3 scaled(const Vec3& v, double s) { return {v[0] * s, v[1] * s, v[2] * s}; }
+inline Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 
 // v / s, dividing each component (1 / s would overflow for a subnormal s).
 inline Vec3 divided(const Vec3& v, double s) { return {v[0] / s, v[1] / s, v[2] / s}; }
